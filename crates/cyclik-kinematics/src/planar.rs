@@ -1,0 +1,216 @@
+//! The planar n-link chain of the paper (eq. 25), joint angles relative.
+
+use crate::{Chain, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, TaskVector};
+
+/// A planar serial chain of revolute joints with relative angles: link k points
+/// along φ_k = q_1 + … + q_k, and the task point is the tip,
+/// x = Σ l_k cos φ_k, y = Σ l_k sin φ_k (SPEC eq. 25, with the scan's `l1 s1`
+/// in the x row corrected to `l1 c1`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanarChain {
+    n: usize,
+    lengths: [f64; MAX_DOF],
+    reach: f64,
+}
+
+/// Cosines and sines of the absolute link angles, computed once per call.
+struct Trig {
+    c: [f64; MAX_DOF],
+    s: [f64; MAX_DOF],
+}
+
+impl PlanarChain {
+    /// A chain with the given link lengths (1 to [`MAX_DOF`] finite positive numbers).
+    pub fn new(lengths: &[f64]) -> Result<Self, KinematicsError> {
+        if lengths.is_empty() {
+            return Err(KinematicsError::EmptyChain);
+        }
+        if lengths.len() > MAX_DOF {
+            return Err(KinematicsError::TooManyLinks {
+                links: lengths.len(),
+                max: MAX_DOF,
+            });
+        }
+        let mut l = [0.0; MAX_DOF];
+        for (i, &v) in lengths.iter().enumerate() {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(KinematicsError::BadLength { index: i, value: v });
+            }
+            l[i] = v;
+        }
+        Ok(Self {
+            n: lengths.len(),
+            lengths: l,
+            reach: lengths.iter().sum(),
+        })
+    }
+
+    /// The link lengths.
+    pub fn lengths(&self) -> &[f64] {
+        &self.lengths[..self.n]
+    }
+
+    /// The annulus the tip can reach: (inner, outer) radius about the base.
+    pub fn workspace(&self) -> (f64, f64) {
+        let l = self.lengths();
+        let longest = l.iter().cloned().fold(0.0, f64::max);
+        ((2.0 * longest - self.reach).max(0.0), self.reach)
+    }
+
+    #[inline]
+    fn trig(&self, q: &[f64]) -> Trig {
+        let mut c = [0.0; MAX_DOF];
+        let mut s = [0.0; MAX_DOF];
+        let mut phi = 0.0;
+        for k in 0..self.n {
+            phi += q[k];
+            let (sk, ck) = phi.sin_cos();
+            c[k] = ck;
+            s[k] = sk;
+        }
+        Trig { c, s }
+    }
+
+    /// Columns j ≤ i of the Jacobian of link end i, from the trigonometry.
+    #[inline]
+    fn link_jac_from(&self, t: &Trig, i: usize) -> Jacobian {
+        let mut jac = Jacobian::zeros(2, self.n);
+        let (mut ax, mut ay) = (0.0, 0.0);
+        for j in (0..=i).rev() {
+            ax -= self.lengths[j] * t.s[j];
+            ay += self.lengths[j] * t.c[j];
+            jac.a[0][j] = ax;
+            jac.a[1][j] = ay;
+        }
+        jac
+    }
+}
+
+/// Absolute angular rates φ̇_k = q̇_1 + … + q̇_k.
+#[inline]
+fn rates(n: usize, qd: &[f64]) -> [f64; MAX_DOF] {
+    let mut w = [0.0; MAX_DOF];
+    let mut acc = 0.0;
+    for k in 0..n {
+        acc += qd[k];
+        w[k] = acc;
+    }
+    w
+}
+
+impl Chain for PlanarChain {
+    fn dof(&self) -> usize {
+        self.n
+    }
+    fn task_dim(&self) -> usize {
+        2
+    }
+    fn space_dim(&self) -> usize {
+        2
+    }
+    fn reach(&self) -> f64 {
+        self.reach
+    }
+
+    fn forward(&self, q: &[f64]) -> TaskVector {
+        self.link_end(self.n - 1, q)
+    }
+
+    fn jacobian(&self, q: &[f64]) -> Jacobian {
+        let t = self.trig(q);
+        self.link_jac_from(&t, self.n - 1)
+    }
+
+    fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
+        self.link_jdot_qdot(self.n - 1, q, qd)
+    }
+
+    #[inline]
+    fn kinematics(&self, q: &[f64], qd: &[f64]) -> (TaskVector, Jacobian, TaskVector) {
+        let t = self.trig(q);
+        let w = rates(self.n, qd);
+        let mut x = [0.0; MAX_TASK];
+        let mut a = [0.0; MAX_TASK];
+        for k in 0..self.n {
+            let l = self.lengths[k];
+            x[0] += l * t.c[k];
+            x[1] += l * t.s[k];
+            let lw2 = l * w[k] * w[k];
+            a[0] -= lw2 * t.c[k];
+            a[1] -= lw2 * t.s[k];
+        }
+        (x, self.link_jac_from(&t, self.n - 1), a)
+    }
+
+    fn link_end(&self, i: usize, q: &[f64]) -> TaskVector {
+        let t = self.trig(q);
+        let mut p = [0.0; MAX_TASK];
+        for k in 0..=i {
+            p[0] += self.lengths[k] * t.c[k];
+            p[1] += self.lengths[k] * t.s[k];
+        }
+        p
+    }
+
+    fn link_jacobian(&self, i: usize, q: &[f64]) -> Jacobian {
+        let t = self.trig(q);
+        self.link_jac_from(&t, i)
+    }
+
+    fn link_jdot_qdot(&self, i: usize, q: &[f64], qd: &[f64]) -> TaskVector {
+        let t = self.trig(q);
+        let w = rates(self.n, qd);
+        let mut a = [0.0; MAX_TASK];
+        for k in 0..=i {
+            let lw2 = self.lengths[k] * w[k] * w[k];
+            a[0] -= lw2 * t.c[k];
+            a[1] -= lw2 * t.s[k];
+        }
+        a
+    }
+
+    fn link_jacobian_dot(&self, i: usize, q: &[f64], qd: &[f64]) -> Jacobian {
+        let t = self.trig(q);
+        let w = rates(self.n, qd);
+        let mut jac = Jacobian::zeros(2, self.n);
+        let (mut ax, mut ay) = (0.0, 0.0);
+        for j in (0..=i).rev() {
+            let lw = self.lengths[j] * w[j];
+            ax -= lw * t.c[j];
+            ay -= lw * t.s[j];
+            jac.a[0][j] = ax;
+            jac.a[1][j] = ay;
+        }
+        jac
+    }
+
+    fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {
+        let t = self.trig(q);
+        let w = rates(self.n, qd);
+        let mut f = LinkFrames {
+            links: self.n,
+            jac: [Jacobian::zeros(2, self.n); MAX_DOF],
+            jdot_qdot: [[0.0; MAX_TASK]; MAX_DOF],
+        };
+        // Column j of Jᵢ is column j of Jᵢ₋₁ plus the contribution of link i.
+        let (mut ax, mut ay) = (0.0, 0.0);
+        for i in 0..self.n {
+            let (li, ci, si) = (self.lengths[i], t.c[i], t.s[i]);
+            let mut jac = if i > 0 {
+                f.jac[i - 1]
+            } else {
+                Jacobian::zeros(2, self.n)
+            };
+            for j in 0..=i {
+                jac.a[0][j] -= li * si;
+                jac.a[1][j] += li * ci;
+            }
+            f.jac[i] = jac;
+            let lw2 = li * w[i] * w[i];
+            ax -= lw2 * ci;
+            ay -= lw2 * si;
+            f.jdot_qdot[i] = [ax, ay, 0.0];
+        }
+        f
+    }
+}

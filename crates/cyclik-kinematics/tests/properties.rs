@@ -1,0 +1,163 @@
+//! Invariants that hold for every planar arm (proptest over random chains and
+//! non-singular postures).
+
+use cyclik_kinematics::{
+    Chain, Jacobian, MAX_DOF, PlanarChain, Square, check_regular, null_basis, null_basis_svd, pinv,
+    weighted_pinv,
+};
+use proptest::prelude::*;
+
+fn chain_and_posture() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
+    (3usize..=8).prop_flat_map(|n| {
+        (
+            prop::collection::vec(0.1f64..5.0, n),
+            prop::collection::vec(-3.0f64..3.0, n),
+            prop::collection::vec(-2.0f64..2.0, n),
+        )
+    })
+}
+
+/// Non-singular postures only: the Jacobian well conditioned enough that 1e-12
+/// is a fair tolerance.
+fn well_conditioned(j: &Jacobian) -> bool {
+    let g = j.gram();
+    let det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+    let tr = g[0][0] + g[1][1];
+    check_regular(j).is_ok() && det / (tr * tr / 4.0) > 1e-6
+}
+
+fn spd_from(seed: &[f64], n: usize) -> Square {
+    // A = BᵀB + I with B filled from the seed: symmetric positive definite.
+    let mut b = [[0.0; MAX_DOF]; MAX_DOF];
+    for r in 0..n {
+        for c in 0..n {
+            b[r][c] = seed[(r * 3 + c * 5) % seed.len()] * ((r + 2 * c) as f64).cos();
+        }
+    }
+    let mut a = [[0.0; MAX_DOF]; MAX_DOF];
+    for r in 0..n {
+        for c in 0..n {
+            a[r][c] =
+                (0..n).map(|k| b[k][r] * b[k][c]).sum::<f64>() + if r == c { 1.0 } else { 0.0 };
+        }
+    }
+    a
+}
+
+proptest! {
+    #[test]
+    fn null_basis_is_orthonormal_and_in_the_kernel((l, q, _qd) in chain_and_posture()) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let j = arm.jacobian(&q);
+        prop_assume!(well_conditioned(&j));
+        let nb = null_basis(&j).unwrap();
+        prop_assert_eq!(nb.dim, n - 2);
+        let scale = arm.reach();
+        for c in 0..nb.dim {
+            let jn = j.mul(nb.col(c));
+            prop_assert!(jn[0].abs() < 1e-12 * scale && jn[1].abs() < 1e-12 * scale);
+            for d in 0..nb.dim {
+                let dot: f64 = (0..n).map(|i| nb.col(c)[i] * nb.col(d)[i]).sum();
+                let want = if c == d { 1.0 } else { 0.0 };
+                prop_assert!((dot - want).abs() < 1e-12, "NᵀN[{c}][{d}] = {dot}");
+            }
+        }
+    }
+
+    #[test]
+    fn pseudo_inverses_are_right_inverses((l, q, qd) in chain_and_posture()) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let j = arm.jacobian(&q);
+        prop_assume!(well_conditioned(&j));
+        let jp = pinv(&j).unwrap();
+        let m = spd_from(&qd, n);
+        let jm = weighted_pinv(&j, &m).unwrap();
+        for c in 0..2 {
+            let a = j.mul(&jp[c]);
+            let b = j.mul(&jm[c]);
+            for r in 0..2 {
+                let want = if r == c { 1.0 } else { 0.0 };
+                prop_assert!((a[r] - want).abs() < 1e-10, "JJ⁺");
+                prop_assert!((b[r] - want).abs() < 1e-10, "JJ_M⁺");
+            }
+        }
+        // P = I − J_M⁺J is idempotent.
+        let mut p = [[0.0; MAX_DOF]; MAX_DOF];
+        for r in 0..n {
+            for c in 0..n {
+                p[r][c] = if r == c { 1.0 } else { 0.0 } - (0..2).map(|k| jm[k][r] * j.a[k][c]).sum::<f64>();
+            }
+        }
+        for r in 0..n {
+            for c in 0..n {
+                let pp: f64 = (0..n).map(|k| p[r][k] * p[k][c]).sum();
+                prop_assert!((pp - p[r][c]).abs() < 1e-9, "P² ≠ P at {r},{c}");
+            }
+        }
+    }
+
+    #[test]
+    fn closed_form_null_vector_matches_the_svd(l in prop::collection::vec(0.1f64..5.0, 3), q in prop::collection::vec(-3.0f64..3.0, 3)) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let j = arm.jacobian(&q);
+        prop_assume!(well_conditioned(&j));
+        let a = null_basis(&j).unwrap();
+        let b = null_basis_svd(&j).unwrap();
+        let dot: f64 = (0..3).map(|i| a.col(0)[i] * b.col(0)[i]).sum();
+        prop_assert!((dot.abs() - 1.0).abs() < 1e-12, "dot = {dot}");
+    }
+
+    #[test]
+    fn jdot_qdot_is_the_derivative_of_j_along_qdot((l, q, qd) in chain_and_posture()) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let h = 1e-5;
+        let shifted = |s: f64| -> Vec<f64> { (0..n).map(|i| q[i] + s * qd[i]).collect() };
+        let jp = arm.jacobian(&shifted(h)).mul(&qd);
+        let jm = arm.jacobian(&shifted(-h)).mul(&qd);
+        let a = arm.jdot_qdot(&q, &qd);
+        let (x, jac, a2) = arm.kinematics(&q, &qd);
+        let scale = arm.reach() * (1.0 + qd.iter().map(|v| v * v).sum::<f64>());
+        for r in 0..2 {
+            let fd = (jp[r] - jm[r]) / (2.0 * h);
+            prop_assert!((fd - a[r]).abs() < 1e-7 * scale, "row {r}: fd {fd} vs {}", a[r]);
+            prop_assert!((a2[r] - a[r]).abs() < 1e-12 * scale);
+        }
+        prop_assert_eq!(jac, arm.jacobian(&q));
+        let f = arm.forward(&q);
+        prop_assert!((x[0] - f[0]).abs() < 1e-12 * scale && (x[1] - f[1]).abs() < 1e-12 * scale);
+        // Link frames agree with the per-link methods.
+        let frames = arm.link_frames(&q, &qd);
+        for i in 0..n {
+            let ji = arm.link_jacobian(i, &q);
+            let ai = arm.link_jdot_qdot(i, &q, &qd);
+            for r in 0..2 {
+                for c in 0..n {
+                    prop_assert!((frames.jac[i].a[r][c] - ji.a[r][c]).abs() < 1e-12 * scale);
+                }
+                prop_assert!((frames.jdot_qdot[i][r] - ai[r]).abs() < 1e-12 * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn jacobian_is_the_derivative_of_forward((l, q, _qd) in chain_and_posture()) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let j = arm.jacobian(&q);
+        let h = 1e-6;
+        for c in 0..n {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[c] += h;
+            qm[c] -= h;
+            let (fp, fm) = (arm.forward(&qp), arm.forward(&qm));
+            for r in 0..2 {
+                let fd = (fp[r] - fm[r]) / (2.0 * h);
+                prop_assert!((fd - j.a[r][c]).abs() < 1e-7 * arm.reach());
+            }
+        }
+    }
+}

@@ -1,0 +1,2 @@
+//! Benchmarks come with their issue.
+fn main() {}

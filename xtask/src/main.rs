@@ -1,0 +1,2 @@
+//! Project automation. `cargo xtask figures` comes with the reproduce issue.
+fn main() {}
