@@ -1,5 +1,4 @@
 //! The paper's section IV values that belong to kinematics (SPEC §4 table).
-#![allow(clippy::approx_constant)] // 0.7854 is the paper's printed posture, not π/4
 
 use cyclik_kinematics::{
     Chain, KinematicsError, PROJECTION_TOL, PlanarChain, manipulability, null_basis,

@@ -1,2 +1,60 @@
-//! Benchmarks come with their issue.
-fn main() {}
+//! One shot, the paper's solve of A, and a 2001-sample Fig. 2 sweep (Task 1,
+//! tol 1e-10); kinetic-energy shot beside the velocity one.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use cyclik_dynamics::PointMasses;
+use cyclik_kinematics::PlanarChain;
+use cyclik_periodic::{
+    Circle, Cost, Path, Problem, SearchOptions, ShotOptions, default_h_tol, linspace, shoot,
+    solve_gradient, sweep,
+};
+use std::hint::black_box;
+
+fn problem(cost: Cost) -> Problem {
+    let arm = PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap();
+    Problem::new(
+        arm,
+        Path::Circle(Circle::paper()),
+        cost,
+        &[0.7854, -0.8488, -1.3143],
+        1e-10,
+    )
+    .unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let p = problem(Cost::velocity());
+    let arm = p.chain;
+    let pk = problem(Cost::kinetic(PointMasses::unit(&arm)));
+    let s = shoot(&p, &[-0.0345], ShotOptions::default()).unwrap();
+    eprintln!("velocity shot: {:?}", s.stats);
+    let s = shoot(&pk, &[0.0097], ShotOptions::default()).unwrap();
+    eprintln!("kinetic shot: {:?}", s.stats);
+    c.bench_function("shoot/velocity", |b| {
+        b.iter(|| shoot(&p, black_box(&[-0.0345]), ShotOptions::default()).unwrap())
+    });
+    c.bench_function("shoot/kinetic", |b| {
+        b.iter(|| shoot(&pk, black_box(&[0.0097]), ShotOptions::default()).unwrap())
+    });
+    c.bench_function("solve/gradient_A", |b| {
+        b.iter(|| {
+            solve_gradient(
+                &p,
+                black_box(&[0.0]),
+                SearchOptions::new(default_h_tol(1e-10)),
+            )
+            .unwrap()
+        })
+    });
+    let w = p.start.w;
+    let mus = linspace(-w, w, 2001);
+    let mut g = c.benchmark_group("sweep");
+    g.sample_size(10);
+    g.bench_function("fig2_2001", |b| {
+        b.iter(|| sweep(&p, black_box(&mus)).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

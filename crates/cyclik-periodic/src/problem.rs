@@ -102,7 +102,7 @@ impl<C: Chain> Problem<C> {
                 got: q0.len(),
             });
         }
-        if !(tol.is_finite() && tol >= 1e-15 && tol <= 1e-2) {
+        if !(1e-15..=1e-2).contains(&tol) {
             return Err(PeriodicError::BadValue {
                 what: "tolerance",
                 value: tol,

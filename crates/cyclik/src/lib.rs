@@ -1,1 +1,293 @@
-//! Coming with its issue.
+//! cyclik: globally optimal motion of a redundant arm through a cyclic task.
+//!
+//! This is the facade: it re-exports the types a user needs from the
+//! kinematics, dynamics, ode and periodic crates, reads problem files
+//! ([`ProblemSpec`], TOML with the keys of the command line), and holds what the
+//! `cyclik` binary shares with `cargo xtask figures` (the [`reproduce`] module).
+//!
+//! ```
+//! use cyclik::{ProblemSpec, SearchOptions, default_h_tol, solve_gradient};
+//! let spec = ProblemSpec::default(); // the paper's Task 1 from posture A
+//! let problem = spec.build().unwrap();
+//! let sol = solve_gradient(&problem, &[0.0], SearchOptions::new(default_h_tol(spec.tol))).unwrap();
+//! assert!((sol.shot.cost - 2.6339636).abs() < 1e-6);
+//! ```
+//!
+//! Architecture invariant: the facade adds files, formats and the command line;
+//! it holds no numerics of its own beyond assembling the crates below it.
+#![deny(missing_docs)]
+
+pub mod reproduce;
+
+pub use cyclik_dynamics::{Cholesky, DynamicsError, PointMasses};
+pub use cyclik_kinematics::{
+    Chain, KinematicsError, PlanarChain, manipulability, null_basis, pinv_apply, project_onto,
+};
+pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
+pub use cyclik_periodic::{
+    Circle, Cost, Metric, Path, PeriodicError, Problem, SearchOptions, Shot, ShotOptions, Solution,
+    SweepSample, Task, default_h_tol, linspace, path_integral, shoot, solve_gradient, sweep,
+    trajectory,
+};
+
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::{Path as FsPath, PathBuf};
+use thiserror::Error;
+
+/// Errors of the facade: files, formats, and everything below.
+#[derive(Error, Debug)]
+pub enum Error {
+    /// A problem that does not make sense.
+    #[error(transparent)]
+    Periodic(#[from] PeriodicError),
+    /// From the kinematics.
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
+    /// From the dynamics.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// the file
+        path: PathBuf,
+        /// what the system said
+        source: std::io::Error,
+    },
+    /// A problem file is not valid TOML for a problem.
+    #[error("{path}: {message}")]
+    ProblemFile {
+        /// the file
+        path: PathBuf,
+        /// the parser's message, with line and column, on one line
+        message: String,
+    },
+    /// An input value out of range, or inputs that do not fit together.
+    #[error("{what}: {message}")]
+    BadInput {
+        /// which input
+        what: &'static str,
+        /// what is wrong
+        message: String,
+    },
+}
+
+/// Which cost the problem minimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum CostKind {
+    /// ½‖q̇‖²: the joint-velocity norm
+    Velocity,
+    /// ½q̇ᵀM(q)q̇ with point masses at the link ends
+    Kinetic,
+}
+
+/// A problem as the command line and problem files give it (SPEC §5). Every
+/// key is optional in a file; missing keys take the paper's Task 1 values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProblemSpec {
+    /// link lengths
+    pub links: Vec<f64>,
+    /// point masses at the link ends (default: one per link, unit)
+    pub masses: Option<Vec<f64>>,
+    /// circle centre x, centre y, radius
+    pub circle: Vec<f64>,
+    /// start posture (projected onto the path before use)
+    pub q0: Vec<f64>,
+    /// the cost
+    pub cost: CostKind,
+    /// integrator tolerance (rtol = atol)
+    pub tol: f64,
+    /// period T
+    pub period: f64,
+}
+
+impl Default for ProblemSpec {
+    fn default() -> Self {
+        Self {
+            links: vec![3.0, 2.5, 2.0],
+            masses: None,
+            circle: vec![6.0, 0.0, 1.0],
+            q0: vec![0.7854, -0.8488, -1.3143],
+            cost: CostKind::Velocity,
+            tol: 1e-10,
+            period: 1.0,
+        }
+    }
+}
+
+impl ProblemSpec {
+    /// Reads a TOML problem file; unknown keys are refused, errors name the line
+    /// and column.
+    pub fn from_file(path: &FsPath) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_toml(&text).map_err(|message| Error::ProblemFile {
+            path: path.to_path_buf(),
+            message,
+        })
+    }
+
+    /// Parses TOML text; the error is one line with the line and column.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        toml::from_str::<Self>(text).map_err(|e| {
+            let msg = e.message().replace('\n', " ");
+            match e.span() {
+                Some(span) => {
+                    let (line, col) = line_col(text, span.start);
+                    format!("line {line}, column {col}: {msg}")
+                }
+                None => msg,
+            }
+        })
+    }
+
+    /// The TOML text of this spec.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Checks the spec and builds the problem (the start posture projected).
+    pub fn build(&self) -> Result<Problem, Error> {
+        let chain = PlanarChain::new(&self.links)?;
+        if self.circle.len() != 3 {
+            return Err(Error::BadInput {
+                what: "circle",
+                message: format!("needs CX,CY,R (3 numbers), got {}", self.circle.len()),
+            });
+        }
+        let circle = Circle::new(
+            [self.circle[0], self.circle[1]],
+            self.circle[2],
+            self.period,
+        )?;
+        check_workspace(&chain, &circle)?;
+        let cost = match self.cost {
+            CostKind::Velocity => {
+                if let Some(m) = &self.masses {
+                    // validated even when unused, so a typo is not silent
+                    PointMasses::new(&chain, m)?;
+                }
+                Cost::velocity()
+            }
+            CostKind::Kinetic => Cost::kinetic(match &self.masses {
+                Some(m) => PointMasses::new(&chain, m)?,
+                None => PointMasses::unit(&chain),
+            }),
+        };
+        Ok(Problem::new(
+            chain,
+            Path::Circle(circle),
+            cost,
+            &self.q0,
+            self.tol,
+        )?)
+    }
+}
+
+/// The circle must lie inside the annulus the tip reaches, with a margin of
+/// 1e-9·reach, or the motion is singular somewhere on it.
+fn check_workspace(chain: &PlanarChain, c: &Circle) -> Result<(), Error> {
+    let (inner, outer) = chain.workspace();
+    let d = c.center[0].hypot(c.center[1]);
+    let (near, far) = ((d - c.radius).max(0.0), d + c.radius);
+    let near = if d < c.radius { 0.0 } else { near };
+    let margin = 1e-9 * chain.reach();
+    if far > outer - margin || (inner > 0.0 && near < inner + margin) {
+        return Err(Error::BadInput {
+            what: "circle",
+            message: format!(
+                "the circle spans radii {near:.6} to {far:.6} about the base, outside the reachable annulus [{inner:.6}, {outer:.6}]"
+            ),
+        });
+    }
+    Ok(())
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before
+        .rfind('\n')
+        .map_or(before.len(), |i| before.len() - i - 1)
+        + 1;
+    (line, col)
+}
+
+/// Writes a file atomically: a temporary file in the same folder, flushed, then
+/// renamed over the target, so a killed run leaves the old file whole.
+pub fn write_atomic(path: &FsPath, bytes: &[u8]) -> Result<(), Error> {
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().ok_or_else(|| Error::BadInput {
+        what: "output path",
+        message: format!("{} names no file", path.display()),
+    })?;
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.map_err(io)
+}
+
+/// The CSV of a sweep: `mu,h,cost`, one row a sample. When a shot failed, the
+/// header gains a `status` column naming the failure, and that row's h and
+/// cost are empty (SPEC §5 header otherwise).
+pub fn sweep_csv(samples: &[SweepSample]) -> String {
+    let failed = samples.iter().any(|s| s.result.is_err());
+    let mut w = csv::Writer::from_writer(vec![]);
+    let header: &[&str] = if failed {
+        &["mu", "h", "cost", "status"]
+    } else {
+        &["mu", "h", "cost"]
+    };
+    let _ = w.write_record(header);
+    for s in samples {
+        let mut row = vec![fmt_num(s.mu)];
+        match &s.result {
+            Ok((h, c)) => {
+                row.push(fmt_num(*h));
+                row.push(fmt_num(*c));
+                if failed {
+                    row.push("ok".into());
+                }
+            }
+            Err(e) => {
+                row.push(String::new());
+                row.push(String::new());
+                row.push(e.to_string());
+            }
+        }
+        let _ = w.write_record(&row);
+    }
+    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+}
+
+/// A number for CSV: shortest round-trip form; never NaN or inf (empty instead).
+pub fn fmt_num(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else {
+        String::new()
+    }
+}

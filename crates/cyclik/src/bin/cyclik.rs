@@ -1,0 +1,415 @@
+//! The `cyclik` command (SPEC §5). Exit status: 0 on success, 1 when a search
+//! did not converge or a shot failed on the way (the output still says what was
+//! reached), 2 on bad input (one line on stderr).
+
+use clap::{Args, Parser, Subcommand};
+use cyclik::{
+    CostKind, Error, PeriodicError, Problem, ProblemSpec, SearchOptions, Solution, default_h_tol,
+    linspace, solve_gradient, sweep, sweep_csv, write_atomic,
+};
+use serde_json::{Value, json};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "cyclik",
+    version,
+    about = "Globally optimal cyclic motion of a redundant arm"
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Find the periodic extremal from μ0 (the paper's search, or Newton).
+    Solve(SolveArgs),
+    /// Sample H(μ) and r(μ) over a range (redundancy 1) and write CSV.
+    Sweep(SweepArgs),
+    /// Write the paper's figures and table.
+    Reproduce(ReproduceArgs),
+}
+
+/// The problem options shared by every command (SPEC §5).
+#[derive(Args, Clone, Debug)]
+struct ProblemArgs {
+    /// TOML file with the same keys as these options (flags override it)
+    #[arg(long, value_name = "FILE.toml")]
+    problem: Option<PathBuf>,
+    /// link lengths
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "L1,L2,..."
+    )]
+    links: Option<Vec<f64>>,
+    /// point masses at the link ends (kinetic cost)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "M1,M2,..."
+    )]
+    masses: Option<Vec<f64>>,
+    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,R"
+    )]
+    circle: Option<Vec<f64>>,
+    /// start posture (projected onto the path)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    q0: Option<Vec<f64>>,
+    /// the cost
+    #[arg(long, value_enum)]
+    cost: Option<CostKind>,
+    /// integrator tolerance
+    #[arg(long, allow_negative_numbers = true)]
+    tol: Option<f64>,
+    /// period T
+    #[arg(long, allow_negative_numbers = true)]
+    period: Option<f64>,
+}
+
+impl ProblemArgs {
+    fn spec(&self) -> Result<ProblemSpec, Error> {
+        let mut s = match &self.problem {
+            Some(p) => ProblemSpec::from_file(p)?,
+            None => ProblemSpec::default(),
+        };
+        if let Some(v) = &self.links {
+            s.links = v.clone();
+            if self.q0.is_none() && v.len() != s.q0.len() {
+                return Err(Error::BadInput {
+                    what: "q0",
+                    message: format!(
+                        "{} links need a start posture of {} angles (--q0)",
+                        v.len(),
+                        v.len()
+                    ),
+                });
+            }
+        }
+        if let Some(v) = &self.masses {
+            s.masses = Some(v.clone());
+        }
+        if let Some(v) = &self.circle {
+            s.circle = v.clone();
+        }
+        if let Some(v) = &self.q0 {
+            s.q0 = v.clone();
+        }
+        if let Some(v) = self.cost {
+            s.cost = v;
+        }
+        if let Some(v) = self.tol {
+            s.tol = v;
+        }
+        if let Some(v) = self.period {
+            s.period = v;
+        }
+        Ok(s)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum SearchMethod {
+    Gradient,
+    Newton,
+}
+
+#[derive(Args)]
+struct SolveArgs {
+    #[command(flatten)]
+    problem: ProblemArgs,
+    /// initial μ (n − m values)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V,..."
+    )]
+    mu0: Option<Vec<f64>>,
+    /// the paper's step σ in (0, 1)
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    sigma: f64,
+    /// search method
+    #[arg(long, value_enum, default_value_t = SearchMethod::Gradient)]
+    method: SearchMethod,
+    /// stop when H = ½‖e‖² is at most this (default 1e6·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    h_tol: Option<f64>,
+    /// most iterations of the search
+    #[arg(long, default_value_t = 200)]
+    max_iterations: usize,
+    /// most shots of the search
+    #[arg(long, default_value_t = 2000)]
+    max_shots: usize,
+    /// print one JSON object
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    problem: ProblemArgs,
+    /// lower end of the μ range (default −w, the manipulability at the start)
+    #[arg(long, allow_negative_numbers = true)]
+    mu_min: Option<f64>,
+    /// upper end of the μ range (default +w)
+    #[arg(long, allow_negative_numbers = true)]
+    mu_max: Option<f64>,
+    /// number of samples
+    #[arg(long, default_value_t = 2001)]
+    samples: usize,
+    /// write the CSV here (atomically) instead of to standard output
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct ReproduceArgs {
+    /// output folder
+    #[arg(long, default_value = "cyclik-reproduce")]
+    out: PathBuf,
+}
+
+/// What went wrong, and with which exit status.
+enum Failure {
+    /// bad input: exit 2
+    Input(Error),
+    /// a search or shot that failed: exit 1, the output already printed
+    Search,
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
+        Failure::Input(e)
+    }
+}
+
+impl From<PeriodicError> for Failure {
+    fn from(e: PeriodicError) -> Self {
+        Failure::Input(e.into())
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            let text = e.to_string();
+            let line = text
+                .lines()
+                .next()
+                .unwrap_or("bad arguments")
+                .trim_start_matches("error: ");
+            eprintln!("cyclik: error: {line}");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.cmd {
+        Cmd::Solve(a) => run_solve(a),
+        Cmd::Sweep(a) => run_sweep(a),
+        Cmd::Reproduce(a) => run_reproduce(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Search) => ExitCode::from(1),
+        Err(Failure::Input(e)) => {
+            eprintln!("cyclik: error: {}", one_line(&e.to_string()));
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// A failure met while shooting, as opposed to a bad problem.
+fn is_search_failure(e: &PeriodicError) -> bool {
+    matches!(
+        e,
+        PeriodicError::SingularOnPath { .. } | PeriodicError::Integration { .. }
+    )
+}
+
+fn finite(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
+}
+
+fn finite_vec(v: &[f64]) -> Value {
+    Value::Array(v.iter().map(|x| finite(*x)).collect())
+}
+
+fn solution_json(p: &Problem, s: &Solution) -> Value {
+    let shot = &s.shot;
+    json!({
+        "converged": s.converged,
+        "method": s.method,
+        "cost_kind": p.cost.name(),
+        "mu": finite_vec(&shot.mu),
+        "q0": finite_vec(&shot.q0),
+        "q0_given": finite_vec(&p.start.q_given[..p.start.q0.len().min(shot.q0.len())]),
+        "start_residual": finite(p.start.first_residual),
+        "qd0": finite_vec(&shot.qd0),
+        "h": finite(shot.h),
+        "e": finite_vec(&shot.e),
+        "cost": finite(shot.cost),
+        "iterations": s.iterations,
+        "shots": s.shots,
+        "qd_mismatch": finite_vec(&shot.qd_mismatch),
+        "qd_mismatch_norm": finite(shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt()),
+        "winding": shot.winding,
+        "evaluations": shot.stats.evaluations,
+        "stop": s.stop,
+    })
+}
+
+fn run_solve(a: SolveArgs) -> Result<(), Failure> {
+    let spec = a.problem.spec()?;
+    let p = spec.build()?;
+    let k = p.redundancy();
+    let mu0 = a.mu0.clone().unwrap_or_else(|| vec![0.0; k]);
+    if mu0.len() != k {
+        return Err(Error::BadInput {
+            what: "mu0",
+            message: format!("has {} values, the arm's redundancy is {k}", mu0.len()),
+        }
+        .into());
+    }
+    let mut opts = SearchOptions::new(a.h_tol.unwrap_or_else(|| default_h_tol(spec.tol)));
+    opts.sigma = a.sigma;
+    opts.max_iterations = a.max_iterations;
+    opts.max_shots = a.max_shots;
+    let result = match a.method {
+        SearchMethod::Gradient => solve_gradient(&p, &mu0, opts),
+        SearchMethod::Newton => {
+            return Err(Error::BadInput {
+                what: "method",
+                message: "newton is not available yet; use --method gradient".into(),
+            }
+            .into());
+        }
+    };
+    let sol = match result {
+        Ok(s) => s,
+        Err(e) if is_search_failure(&e) => {
+            if a.json {
+                println!(
+                    "{}",
+                    json!({"converged": false, "mu": finite_vec(&mu0), "error": one_line(&e.to_string())})
+                );
+            } else {
+                println!(
+                    "search failed at mu0 = {mu0:?}: {}",
+                    one_line(&e.to_string())
+                );
+            }
+            return Err(Failure::Search);
+        }
+        Err(e) => return Err(e.into()),
+    };
+    if a.json {
+        println!("{}", solution_json(&p, &sol));
+    } else {
+        print_solution(&p, &sol);
+    }
+    if sol.converged {
+        Ok(())
+    } else {
+        Err(Failure::Search)
+    }
+}
+
+fn print_solution(p: &Problem, s: &Solution) {
+    let shot = &s.shot;
+    let v = |x: &[f64]| {
+        x.iter()
+            .map(|v| format!("{v:.8}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!("cyclik solve: {} cost, {} search", p.cost.name(), s.method);
+    println!("  converged         {}", s.converged);
+    if let Some(why) = &s.stop {
+        println!("  stopped because   {why}");
+    }
+    println!(
+        "  start posture q0  ({})  [projected, was {:.1e} off the path]",
+        v(&shot.q0),
+        p.start.first_residual
+    );
+    println!("  manipulability w  {:.6}", p.start.w);
+    println!("  mu                ({})", v(&shot.mu));
+    println!("  qd(t0)            ({})", v(&shot.qd0));
+    println!("  H = |e|^2/2       {:.3e}", shot.h);
+    println!("  cost r            {:.8}", shot.cost);
+    println!("  iterations        {}  ({} shots)", s.iterations, s.shots);
+    let mism = shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
+    println!(
+        "  |qd(t1) - qd(t0)| {mism:.6}  (the paper claims 0: the velocity jumps at the cycle boundary)"
+    );
+    match shot.winding {
+        Some(w) => println!("  winding (θ2, θ3)  {w}"),
+        None => println!("  winding (θ2, θ3)  n/a (not a 3-link arm)"),
+    }
+}
+
+fn run_sweep(a: SweepArgs) -> Result<(), Failure> {
+    let spec = a.problem.spec()?;
+    let p = spec.build()?;
+    let w = p.start.w;
+    let (lo, hi) = (a.mu_min.unwrap_or(-w), a.mu_max.unwrap_or(w));
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(Error::BadInput {
+            what: "mu range",
+            message: format!("[{lo}, {hi}] must be finite with mu-min < mu-max"),
+        }
+        .into());
+    }
+    if a.samples < 2 {
+        return Err(Error::BadInput {
+            what: "samples",
+            message: format!("{} is too few, at least 2", a.samples),
+        }
+        .into());
+    }
+    let samples = sweep(&p, &linspace(lo, hi, a.samples))?;
+    let text = sweep_csv(&samples);
+    match &a.out {
+        Some(path) => write_atomic(path, text.as_bytes())?,
+        None => print!("{text}"),
+    }
+    Ok(())
+}
+
+fn run_reproduce(_a: ReproduceArgs) -> Result<(), Failure> {
+    Err(Error::BadInput {
+        what: "reproduce",
+        message: "not available yet".into(),
+    }
+    .into())
+}

@@ -1,0 +1,1 @@
+//! `cyclik reproduce`: the paper's figures and table (coming next).

@@ -1,0 +1,172 @@
+//! The `cyclik` binary run as a user runs it: JSON parsed, exit codes checked.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn cyclik(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(args)
+        .output()
+        .expect("run cyclik")
+}
+
+fn data(name: &str) -> String {
+    let p: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "..", "data", name]
+        .iter()
+        .collect();
+    p.to_string_lossy().into_owned()
+}
+
+fn json(out: &Output) -> Value {
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)))
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
+
+#[test]
+fn solve_default_problem_is_solution_a() {
+    let out = cyclik(&["solve", "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    assert_eq!(v["converged"], Value::Bool(true));
+    assert!((v["mu"][0].as_f64().unwrap() - -0.03451039).abs() < 1e-6);
+    assert!((num(&v, "cost") - 2.6339636).abs() < 1e-6);
+    assert!(num(&v, "h") < 1e-12);
+    assert_eq!(v["iterations"].as_u64(), Some(8));
+    assert!(v["shots"].as_u64().unwrap() >= 9);
+    assert_eq!(v["winding"].as_i64(), Some(0));
+    let q0: Vec<f64> = v["q0"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let want = [0.78539528, -0.84882415, -1.31432019];
+    for i in 0..3 {
+        assert!((q0[i] - want[i]).abs() < 1e-7);
+    }
+    assert_eq!(v["qd0"].as_array().unwrap().len(), 3);
+    let mism: f64 = v["qd_mismatch"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!((mism - 0.109503).abs() < 1e-5);
+}
+
+#[test]
+fn solve_problem_files() {
+    let out = cyclik(&[
+        "solve",
+        "--problem",
+        &data("paper-task1-posture-c.toml"),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!((json(&out)["mu"][0].as_f64().unwrap() - -0.0043524).abs() < 1e-6);
+    let out = cyclik(&[
+        "solve",
+        "--problem",
+        &data("paper-task1-kinetic.toml"),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let v = json(&out);
+    assert!((v["mu"][0].as_f64().unwrap() - 0.0096894).abs() < 1e-6);
+    assert!((num(&v, "cost") - 35.30476).abs() < 1e-5);
+    // flags override the file
+    let out = cyclik(&[
+        "solve",
+        "--problem",
+        &data("paper-task1.toml"),
+        "--mu0",
+        "5",
+        "--json",
+    ]);
+    assert!((json(&out)["mu"][0].as_f64().unwrap() - 4.8827088).abs() < 1e-5);
+}
+
+#[test]
+fn solve_without_json_prints_a_table() {
+    let out = cyclik(&["solve"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("-0.0345103"), "{text}");
+    assert!(text.contains("converged         true"));
+}
+
+#[test]
+fn off_path_start_posture_is_exit_2_with_one_line() {
+    let out = cyclik(&["solve", "--q0", "0.9,-0.8488,-1.3143"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("off the path"), "{err}");
+}
+
+#[test]
+fn mismatched_lengths_are_exit_2() {
+    for args in [
+        &["solve", "--q0", "0.1,0.2"][..],
+        &["solve", "--mu0", "0,1"][..],
+        &["solve", "--cost", "kinetic", "--masses", "1,1"][..],
+        &["solve", "--links", "3,2.5,2,1"][..],
+        &["solve", "--circle", "6,0"][..],
+    ] {
+        let out = cyclik(args);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr).trim().lines().count(),
+            1,
+            "{args:?}"
+        );
+    }
+}
+
+#[test]
+fn sweep_writes_csv() {
+    let dir = std::env::temp_dir().join(format!("cyclik-test-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("s.csv");
+    let out = cyclik(&["sweep", "--samples", "21", "--out", file.to_str().unwrap()]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&file).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("mu,h,cost"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 21);
+    // the default range is [−w, w], w = 15.2385 at posture A
+    assert!((rows[0][0] + 15.2385).abs() < 1e-3 && (rows[20][0] - 15.2385).abs() < 1e-3);
+    assert!(rows.iter().all(|r| r[1] >= 0.0 && r[2] > 0.0));
+    // to stdout without --out
+    let out = cyclik(&["sweep", "--samples", "3", "--mu-min", "-1", "--mu-max", "1"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.lines().count(), 4);
+    assert!(text.lines().nth(2).unwrap().starts_with("0,"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
