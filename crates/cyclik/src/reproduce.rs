@@ -1,1 +1,711 @@
-//! `cyclik reproduce`: the paper's figures and table (coming next).
+//! The paper's section IV in one run: the data of Figures 2 to 7, the figures
+//! as SVG, and the table of SPEC §4, paper against measured.
+//!
+//! [`compute`] does the numerics (a few seconds), [`Report::csv_files`],
+//! [`Report::svg_files`] and [`Report::table_md`] turn them into files.
+//! `cyclik reproduce` writes them all into one folder; `cargo xtask figures`
+//! writes the CSV into `data/figures/` and the SVG into `docs/figures/`.
+
+use crate::{Error, fmt_num};
+use cyclik_dynamics::PointMasses;
+use cyclik_kinematics::{Chain, PlanarChain};
+use cyclik_periodic::{
+    Circle, Cost, Path, Problem, SearchOptions, Solution, SweepSample, Task, default_h_tol,
+    linspace, path_integral, solve_gradient, sweep, trajectory,
+};
+use plotters::prelude::*;
+use std::fmt::Write as _;
+use std::path::Path as FsPath;
+
+/// Samples of the Fig. 2 sweep over [−w, w].
+pub const SWEEP_SAMPLES: usize = 2001;
+/// Time samples of each trajectory over the period.
+pub const TIME_SAMPLES: usize = 201;
+/// Stick figures per motion in Fig. 7.
+pub const STROBE: usize = 21;
+
+/// Posture A, as the paper prints it.
+pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
+/// Posture C, as the paper prints it.
+pub const POSTURE_C: [f64; 3] = [-0.47124, 1.7875, -1.8734];
+
+/// Everything the figures and the table are made of.
+pub struct Report {
+    /// the velocity-norm problem from A
+    pub problem_a: Problem,
+    /// solution A (μ0 = 0)
+    pub a: Solution,
+    /// solution B (μ0 = 5)
+    pub b: Solution,
+    /// the problem from C
+    pub problem_c: Problem,
+    /// solution C (μ0 = 0)
+    pub c: Solution,
+    /// the kinetic-energy problem from A
+    pub problem_k: Problem,
+    /// the kinetic-energy optimum (μ0 = 0)
+    pub k: Solution,
+    /// kinetic energy (unit masses) along solution A
+    pub kinetic_of_a: f64,
+    /// the Fig. 2 sweep
+    pub sweep: Vec<SweepSample>,
+    /// (label, times, states) of the trajectories drawn
+    pub trajectories: Vec<(String, Vec<f64>, Vec<Vec<f64>>)>,
+}
+
+fn arm() -> PlanarChain {
+    PlanarChain::new(&[3.0, 2.5, 2.0]).expect("the paper's arm is valid")
+}
+
+fn problem(q0: &[f64], cost: Cost) -> Result<Problem, Error> {
+    Ok(Problem::new(
+        arm(),
+        Path::Circle(Circle::paper()),
+        cost,
+        q0,
+        1e-10,
+    )?)
+}
+
+fn solve(p: &Problem, mu0: f64) -> Result<Solution, Error> {
+    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol)))?;
+    if !s.converged {
+        return Err(Error::BadInput {
+            what: "reproduce",
+            message: format!("the search from mu0 = {mu0} did not converge: {:?}", s.stop),
+        });
+    }
+    Ok(s)
+}
+
+/// Runs every computation of the paper's section IV; `progress` is told each
+/// stage's name as it starts.
+pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<Report, Error> {
+    progress("solutions A and B");
+    let problem_a = problem(&POSTURE_A, Cost::velocity())?;
+    let a = solve(&problem_a, 0.0)?;
+    let b = solve(&problem_a, 5.0)?;
+    progress("solution C");
+    let problem_c = problem(&POSTURE_C, Cost::velocity())?;
+    let c = solve(&problem_c, 0.0)?;
+    progress("kinetic-energy optimum");
+    let chain = arm();
+    let masses = PointMasses::unit(&chain);
+    let problem_k = problem(&POSTURE_A, Cost::kinetic(masses))?;
+    let k = solve(&problem_k, 0.0)?;
+    let kinetic_of_a = path_integral(&problem_a, &a.shot.mu, |_t, q, qd| {
+        masses.kinetic_energy(&chain, q, qd)
+    })?;
+    progress("Fig. 2 sweep");
+    let w = problem_a.start.w;
+    let sweep = sweep(&problem_a, &linspace(-w, w, sweep_samples))?;
+    progress("trajectories");
+    let times = linspace(0.0, 1.0, TIME_SAMPLES);
+    let mut trajectories = vec![];
+    for (label, p, s) in [
+        ("A", &problem_a, &a),
+        ("B", &problem_a, &b),
+        ("C", &problem_c, &c),
+        ("kinetic", &problem_k, &k),
+    ] {
+        trajectories.push((
+            label.to_string(),
+            times.clone(),
+            trajectory(p, &s.shot.mu, &times)?,
+        ));
+    }
+    Ok(Report {
+        problem_a,
+        a,
+        b,
+        problem_c,
+        c,
+        problem_k,
+        k,
+        kinetic_of_a,
+        sweep,
+        trajectories,
+    })
+}
+
+/// The self-motion set of a task point x for the 3-link arm in the (θ2, θ3)
+/// plane: for each orientation φ of the last link, the wrist w = x − l3(cos φ,
+/// sin φ) and the two elbow solutions of the first two links. Returned as
+/// continuous pieces (broken where an angle wraps).
+pub fn self_motion_set(chain: &PlanarChain, x: [f64; 2], samples: usize) -> Vec<Vec<(f64, f64)>> {
+    let l = chain.lengths();
+    let (l1, l2, l3) = (l[0], l[1], l[2]);
+    let wrap = |a: f64| {
+        (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
+    // cos θ2 of the elbow for the wrist of orientation φ; |c2| ≤ 1 where reachable
+    let c2_of = |phi: f64| {
+        let (wx, wy) = (x[0] - l3 * phi.cos(), x[1] - l3 * phi.sin());
+        (wx * wx + wy * wy - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
+    };
+    let point = |phi: f64, branch: f64| {
+        let (wx, wy) = (x[0] - l3 * phi.cos(), x[1] - l3 * phi.sin());
+        let th2 = branch * c2_of(phi).clamp(-1.0, 1.0).acos();
+        let th1 = wy.atan2(wx) - (l2 * th2.sin()).atan2(l1 + l2 * th2.cos());
+        (th2, wrap(phi - th1 - th2))
+    };
+    // the φ between a reachable and an unreachable sample where |c2| = 1
+    let boundary = |mut inside: f64, mut outside: f64| {
+        for _ in 0..60 {
+            let mid = 0.5 * (inside + outside);
+            if c2_of(mid).abs() <= 1.0 {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        inside
+    };
+    let mut pieces: Vec<Vec<(f64, f64)>> = vec![];
+    // elbow branch +1 with φ forward, then branch −1 with φ backward: where the
+    // branches meet (θ2 = 0 or π, refined by bisection) the two halves join
+    // into one closed curve
+    let mut current: Vec<(f64, f64)> = vec![];
+    let flush = |cur: &mut Vec<(f64, f64)>, pieces: &mut Vec<Vec<(f64, f64)>>| {
+        if cur.len() > 1 {
+            pieces.push(std::mem::take(cur));
+        } else {
+            cur.clear();
+        }
+    };
+    let push = |cur: &mut Vec<(f64, f64)>, pieces: &mut Vec<Vec<(f64, f64)>>, p: (f64, f64)| {
+        if let Some(&(p2, p3)) = cur.last()
+            && ((p.0 - p2).abs() > 3.0 || (p.1 - p3).abs() > 3.0)
+        {
+            flush(cur, pieces);
+        }
+        cur.push(p);
+    };
+    for branch in [1.0, -1.0] {
+        let mut prev: Option<(f64, bool)> = None;
+        for k in 0..=samples {
+            let s = if branch > 0.0 { k } else { samples - k };
+            let phi = -std::f64::consts::PI + std::f64::consts::TAU * s as f64 / samples as f64;
+            let ok = c2_of(phi).abs() <= 1.0;
+            match (prev, ok) {
+                (Some((pphi, true)), false) => {
+                    push(
+                        &mut current,
+                        &mut pieces,
+                        point(boundary(pphi, phi), branch),
+                    );
+                    if branch < 0.0 {
+                        flush(&mut current, &mut pieces);
+                    }
+                }
+                (Some((pphi, false)), true) => {
+                    push(
+                        &mut current,
+                        &mut pieces,
+                        point(boundary(phi, pphi), branch),
+                    );
+                }
+                _ => {}
+            }
+            if ok {
+                push(&mut current, &mut pieces, point(phi, branch));
+            }
+            prev = Some((phi, ok));
+        }
+    }
+    flush(&mut current, &mut pieces);
+    pieces
+}
+
+fn csv_of(header: &str, rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let mut out = String::from(header);
+    out.push('\n');
+    for r in rows {
+        out.push_str(&r.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+fn wrap_angle(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
+impl Report {
+    fn traj(&self, label: &str) -> &(String, Vec<f64>, Vec<Vec<f64>>) {
+        self.trajectories
+            .iter()
+            .find(|t| t.0 == label)
+            .expect("every trajectory is computed")
+    }
+
+    fn trajectory_csv(&self, labels: &[&str]) -> String {
+        let mut rows = vec![];
+        for l in labels {
+            let (_, times, ys) = self.traj(l);
+            for (t, y) in times.iter().zip(ys) {
+                rows.push(vec![
+                    l.to_string(),
+                    fmt_num(*t),
+                    fmt_num(y[0]),
+                    fmt_num(y[1]),
+                    fmt_num(y[2]),
+                ]);
+            }
+        }
+        csv_of("solution,t,theta1,theta2,theta3", rows)
+    }
+
+    fn plane_curves(&self, start: &Problem, paths: &[&str]) -> Vec<(String, Vec<(f64, f64)>)> {
+        let chain = arm();
+        let mut curves = vec![];
+        for (name, t) in [("self-motion x(0)", 0.0), ("self-motion x(1/2)", 0.5)] {
+            let (x, _, _) = start.path.eval(t);
+            for (i, piece) in self_motion_set(&chain, [x[0], x[1]], 720)
+                .into_iter()
+                .enumerate()
+            {
+                curves.push((format!("{name} #{}", i + 1), piece));
+            }
+        }
+        for l in paths {
+            let (_, _, ys) = self.traj(l);
+            curves.push((
+                format!("path {l}"),
+                ys.iter()
+                    .map(|y| (wrap_angle(y[1]), wrap_angle(y[2])))
+                    .collect(),
+            ));
+        }
+        curves
+    }
+
+    fn plane_csv(curves: &[(String, Vec<(f64, f64)>)]) -> String {
+        let mut rows = vec![];
+        for (name, pts) in curves {
+            for (a, b) in pts {
+                rows.push(vec![name.clone(), fmt_num(*a), fmt_num(*b)]);
+            }
+        }
+        csv_of("curve,theta2,theta3", rows)
+    }
+
+    fn motions_csv(&self) -> String {
+        let chain = arm();
+        let mut rows = vec![];
+        for l in ["A", "kinetic"] {
+            let (_, times, ys) = self.traj(l);
+            for (t, y) in times.iter().zip(ys) {
+                let mut row = vec![l.to_string(), fmt_num(*t)];
+                for i in 0..3 {
+                    let p = chain.link_end(i, &y[..3]);
+                    row.push(fmt_num(p[0]));
+                    row.push(fmt_num(p[1]));
+                }
+                rows.push(row);
+            }
+        }
+        csv_of("solution,t,x1,y1,x2,y2,x3,y3", rows)
+    }
+
+    /// (file name, contents) of every CSV file.
+    pub fn csv_files(&self) -> Vec<(&'static str, String)> {
+        vec![
+            ("fig2-sweep.csv", crate::sweep_csv(&self.sweep)),
+            ("fig3-trajectories.csv", self.trajectory_csv(&["A", "B"])),
+            (
+                "fig4-plane.csv",
+                Self::plane_csv(&self.plane_curves(&self.problem_a, &["A", "B"])),
+            ),
+            ("fig5-trajectory-c.csv", self.trajectory_csv(&["C"])),
+            (
+                "fig6-plane-c.csv",
+                Self::plane_csv(&self.plane_curves(&self.problem_c, &["C"])),
+            ),
+            ("fig7-motions.csv", self.motions_csv()),
+        ]
+    }
+
+    /// (file name, contents) of every SVG figure.
+    pub fn svg_files(&self) -> Result<Vec<(&'static str, String)>, Error> {
+        let sweep_h: Vec<(f64, f64)> = self
+            .sweep
+            .iter()
+            .filter_map(|s| s.result.as_ref().ok().map(|(h, _)| (s.mu, *h)))
+            .collect();
+        let sweep_r: Vec<(f64, f64)> = self
+            .sweep
+            .iter()
+            .filter_map(|s| s.result.as_ref().ok().map(|(_, r)| (s.mu, 0.02 * r)))
+            .collect();
+        let fig2 = line_chart(
+            "Fig. 2: H(μ) and 0.02·r(μ) from posture A (Task 1)",
+            "μ",
+            "H, 0.02 r",
+            vec![
+                Series::solid("H = ½‖q(1) − q(0)‖²", sweep_h, 0),
+                Series::dashed("0.02 · r (velocity cost)", sweep_r, 1),
+            ],
+        )?;
+        let angles = |labels: &[&str]| {
+            let mut v = vec![];
+            for (c, l) in labels.iter().enumerate() {
+                let (_, times, ys) = self.traj(l);
+                for j in 0..3 {
+                    let pts = times.iter().zip(ys).map(|(t, y)| (*t, y[j])).collect();
+                    let name = format!("{l}: θ{}", j + 1);
+                    v.push(if c == 0 {
+                        Series::solid(&name, pts, j)
+                    } else {
+                        Series::dashed(&name, pts, j)
+                    });
+                }
+            }
+            v
+        };
+        let fig3 = line_chart(
+            "Fig. 3: joint angles of solutions A (solid) and B (dashed)",
+            "t",
+            "θ [rad]",
+            angles(&["A", "B"]),
+        )?;
+        let fig5 = line_chart(
+            "Fig. 5: joint angles of solution C",
+            "t",
+            "θ [rad]",
+            angles(&["C"]),
+        )?;
+        let plane = |curves: Vec<(String, Vec<(f64, f64)>)>, title: &str| {
+            let series = curves
+                .into_iter()
+                .map(|(name, pts)| {
+                    if name.starts_with("path") {
+                        Series::solid(&name, pts, if name.ends_with('B') { 3 } else { 0 })
+                    } else {
+                        let c = if name.contains("1/2") { 2 } else { 4 };
+                        let mut s = Series::dashed(&name, pts, c);
+                        // one legend entry per set, not per piece
+                        match name.strip_suffix(" #1") {
+                            Some(set) => s.name = Some(set.to_string()),
+                            None => s.name = None,
+                        }
+                        s
+                    }
+                })
+                .collect();
+            line_chart(title, "θ2 [rad]", "θ3 [rad]", series)
+        };
+        let fig4 = plane(
+            self.plane_curves(&self.problem_a, &["A", "B"]),
+            "Fig. 4: (θ2, θ3) plane: self-motion sets of x(0), x(1/2) and paths A, B",
+        )?;
+        let fig6 = plane(
+            self.plane_curves(&self.problem_c, &["C"]),
+            "Fig. 6: (θ2, θ3) plane: self-motion sets and path C",
+        )?;
+        let fig7 = self.stick_figures()?;
+        Ok(vec![
+            ("fig2.svg", fig2),
+            ("fig3.svg", fig3),
+            ("fig4.svg", fig4),
+            ("fig5.svg", fig5),
+            ("fig6.svg", fig6),
+            ("fig7.svg", fig7),
+        ])
+    }
+
+    fn stick_figures(&self) -> Result<String, Error> {
+        let chain = arm();
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (1100, 520)).into_drawing_area();
+            root.fill(&WHITE).map_err(plot_err)?;
+            let root = root
+                .titled(
+                    "Fig. 7: stroboscopic motion, (a) solution A, (b) kinetic-energy optimum",
+                    ("sans-serif", 20),
+                )
+                .map_err(plot_err)?;
+            let panels = root.split_evenly((1, 2));
+            for (panel, (label, title)) in panels.iter().zip([
+                ("A", "(a) velocity norm, solution A"),
+                ("kinetic", "(b) kinetic energy optimum"),
+            ]) {
+                let mut chart = ChartBuilder::on(panel)
+                    .caption(title, ("sans-serif", 16))
+                    .margin(10)
+                    .x_label_area_size(35)
+                    .y_label_area_size(45)
+                    .build_cartesian_2d(-0.5f64..7.5, -2.0f64..4.0)
+                    .map_err(plot_err)?;
+                chart
+                    .configure_mesh()
+                    .x_desc("x")
+                    .y_desc("y")
+                    .light_line_style(WHITE.mix(0.0))
+                    .draw()
+                    .map_err(plot_err)?;
+                let (_, times, ys) = self.traj(label);
+                let step = (times.len() - 1) / (STROBE - 1);
+                for k in (0..times.len()).step_by(step.max(1)) {
+                    let y = &ys[k];
+                    let mut pts = vec![(0.0, 0.0)];
+                    for i in 0..3 {
+                        let p = chain.link_end(i, &y[..3]);
+                        pts.push((p[0], p[1]));
+                    }
+                    chart
+                        .draw_series(LineSeries::new(pts, BLUE.mix(0.5).stroke_width(1)))
+                        .map_err(plot_err)?;
+                }
+                let circle = Circle::paper();
+                let path: Vec<(f64, f64)> = linspace(0.0, 1.0, 200)
+                    .into_iter()
+                    .map(|t| {
+                        let (x, _, _) = circle.eval(t);
+                        (x[0], x[1])
+                    })
+                    .collect();
+                chart
+                    .draw_series(LineSeries::new(path, RED.stroke_width(2)))
+                    .map_err(plot_err)?
+                    .label("task circle")
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperLeft)
+                    .background_style(WHITE.mix(0.8))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(plot_err)?;
+            }
+            root.present().map_err(plot_err)?;
+        }
+        Ok(svg)
+    }
+
+    /// The SPEC §4 table, paper against measured.
+    pub fn table_md(&self) -> String {
+        let mut t = String::new();
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let chain = arm();
+        let wc = cyclik_kinematics::manipulability(&chain.jacobian(&self.problem_c.start.q0[..3]));
+        let _ = writeln!(
+            t,
+            "# Section IV of Choi, Won and Chung (1991), reproduced\n"
+        );
+        let _ = writeln!(
+            t,
+            "Task 1, 3-link arm l = (3, 2.5, 2), DOP853 at tol 1e-10, start postures projected onto the path (SPEC §4), \
+             the paper's search (eq. 23) with σ = 0.5 and H ≤ {:.0e}. Kinetic energies with unit point masses.\n",
+            default_h_tol(1e-10)
+        );
+        let _ = writeln!(t, "| quantity | paper | measured | relative difference |");
+        let _ = writeln!(t, "|---|---|---|---|");
+        let mut row = |name: &str, paper: Option<f64>, measured: f64| {
+            let (p, d) = match paper {
+                Some(p) => (
+                    format!("{p}"),
+                    format!("{:.2e}", ((measured - p) / p).abs()),
+                ),
+                None => ("—".into(), "—".into()),
+            };
+            let _ = writeln!(t, "| {name} | {p} | {measured:.8} | {d} |");
+        };
+        let qa = &self.problem_a.start.q0;
+        row("posture A, θ1", Some(0.7854), qa[0]);
+        row("posture A, θ2", Some(-0.8488), qa[1]);
+        row("posture A, θ3", Some(-1.3143), qa[2]);
+        let na = &self.problem_a.start.null.cols[0];
+        row("N at A, 1", Some(0.317), na[0]);
+        row("N at A, 2", Some(-0.644), na[1]);
+        row("N at A, 3", Some(0.696), na[2]);
+        row("manipulability w at A", Some(15.24), self.problem_a.start.w);
+        row("solution A: μ (μ0 = 0)", Some(-0.0345), self.a.shot.mu[0]);
+        row("solution A: velocity cost r", None, self.a.shot.cost);
+        row(
+            "solution A: ‖q̇(1) − q̇(0)‖ (paper claims 0)",
+            None,
+            norm(&self.a.shot.qd_mismatch),
+        );
+        row("solution B: μ (μ0 = 5)", Some(4.88272), self.b.shot.mu[0]);
+        row("solution B: velocity cost r", None, self.b.shot.cost);
+        row(
+            "solution B: ‖q̇(1) − q̇(0)‖",
+            None,
+            norm(&self.b.shot.qd_mismatch),
+        );
+        let nc = &self.problem_c.start.null.cols[0];
+        row("N at C, 1", Some(0.4843), nc[0]);
+        row("N at C, 2", Some(-0.5366), nc[1]);
+        row("N at C, 3", Some(-0.6910), nc[2]);
+        row("manipulability w at C", Some(9.85), wc);
+        row("solution C: μ (μ0 = 0)", Some(-0.00434), self.c.shot.mu[0]);
+        row(
+            "kinetic-energy optimum from A: μ",
+            Some(0.0097),
+            self.k.shot.mu[0],
+        );
+        row(
+            "kinetic energy of solution A",
+            Some(36.824),
+            self.kinetic_of_a,
+        );
+        row(
+            "kinetic energy of the kinetic optimum",
+            Some(35.088),
+            self.k.shot.cost,
+        );
+        let _ = writeln!(t, "\n## Searches\n");
+        let _ = writeln!(
+            t,
+            "| solution | μ0 | iterations | shots | H | winding (θ2, θ3) |"
+        );
+        let _ = writeln!(t, "|---|---|---|---|---|---|");
+        for (name, mu0, s) in [
+            ("A", 0.0, &self.a),
+            ("B", 5.0, &self.b),
+            ("C", 0.0, &self.c),
+            ("kinetic", 0.0, &self.k),
+        ] {
+            let w = s.shot.winding.map_or("—".to_string(), |w| w.to_string());
+            let _ = writeln!(
+                t,
+                "| {name} | {mu0} | {} | {} | {:.2e} | {w} |",
+                s.iterations, s.shots, s.shot.h
+            );
+        }
+        let _ = writeln!(
+            t,
+            "\nThe paper claims that q(t1) = q(t0) implies q̇(t1) = q̇(t0). It does not: the velocity of solution A \
+             jumps by {:.6} in norm at the cycle boundary (the jump lies in the null space). The paper's kinetic \
+             energies are 0.7 % below the unit-mass values: its masses are not stated.",
+            norm(&self.a.shot.qd_mismatch)
+        );
+        t
+    }
+}
+
+/// Writes every file of the report into `dir` (created if missing), each
+/// atomically.
+pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    for (name, text) in files {
+        crate::write_atomic(&dir.join(name), text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// One line of a chart.
+pub struct Series {
+    name: Option<String>,
+    points: Vec<(f64, f64)>,
+    dashed: bool,
+    color: usize,
+}
+
+impl Series {
+    fn solid(name: &str, points: Vec<(f64, f64)>, color: usize) -> Self {
+        Self {
+            name: Some(name.to_string()),
+            points,
+            dashed: false,
+            color,
+        }
+    }
+    fn dashed(name: &str, points: Vec<(f64, f64)>, color: usize) -> Self {
+        Self {
+            dashed: true,
+            ..Self::solid(name, points, color)
+        }
+    }
+}
+
+fn plot_err<E: std::fmt::Display>(e: E) -> Error {
+    Error::BadInput {
+        what: "figure",
+        message: e.to_string(),
+    }
+}
+
+const PALETTE: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(127, 127, 127),
+];
+
+/// A line chart with axes, ticks, labels, a legend and a title.
+pub fn line_chart(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: Vec<Series>,
+) -> Result<String, Error> {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for s in &series {
+        for &(x, y) in &s.points {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    if !(x0 < x1) {
+        (x0, x1) = (x0 - 1.0, x0 + 1.0);
+    }
+    if !(y0 < y1) {
+        (y0, y1) = (y0 - 1.0, y0 + 1.0);
+    }
+    let pad = 0.04 * (y1 - y0);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc(xlabel)
+            .y_desc(ylabel)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(plot_err)?;
+        for s in series {
+            let color = PALETTE[s.color % PALETTE.len()];
+            let style = color.stroke_width(2);
+            let anno = if s.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(s.points, 6, 4, style))
+                    .map_err(plot_err)?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(s.points, style))
+                    .map_err(plot_err)?
+            };
+            if let Some(name) = s.name {
+                anno.label(name).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
