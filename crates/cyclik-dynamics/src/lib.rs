@@ -31,7 +31,7 @@
 #![deny(missing_docs)]
 
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Square, Vector, cholesky_in_place, cholesky_solve_in_place,
+    Chain, MAX_DOF, MAX_TASK, Real, Square, Vector, cholesky_in_place, cholesky_solve_in_place,
 };
 use thiserror::Error;
 
@@ -125,21 +125,42 @@ impl PointMasses {
         q: &[f64],
         qd: &[f64],
     ) -> (Square, Vector) {
-        let n = chain.dof();
-        let d = chain.space_dim();
         let f = chain.link_frames(q, qd);
-        let mut m = [[0.0; MAX_DOF]; MAX_DOF];
-        let mut v = [0.0; MAX_DOF];
+        self.assemble(chain.dof(), chain.space_dim(), &f)
+    }
+
+    /// [`PointMasses::inertia_and_coriolis`] in any [`Real`] scalar (exact
+    /// directional derivatives with dual numbers).
+    #[inline]
+    pub fn inertia_and_coriolis_in<T: Real, C: Chain>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
+        let f = chain.link_frames_in(q, qd);
+        self.assemble(chain.dof(), chain.space_dim(), &f)
+    }
+
+    #[inline]
+    fn assemble<T: Real>(
+        &self,
+        n: usize,
+        d: usize,
+        f: &cyclik_kinematics::LinkFrames<T>,
+    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
+        let mut m = [[T::zero(); MAX_DOF]; MAX_DOF];
+        let mut v = [T::zero(); MAX_DOF];
         for i in 0..f.links {
-            let (mi, jac, a) = (self.m[i], &f.jac[i], &f.jdot_qdot[i]);
+            let (mi, jac, a) = (T::from_f64(self.m[i]), &f.jac[i], &f.jdot_qdot[i]);
             for r in 0..n {
-                let mut vr = 0.0;
+                let mut vr = T::zero();
                 for k in 0..d {
                     vr += jac.a[k][r] * a[k];
                 }
                 v[r] += mi * vr;
                 for c in 0..=r {
-                    let mut s = 0.0;
+                    let mut s = T::zero();
                     for k in 0..d {
                         s += jac.a[k][r] * jac.a[k][c];
                     }
@@ -204,20 +225,20 @@ impl PointMasses {
     }
 }
 
-/// A Cholesky factor M = LLᵀ on the fixed-size path.
+/// A Cholesky factor M = LLᵀ on the fixed-size path, in any [`Real`] scalar.
 #[derive(Clone, Copy, Debug)]
-pub struct Cholesky {
+pub struct Cholesky<T = f64> {
     n: usize,
-    l: Square,
+    l: [[T; MAX_DOF]; MAX_DOF],
 }
 
-impl Cholesky {
+impl<T: Real> Cholesky<T> {
     /// Factors the leading n×n block of a symmetric positive definite matrix.
     #[inline]
-    pub fn factor(m: &Square, n: usize) -> Result<Self, DynamicsError> {
+    pub fn factor(m: &[[T; MAX_DOF]; MAX_DOF], n: usize) -> Result<Self, DynamicsError> {
         let mut l = *m;
         if !cholesky_in_place(&mut l, n) {
-            let pivot = (0..n).find(|&i| !(l[i][i] > 0.0)).unwrap_or(0);
+            let pivot = (0..n).find(|&i| !(l[i][i].re() > 0.0)).unwrap_or(0);
             return Err(DynamicsError::NotPositiveDefinite { pivot });
         }
         Ok(Self { n, l })
@@ -225,7 +246,7 @@ impl Cholesky {
 
     /// Overwrites b with M⁻¹b.
     #[inline]
-    pub fn solve_in_place(&self, b: &mut [f64]) {
+    pub fn solve_in_place(&self, b: &mut [T]) {
         cholesky_solve_in_place(&self.l, self.n, b);
     }
 }

@@ -32,9 +32,11 @@
 
 mod linalg;
 mod planar;
+mod real;
 
 pub use linalg::{Square, cholesky_in_place, cholesky_solve_in_place};
 pub use planar::PlanarChain;
+pub use real::{Dual, Real};
 
 use thiserror::Error;
 
@@ -132,31 +134,33 @@ pub enum KinematicsError {
 /// A Jacobian (or any m×n matrix with m ≤ [`MAX_TASK`], n ≤ [`MAX_DOF`]),
 /// stored by rows in fixed arrays.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Jacobian {
+pub struct Jacobian<T = f64> {
     /// rows used (m)
     pub rows: usize,
     /// columns used (n)
     pub cols: usize,
     /// entries, `a[i][j]` is row i, column j
-    pub a: [[f64; MAX_DOF]; MAX_TASK],
+    pub a: [[T; MAX_DOF]; MAX_TASK],
 }
 
-impl Jacobian {
+impl<T: Real> Jacobian<T> {
     /// A zero m×n matrix.
+    #[inline]
     pub fn zeros(rows: usize, cols: usize) -> Self {
         debug_assert!(rows <= MAX_TASK && cols <= MAX_DOF);
         Self {
             rows,
             cols,
-            a: [[0.0; MAX_DOF]; MAX_TASK],
+            a: [[T::zero(); MAX_DOF]; MAX_TASK],
         }
     }
 
     /// J v (length m).
-    pub fn mul(&self, v: &[f64]) -> TaskVector {
-        let mut out = [0.0; MAX_TASK];
+    #[inline]
+    pub fn mul(&self, v: &[T]) -> [T; MAX_TASK] {
+        let mut out = [T::zero(); MAX_TASK];
         for i in 0..self.rows {
-            let mut s = 0.0;
+            let mut s = T::zero();
             for j in 0..self.cols {
                 s += self.a[i][j] * v[j];
             }
@@ -166,8 +170,9 @@ impl Jacobian {
     }
 
     /// Jᵀ u (length n).
-    pub fn mul_t(&self, u: &[f64]) -> Vector {
-        let mut out = [0.0; MAX_DOF];
+    #[inline]
+    pub fn mul_t(&self, u: &[T]) -> [T; MAX_DOF] {
+        let mut out = [T::zero(); MAX_DOF];
         for i in 0..self.rows {
             for j in 0..self.cols {
                 out[j] += self.a[i][j] * u[i];
@@ -177,11 +182,12 @@ impl Jacobian {
     }
 
     /// The Gram matrix JJᵀ (m×m).
-    pub fn gram(&self) -> [[f64; MAX_TASK]; MAX_TASK] {
-        let mut g = [[0.0; MAX_TASK]; MAX_TASK];
+    #[inline]
+    pub fn gram(&self) -> [[T; MAX_TASK]; MAX_TASK] {
+        let mut g = [[T::zero(); MAX_TASK]; MAX_TASK];
         for i in 0..self.rows {
             for k in 0..=i {
-                let mut s = 0.0;
+                let mut s = T::zero();
                 for j in 0..self.cols {
                     s += self.a[i][j] * self.a[k][j];
                 }
@@ -271,6 +277,19 @@ pub trait Chain: Send + Sync {
     fn link_jdot_qdot(&self, i: usize, q: &[f64], qd: &[f64]) -> TaskVector;
     /// The matrix J̇ᵢ(q, q̇) for link end i.
     fn link_jacobian_dot(&self, i: usize, q: &[f64], qd: &[f64]) -> Jacobian;
+    /// x, J and J̇q̇ in any [`Real`] scalar: with [`Dual`] arguments, their
+    /// exact directional derivatives come along.
+    fn kinematics_in<T: Real>(
+        &self,
+        q: &[T],
+        qd: &[T],
+    ) -> ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK])
+    where
+        Self: Sized;
+    /// [`Chain::link_frames`] in any [`Real`] scalar.
+    fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T>
+    where
+        Self: Sized;
     /// Jᵢ and J̇ᵢq̇ of every link end at once (the dynamics' hot path).
     fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {
         let mut f = LinkFrames {
@@ -289,13 +308,13 @@ pub trait Chain: Send + Sync {
 /// The Jacobian Jᵢ and the product J̇ᵢq̇ of every link end, from
 /// [`Chain::link_frames`].
 #[derive(Clone, Copy, Debug)]
-pub struct LinkFrames {
+pub struct LinkFrames<T = f64> {
     /// number of link ends
     pub links: usize,
     /// Jᵢ, `space_dim()`×n
-    pub jac: [Jacobian; MAX_DOF],
+    pub jac: [Jacobian<T>; MAX_DOF],
     /// J̇ᵢ q̇
-    pub jdot_qdot: [TaskVector; MAX_DOF],
+    pub jdot_qdot: [[T; MAX_TASK]; MAX_DOF],
 }
 
 /// Checks that a slice has the length a chain expects.
@@ -342,19 +361,31 @@ pub fn check_regular(j: &Jacobian) -> Result<(), KinematicsError> {
 ///
 /// Singular J is an error, never a division by zero.
 pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
+    match pinv_apply_in(j, u) {
+        Some(v) => Ok(v),
+        None => {
+            check_regular(j)?;
+            Err(KinematicsError::Singular {
+                ratio: 0.0,
+                limit: SINGULAR_RATIO,
+                w: 0.0,
+            })
+        }
+    }
+}
+
+/// [`pinv_apply`] in any [`Real`] scalar; `None` when JJᵀ is not positive
+/// definite. The hot path's version: no error value to build.
+#[inline]
+pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> {
     let mut g = j.gram();
-    let mut y = [0.0; MAX_TASK];
+    let mut y = [T::zero(); MAX_TASK];
     y[..j.rows].copy_from_slice(&u[..j.rows]);
     if !cholesky_in_place(&mut g, j.rows) {
-        check_regular(j)?;
-        return Err(KinematicsError::Singular {
-            ratio: 0.0,
-            limit: SINGULAR_RATIO,
-            w: 0.0,
-        });
+        return None;
     }
     cholesky_solve_in_place(&g, j.rows, &mut y);
-    Ok(j.mul_t(&y))
+    Some(j.mul_t(&y))
 }
 
 /// The pseudo-inverse J⁺ = Jᵀ(JJᵀ)⁻¹ as an n×m matrix, stored by columns

@@ -4,20 +4,20 @@
 //! millions of times per sweep: these loops are unrolled by the compiler and
 //! allocate nothing.
 
-use crate::{MAX_DOF, MAX_TASK};
+use crate::{MAX_DOF, MAX_TASK, Real};
 
 /// An n×n matrix (n ≤ [`MAX_DOF`]) in a fixed array, by rows.
 pub type Square = [[f64; MAX_DOF]; MAX_DOF];
 
 /// Cholesky factorisation A = LLᵀ of the leading n×n block, in place (the lower triangle receives L).
 /// Returns false when A is not (numerically) positive definite.
-pub fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> bool {
+pub fn cholesky_in_place<T: Real, const N: usize>(a: &mut [[T; N]; N], n: usize) -> bool {
     for j in 0..n {
         let mut d = a[j][j];
         for k in 0..j {
             d -= a[j][k] * a[j][k];
         }
-        if !(d > 0.0) {
+        if !(d.re() > 0.0) {
             return false;
         }
         let d = d.sqrt();
@@ -34,7 +34,7 @@ pub fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> boo
 }
 
 /// Solves LLᵀ x = b in place, with L from [`cholesky_in_place`].
-pub fn cholesky_solve_in_place<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64]) {
+pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usize, b: &mut [T]) {
     for i in 0..n {
         let mut s = b[i];
         for k in 0..i {

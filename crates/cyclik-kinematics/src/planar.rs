@@ -1,6 +1,6 @@
 //! The planar n-link chain of the paper (eq. 25), joint angles relative.
 
-use crate::{Chain, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, TaskVector};
+use crate::{Chain, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, Real, TaskVector};
 
 /// A planar serial chain of revolute joints with relative angles: link k points
 /// along φ_k = q_1 + … + q_k, and the task point is the tip,
@@ -14,9 +14,9 @@ pub struct PlanarChain {
 }
 
 /// Cosines and sines of the absolute link angles, computed once per call.
-struct Trig {
-    c: [f64; MAX_DOF],
-    s: [f64; MAX_DOF],
+struct Trig<T> {
+    c: [T; MAX_DOF],
+    s: [T; MAX_DOF],
 }
 
 impl PlanarChain {
@@ -58,10 +58,10 @@ impl PlanarChain {
     }
 
     #[inline]
-    fn trig(&self, q: &[f64]) -> Trig {
-        let mut c = [0.0; MAX_DOF];
-        let mut s = [0.0; MAX_DOF];
-        let mut phi = 0.0;
+    fn trig<T: Real>(&self, q: &[T]) -> Trig<T> {
+        let mut c = [T::zero(); MAX_DOF];
+        let mut s = [T::zero(); MAX_DOF];
+        let mut phi = T::zero();
         for k in 0..self.n {
             phi += q[k];
             let (sk, ck) = phi.sin_cos();
@@ -73,12 +73,13 @@ impl PlanarChain {
 
     /// Columns j ≤ i of the Jacobian of link end i, from the trigonometry.
     #[inline]
-    fn link_jac_from(&self, t: &Trig, i: usize) -> Jacobian {
+    fn link_jac_from<T: Real>(&self, t: &Trig<T>, i: usize) -> Jacobian<T> {
         let mut jac = Jacobian::zeros(2, self.n);
-        let (mut ax, mut ay) = (0.0, 0.0);
+        let (mut ax, mut ay) = (T::zero(), T::zero());
         for j in (0..=i).rev() {
-            ax -= self.lengths[j] * t.s[j];
-            ay += self.lengths[j] * t.c[j];
+            let l = T::from_f64(self.lengths[j]);
+            ax -= l * t.s[j];
+            ay += l * t.c[j];
             jac.a[0][j] = ax;
             jac.a[1][j] = ay;
         }
@@ -88,9 +89,9 @@ impl PlanarChain {
 
 /// Absolute angular rates φ̇_k = q̇_1 + … + q̇_k.
 #[inline]
-fn rates(n: usize, qd: &[f64]) -> [f64; MAX_DOF] {
-    let mut w = [0.0; MAX_DOF];
-    let mut acc = 0.0;
+fn rates<T: Real>(n: usize, qd: &[T]) -> [T; MAX_DOF] {
+    let mut w = [T::zero(); MAX_DOF];
+    let mut acc = T::zero();
     for k in 0..n {
         acc += qd[k];
         w[k] = acc;
@@ -127,12 +128,21 @@ impl Chain for PlanarChain {
 
     #[inline]
     fn kinematics(&self, q: &[f64], qd: &[f64]) -> (TaskVector, Jacobian, TaskVector) {
+        self.kinematics_in(q, qd)
+    }
+
+    #[inline]
+    fn kinematics_in<T: Real>(
+        &self,
+        q: &[T],
+        qd: &[T],
+    ) -> ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]) {
         let t = self.trig(q);
         let w = rates(self.n, qd);
-        let mut x = [0.0; MAX_TASK];
-        let mut a = [0.0; MAX_TASK];
+        let mut x = [T::zero(); MAX_TASK];
+        let mut a = [T::zero(); MAX_TASK];
         for k in 0..self.n {
-            let l = self.lengths[k];
+            let l = T::from_f64(self.lengths[k]);
             x[0] += l * t.c[k];
             x[1] += l * t.s[k];
             let lw2 = l * w[k] * w[k];
@@ -184,32 +194,39 @@ impl Chain for PlanarChain {
         jac
     }
 
+    #[inline]
     fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {
+        self.link_frames_in(q, qd)
+    }
+
+    #[inline]
+    fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
         let t = self.trig(q);
         let w = rates(self.n, qd);
         let mut f = LinkFrames {
             links: self.n,
             jac: [Jacobian::zeros(2, self.n); MAX_DOF],
-            jdot_qdot: [[0.0; MAX_TASK]; MAX_DOF],
+            jdot_qdot: [[T::zero(); MAX_TASK]; MAX_DOF],
         };
         // Column j of Jᵢ is column j of Jᵢ₋₁ plus the contribution of link i.
-        let (mut ax, mut ay) = (0.0, 0.0);
+        let (mut ax, mut ay) = (T::zero(), T::zero());
         for i in 0..self.n {
-            let (li, ci, si) = (self.lengths[i], t.c[i], t.s[i]);
+            let (li, ci, si) = (T::from_f64(self.lengths[i]), t.c[i], t.s[i]);
             let mut jac = if i > 0 {
                 f.jac[i - 1]
             } else {
                 Jacobian::zeros(2, self.n)
             };
+            let (dx, dy) = (li * si, li * ci);
             for j in 0..=i {
-                jac.a[0][j] -= li * si;
-                jac.a[1][j] += li * ci;
+                jac.a[0][j] -= dx;
+                jac.a[1][j] += dy;
             }
             f.jac[i] = jac;
             let lw2 = li * w[i] * w[i];
             ax -= lw2 * ci;
             ay -= lw2 * si;
-            f.jdot_qdot[i] = [ax, ay, 0.0];
+            f.jdot_qdot[i] = [ax, ay, T::zero()];
         }
         f
     }

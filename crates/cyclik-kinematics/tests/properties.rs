@@ -161,3 +161,32 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #[test]
+    fn dual_numbers_give_the_directional_derivative((l, q, qd) in chain_and_posture(), dir in prop::collection::vec(-1.0f64..1.0, 16)) {
+        use cyclik_kinematics::Dual;
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let (dq, dqd) = (&dir[..n], &dir[8..8 + n]);
+        let qq: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dq[i])).collect();
+        let vv: Vec<Dual> = (0..n).map(|i| Dual::new(qd[i], dqd[i])).collect();
+        let (x, j, a) = arm.kinematics_in(&qq, &vv);
+        let h = 1e-6;
+        let at = |s: f64| {
+            let qs: Vec<f64> = (0..n).map(|i| q[i] + s * dq[i]).collect();
+            let vs: Vec<f64> = (0..n).map(|i| qd[i] + s * dqd[i]).collect();
+            arm.kinematics(&qs, &vs)
+        };
+        let (p, m) = (at(h), at(-h));
+        let scale = arm.reach() * (1.0 + qd.iter().map(|v| v * v).sum::<f64>());
+        for r in 0..2 {
+            prop_assert!((x[r].eps - (p.0[r] - m.0[r]) / (2.0 * h)).abs() < 1e-7 * scale);
+            prop_assert!((a[r].eps - (p.2[r] - m.2[r]) / (2.0 * h)).abs() < 1e-6 * scale);
+            for c in 0..n {
+                prop_assert!((j.a[r][c].eps - (p.1.a[r][c] - m.1.a[r][c]) / (2.0 * h)).abs() < 1e-7 * scale);
+                prop_assert_eq!(j.a[r][c].re, arm.jacobian(&q).a[r][c]);
+            }
+        }
+    }
+}

@@ -4,8 +4,8 @@ use crate::cost::{Metric, PostureCost};
 use crate::task::Task;
 use cyclik_dynamics::Cholesky;
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Vector, cholesky_in_place, cholesky_solve_in_place, manipulability,
-    pinv_apply,
+    Chain, MAX_DOF, MAX_TASK, Real, Vector, cholesky_in_place, cholesky_solve_in_place,
+    manipulability, pinv_apply_in,
 };
 use cyclik_ode::System;
 
@@ -57,24 +57,44 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
     /// q̈ and ṙ at (t, q, q̇); None at a singular posture.
     #[inline]
     pub fn accel(&self, t: f64, q: &[f64], qd: &[f64]) -> Option<(Vector, f64)> {
+        self.accel_in(t, q, qd)
+    }
+
+    /// [`EulerLagrange::accel`] in any [`Real`] scalar. With [`Dual`]
+    /// arguments seeded along (δq, δq̇) it returns the exact directional
+    /// derivative of q̈ and ṙ as the ε parts: the variational equations of the
+    /// Newton search, with no finite difference of the dynamics (the posture
+    /// term's gradient, when there is one, is differentiated by a central
+    /// difference along the direction).
+    ///
+    /// [`Dual`]: cyclik_kinematics::Dual
+    #[inline]
+    pub fn accel_in<R: Real>(&self, t: f64, q: &[R], qd: &[R]) -> Option<([R; MAX_DOF], R)> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
-        let (_x, j, jdqd) = self.chain.kinematics(q, qd);
+        let (_x, j, jdqd) = self.chain.kinematics_in(q, qd);
         let (_, _, xdd) = self.task.eval(t);
-        let mut b = [0.0; MAX_TASK];
+        let mut b = [R::zero(); MAX_TASK];
         for i in 0..m {
-            b[i] = xdd[i] - jdqd[i];
+            b[i] = R::from_f64(xdd[i]) - jdqd[i];
         }
         let (mut f, g) = match self.posture {
             Some((rho, g)) => {
-                let grad = g.gradient(self.chain_dyn(), q);
-                let mut f = [0.0; MAX_DOF];
+                let chain = self.chain_dyn();
+                let grad = lift_vector(q, n, |p| g.gradient(chain, p));
+                let val = lift_vector(q, n, |p| {
+                    let mut v = [0.0; MAX_DOF];
+                    v[0] = g.value(chain, p);
+                    v
+                });
+                let rho_t = R::from_f64(rho);
+                let mut f = [R::zero(); MAX_DOF];
                 for i in 0..n {
-                    f[i] = rho * grad[i];
+                    f[i] = rho_t * grad[i];
                 }
-                (f, rho * g.value(self.chain_dyn(), q))
+                (f, rho_t * val[0])
             }
-            None => ([0.0; MAX_DOF], 0.0),
+            None => ([R::zero(); MAX_DOF], R::zero()),
         };
         match self.metric {
             Metric::Velocity => {
@@ -83,32 +103,39 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 for i in 0..m {
                     b[i] -= jf[i];
                 }
-                let corr = pinv_apply(&j, &b).ok()?;
+                let corr = pinv_apply_in(&j, &b)?;
                 for i in 0..n {
                     qdd[i] += corr[i];
                 }
-                let ke = 0.5 * qd[..n].iter().map(|v| v * v).sum::<f64>();
-                Some((qdd, ke + g))
+                let mut ke = R::zero();
+                for v in &qd[..n] {
+                    ke += *v * *v;
+                }
+                Some((qdd, R::from_f64(0.5) * ke + g))
             }
             Metric::Kinetic(masses) => {
-                let (mm, v) = masses.inertia_and_coriolis(self.chain, q, qd);
+                let (mm, v) = masses.inertia_and_coriolis_in(self.chain, q, qd);
                 let chol = Cholesky::factor(&mm, n).ok()?;
                 for i in 0..n {
                     f[i] -= v[i];
                 }
                 let mut u = f;
                 chol.solve_in_place(&mut u[..n]);
-                let mut w = [[0.0; MAX_DOF]; MAX_TASK];
+                let mut w = [[R::zero(); MAX_DOF]; MAX_TASK];
                 for r in 0..m {
                     w[r][..n].copy_from_slice(&j.a[r][..n]);
                     chol.solve_in_place(&mut w[r][..n]);
                 }
-                let mut a = [[0.0; MAX_TASK]; MAX_TASK];
-                let mut lam = [0.0; MAX_TASK];
+                let mut a = [[R::zero(); MAX_TASK]; MAX_TASK];
+                let mut lam = [R::zero(); MAX_TASK];
                 let ju = j.mul(&u);
                 for r in 0..m {
                     for c in 0..m {
-                        a[r][c] = (0..n).map(|k| j.a[r][k] * w[c][k]).sum();
+                        let mut s = R::zero();
+                        for k in 0..n {
+                            s += j.a[r][k] * w[c][k];
+                        }
+                        a[r][c] = s;
                     }
                     lam[r] = ju[r] - b[r];
                 }
@@ -122,12 +149,15 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                         qdd[k] -= w[r][k] * lam[r];
                     }
                 }
-                let mut ke = 0.0;
+                let mut ke = R::zero();
                 for r in 0..n {
-                    let row: f64 = (0..n).map(|c| mm[r][c] * qd[c]).sum();
+                    let mut row = R::zero();
+                    for c in 0..n {
+                        row += mm[r][c] * qd[c];
+                    }
                     ke += qd[r] * row;
                 }
-                Some((qdd, 0.5 * ke + g))
+                Some((qdd, R::from_f64(0.5) * ke + g))
             }
         }
     }
@@ -163,4 +193,36 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
             }
         }
     }
+}
+
+/// f(q) in the scalar of q: the value at the real parts, and for dual numbers
+/// the derivative along their ε parts by a central difference (step 1e-6 along
+/// the unit direction). Used for the posture term only.
+fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; MAX_DOF] {
+    let mut re = [0.0; MAX_DOF];
+    let mut d = [0.0; MAX_DOF];
+    for i in 0..n {
+        re[i] = q[i].re();
+        d[i] = q[i].tangent();
+    }
+    let v = f(&re[..n]);
+    let norm = d[..n].iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut out = [T::zero(); MAX_DOF];
+    if norm == 0.0 {
+        for i in 0..MAX_DOF {
+            out[i] = T::from_f64(v[i]);
+        }
+        return out;
+    }
+    let h = 1e-6 / norm;
+    let (mut qp, mut qm) = (re, re);
+    for i in 0..n {
+        qp[i] += h * d[i];
+        qm[i] -= h * d[i];
+    }
+    let (fp, fm) = (f(&qp[..n]), f(&qm[..n]));
+    for i in 0..MAX_DOF {
+        out[i] = T::with_tangent(v[i], (fp[i] - fm[i]) / (2.0 * h));
+    }
+    out
 }
