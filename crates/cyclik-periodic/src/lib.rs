@@ -28,6 +28,8 @@
 #![deny(missing_docs)]
 
 mod cost;
+mod drift;
+mod newton;
 mod problem;
 mod rhs;
 mod search;
@@ -35,6 +37,11 @@ mod shoot;
 mod task;
 
 pub use cost::{Cost, JointLimits, Metric, NegManipulability, PostureCost};
+pub use drift::{drift, repeat_solution};
+pub use newton::{
+    Extremal, PeriodicSolution, SensitiveShot, Variational, extremals, integrate_sensitive,
+    shoot_sensitive, solve_newton, solve_periodic, solve_periodic_global,
+};
 pub use problem::{OFF_PATH_LIMIT, Path, Problem, Start};
 pub use rhs::{EulerLagrange, RhsFailure};
 pub use search::{SearchOptions, Solution, default_h_tol, solve_gradient};

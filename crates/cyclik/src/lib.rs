@@ -25,9 +25,10 @@ pub use cyclik_kinematics::{
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
 pub use cyclik_periodic::{
-    Circle, Cost, Metric, Path, PeriodicError, Problem, SearchOptions, Shot, ShotOptions, Solution,
-    SweepSample, Task, default_h_tol, linspace, path_integral, shoot, solve_gradient, sweep,
-    trajectory,
+    Circle, Cost, Extremal, Metric, Path, PeriodicError, PeriodicSolution, Problem, SearchOptions,
+    Shot, ShotOptions, Solution, SweepSample, Task, default_h_tol, drift, extremals, linspace,
+    path_integral, repeat_solution, shoot, shoot_sensitive, solve_gradient, solve_newton,
+    solve_periodic, solve_periodic_global, sweep, trajectory,
 };
 
 use serde::{Deserialize, Serialize};

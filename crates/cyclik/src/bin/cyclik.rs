@@ -3,9 +3,10 @@
 //! reached), 2 on bad input (one line on stderr).
 
 use clap::{Args, Parser, Subcommand};
+use cyclik::Chain;
 use cyclik::{
     CostKind, Error, PeriodicError, Problem, ProblemSpec, SearchOptions, Solution, default_h_tol,
-    linspace, solve_gradient, sweep, sweep_csv, write_atomic,
+    linspace, solve_gradient, solve_newton, sweep, sweep_csv, write_atomic,
 };
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -28,8 +29,73 @@ enum Cmd {
     Solve(SolveArgs),
     /// Sample H(μ) and r(μ) over a range (redundancy 1) and write CSV.
     Sweep(SweepArgs),
+    /// Find every periodic extremal in [−w, w] (redundancy 1) and label the global one.
+    Extremals(ExtremalsArgs),
+    /// Find the fully periodic optimum: start posture free on its self-motion set.
+    Periodic(PeriodicArgs),
+    /// Run the local pseudo-inverse method q̇ = J⁺ẋ for K cycles and report the drift.
+    Drift(DriftArgs),
     /// Write the paper's figures and table.
     Reproduce(ReproduceArgs),
+}
+
+#[derive(Args)]
+struct ExtremalsArgs {
+    #[command(flatten)]
+    problem: ProblemArgs,
+    /// samples of H over [−w, w]
+    #[arg(long, default_value_t = 401)]
+    samples: usize,
+    /// lower end of the μ range (default −w)
+    #[arg(long, allow_negative_numbers = true)]
+    mu_min: Option<f64>,
+    /// upper end of the μ range (default +w)
+    #[arg(long, allow_negative_numbers = true)]
+    mu_max: Option<f64>,
+    /// an extremal is a zero with H at most this (default 1e6·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    h_tol: Option<f64>,
+    /// print one JSON object
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct PeriodicArgs {
+    #[command(flatten)]
+    problem: ProblemArgs,
+    /// initial μ (n − m values)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V,..."
+    )]
+    mu0: Option<Vec<f64>>,
+    /// search the whole self-motion manifold of x(t0) and return the least cost
+    #[arg(long)]
+    global: bool,
+    /// stop when ½‖G‖² is at most this (default 50·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    g_tol: Option<f64>,
+    /// most shots of the search
+    #[arg(long, default_value_t = 400)]
+    max_shots: usize,
+    /// print one JSON object
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct DriftArgs {
+    #[command(flatten)]
+    problem: ProblemArgs,
+    /// cycles to run
+    #[arg(long, default_value_t = 10)]
+    cycles: usize,
+    /// print one JSON object
+    #[arg(long)]
+    json: bool,
 }
 
 /// The problem options shared by every command (SPEC §5).
@@ -232,6 +298,9 @@ fn main() -> ExitCode {
     let result = match cli.cmd {
         Cmd::Solve(a) => run_solve(a),
         Cmd::Sweep(a) => run_sweep(a),
+        Cmd::Extremals(a) => run_extremals(a),
+        Cmd::Periodic(a) => run_periodic(a),
+        Cmd::Drift(a) => run_drift(a),
         Cmd::Reproduce(a) => run_reproduce(a),
     };
     match result {
@@ -306,13 +375,7 @@ fn run_solve(a: SolveArgs) -> Result<(), Failure> {
     opts.max_shots = a.max_shots;
     let result = match a.method {
         SearchMethod::Gradient => solve_gradient(&p, &mu0, opts),
-        SearchMethod::Newton => {
-            return Err(Error::BadInput {
-                what: "method",
-                message: "newton is not available yet; use --method gradient".into(),
-            }
-            .into());
-        }
+        SearchMethod::Newton => solve_newton(&p, &mu0, opts),
     };
     let sol = match result {
         Ok(s) => s,
@@ -433,5 +496,199 @@ fn run_reproduce(a: ReproduceArgs) -> Result<(), Failure> {
         a.out.display(),
         started.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+fn mu_range(p: &Problem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64, f64), Failure> {
+    let w = p.start.w;
+    let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(Error::BadInput {
+            what: "mu range",
+            message: format!("[{lo}, {hi}] must be finite with mu-min < mu-max"),
+        }
+        .into());
+    }
+    Ok((lo, hi))
+}
+
+fn run_extremals(a: ExtremalsArgs) -> Result<(), Failure> {
+    let spec = a.problem.spec()?;
+    let p = spec.build()?;
+    let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
+    if a.samples < 3 {
+        return Err(Error::BadInput {
+            what: "samples",
+            message: format!("{} is too few, at least 3", a.samples),
+        }
+        .into());
+    }
+    let h_tol = a.h_tol.unwrap_or_else(|| default_h_tol(spec.tol));
+    let found = cyclik::extremals(&p, lo, hi, a.samples, h_tol)?;
+    if a.json {
+        let list: Vec<Value> = found
+            .iter()
+            .map(|e| {
+                json!({
+                    "mu": finite_vec(&e.shot.mu),
+                    "cost": finite(e.shot.cost),
+                    "winding": e.shot.winding,
+                    "h": finite(e.shot.h),
+                    "global": e.global,
+                    "qd0": finite_vec(&e.shot.qd0),
+                    "qd_mismatch": finite_vec(&e.shot.qd_mismatch),
+                })
+            })
+            .collect();
+        println!(
+            "{}",
+            json!({ "extremals": list, "mu_range": [lo, hi], "samples": a.samples })
+        );
+    } else {
+        println!(
+            "cyclik extremals: {} periodic extremals for mu in [{lo:.4}, {hi:.4}]",
+            found.len()
+        );
+        println!(
+            "  {:>12}  {:>14}  {:>8}  {:>10}  global",
+            "mu", "cost", "winding", "H"
+        );
+        for e in &found {
+            let w = e.shot.winding.map_or("-".to_string(), |w| w.to_string());
+            println!(
+                "  {:>12.6}  {:>14.6}  {:>8}  {:>10.2e}  {}",
+                e.shot.mu[0],
+                e.shot.cost,
+                w,
+                e.shot.h,
+                if e.global { "yes" } else { "" }
+            );
+        }
+    }
+    Ok(())
+}
+
+fn run_periodic(a: PeriodicArgs) -> Result<(), Failure> {
+    let spec = a.problem.spec()?;
+    let p = spec.build()?;
+    let k = p.redundancy();
+    let mu0 = a.mu0.clone().unwrap_or_else(|| vec![0.0; k]);
+    if mu0.len() != k {
+        return Err(Error::BadInput {
+            what: "mu0",
+            message: format!("has {} values, the arm's redundancy is {k}", mu0.len()),
+        }
+        .into());
+    }
+    let g_tol = a.g_tol.unwrap_or(50.0 * spec.tol * spec.tol);
+    if !(g_tol > 0.0 && g_tol.is_finite()) {
+        return Err(Error::BadInput {
+            what: "g-tol",
+            message: format!("{g_tol} must be finite and positive"),
+        }
+        .into());
+    }
+    let result = if a.global {
+        cyclik::solve_periodic_global(&p, 16, g_tol, a.max_shots)
+    } else {
+        cyclik::solve_periodic(&p, &mu0, g_tol, a.max_shots)
+    };
+    let s = match result {
+        Ok(s) => s,
+        Err(e)
+            if is_search_failure(&e)
+                || matches!(e, PeriodicError::Unsupported { .. }) && a.global =>
+        {
+            if a.json {
+                println!(
+                    "{}",
+                    json!({"converged": false, "error": one_line(&e.to_string())})
+                );
+            } else {
+                println!("periodic search failed: {}", one_line(&e.to_string()));
+            }
+            return Err(Failure::Search);
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let mism = s.shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if a.json {
+        println!(
+            "{}",
+            json!({
+                "converged": s.converged,
+                "q0": finite_vec(&s.shot.q0),
+                "alpha": finite_vec(&s.alpha),
+                "mu": finite_vec(&s.shot.mu),
+                "qd0": finite_vec(&s.shot.qd0),
+                "cost": finite(s.shot.cost),
+                "h": finite(s.shot.h),
+                "residual": finite(s.residual),
+                "qd_mismatch": finite_vec(&s.shot.qd_mismatch),
+                "qd_mismatch_norm": finite(mism),
+                "winding": s.shot.winding,
+                "iterations": s.iterations,
+                "shots": s.shots,
+                "global_search": a.global,
+                "stop": s.stop,
+            })
+        );
+    } else {
+        let v = |x: &[f64]| {
+            x.iter()
+                .map(|v| format!("{v:.8}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        println!(
+            "cyclik periodic: fully periodic optimum ({} cost{})",
+            p.cost.name(),
+            if a.global { ", whole manifold" } else { "" }
+        );
+        println!("  converged          {}", s.converged);
+        println!("  start posture q0   ({})", v(&s.shot.q0));
+        println!("  mu                 ({})", v(&s.shot.mu));
+        println!("  qd(t0)             ({})", v(&s.shot.qd0));
+        println!("  cost r             {:.8}", s.shot.cost);
+        println!("  |q(t1) - q(t0)|    {:.2e}", (2.0 * s.shot.h).sqrt());
+        println!("  |qd(t1) - qd(t0)|  {mism:.2e}  (no velocity jump at the cycle boundary)");
+        println!("  iterations         {}  ({} shots)", s.iterations, s.shots);
+    }
+    if s.converged {
+        Ok(())
+    } else {
+        Err(Failure::Search)
+    }
+}
+
+fn run_drift(a: DriftArgs) -> Result<(), Failure> {
+    let spec = a.problem.spec()?;
+    let p = spec.build()?;
+    let d = match cyclik::drift(&p, a.cycles) {
+        Ok(d) => d,
+        Err(e) if is_search_failure(&e) => {
+            if a.json {
+                println!(
+                    "{}",
+                    json!({"drift": [], "error": one_line(&e.to_string())})
+                );
+            } else {
+                println!("drift failed: {}", one_line(&e.to_string()));
+            }
+            return Err(Failure::Search);
+        }
+        Err(e) => return Err(e.into()),
+    };
+    if a.json {
+        println!(
+            "{}",
+            json!({ "drift": finite_vec(&d), "cycles": a.cycles, "q0": finite_vec(&p.start.q0[..p.chain.dof()]) })
+        );
+    } else {
+        println!("cyclik drift: resolved-rate control qd = J+ xd, |q(kT) - q0| after each cycle");
+        for (k, v) in d.iter().enumerate() {
+            println!("  cycle {:>4}  {v:.6e}", k + 1);
+        }
+    }
     Ok(())
 }

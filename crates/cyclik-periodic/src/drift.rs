@@ -1,0 +1,97 @@
+//! The local baseline: resolved-rate control q̇ = J⁺ẋ over repeated cycles.
+
+use crate::task::Task;
+use crate::{PeriodicError, Problem};
+use cyclik_kinematics::{Chain, MAX_DOF, manipulability, pinv_apply};
+use cyclik_ode::{Integrator, Method, NoObserver, OdeError, Options, System};
+
+/// q̇ = J⁺(q)ẋ(t): the minimal-norm velocity at every instant. It is not
+/// conservative: after a cycle the arm is not where it started.
+struct ResolvedRate<'a, C: Chain, T: Task + ?Sized> {
+    chain: &'a C,
+    task: &'a T,
+    failure: Option<(f64, Vec<f64>, f64)>,
+}
+
+impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.chain.dof();
+        let m = self.chain.task_dim();
+        let j = self.chain.jacobian(y);
+        let (_, xd, _) = self.task.eval(t);
+        match pinv_apply(&j, &xd[..m]) {
+            Ok(v) => dy.copy_from_slice(&v[..n]),
+            Err(_) => {
+                self.failure = Some((t, y.to_vec(), manipulability(&j)));
+                dy.fill(f64::NAN);
+            }
+        }
+    }
+}
+
+/// ‖q(kT) − q0‖ after each of `cycles` cycles of resolved-rate control from
+/// the problem's (projected) start posture, integrated by DOP853 at the
+/// problem's tolerance over all cycles in one run.
+pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, PeriodicError> {
+    if cycles == 0 || cycles > 100_000 {
+        return Err(PeriodicError::BadValue {
+            what: "cycles",
+            value: cycles as f64,
+            want: "between 1 and 100000",
+        });
+    }
+    let n = problem.chain.dof();
+    let q0 = problem.start.q0;
+    let mut y = q0[..n].to_vec();
+    let mut sys = ResolvedRate {
+        chain: &problem.chain,
+        task: &problem.path,
+        failure: None,
+    };
+    let period = problem.path.period();
+    let mut int = Integrator::new(Method::Dop853, n);
+    let opts = Options::tol(problem.tol);
+    let mut out = Vec::with_capacity(cycles);
+    for k in 0..cycles {
+        let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);
+        if let Err(e) = int.integrate(&mut sys, t0, &mut y, t1, &opts, &mut NoObserver) {
+            return Err(match (sys.failure.take(), &e) {
+                (Some((t, q, w)), OdeError::NonFinite { .. }) => {
+                    PeriodicError::SingularOnPath { t, q, w }
+                }
+                _ => PeriodicError::Integration { source: e },
+            });
+        }
+        let mut d = [0.0; MAX_DOF];
+        for i in 0..n {
+            d[i] = y[i] - q0[i];
+        }
+        out.push(d[..n].iter().map(|v| v * v).sum::<f64>().sqrt());
+    }
+    Ok(out)
+}
+
+/// The same measure for the global solution of start velocity μ: each cycle
+/// restarts from where the last ended with q̇ = J⁺ẋ − Nμ there (re-planned
+/// with the same μ), and ‖q(kT) − q0‖ is recorded.
+pub fn repeat_solution<C: Chain + Clone>(
+    problem: &Problem<C>,
+    mu: &[f64],
+    cycles: usize,
+) -> Result<Vec<f64>, PeriodicError> {
+    let n = problem.chain.dof();
+    let q0 = problem.start.q0;
+    let mut p = problem.clone();
+    let mut out = vec![];
+    for _ in 0..cycles {
+        let s = crate::shoot(&p, mu, crate::ShotOptions::default())?;
+        out.push(
+            (0..n)
+                .map(|i| (s.q1[i] - q0[i]).powi(2))
+                .sum::<f64>()
+                .sqrt(),
+        );
+        p = p.with_start(&s.q1)?;
+    }
+    Ok(out)
+}
