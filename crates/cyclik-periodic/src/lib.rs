@@ -49,7 +49,7 @@ pub use shoot::{
     PathIntegral, Shot, ShotOptions, WindingCounter, integrate_from, path_integral, shoot,
     trajectory,
 };
-pub use task::{Circle, Task};
+pub use task::{Circle, Ellipse, MAX_WAYPOINTS, Spline, Task};
 
 use cyclik_dynamics::DynamicsError;
 use cyclik_kinematics::{Chain, KinematicsError};

@@ -3,7 +3,7 @@
 
 use crate::PeriodicError;
 use crate::cost::Cost;
-use crate::task::{Circle, Task};
+use crate::task::{Circle, Ellipse, Spline, Task};
 use cyclik_kinematics::{
     Chain, KinematicsError, MAX_DOF, NullBasis, PROJECTION_TOL, PlanarChain, TaskVector, Vector,
     check_regular, manipulability, null_basis, pinv_apply, project_onto,
@@ -19,23 +19,33 @@ pub const OFF_PATH_LIMIT: f64 = 1e-3;
 pub enum Path {
     /// a circle (SPEC §5)
     Circle(Circle),
+    /// an ellipse
+    Ellipse(Ellipse),
+    /// a closed periodic cubic spline through waypoints
+    Spline(Spline),
 }
 
 impl Task for Path {
     fn dim(&self) -> usize {
         match self {
             Path::Circle(c) => c.dim(),
+            Path::Ellipse(e) => e.dim(),
+            Path::Spline(s) => s.dim(),
         }
     }
     fn period(&self) -> f64 {
         match self {
             Path::Circle(c) => c.period(),
+            Path::Ellipse(e) => e.period(),
+            Path::Spline(s) => s.period(),
         }
     }
     #[inline]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         match self {
             Path::Circle(c) => c.eval(t),
+            Path::Ellipse(e) => e.eval(t),
+            Path::Spline(s) => s.eval(t),
         }
     }
 }

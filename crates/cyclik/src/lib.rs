@@ -25,10 +25,10 @@ pub use cyclik_kinematics::{
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
 pub use cyclik_periodic::{
-    Circle, Cost, Extremal, Metric, Path, PeriodicError, PeriodicSolution, Problem, SearchOptions,
-    Shot, ShotOptions, Solution, SweepSample, Task, default_h_tol, drift, extremals, linspace,
-    path_integral, repeat_solution, shoot, shoot_sensitive, solve_gradient, solve_newton,
-    solve_periodic, solve_periodic_global, sweep, trajectory,
+    Circle, Cost, Ellipse, Extremal, Metric, Path, PeriodicError, PeriodicSolution, Problem,
+    SearchOptions, Shot, ShotOptions, Solution, Spline, SweepSample, Task, default_h_tol, drift,
+    extremals, linspace, path_integral, repeat_solution, shoot, shoot_sensitive, solve_gradient,
+    solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
 };
 
 use serde::{Deserialize, Serialize};
@@ -93,8 +93,13 @@ pub struct ProblemSpec {
     pub links: Vec<f64>,
     /// point masses at the link ends (default: one per link, unit)
     pub masses: Option<Vec<f64>>,
-    /// circle centre x, centre y, radius
-    pub circle: Vec<f64>,
+    /// circle centre x, centre y, radius (the default task: the paper's (6, 0, 1))
+    pub circle: Option<Vec<f64>>,
+    /// ellipse centre x, centre y, semi-axes a, b (instead of the circle)
+    pub ellipse: Option<Vec<f64>>,
+    /// CSV file of closed-path waypoints `x,y` (instead of the circle), relative
+    /// to the problem file's folder when read from one
+    pub waypoints: Option<PathBuf>,
     /// start posture (projected onto the path before use)
     pub q0: Vec<f64>,
     /// the cost
@@ -110,7 +115,9 @@ impl Default for ProblemSpec {
         Self {
             links: vec![3.0, 2.5, 2.0],
             masses: None,
-            circle: vec![6.0, 0.0, 1.0],
+            circle: None,
+            ellipse: None,
+            waypoints: None,
             q0: vec![0.7854, -0.8488, -1.3143],
             cost: CostKind::Velocity,
             tol: 1e-10,
@@ -127,10 +134,17 @@ impl ProblemSpec {
             path: path.to_path_buf(),
             source,
         })?;
-        Self::from_toml(&text).map_err(|message| Error::ProblemFile {
+        let mut spec = Self::from_toml(&text).map_err(|message| Error::ProblemFile {
             path: path.to_path_buf(),
             message,
-        })
+        })?;
+        if let Some(w) = &spec.waypoints
+            && w.is_relative()
+            && let Some(dir) = path.parent()
+        {
+            spec.waypoints = Some(dir.join(w));
+        }
+        Ok(spec)
     }
 
     /// Parses TOML text; the error is one line with the line and column.
@@ -152,21 +166,52 @@ impl ProblemSpec {
         toml::to_string(self).unwrap_or_default()
     }
 
+    /// The task path of the spec: the circle (default), an ellipse or a
+    /// waypoint spline; at most one may be given.
+    pub fn path(&self) -> Result<Path, Error> {
+        let given = [
+            self.circle.is_some(),
+            self.ellipse.is_some(),
+            self.waypoints.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(Error::BadInput {
+                what: "task",
+                message: "give one of circle, ellipse and waypoints".into(),
+            });
+        }
+        let count = |what: &'static str, v: &[f64], want: usize, form: &str| {
+            if v.len() != want {
+                return Err(Error::BadInput {
+                    what,
+                    message: format!("needs {form} ({want} numbers), got {}", v.len()),
+                });
+            }
+            Ok(())
+        };
+        if let Some(e) = &self.ellipse {
+            count("ellipse", e, 4, "CX,CY,A,B")?;
+            return Ok(Path::Ellipse(Ellipse::new(
+                [e[0], e[1]],
+                e[2],
+                e[3],
+                self.period,
+            )?));
+        }
+        if let Some(file) = &self.waypoints {
+            let points = read_waypoints(file)?;
+            return Ok(Path::Spline(Spline::new(&points, self.period)?));
+        }
+        let c = self.circle.clone().unwrap_or_else(|| vec![6.0, 0.0, 1.0]);
+        count("circle", &c, 3, "CX,CY,R")?;
+        Ok(Path::Circle(Circle::new([c[0], c[1]], c[2], self.period)?))
+    }
+
     /// Checks the spec and builds the problem (the start posture projected).
     pub fn build(&self) -> Result<Problem, Error> {
         let chain = PlanarChain::new(&self.links)?;
-        if self.circle.len() != 3 {
-            return Err(Error::BadInput {
-                what: "circle",
-                message: format!("needs CX,CY,R (3 numbers), got {}", self.circle.len()),
-            });
-        }
-        let circle = Circle::new(
-            [self.circle[0], self.circle[1]],
-            self.circle[2],
-            self.period,
-        )?;
-        check_workspace(&chain, &circle)?;
+        let path = self.path()?;
+        check_workspace(&chain, &path)?;
         let cost = match self.cost {
             CostKind::Velocity => {
                 if let Some(m) = &self.masses {
@@ -180,29 +225,64 @@ impl ProblemSpec {
                 None => PointMasses::unit(&chain),
             }),
         };
-        Ok(Problem::new(
-            chain,
-            Path::Circle(circle),
-            cost,
-            &self.q0,
-            self.tol,
-        )?)
+        Ok(Problem::new(chain, path, cost, &self.q0, self.tol)?)
     }
 }
 
-/// The circle must lie inside the annulus the tip reaches, with a margin of
-/// 1e-9·reach, or the motion is singular somewhere on it.
-fn check_workspace(chain: &PlanarChain, c: &Circle) -> Result<(), Error> {
+/// Reads `x,y` waypoints from CSV (a header line `x,y` is allowed).
+pub fn read_waypoints(file: &FsPath) -> Result<Vec<[f64; 2]>, Error> {
+    let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
+        path: file.to_path_buf(),
+        source,
+    })?;
+    let bad = |line: usize, message: String| Error::ProblemFile {
+        path: file.to_path_buf(),
+        message: format!("line {line}: {message}"),
+    };
+    let mut points = vec![];
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') || (i == 0 && line.replace(' ', "") == "x,y") {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != 2 {
+            return Err(bad(
+                i + 1,
+                format!("expected x,y, got {} fields", fields.len()),
+            ));
+        }
+        let mut p = [0.0; 2];
+        for (k, f) in fields.iter().enumerate() {
+            p[k] = f
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(i + 1, format!("'{f}' is not a finite number")))?;
+        }
+        points.push(p);
+    }
+    Ok(points)
+}
+
+/// Every point of the path must lie inside the annulus the tip reaches, with
+/// a margin of 1e-9·reach, or the motion is singular there (sampled at 2000
+/// points of the period).
+fn check_workspace(chain: &PlanarChain, path: &Path) -> Result<(), Error> {
     let (inner, outer) = chain.workspace();
-    let d = c.center[0].hypot(c.center[1]);
-    let (near, far) = ((d - c.radius).max(0.0), d + c.radius);
-    let near = if d < c.radius { 0.0 } else { near };
     let margin = 1e-9 * chain.reach();
+    let (mut near, mut far) = (f64::INFINITY, 0.0f64);
+    for t in linspace(0.0, path.period(), 2000) {
+        let (x, _, _) = path.eval(t);
+        let r = x[0].hypot(x[1]);
+        near = near.min(r);
+        far = far.max(r);
+    }
     if far > outer - margin || (inner > 0.0 && near < inner + margin) {
         return Err(Error::BadInput {
-            what: "circle",
+            what: "task",
             message: format!(
-                "the circle spans radii {near:.6} to {far:.6} about the base, outside the reachable annulus [{inner:.6}, {outer:.6}]"
+                "the path spans radii {near:.6} to {far:.6} about the base, outside the reachable annulus [{inner:.6}, {outer:.6}]"
             ),
         });
     }

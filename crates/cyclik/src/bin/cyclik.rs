@@ -128,6 +128,17 @@ struct ProblemArgs {
         value_name = "CX,CY,R"
     )]
     circle: Option<Vec<f64>>,
+    /// an ellipse instead: x(t) = (CX − A cos 2πt/T, CY − B sin 2πt/T)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,A,B"
+    )]
+    ellipse: Option<Vec<f64>>,
+    /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
+    #[arg(long, value_name = "FILE.csv")]
+    waypoints: Option<PathBuf>,
     /// start posture (projected onto the path)
     #[arg(
         long,
@@ -169,8 +180,11 @@ impl ProblemArgs {
         if let Some(v) = &self.masses {
             s.masses = Some(v.clone());
         }
-        if let Some(v) = &self.circle {
-            s.circle = v.clone();
+        // a task given by flag replaces the file's task
+        if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
+            s.circle = self.circle.clone();
+            s.ellipse = self.ellipse.clone();
+            s.waypoints = self.waypoints.clone();
         }
         if let Some(v) = &self.q0 {
             s.q0 = v.clone();

@@ -1,0 +1,258 @@
+//! Beyond the paper (SPEC §6): Newton, sensitivities, extremals, the fully
+//! periodic optimum, drift, redundancy above 1 and other tasks.
+
+use cyclik_dynamics::PointMasses;
+use cyclik_kinematics::{Chain, PlanarChain};
+use cyclik_periodic::*;
+
+const A: [f64; 3] = [0.7854, -0.8488, -1.3143];
+const C: [f64; 3] = [-0.47124, 1.7875, -1.8734];
+
+fn arm() -> PlanarChain {
+    PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap()
+}
+
+fn problem(q0: &[f64], cost: Cost) -> Problem {
+    Problem::new(arm(), Path::Circle(Circle::paper()), cost, q0, 1e-10).unwrap()
+}
+
+#[test]
+fn newton_reaches_the_gradient_solutions_in_a_handful_of_shots() {
+    // Both driven to H ≤ 1e-20 (‖e‖ ≈ 1.4e-10, the integrator's resolution);
+    // the gradient iteration takes 12 to 25 iterations there, Newton 3 or 4 shots.
+    for (q0, mu0) in [(A, 0.0), (A, 5.0), (C, 0.0)] {
+        let p = problem(&q0, Cost::velocity());
+        let opts = SearchOptions::new(1e-20);
+        let g = solve_gradient(&p, &[mu0], opts).unwrap();
+        let n = solve_newton(&p, &[mu0], opts).unwrap();
+        assert!(g.converged && n.converged);
+        assert!(
+            (g.shot.mu[0] - n.shot.mu[0]).abs() < 1e-9,
+            "{mu0}: {} vs {}",
+            g.shot.mu[0],
+            n.shot.mu[0]
+        );
+        assert!(n.shots <= 6, "newton took {} shots", n.shots);
+        assert!(g.shots > n.shots);
+    }
+}
+
+#[test]
+fn sensitivity_matches_a_central_difference_of_shots() {
+    for cost in [Cost::velocity(), Cost::kinetic(PointMasses::unit(&arm()))] {
+        let p = problem(&A, cost);
+        let mu = 0.3;
+        let s = shoot_sensitive(&p, &[mu]).unwrap();
+        let h = 1e-4;
+        let sp = shoot(&p, &[mu + h], ShotOptions::default()).unwrap();
+        let sm = shoot(&p, &[mu - h], ShotOptions::default()).unwrap();
+        // central difference error: h²·q''' ~ 1e-8, plus integrator noise tol/h ~ 1e-6
+        for i in 0..3 {
+            let fd = (sp.q1[i] - sm.q1[i]) / (2.0 * h);
+            let fdd = (sp.qd1[i] - sm.qd1[i]) / (2.0 * h);
+            assert!(
+                (fd - s.dq1[0][i]).abs() < 1e-5 * (1.0 + fd.abs()),
+                "dq[{i}]: {fd} vs {}",
+                s.dq1[0][i]
+            );
+            assert!(
+                (fdd - s.dqd1[0][i]).abs() < 1e-5 * (1.0 + fdd.abs()),
+                "dqd[{i}]: {fdd} vs {}",
+                s.dqd1[0][i]
+            );
+        }
+        // and the shot itself is the plain shot to the tolerance
+        let plain = shoot(&p, &[mu], ShotOptions::default()).unwrap();
+        for i in 0..3 {
+            assert!((plain.q1[i] - s.shot.q1[i]).abs() < 1e-8);
+        }
+    }
+}
+
+#[test]
+fn task_1_has_five_extremals_and_the_one_near_zero_is_global() {
+    let p = problem(&A, Cost::velocity());
+    let w = p.start.w;
+    let ex = extremals(&p, -w, w, 401, default_h_tol(1e-10)).unwrap();
+    let mus: Vec<f64> = ex.iter().map(|e| e.shot.mu[0]).collect();
+    assert_eq!(ex.len(), 5, "{mus:?}");
+    for (m, want) in mus.iter().zip([-10.5, -5.0, 0.0, 5.0, 10.5]) {
+        assert!((m - want).abs() < 0.5, "{mus:?}");
+    }
+    assert!(ex[2].global && ex.iter().filter(|e| e.global).count() == 1);
+    assert!((ex[2].shot.mu[0] - -0.03451039).abs() < 1e-6);
+    assert!((ex[3].shot.mu[0] - 4.8827088).abs() < 1e-5);
+    let windings: Vec<i64> = ex.iter().map(|e| e.shot.winding.unwrap()).collect();
+    assert_eq!(windings, vec![-2, -1, 0, 1, 2]);
+    assert!(ex.iter().all(|e| e.shot.h <= default_h_tol(1e-10)));
+}
+
+#[test]
+fn the_fully_periodic_optimum_has_no_velocity_jump_and_costs_less() {
+    let p = problem(&A, Cost::velocity());
+    let a = solve_gradient(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+    let s = solve_periodic(&p, &[0.0], 50.0 * 1e-20, 200).unwrap();
+    assert!(s.converged, "{s:?}");
+    let mism = s.shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!(mism < 1e-8, "velocity mismatch {mism}");
+    assert!(s.shot.h < 1e-18, "H = {}", s.shot.h);
+    assert!(
+        s.shot.cost < a.shot.cost,
+        "{} vs {}",
+        s.shot.cost,
+        a.shot.cost
+    );
+    // its start posture is on the path
+    let x = p.chain.forward(&s.shot.q0);
+    assert!((x[0] - 5.0).abs() < 1e-12 && x[1].abs() < 1e-12);
+    // the global search over the manifold finds no worse
+    let g = solve_periodic_global(&p, 16, 50.0 * 1e-20, 200).unwrap();
+    assert!(g.converged && g.shot.cost <= s.shot.cost + 1e-9);
+}
+
+#[test]
+fn resolved_rate_drifts_and_the_global_solution_does_not() {
+    let p = problem(&A, Cost::velocity());
+    let d = drift(&p, 5).unwrap();
+    assert_eq!(d.len(), 5);
+    assert!(d[0] > 1e-3, "first-cycle drift {}", d[0]);
+    assert!(d.windows(2).all(|w| w[1] > w[0]), "{d:?}");
+    let s = solve_newton(&p, &[0.0], SearchOptions::new(1e-20)).unwrap();
+    let r = repeat_solution(&p, &s.shot.mu, 5).unwrap();
+    assert!(r.iter().all(|v| *v < 1e-8), "{r:?}");
+}
+
+fn four_link() -> Problem {
+    let arm = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
+    // a posture near x(0) = (5, 0), projected by the problem
+    Problem::new(
+        arm,
+        Path::Circle(Circle::paper()),
+        Cost::velocity(),
+        &[0.8267, -0.7205, -1.1012, -1.2279],
+        1e-10,
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_four_link_arm_converges_and_the_basis_does_not_matter() {
+    let p = four_link();
+    assert_eq!(p.redundancy(), 2);
+    let n = solve_newton(&p, &[0.0, 0.0], SearchOptions::new(1e-20)).unwrap();
+    assert!(n.converged, "{n:?}");
+    let g = solve_gradient(&p, &[0.0, 0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+    assert!(g.converged, "{g:?}");
+    for i in 0..4 {
+        assert!((g.shot.qd0[i] - n.shot.qd0[i]).abs() < 1e-5);
+    }
+    // rotate N by 0.7 rad within the null space: μ changes, q̇(t0) does not
+    let mut r = p.clone();
+    let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+    let (n0, n1) = (p.start.null.cols[0], p.start.null.cols[1]);
+    for i in 0..4 {
+        r.start.null.cols[0][i] = c * n0[i] + s * n1[i];
+        r.start.null.cols[1][i] = -s * n0[i] + c * n1[i];
+    }
+    let m = solve_newton(&r, &[0.0, 0.0], SearchOptions::new(1e-20)).unwrap();
+    assert!(m.converged);
+    assert!(
+        (m.shot.mu[0] - n.shot.mu[0]).abs() > 1e-3,
+        "the basis did rotate"
+    );
+    for i in 0..4 {
+        assert!(
+            (m.shot.qd0[i] - n.shot.qd0[i]).abs() < 1e-8,
+            "{:?} vs {:?}",
+            m.shot.qd0,
+            n.shot.qd0
+        );
+    }
+    assert_eq!(n.shot.winding, None, "winding is for 3-link arms");
+}
+
+fn follows_the_path(p: &Problem, mu: &[f64]) {
+    let times = linspace(0.0, p.path.period(), 301);
+    let traj = trajectory(p, mu, &times).unwrap();
+    for (t, y) in times.iter().zip(&traj) {
+        let x = p.chain.forward(&y[..p.chain.dof()]);
+        let (want, _, _) = p.path.eval(*t);
+        let d = ((x[0] - want[0]).powi(2) + (x[1] - want[1]).powi(2)).sqrt();
+        assert!(d < 1e-8, "t {t}: off the path by {d}");
+    }
+}
+
+#[test]
+fn an_ellipse_is_followed_and_solved() {
+    let path = Path::Ellipse(Ellipse::new([6.0, 0.0], 1.0, 0.6, 1.0).unwrap());
+    let p = Problem::new(arm(), path, Cost::velocity(), &A, 1e-10).unwrap();
+    let s = solve_gradient(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+    assert!(s.converged);
+    follows_the_path(&p, &s.shot.mu);
+}
+
+#[test]
+fn a_waypoint_spline_is_c2_periodic_followed_and_solved() {
+    let pts = [[5.0, 0.0], [6.0, -1.0], [7.0, 0.0], [6.5, 1.0], [6.0, 0.8]];
+    let sp = Spline::new(&pts, 1.0).unwrap();
+    // passes the waypoints, and x, ẋ, ẍ are continuous at every knot and across t = 1
+    for k in 0..=5 {
+        let t = k as f64 / 5.0;
+        let (a, va, aa) = sp.eval(t - 1e-9);
+        let (b, vb, ab) = sp.eval(t + 1e-9);
+        let want = pts[k % 5];
+        assert!((b[0] - want[0]).abs() < 1e-8 && (b[1] - want[1]).abs() < 1e-8);
+        for d in 0..2 {
+            assert!(
+                (a[d] - b[d]).abs() < 1e-7
+                    && (va[d] - vb[d]).abs() < 1e-6
+                    && (aa[d] - ab[d]).abs() < 1e-5,
+                "knot {k}"
+            );
+        }
+    }
+    // ẋ is the derivative of x
+    let h = 1e-6;
+    let (xp, _, _) = sp.eval(0.37 + h);
+    let (xm, v, _) = sp.eval(0.37 - h);
+    let (_, v0, _) = sp.eval(0.37);
+    let _ = v;
+    assert!(((xp[0] - xm[0]) / (2.0 * h) - v0[0]).abs() < 1e-6);
+    let p = Problem::new(arm(), Path::Spline(sp), Cost::velocity(), &A, 1e-10).unwrap();
+    let s = solve_newton(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+    assert!(s.converged, "{s:?}");
+    follows_the_path(&p, &s.shot.mu);
+}
+
+#[test]
+fn bad_waypoints_are_refused() {
+    assert!(matches!(
+        Spline::new(&[[0.0, 0.0], [1.0, 0.0]], 1.0),
+        Err(PeriodicError::BadValue { .. })
+    ));
+    assert!(matches!(
+        Spline::new(&[[0.0, 0.0], [0.0, 0.0], [1.0, 0.0]], 1.0),
+        Err(PeriodicError::BadValue { .. })
+    ));
+    assert!(matches!(
+        Spline::new(&[[0.0, f64::NAN], [1.0, 0.0], [1.0, 1.0]], 1.0),
+        Err(PeriodicError::BadValue { .. })
+    ));
+    assert!(matches!(
+        Ellipse::new([6.0, 0.0], -1.0, 1.0, 1.0),
+        Err(PeriodicError::BadValue { .. })
+    ));
+}
+
+#[test]
+fn sweep_and_extremals_refuse_redundancy_above_one() {
+    let p = four_link();
+    assert!(matches!(
+        sweep(&p, &[0.0]),
+        Err(PeriodicError::Unsupported { .. })
+    ));
+    assert!(matches!(
+        extremals(&p, -1.0, 1.0, 11, 1e-14),
+        Err(PeriodicError::Unsupported { .. })
+    ));
+}
