@@ -186,12 +186,11 @@ impl Spline {
                     6.0 * (points[(i + 1) % n][d] - 2.0 * points[i][d] + points[(i + n - 1) % n][d])
                 })
                 .collect();
-            let m =
-                crate::newton::solve_dense(&a, &rhs).ok_or_else(|| PeriodicError::BadValue {
-                    what: "number of waypoints",
-                    value: n as f64,
-                    want: "a solvable spline system",
-                })?;
+            let m = crate::newton::solve_dense(&a, &rhs).ok_or(PeriodicError::BadValue {
+                what: "number of waypoints",
+                value: n as f64,
+                want: "a solvable spline system",
+            })?;
             for i in 0..n {
                 second[i][d] = m[i];
             }
