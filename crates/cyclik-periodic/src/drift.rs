@@ -71,27 +71,33 @@ pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, 
     Ok(out)
 }
 
-/// The same measure for the global solution of start velocity μ: each cycle
-/// restarts from where the last ended with q̇ = J⁺ẋ − Nμ there (re-planned
-/// with the same μ), and ‖q(kT) − q0‖ is recorded.
+/// The same measure for the global method: each cycle starts where the last
+/// one ended, the periodic extremal is solved again there (Newton from the last
+/// μ, to H ≤ `h_tol`), and ‖q(kT) − q0‖ is recorded. Solving once and
+/// re-integrating with a fixed μ would not do: the return map is unstable along
+/// the self-motion manifold, so the 1e-8 closure error of one plan would grow
+/// about twofold per cycle.
 pub fn repeat_solution<C: Chain + Clone>(
     problem: &Problem<C>,
     mu: &[f64],
     cycles: usize,
+    h_tol: f64,
 ) -> Result<Vec<f64>, PeriodicError> {
     let n = problem.chain.dof();
     let q0 = problem.start.q0;
     let mut p = problem.clone();
+    let mut mu = mu.to_vec();
     let mut out = vec![];
     for _ in 0..cycles {
-        let s = crate::shoot(&p, mu, crate::ShotOptions::default())?;
+        let s = crate::solve_newton(&p, &mu, crate::SearchOptions::new(h_tol))?;
         out.push(
             (0..n)
-                .map(|i| (s.q1[i] - q0[i]).powi(2))
+                .map(|i| (s.shot.q1[i] - q0[i]).powi(2))
                 .sum::<f64>()
                 .sqrt(),
         );
-        p = p.with_start(&s.q1)?;
+        mu = s.shot.mu.clone();
+        p = p.with_start(&s.shot.q1)?;
     }
     Ok(out)
 }

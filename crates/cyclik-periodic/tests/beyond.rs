@@ -118,7 +118,7 @@ fn resolved_rate_drifts_and_the_global_solution_does_not() {
     assert!(d[0] > 1e-3, "first-cycle drift {}", d[0]);
     assert!(d.windows(2).all(|w| w[1] > w[0]), "{d:?}");
     let s = solve_newton(&p, &[0.0], SearchOptions::new(1e-20)).unwrap();
-    let r = repeat_solution(&p, &s.shot.mu, 5).unwrap();
+    let r = repeat_solution(&p, &s.shot.mu, 5, 1e-20).unwrap();
     assert!(r.iter().all(|v| *v < 1e-8), "{r:?}");
 }
 

@@ -10,8 +10,8 @@ use crate::{Error, fmt_num};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::{Chain, PlanarChain};
 use cyclik_periodic::{
-    Circle, Cost, Path, Problem, SearchOptions, Solution, SweepSample, Task, default_h_tol,
-    linspace, path_integral, solve_gradient, sweep, trajectory,
+    Circle, Cost, Path, Problem, SearchOptions, Solution, SweepSample, Task, default_h_tol, drift,
+    linspace, path_integral, repeat_solution, solve_gradient, sweep, trajectory,
 };
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -23,6 +23,8 @@ pub const SWEEP_SAMPLES: usize = 2001;
 pub const TIME_SAMPLES: usize = 201;
 /// Stick figures per motion in Fig. 7.
 pub const STROBE: usize = 21;
+/// Cycles of the drift comparison (Fig. 8).
+pub const DRIFT_CYCLES: usize = 20;
 
 /// Posture A, as the paper prints it.
 pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
@@ -51,6 +53,10 @@ pub struct Report {
     pub sweep: Vec<SweepSample>,
     /// (label, times, states) of the trajectories drawn
     pub trajectories: Vec<(String, Vec<f64>, Vec<Vec<f64>>)>,
+    /// ‖q(kT) − q0‖ of resolved-rate control after each cycle
+    pub drift_local: Vec<f64>,
+    /// the same for the global method, re-solved from where each cycle ends
+    pub drift_global: Vec<f64>,
 }
 
 fn arm() -> PlanarChain {
@@ -99,6 +105,9 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     progress("Fig. 2 sweep");
     let w = problem_a.start.w;
     let sweep = sweep(&problem_a, &linspace(-w, w, sweep_samples))?;
+    progress("drift of the local method");
+    let drift_local = drift(&problem_a, DRIFT_CYCLES)?;
+    let drift_global = repeat_solution(&problem_a, &a.shot.mu, DRIFT_CYCLES, 1e-20)?;
     progress("trajectories");
     let times = linspace(0.0, 1.0, TIME_SAMPLES);
     let mut trajectories = vec![];
@@ -125,6 +134,8 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
         kinetic_of_a,
         sweep,
         trajectories,
+        drift_local,
+        drift_global,
     })
 }
 
@@ -290,6 +301,16 @@ impl Report {
         csv_of("curve,theta2,theta3", rows)
     }
 
+    fn drift_csv(&self) -> String {
+        let rows = self
+            .drift_local
+            .iter()
+            .zip(&self.drift_global)
+            .enumerate()
+            .map(|(k, (l, g))| vec![(k + 1).to_string(), fmt_num(*l), fmt_num(*g)]);
+        csv_of("cycle,local,global", rows)
+    }
+
     fn motions_csv(&self) -> String {
         let chain = arm();
         let mut rows = vec![];
@@ -323,6 +344,7 @@ impl Report {
                 Self::plane_csv(&self.plane_curves(&self.problem_c, &["C"])),
             ),
             ("fig7-motions.csv", self.motions_csv()),
+            ("fig8-drift.csv", self.drift_csv()),
         ]
     }
 
@@ -404,6 +426,25 @@ impl Report {
             "Fig. 6: (θ2, θ3) plane: self-motion sets and path C",
         )?;
         let fig7 = self.stick_figures()?;
+        let cycles = |v: &[f64]| {
+            v.iter()
+                .enumerate()
+                .map(|(k, d)| ((k + 1) as f64, *d))
+                .collect()
+        };
+        let fig8 = line_chart(
+            "Fig. 8: drift ‖q(kT) − q(0)‖ over repeated cycles from posture A",
+            "cycle k",
+            "‖q(kT) − q(0)‖ [rad]",
+            vec![
+                Series::solid("local: resolved rate q̇ = J⁺ẋ", cycles(&self.drift_local), 1),
+                Series::solid(
+                    "global: periodic extremal, re-solved each cycle",
+                    cycles(&self.drift_global),
+                    0,
+                ),
+            ],
+        )?;
         Ok(vec![
             ("fig2.svg", fig2),
             ("fig3.svg", fig3),
@@ -411,6 +452,7 @@ impl Report {
             ("fig5.svg", fig5),
             ("fig6.svg", fig6),
             ("fig7.svg", fig7),
+            ("fig8.svg", fig8),
         ])
     }
 
@@ -575,6 +617,12 @@ impl Report {
                 s.iterations, s.shots, s.shot.h
             );
         }
+        let _ = writeln!(
+            t,
+            "\nDrift after {DRIFT_CYCLES} cycles: resolved-rate control q̇ = J⁺ẋ {:.4e} rad, the global method (re-solved each cycle) {:.1e} rad.",
+            self.drift_local.last().copied().unwrap_or(f64::NAN),
+            self.drift_global.last().copied().unwrap_or(f64::NAN)
+        );
         let _ = writeln!(
             t,
             "\nThe paper claims that q(t1) = q(t0) implies q̇(t1) = q̇(t0). It does not: the velocity of solution A \

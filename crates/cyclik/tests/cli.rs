@@ -170,3 +170,146 @@ fn sweep_writes_csv() {
     assert!(text.lines().nth(2).unwrap().starts_with("0,"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn solve_with_newton() {
+    let out = cyclik(&["solve", "--method", "newton", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v = json(&out);
+    assert_eq!(v["method"], "newton");
+    assert!((v["mu"][0].as_f64().unwrap() - -0.03451039).abs() < 1e-6);
+    assert!(v["shots"].as_u64().unwrap() <= 6);
+}
+
+#[test]
+fn extremals_json_lists_five_sorted_with_one_global() {
+    let out = cyclik(&["extremals", "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let list = v["extremals"].as_array().unwrap();
+    assert_eq!(list.len(), 5);
+    let mus: Vec<f64> = list.iter().map(|e| e["mu"][0].as_f64().unwrap()).collect();
+    assert!(mus.windows(2).all(|w| w[0] < w[1]));
+    for e in list {
+        for key in ["mu", "cost", "winding", "h", "global"] {
+            assert!(!e[key].is_null(), "{key} missing: {e}");
+        }
+    }
+    let globals: Vec<&Value> = list
+        .iter()
+        .filter(|e| e["global"] == Value::Bool(true))
+        .collect();
+    assert_eq!(globals.len(), 1);
+    assert!(globals[0]["mu"][0].as_f64().unwrap().abs() < 0.1);
+}
+
+#[test]
+fn periodic_json_has_no_velocity_jump() {
+    let out = cyclik(&["periodic", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v = json(&out);
+    assert_eq!(v["converged"], Value::Bool(true));
+    for key in ["q0", "mu", "qd0", "cost", "qd_mismatch"] {
+        assert!(!v[key].is_null(), "{key} missing");
+    }
+    let mism: f64 = v["qd_mismatch"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!(mism < 1e-8);
+    assert!(num(&v, "cost") < 2.6339636);
+}
+
+#[test]
+fn drift_json_grows_per_cycle() {
+    let out = cyclik(&["drift", "--cycles", "4", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let d: Vec<f64> = json(&out)["drift"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(d.len(), 4);
+    assert!(d[0] > 1e-3 && d.windows(2).all(|w| w[1] > w[0]), "{d:?}");
+}
+
+#[test]
+fn other_tasks_and_arms_from_the_command_line() {
+    let out = cyclik(&[
+        "solve",
+        "--ellipse",
+        "6,0,1,0.6",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(json(&out)["converged"], Value::Bool(true));
+    let dir = std::env::temp_dir().join(format!("cyclik-test-wp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let wp = dir.join("wp.csv");
+    std::fs::write(&wp, "x,y\n5,0\n6,-1\n7,0\n6.5,1\n6,0.8\n").unwrap();
+    let out = cyclik(&[
+        "solve",
+        "--waypoints",
+        wp.to_str().unwrap(),
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // the same from a problem file, the waypoints relative to it
+    let toml = dir.join("p.toml");
+    std::fs::write(&toml, "waypoints = \"wp.csv\"\n").unwrap();
+    let out = cyclik(&["solve", "--problem", toml.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+    // a 4-link arm: μ has two entries, winding is null
+    let out = cyclik(&[
+        "solve",
+        "--links",
+        "3,2.5,2,1",
+        "--q0",
+        "0.8267,-0.7205,-1.1012,-1.2279",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    assert_eq!(v["mu"].as_array().unwrap().len(), 2);
+    assert!(v["winding"].is_null());
+    // sweep and extremals refuse redundancy 2 with exit 2
+    let out = cyclik(&[
+        "extremals",
+        "--links",
+        "3,2.5,2,1",
+        "--q0",
+        "0.8267,-0.7205,-1.1012,-1.2279",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}

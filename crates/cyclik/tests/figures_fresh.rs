@@ -111,7 +111,17 @@ fn every_figure_and_the_table_exist() {
     assert_eq!(h, "solution,t,x1,y1,x2,y2,x3,y3");
     read("data/figures/fig5-trajectory-c.csv");
     read("data/figures/fig6-plane-c.csv");
-    for n in 2..=7 {
+    let (h, drift) = rows(&read("data/figures/fig8-drift.csv"));
+    assert_eq!(h, "cycle,local,global");
+    assert_eq!(drift.len(), cyclik::reproduce::DRIFT_CYCLES, "fig8 {FIX}");
+    let local: f64 = drift[0][1].parse().unwrap();
+    let p = problem();
+    let fresh = cyclik::drift(&p, 1).unwrap()[0];
+    assert!(
+        close(local, fresh, 1e-8),
+        "data/figures/fig8-drift.csv {FIX}"
+    );
+    for n in 2..=8 {
         let svg = read(&format!("docs/figures/fig{n}.svg"));
         assert!(
             svg.starts_with("<svg") && svg.contains(&format!("Fig. {n}")),
