@@ -3,7 +3,7 @@
 use crate::task::Task;
 use crate::{PeriodicError, Problem};
 use cyclik_kinematics::{Chain, MAX_DOF, manipulability, pinv_apply};
-use cyclik_ode::{Integrator, Method, NoObserver, OdeError, Options, System};
+use cyclik_ode::{Integrator, Method, NoObserver, OdeError, System};
 
 /// q̇ = J⁺(q)ẋ(t): the minimal-norm velocity at every instant. It is not
 /// conservative: after a cycle the arm is not where it started.
@@ -50,7 +50,7 @@ pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, 
     };
     let period = problem.path.period();
     let mut int = Integrator::new(Method::Dop853, n);
-    let opts = Options::tol(problem.tol);
+    let opts = problem.ode_options();
     let mut out = Vec::with_capacity(cycles);
     for k in 0..cycles {
         let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);

@@ -42,7 +42,7 @@ pub use newton::{
     Extremal, PeriodicSolution, SensitiveShot, Variational, extremals, integrate_sensitive,
     shoot_sensitive, solve_newton, solve_periodic, solve_periodic_global,
 };
-pub use problem::{OFF_PATH_LIMIT, Path, Problem, Start};
+pub use problem::{DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Path, Problem, Start};
 pub use rhs::{EulerLagrange, RhsFailure};
 pub use search::{SearchOptions, Solution, default_h_tol, solve_gradient};
 pub use shoot::{

@@ -10,7 +10,7 @@ use cyclik_kinematics::{
     Chain, Dual, MAX_DOF, NullBasis, PROJECTION_TOL, Vector, check_regular, manipulability,
     pinv_apply, project_onto,
 };
-use cyclik_ode::{Integrator, Method, NoObserver, OdeError, Options, Stats, System};
+use cyclik_ode::{Integrator, Method, NoObserver, OdeError, Stats, System};
 use rayon::prelude::*;
 
 /// The Euler–Lagrange system with its variational equations: the state is
@@ -104,7 +104,7 @@ pub fn integrate_sensitive<C: Chain>(
         0.0,
         &mut y,
         t1,
-        &Options::tol(problem.tol),
+        &problem.ode_options(),
         &mut NoObserver,
     ) {
         Ok(s) => s,
@@ -215,6 +215,7 @@ pub fn solve_newton<C: Chain>(
     let mut iterations = 0;
     let mut history = vec![cur.shot.h];
     let mut stop = None;
+    let mut last_failure = None;
     while cur.shot.h > opts.h_tol {
         if iterations >= opts.max_iterations || shots >= opts.max_shots {
             stop = Some(format!("{iterations} iterations, {shots} shots made"));
@@ -243,11 +244,13 @@ pub fn solve_newton<C: Chain>(
                 .map(|(m, s)| m + lambda * s)
                 .collect();
             shots += 1;
-            if let Ok(s) = shoot_sensitive(problem, &cand)
-                && s.shot.h < cur.shot.h
-            {
-                accepted = Some(s);
-                break;
+            match shoot_sensitive(problem, &cand) {
+                Ok(s) if s.shot.h < cur.shot.h => {
+                    accepted = Some(s);
+                    break;
+                }
+                Ok(_) => {}
+                Err(e) => last_failure = Some(e),
             }
             lambda *= 0.5;
             if shots >= opts.max_shots {
@@ -276,6 +279,7 @@ pub fn solve_newton<C: Chain>(
         method: "newton",
         stop: if converged { None } else { stop },
         history,
+        last_failure,
     })
 }
 

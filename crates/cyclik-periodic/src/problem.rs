@@ -78,9 +78,15 @@ pub struct Problem<C: Chain = PlanarChain> {
     pub cost: Cost,
     /// integrator tolerance (rtol = atol)
     pub tol: f64,
+    /// most integrator steps per shot (accepted and rejected): a shot never
+    /// runs away ([`DEFAULT_MAX_STEPS`])
+    pub max_steps: usize,
     /// the prepared start
     pub start: Start,
 }
+
+/// Default step budget of one shot: Task 1 needs 40 to 400 steps at tol 1e-10.
+pub const DEFAULT_MAX_STEPS: usize = 100_000;
 
 impl<C: Chain> Problem<C> {
     /// Checks the parts against each other and prepares the start: the given
@@ -112,6 +118,7 @@ impl<C: Chain> Problem<C> {
                 got: q0.len(),
             });
         }
+        cyclik_kinematics::check_len("start posture", q0, n)?;
         if !(1e-15..=1e-2).contains(&tol) {
             return Err(PeriodicError::BadValue {
                 what: "tolerance",
@@ -128,6 +135,7 @@ impl<C: Chain> Problem<C> {
             path,
             cost,
             tol,
+            max_steps: DEFAULT_MAX_STEPS,
             start,
         })
     }
@@ -142,13 +150,23 @@ impl<C: Chain> Problem<C> {
     where
         C: Clone,
     {
-        Self::new(
+        let mut p = Self::new(
             self.chain.clone(),
             self.path.clone(),
             self.cost.clone(),
             q0,
             self.tol,
-        )
+        )?;
+        p.max_steps = self.max_steps;
+        Ok(p)
+    }
+
+    /// The integrator options of one shot: DOP853 at rtol = atol = tol, the
+    /// step budget [`Problem::max_steps`].
+    pub fn ode_options(&self) -> cyclik_ode::Options {
+        let mut o = cyclik_ode::Options::tol(self.tol);
+        o.max_steps = self.max_steps;
+        o
     }
 
     /// The initial velocity for μ (eq. 19, 22): q̇(t0) = J⁺ẋ(t0) − Nμ.

@@ -74,6 +74,9 @@ pub struct Solution {
     pub stop: Option<String>,
     /// H after each accepted iteration (the first entry is H(μ0))
     pub history: Vec<f64>,
+    /// the last shot that failed on the way (a singular posture met, the step
+    /// budget exceeded); the search treated it as a step that made H grow
+    pub last_failure: Option<PeriodicError>,
 }
 
 /// The paper's search (eq. 23): μ ← μ + σNᵀe, a step accepted only when H does
@@ -91,6 +94,7 @@ pub fn solve_gradient<C: Chain>(
     let mut sigma = opts.sigma;
     let mut history = vec![best.h];
     let mut stop = None;
+    let mut last_failure = None;
     while best.h > opts.h_tol {
         if iterations >= opts.max_iterations {
             stop = Some(format!("{} iterations made", opts.max_iterations));
@@ -117,7 +121,11 @@ pub fn solve_gradient<C: Chain>(
                 iterations += 1;
                 history.push(best.h);
             }
-            _ => sigma *= 0.5,
+            Ok(_) => sigma *= 0.5,
+            Err(e) => {
+                last_failure = Some(e);
+                sigma *= 0.5
+            }
         }
     }
     let converged = best.h <= opts.h_tol;
@@ -130,5 +138,6 @@ pub fn solve_gradient<C: Chain>(
         method: "gradient",
         stop: if converged { None } else { stop },
         history,
+        last_failure,
     })
 }

@@ -5,7 +5,7 @@ use crate::rhs::EulerLagrange;
 use crate::task::Task;
 use crate::{PeriodicError, Problem};
 use cyclik_kinematics::{Chain, MAX_DOF, Vector};
-use cyclik_ode::{Integrator, Method, NoObserver, Observer, Options, Stats, StepView};
+use cyclik_ode::{Integrator, Method, NoObserver, Observer, Stats, StepView};
 use std::f64::consts::TAU;
 
 /// What one shot measured.
@@ -123,7 +123,7 @@ pub fn integrate_from<C: Chain, O: Observer + ?Sized>(
     let mut sys = EulerLagrange::new(&problem.chain, &problem.path, &problem.cost);
     let mut int = Integrator::new(Method::Dop853, y.len());
     let t1 = problem.path.period();
-    match int.integrate(&mut sys, 0.0, &mut y, t1, &Options::tol(problem.tol), obs) {
+    match int.integrate(&mut sys, 0.0, &mut y, t1, &problem.ode_options(), obs) {
         Ok(stats) => Ok((y, stats)),
         Err(e) => Err(match (sys.failure, &e) {
             (Some(f), cyclik_ode::OdeError::NonFinite { .. }) => PeriodicError::SingularOnPath {

@@ -17,6 +17,7 @@
 //! it holds no numerics of its own beyond assembling the crates below it.
 #![deny(missing_docs)]
 
+pub mod cli;
 pub mod reproduce;
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, PointMasses};
@@ -108,6 +109,8 @@ pub struct ProblemSpec {
     pub tol: f64,
     /// period T
     pub period: f64,
+    /// most integrator steps per shot (default 100000)
+    pub max_steps: Option<usize>,
 }
 
 impl Default for ProblemSpec {
@@ -122,6 +125,7 @@ impl Default for ProblemSpec {
             cost: CostKind::Velocity,
             tol: 1e-10,
             period: 1.0,
+            max_steps: None,
         }
     }
 }
@@ -225,7 +229,17 @@ impl ProblemSpec {
                 None => PointMasses::unit(&chain),
             }),
         };
-        Ok(Problem::new(chain, path, cost, &self.q0, self.tol)?)
+        let mut p = Problem::new(chain, path, cost, &self.q0, self.tol)?;
+        if let Some(m) = self.max_steps {
+            if m == 0 {
+                return Err(Error::BadInput {
+                    what: "max_steps",
+                    message: "must be at least 1".into(),
+                });
+            }
+            p.max_steps = m;
+        }
+        Ok(p)
     }
 }
 
@@ -266,18 +280,28 @@ pub fn read_waypoints(file: &FsPath) -> Result<Vec<[f64; 2]>, Error> {
 }
 
 /// Every point of the path must lie inside the annulus the tip reaches, with
-/// a margin of 1e-9·reach, or the motion is singular there (sampled at 2000
-/// points of the period).
+/// a margin of 1e-9·reach, or the motion is singular there (exact for a
+/// circle, sampled at 20000 points of the period otherwise).
 fn check_workspace(chain: &PlanarChain, path: &Path) -> Result<(), Error> {
     let (inner, outer) = chain.workspace();
     let margin = 1e-9 * chain.reach();
-    let (mut near, mut far) = (f64::INFINITY, 0.0f64);
-    for t in linspace(0.0, path.period(), 2000) {
-        let (x, _, _) = path.eval(t);
-        let r = x[0].hypot(x[1]);
-        near = near.min(r);
-        far = far.max(r);
-    }
+    let (near, far) = match path {
+        // exact for a circle
+        Path::Circle(c) => {
+            let d = c.center[0].hypot(c.center[1]);
+            ((d - c.radius).abs(), d + c.radius)
+        }
+        _ => {
+            let (mut near, mut far) = (f64::INFINITY, 0.0f64);
+            for t in linspace(0.0, path.period(), 20_000) {
+                let (x, _, _) = path.eval(t);
+                let r = x[0].hypot(x[1]);
+                near = near.min(r);
+                far = far.max(r);
+            }
+            (near, far)
+        }
+    };
     if far > outer - margin || (inner > 0.0 && near < inner + margin) {
         return Err(Error::BadInput {
             what: "task",
