@@ -138,8 +138,7 @@ impl PointMasses {
         q: &[T],
         qd: &[T],
     ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
-        let f = chain.link_frames_in(q, qd);
-        self.assemble(chain.dof(), chain.space_dim(), &f)
+        chain.weighted_link_sums_in(&self.m[..self.links], q, qd)
     }
 
     #[inline]

@@ -35,8 +35,8 @@ mod planar;
 mod real;
 
 pub use linalg::{Square, cholesky_in_place, cholesky_solve_in_place};
-pub use planar::PlanarChain;
-pub use real::{Dual, Real};
+pub use planar::{Planar, PlanarChain};
+pub use real::{Dual, Real, sin_cos};
 
 use thiserror::Error;
 
@@ -259,6 +259,11 @@ pub trait Chain: Send + Sync {
     }
     /// A length scale of the arm (its reach Σ lᵢ), for relative tolerances.
     fn reach(&self) -> f64;
+    /// The chain as a [`PlanarChain`], when it is one: the integrators then run
+    /// its compile-time-sized twin ([`PlanarChain::fixed`]).
+    fn as_planar(&self) -> Option<PlanarChain> {
+        None
+    }
     /// x = f(q).
     fn forward(&self, q: &[f64]) -> TaskVector;
     /// J(q) = ∂f/∂q, m×n.
@@ -290,6 +295,42 @@ pub trait Chain: Send + Sync {
     fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T>
     where
         Self: Sized;
+    /// The weighted sums G = Σ wᵢ JᵢᵀJᵢ and v = Σ wᵢ Jᵢᵀ(J̇ᵢq̇) over the link
+    /// ends (with point masses as weights: the inertia matrix and the
+    /// Coriolis vector). The default goes through [`Chain::link_frames_in`];
+    /// a chain may override it with something cheaper.
+    fn weighted_link_sums_in<T: Real>(&self, w: &[f64], q: &[T], qd: &[T]) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF])
+    where
+        Self: Sized,
+    {
+        let f = self.link_frames_in(q, qd);
+        let (n, d) = (self.dof(), self.space_dim());
+        let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
+        let mut v = [T::zero(); MAX_DOF];
+        for i in 0..f.links {
+            let (wi, jac, a) = (T::from_f64(w[i]), &f.jac[i], &f.jdot_qdot[i]);
+            for r in 0..n {
+                let mut vr = T::zero();
+                for k in 0..d {
+                    vr += jac.a[k][r] * a[k];
+                }
+                v[r] += wi * vr;
+                for c in 0..=r {
+                    let mut s = T::zero();
+                    for k in 0..d {
+                        s += jac.a[k][r] * jac.a[k][c];
+                    }
+                    g[r][c] += wi * s;
+                }
+            }
+        }
+        for r in 0..n {
+            for c in 0..r {
+                g[c][r] = g[r][c];
+            }
+        }
+        (g, v)
+    }
     /// Jᵢ and J̇ᵢq̇ of every link end at once (the dynamics' hot path).
     fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {
         let mut f = LinkFrames {
@@ -376,8 +417,29 @@ pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
 
 /// [`pinv_apply`] in any [`Real`] scalar; `None` when JJᵀ is not positive
 /// definite. The hot path's version: no error value to build.
-#[inline]
+#[inline(always)]
 pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> {
+    if j.rows == 2 {
+        // the planar case: (JJᵀ)⁻¹ of a 2×2 Gram matrix in closed form
+        let (a, b) = (&j.a[0], &j.a[1]);
+        let (mut g00, mut g01, mut g11) = (T::zero(), T::zero(), T::zero());
+        for k in 0..j.cols {
+            g00 += a[k] * a[k];
+            g01 += a[k] * b[k];
+            g11 += b[k] * b[k];
+        }
+        let det = g00 * g11 - g01 * g01;
+        if !(det.re() > 0.0) {
+            return None;
+        }
+        let y0 = (g11 * u[0] - g01 * u[1]) / det;
+        let y1 = (g00 * u[1] - g01 * u[0]) / det;
+        let mut out = [T::zero(); MAX_DOF];
+        for k in 0..j.cols {
+            out[k] = a[k] * y0 + b[k] * y1;
+        }
+        return Some(out);
+    }
     let mut g = j.gram();
     let mut y = [T::zero(); MAX_TASK];
     y[..j.rows].copy_from_slice(&u[..j.rows]);

@@ -11,6 +11,7 @@ pub type Square = [[f64; MAX_DOF]; MAX_DOF];
 
 /// Cholesky factorisation A = LLᵀ of the leading n×n block, in place (the lower triangle receives L).
 /// Returns false when A is not (numerically) positive definite.
+#[inline(always)]
 pub fn cholesky_in_place<T: Real, const N: usize>(a: &mut [[T; N]; N], n: usize) -> bool {
     for j in 0..n {
         let mut d = a[j][j];
@@ -34,6 +35,7 @@ pub fn cholesky_in_place<T: Real, const N: usize>(a: &mut [[T; N]; N], n: usize)
 }
 
 /// Solves LLᵀ x = b in place, with L from [`cholesky_in_place`].
+#[inline(always)]
 pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usize, b: &mut [T]) {
     for i in 0..n {
         let mut s = b[i];

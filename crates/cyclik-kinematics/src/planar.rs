@@ -6,12 +6,20 @@ use crate::{Chain, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, Rea
 /// along φ_k = q_1 + … + q_k, and the task point is the tip,
 /// x = Σ l_k cos φ_k, y = Σ l_k sin φ_k (SPEC eq. 25, with the scan's `l1 s1`
 /// in the x row corrected to `l1 c1`).
+///
+/// `N` = 0 (the [`PlanarChain`] alias) keeps the number of links at run time;
+/// `Planar<3>` … `Planar<8>` fix it at compile time, so that every loop of the
+/// hot path unrolls. The integrators use the fixed twin ([`PlanarChain::fixed`])
+/// behind the scenes; the results are the same.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PlanarChain {
+pub struct Planar<const N: usize> {
     n: usize,
     lengths: [f64; MAX_DOF],
     reach: f64,
 }
+
+/// A planar chain with the number of links known at run time.
+pub type PlanarChain = Planar<0>;
 
 /// Cosines and sines of the absolute link angles, computed once per call.
 struct Trig<T> {
@@ -20,8 +28,33 @@ struct Trig<T> {
 }
 
 impl PlanarChain {
+    /// The twin of this chain with its number of links fixed at compile time;
+    /// `None` unless it has exactly `M` links.
+    pub fn fixed<const M: usize>(&self) -> Option<Planar<M>> {
+        (M == self.n && M > 0).then_some(Planar {
+            n: self.n,
+            lengths: self.lengths,
+            reach: self.reach,
+        })
+    }
+}
+
+impl<const N: usize> Planar<N> {
+    /// Number of links: the constant N, or the stored count for N = 0.
+    #[inline(always)]
+    fn nl(&self) -> usize {
+        if N == 0 { self.n } else { N }
+    }
+
     /// A chain with the given link lengths (1 to [`MAX_DOF`] finite positive numbers).
     pub fn new(lengths: &[f64]) -> Result<Self, KinematicsError> {
+        if N != 0 && lengths.len() != N {
+            return Err(KinematicsError::WrongLength {
+                what: "link lengths",
+                expected: N,
+                got: lengths.len(),
+            });
+        }
         if lengths.is_empty() {
             return Err(KinematicsError::EmptyChain);
         }
@@ -47,7 +80,7 @@ impl PlanarChain {
 
     /// The link lengths.
     pub fn lengths(&self) -> &[f64] {
-        &self.lengths[..self.n]
+        &self.lengths[..self.nl()]
     }
 
     /// The annulus the tip can reach: (inner, outer) radius about the base.
@@ -57,12 +90,12 @@ impl PlanarChain {
         ((2.0 * longest - self.reach).max(0.0), self.reach)
     }
 
-    #[inline]
+    #[inline(always)]
     fn trig<T: Real>(&self, q: &[T]) -> Trig<T> {
         let mut c = [T::zero(); MAX_DOF];
         let mut s = [T::zero(); MAX_DOF];
         let mut phi = T::zero();
-        for k in 0..self.n {
+        for k in 0..self.nl() {
             phi += q[k];
             let (sk, ck) = phi.sin_cos();
             c[k] = ck;
@@ -72,9 +105,9 @@ impl PlanarChain {
     }
 
     /// Columns j ≤ i of the Jacobian of link end i, from the trigonometry.
-    #[inline]
+    #[inline(always)]
     fn link_jac_from<T: Real>(&self, t: &Trig<T>, i: usize) -> Jacobian<T> {
-        let mut jac = Jacobian::zeros(2, self.n);
+        let mut jac = Jacobian::zeros(2, self.nl());
         let (mut ax, mut ay) = (T::zero(), T::zero());
         for j in (0..=i).rev() {
             let l = T::from_f64(self.lengths[j]);
@@ -99,9 +132,10 @@ fn rates<T: Real>(n: usize, qd: &[T]) -> [T; MAX_DOF] {
     w
 }
 
-impl Chain for PlanarChain {
+impl<const N: usize> Chain for Planar<N> {
+    #[inline(always)]
     fn dof(&self) -> usize {
-        self.n
+        self.nl()
     }
     fn task_dim(&self) -> usize {
         2
@@ -112,18 +146,25 @@ impl Chain for PlanarChain {
     fn reach(&self) -> f64 {
         self.reach
     }
+    fn as_planar(&self) -> Option<PlanarChain> {
+        Some(Planar {
+            n: self.nl(),
+            lengths: self.lengths,
+            reach: self.reach,
+        })
+    }
 
     fn forward(&self, q: &[f64]) -> TaskVector {
-        self.link_end(self.n - 1, q)
+        self.link_end(self.nl() - 1, q)
     }
 
     fn jacobian(&self, q: &[f64]) -> Jacobian {
         let t = self.trig(q);
-        self.link_jac_from(&t, self.n - 1)
+        self.link_jac_from(&t, self.nl() - 1)
     }
 
     fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
-        self.link_jdot_qdot(self.n - 1, q, qd)
+        self.link_jdot_qdot(self.nl() - 1, q, qd)
     }
 
     #[inline]
@@ -131,17 +172,17 @@ impl Chain for PlanarChain {
         self.kinematics_in(q, qd)
     }
 
-    #[inline]
+    #[inline(always)]
     fn kinematics_in<T: Real>(
         &self,
         q: &[T],
         qd: &[T],
     ) -> ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]) {
         let t = self.trig(q);
-        let w = rates(self.n, qd);
+        let w = rates(self.nl(), qd);
         let mut x = [T::zero(); MAX_TASK];
         let mut a = [T::zero(); MAX_TASK];
-        for k in 0..self.n {
+        for k in 0..self.nl() {
             let l = T::from_f64(self.lengths[k]);
             x[0] += l * t.c[k];
             x[1] += l * t.s[k];
@@ -149,7 +190,7 @@ impl Chain for PlanarChain {
             a[0] -= lw2 * t.c[k];
             a[1] -= lw2 * t.s[k];
         }
-        (x, self.link_jac_from(&t, self.n - 1), a)
+        (x, self.link_jac_from(&t, self.nl() - 1), a)
     }
 
     fn link_end(&self, i: usize, q: &[f64]) -> TaskVector {
@@ -169,7 +210,7 @@ impl Chain for PlanarChain {
 
     fn link_jdot_qdot(&self, i: usize, q: &[f64], qd: &[f64]) -> TaskVector {
         let t = self.trig(q);
-        let w = rates(self.n, qd);
+        let w = rates(self.nl(), qd);
         let mut a = [0.0; MAX_TASK];
         for k in 0..=i {
             let lw2 = self.lengths[k] * w[k] * w[k];
@@ -181,8 +222,8 @@ impl Chain for PlanarChain {
 
     fn link_jacobian_dot(&self, i: usize, q: &[f64], qd: &[f64]) -> Jacobian {
         let t = self.trig(q);
-        let w = rates(self.n, qd);
-        let mut jac = Jacobian::zeros(2, self.n);
+        let w = rates(self.nl(), qd);
+        let mut jac = Jacobian::zeros(2, self.nl());
         let (mut ax, mut ay) = (0.0, 0.0);
         for j in (0..=i).rev() {
             let lw = self.lengths[j] * w[j];
@@ -199,23 +240,23 @@ impl Chain for PlanarChain {
         self.link_frames_in(q, qd)
     }
 
-    #[inline]
+    #[inline(always)]
     fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
         let t = self.trig(q);
-        let w = rates(self.n, qd);
+        let w = rates(self.nl(), qd);
         let mut f = LinkFrames {
-            links: self.n,
-            jac: [Jacobian::zeros(2, self.n); MAX_DOF],
+            links: self.nl(),
+            jac: [Jacobian::zeros(2, self.nl()); MAX_DOF],
             jdot_qdot: [[T::zero(); MAX_TASK]; MAX_DOF],
         };
         // Column j of Jᵢ is column j of Jᵢ₋₁ plus the contribution of link i.
         let (mut ax, mut ay) = (T::zero(), T::zero());
-        for i in 0..self.n {
+        for i in 0..self.nl() {
             let (li, ci, si) = (T::from_f64(self.lengths[i]), t.c[i], t.s[i]);
             let mut jac = if i > 0 {
                 f.jac[i - 1]
             } else {
-                Jacobian::zeros(2, self.n)
+                Jacobian::zeros(2, self.nl())
             };
             let (dx, dy) = (li * si, li * ci);
             for j in 0..=i {
@@ -229,5 +270,54 @@ impl Chain for PlanarChain {
             f.jdot_qdot[i] = [ax, ay, T::zero()];
         }
         f
+    }
+
+    /// Column j of Jᵢ is R₉₀(pᵢ − p_{j−1}) (p₋₁ the base), so
+    /// G_jk = Σ_{i ≥ max(j,k)} wᵢ (pᵢ − p_{j−1})·(pᵢ − p_{k−1}) and
+    /// v_j = Σ_{i ≥ j} wᵢ R₉₀(pᵢ − p_{j−1})·aᵢ with aᵢ = J̇ᵢq̇: O(n³) on the
+    /// link-end positions, no Jacobian stored.
+    #[inline(always)]
+    fn weighted_link_sums_in<T: Real>(&self, w: &[f64], q: &[T], qd: &[T]) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
+        let n = self.nl();
+        let t = self.trig(q);
+        let rates = rates(n, qd);
+        // p[i + 1] is link end i, p[0] the base; a[i] = J̇ᵢq̇
+        let mut px = [T::zero(); MAX_DOF + 1];
+        let mut py = [T::zero(); MAX_DOF + 1];
+        let mut ax = [T::zero(); MAX_DOF];
+        let mut ay = [T::zero(); MAX_DOF];
+        let (mut sx, mut sy) = (T::zero(), T::zero());
+        for i in 0..n {
+            let l = T::from_f64(self.lengths[i]);
+            px[i + 1] = px[i] + l * t.c[i];
+            py[i + 1] = py[i] + l * t.s[i];
+            let lw2 = l * rates[i] * rates[i];
+            sx -= lw2 * t.c[i];
+            sy -= lw2 * t.s[i];
+            ax[i] = sx;
+            ay[i] = sy;
+        }
+        let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
+        let mut v = [T::zero(); MAX_DOF];
+        for i in 0..n {
+            let wi = T::from_f64(w[i]);
+            // d_j = pᵢ − p_{j−1} for j ≤ i
+            let mut dx = [T::zero(); MAX_DOF];
+            let mut dy = [T::zero(); MAX_DOF];
+            for j in 0..=i {
+                dx[j] = px[i + 1] - px[j];
+                dy[j] = py[i + 1] - py[j];
+                v[j] += wi * (dx[j] * ay[i] - dy[j] * ax[i]);
+                for k in 0..=j {
+                    g[j][k] += wi * (dx[j] * dx[k] + dy[j] * dy[k]);
+                }
+            }
+        }
+        for j in 0..n {
+            for k in 0..j {
+                g[k][j] = g[j][k];
+            }
+        }
+        (g, v)
     }
 }

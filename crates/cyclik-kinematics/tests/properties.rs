@@ -190,3 +190,28 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #[test]
+    fn sin_cos_matches_the_standard_library(x in prop_oneof![-10.0f64..10.0, -1e3f64..1e3, -6e5f64..6e5, any::<f64>()]) {
+        let (s, c) = cyclik_kinematics::sin_cos(x);
+        if x.is_finite() {
+            // about 1 ulp of values in [−1, 1]
+            prop_assert!((s - x.sin()).abs() <= 4.5e-16, "sin({x}): {s} vs {}", x.sin());
+            prop_assert!((c - x.cos()).abs() <= 4.5e-16, "cos({x}): {c} vs {}", x.cos());
+        } else {
+            prop_assert!(s.is_nan() && c.is_nan());
+        }
+    }
+}
+
+#[test]
+fn sin_cos_at_quadrant_boundaries() {
+    for k in -40..=40 {
+        for d in [-1e-12, 0.0, 1e-12] {
+            let x = k as f64 * std::f64::consts::FRAC_PI_4 + d;
+            let (s, c) = cyclik_kinematics::sin_cos(x);
+            assert!((s - x.sin()).abs() <= 4.5e-16 && (c - x.cos()).abs() <= 4.5e-16, "x = {x}");
+        }
+    }
+}

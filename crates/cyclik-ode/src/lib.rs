@@ -700,29 +700,21 @@ impl Integrator {
                     } else {
                         (DOPRI5_C[s], &DOPRI5_A[s][..s])
                     };
+                    // y + h Σ_j a_sj k_j, component by component (no copy)
+                    let (done, rest) = self.k.split_at_mut(s * n);
                     let target: &mut [f64] = if s == stages {
-                        &mut self.y_new
+                        &mut self.y_new[..n]
                     } else {
-                        &mut self.y_tmp
+                        &mut self.y_tmp[..n]
                     };
-                    target.copy_from_slice(y);
-                    for (j, &a) in arow.iter().enumerate() {
-                        if a != 0.0 {
-                            let kj = &self.k[j * n..(j + 1) * n];
-                            let ha = hh * a;
-                            for i in 0..n {
-                                target[i] += ha * kj[i];
-                            }
+                    for i in 0..n {
+                        let mut acc = 0.0;
+                        for (j, &a) in arow.iter().enumerate() {
+                            acc += a * done[j * n + i];
                         }
+                        target[i] = y[i] + hh * acc;
                     }
-                    let (head, tail) = self.k.split_at_mut(s * n);
-                    let _ = head;
-                    let arg = if s == stages {
-                        &self.y_new
-                    } else {
-                        &self.y_tmp
-                    };
-                    sys.rhs(t + cs * hh, arg, &mut tail[..n]);
+                    sys.rhs(t + cs * hh, target, &mut rest[..n]);
                 }
                 stats.evaluations += stages;
                 for i in 0..n {

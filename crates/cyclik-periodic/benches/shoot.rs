@@ -4,9 +4,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::PlanarChain;
+use cyclik_ode::System;
 use cyclik_periodic::{
-    Circle, Cost, Path, Problem, SearchOptions, ShotOptions, default_h_tol, linspace, shoot,
-    solve_gradient, sweep,
+    Circle, Cost, EulerLagrange, Path, Problem, SearchOptions, ShotOptions, default_h_tol,
+    linspace, shoot, solve_gradient, solve_newton, sweep,
 };
 use std::hint::black_box;
 
@@ -30,6 +31,34 @@ fn bench(c: &mut Criterion) {
     eprintln!("velocity shot: {:?}", s.stats);
     let s = shoot(&pk, &[0.0097], ShotOptions::default()).unwrap();
     eprintln!("kinetic shot: {:?}", s.stats);
+    let y = [0.78, -0.85, -1.31, -1.1, -0.28, 0.3, 0.0];
+    let mut dy = [0.0; 7];
+    // the compile-time-sized twin, as the shots use it
+    let fixed = p.chain.fixed::<3>().unwrap();
+    let mut el = EulerLagrange::new(&fixed, &p.path, &p.cost);
+    c.bench_function("rhs/velocity", |b| {
+        b.iter(|| {
+            el.rhs(black_box(0.3), black_box(&y), &mut dy);
+            dy
+        })
+    });
+    let mut elk = EulerLagrange::new(&fixed, &pk.path, &pk.cost);
+    c.bench_function("rhs/kinetic", |b| {
+        b.iter(|| {
+            elk.rhs(black_box(0.3), black_box(&y), &mut dy);
+            dy
+        })
+    });
+    c.bench_function("sin_cos/std_x4", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for k in 0..4 {
+                let (s, c) = black_box(0.3 + k as f64).sin_cos();
+                acc += s + c;
+            }
+            acc
+        })
+    });
     c.bench_function("shoot/velocity", |b| {
         b.iter(|| shoot(&p, black_box(&[-0.0345]), ShotOptions::default()).unwrap())
     });
@@ -45,6 +74,9 @@ fn bench(c: &mut Criterion) {
             )
             .unwrap()
         })
+    });
+    c.bench_function("solve/newton_A", |b| {
+        b.iter(|| solve_newton(&p, black_box(&[0.0]), SearchOptions::new(default_h_tol(1e-10))).unwrap())
     });
     let w = p.start.w;
     let mus = linspace(-w, w, 2001);

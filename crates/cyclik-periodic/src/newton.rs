@@ -1,7 +1,7 @@
 //! Beyond the paper: the variational equations, Newton on μ, every extremal,
 //! and the fully periodic optimum (SPEC §6).
 
-use crate::rhs::EulerLagrange;
+use crate::rhs::{ChainVisitor, EulerLagrange, with_fast_chain};
 use crate::search::{SearchOptions, Solution};
 use crate::shoot::{Shot, ShotOptions, measure, shoot};
 use crate::task::Task;
@@ -95,30 +95,24 @@ pub fn integrate_sensitive<C: Chain>(
         y[base..base + n].copy_from_slice(&dq[..n]);
         y[base + n..base + 2 * n].copy_from_slice(&dqd[..n]);
     }
-    let el = EulerLagrange::new(&problem.chain, &problem.path, &problem.cost);
-    let mut sys = Variational::new(el, k);
-    let mut int = Integrator::new(Method::Dop853, y.len());
-    let t1 = problem.path.period();
-    let stats = match int.integrate(
-        &mut sys,
-        0.0,
-        &mut y,
-        t1,
-        &problem.ode_options(),
-        &mut NoObserver,
-    ) {
-        Ok(s) => s,
-        Err(e) => {
-            return Err(match (sys.el.failure, &e) {
-                (Some(f), OdeError::NonFinite { .. }) => PeriodicError::SingularOnPath {
-                    t: f.t,
-                    q: f.q[..n].to_vec(),
-                    w: f.w,
-                },
-                _ => PeriodicError::Integration { source: e },
-            });
+    struct Run<'a, C: Chain> {
+        problem: &'a Problem<C>,
+        y: &'a mut [f64],
+        k: usize,
+    }
+    impl<C: Chain> ChainVisitor for Run<'_, C> {
+        type Out = Result<Stats, (OdeError, Option<crate::RhsFailure>)>;
+        fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
+            let p = self.problem;
+            let el = EulerLagrange::new(chain, &p.path, &p.cost);
+            let mut sys = Variational::new(el, self.k);
+            let mut int = Integrator::new(Method::Dop853, self.y.len());
+            int.integrate(&mut sys, 0.0, self.y, p.path.period(), &p.ode_options(), &mut NoObserver)
+                .map_err(|e| (e, sys.el.failure))
         }
-    };
+    }
+    let stats = with_fast_chain(&problem.chain, Run { problem, y: &mut y, k })
+        .map_err(|(e, f)| crate::rhs::shot_error(e, f, n))?;
     let mut dq1 = vec![];
     let mut dqd1 = vec![];
     for c in 0..k {

@@ -2,7 +2,6 @@
 
 use crate::cost::{Metric, PostureCost};
 use crate::task::Task;
-use cyclik_dynamics::Cholesky;
 use cyclik_kinematics::{
     Chain, MAX_DOF, MAX_TASK, Real, Vector, cholesky_in_place, cholesky_solve_in_place,
     manipulability, pinv_apply_in,
@@ -55,7 +54,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
     }
 
     /// q̈ and ṙ at (t, q, q̇); None at a singular posture.
-    #[inline]
+    #[inline(always)]
     pub fn accel(&self, t: f64, q: &[f64], qd: &[f64]) -> Option<(Vector, f64)> {
         self.accel_in(t, q, qd)
     }
@@ -68,7 +67,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
     /// difference along the direction).
     ///
     /// [`Dual`]: cyclik_kinematics::Dual
-    #[inline]
+    #[inline(always)]
     pub fn accel_in<R: Real>(&self, t: f64, q: &[R], qd: &[R]) -> Option<([R; MAX_DOF], R)> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
@@ -114,17 +113,30 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
             Metric::Kinetic(masses) => {
-                let (mm, v) = masses.inertia_and_coriolis_in(self.chain, q, qd);
-                let chol = Cholesky::factor(&mm, n).ok()?;
+                let (mut mm, v) = masses.inertia_and_coriolis_in(self.chain, q, qd);
+                // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
+                let mut ke = R::zero();
+                for r in 0..n {
+                    let mut row = R::zero();
+                    for c in 0..n {
+                        row += mm[r][c] * qd[c];
+                    }
+                    ke += qd[r] * row;
+                }
+                if !cholesky_in_place(&mut mm, n) {
+                    return None;
+                }
                 for i in 0..n {
                     f[i] -= v[i];
                 }
                 let mut u = f;
-                chol.solve_in_place(&mut u[..n]);
+                cholesky_solve_in_place(&mm, n, &mut u[..n]);
                 let mut w = [[R::zero(); MAX_DOF]; MAX_TASK];
                 for r in 0..m {
-                    w[r][..n].copy_from_slice(&j.a[r][..n]);
-                    chol.solve_in_place(&mut w[r][..n]);
+                    for k in 0..n {
+                        w[r][k] = j.a[r][k];
+                    }
+                    cholesky_solve_in_place(&mm, n, &mut w[r][..n]);
                 }
                 let mut a = [[R::zero(); MAX_TASK]; MAX_TASK];
                 let mut lam = [R::zero(); MAX_TASK];
@@ -149,14 +161,6 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                         qdd[k] -= w[r][k] * lam[r];
                     }
                 }
-                let mut ke = R::zero();
-                for r in 0..n {
-                    let mut row = R::zero();
-                    for c in 0..n {
-                        row += mm[r][c] * qd[c];
-                    }
-                    ke += qd[r] * row;
-                }
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
         }
@@ -176,8 +180,11 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
         let (q, qd) = (&y[..n], &y[n..2 * n]);
         match self.accel(t, q, qd) {
             Some((qdd, rdot)) => {
-                dy[..n].copy_from_slice(qd);
-                dy[n..2 * n].copy_from_slice(&qdd[..n]);
+                // element loops: a memcpy call costs more than 3 moves
+                for i in 0..n {
+                    dy[i] = qd[i];
+                    dy[n + i] = qdd[i];
+                }
                 dy[2 * n] = rdot;
             }
             None => {
@@ -225,4 +232,42 @@ fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; 
         out[i] = T::with_tangent(v[i], (fp[i] - fm[i]) / (2.0 * h));
     }
     out
+}
+
+/// Something to do with a chain whose type is chosen at run time.
+pub(crate) trait ChainVisitor {
+    type Out;
+    fn visit<C2: Chain>(self, chain: &C2) -> Self::Out;
+}
+
+/// Calls the visitor with the fastest equivalent of `chain`: for a planar
+/// chain of 2 to 8 links its compile-time-sized twin (every loop of the
+/// right-hand side unrolls; a shot takes about half the time), otherwise the
+/// chain itself. One branch per shot, none per step.
+pub(crate) fn with_fast_chain<C: Chain, V: ChainVisitor>(chain: &C, v: V) -> V::Out {
+    if let Some(p) = chain.as_planar() {
+        macro_rules! fixed {
+            ($($n:literal),*) => {
+                match p.dof() {
+                    $($n => if let Some(f) = p.fixed::<$n>() { return v.visit(&f) },)*
+                    _ => {}
+                }
+            };
+        }
+        fixed!(2, 3, 4, 5, 6, 7, 8);
+    }
+    v.visit(chain)
+}
+
+/// The error of a failed integration: a singular posture when the right-hand
+/// side met one, the integrator's own error otherwise.
+pub(crate) fn shot_error(e: cyclik_ode::OdeError, failure: Option<RhsFailure>, n: usize) -> crate::PeriodicError {
+    match (failure, &e) {
+        (Some(f), cyclik_ode::OdeError::NonFinite { .. }) => crate::PeriodicError::SingularOnPath {
+            t: f.t,
+            q: f.q[..n].to_vec(),
+            w: f.w,
+        },
+        _ => crate::PeriodicError::Integration { source: e },
+    }
 }

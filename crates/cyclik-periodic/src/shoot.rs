@@ -1,7 +1,7 @@
 //! One shot: integrate the Euler–Lagrange equation over a period from
 //! q̇(t0) = J⁺ẋ(t0) − Nμ and measure how far the arm is from home (eq. 20, 21).
 
-use crate::rhs::EulerLagrange;
+use crate::rhs::{ChainVisitor, EulerLagrange, with_fast_chain};
 use crate::task::Task;
 use crate::{PeriodicError, Problem};
 use cyclik_kinematics::{Chain, MAX_DOF, Vector};
@@ -120,19 +120,29 @@ pub fn integrate_from<C: Chain, O: Observer + ?Sized>(
     let mut y = vec![0.0; 2 * n + 1];
     y[..n].copy_from_slice(&q0[..n]);
     y[n..2 * n].copy_from_slice(&qd0[..n]);
-    let mut sys = EulerLagrange::new(&problem.chain, &problem.path, &problem.cost);
-    let mut int = Integrator::new(Method::Dop853, y.len());
-    let t1 = problem.path.period();
-    match int.integrate(&mut sys, 0.0, &mut y, t1, &problem.ode_options(), obs) {
+    struct Run<'a, C: Chain, O: Observer + ?Sized> {
+        problem: &'a Problem<C>,
+        y: &'a mut [f64],
+        obs: &'a mut O,
+    }
+    impl<C: Chain, O: Observer + ?Sized> ChainVisitor for Run<'_, C, O> {
+        type Out = Result<Stats, (cyclik_ode::OdeError, Option<crate::RhsFailure>)>;
+        fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
+            let p = self.problem;
+            let mut sys = EulerLagrange::new(chain, &p.path, &p.cost);
+            let mut int = Integrator::new(Method::Dop853, self.y.len());
+            int.integrate(&mut sys, 0.0, self.y, p.path.period(), &p.ode_options(), self.obs)
+                .map_err(|e| (e, sys.failure))
+        }
+    }
+    let run = Run {
+        problem,
+        y: &mut y,
+        obs,
+    };
+    match with_fast_chain(&problem.chain, run) {
         Ok(stats) => Ok((y, stats)),
-        Err(e) => Err(match (sys.failure, &e) {
-            (Some(f), cyclik_ode::OdeError::NonFinite { .. }) => PeriodicError::SingularOnPath {
-                t: f.t,
-                q: f.q[..n].to_vec(),
-                w: f.w,
-            },
-            _ => PeriodicError::Integration { source: e },
-        }),
+        Err((e, failure)) => Err(crate::rhs::shot_error(e, failure, n)),
     }
 }
 

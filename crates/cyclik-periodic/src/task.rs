@@ -61,7 +61,7 @@ impl Task for Circle {
     #[inline]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         let w = TAU / self.period;
-        let (s, c) = (w * t).sin_cos();
+        let (s, c) = cyclik_kinematics::sin_cos(w * t);
         let r = self.radius;
         let mut x = [0.0; MAX_TASK];
         let mut v = [0.0; MAX_TASK];
@@ -117,7 +117,7 @@ impl Task for Ellipse {
     #[inline]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         let w = TAU / self.period;
-        let (s, c) = (w * t).sin_cos();
+        let (s, c) = cyclik_kinematics::sin_cos(w * t);
         let mut x = [0.0; MAX_TASK];
         let mut v = [0.0; MAX_TASK];
         let mut acc = [0.0; MAX_TASK];
