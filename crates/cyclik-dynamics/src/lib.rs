@@ -129,6 +129,11 @@ impl PointMasses {
         self.assemble(chain.dof(), chain.space_dim(), &f)
     }
 
+    /// The masses as weights for [`Chain::weighted_link_sums_in`].
+    pub fn weights(&self) -> &[f64] {
+        &self.m[..self.links]
+    }
+
     /// [`PointMasses::inertia_and_coriolis`] in any [`Real`] scalar (exact
     /// directional derivatives with dual numbers).
     #[inline]

@@ -299,7 +299,12 @@ pub trait Chain: Send + Sync {
     /// ends (with point masses as weights: the inertia matrix and the
     /// Coriolis vector). The default goes through [`Chain::link_frames_in`];
     /// a chain may override it with something cheaper.
-    fn weighted_link_sums_in<T: Real>(&self, w: &[f64], q: &[T], qd: &[T]) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF])
+    fn weighted_link_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF])
     where
         Self: Sized,
     {
@@ -330,6 +335,26 @@ pub trait Chain: Send + Sync {
             }
         }
         (g, v)
+    }
+    /// [`Chain::kinematics_in`] and [`Chain::weighted_link_sums_in`] together
+    /// (a chain may share the trigonometry between them).
+    #[allow(clippy::type_complexity)]
+    fn kinematics_and_link_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+    ) -> (
+        ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]),
+        ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]),
+    )
+    where
+        Self: Sized,
+    {
+        (
+            self.kinematics_in(q, qd),
+            self.weighted_link_sums_in(w, q, qd),
+        )
     }
     /// Jᵢ and J̇ᵢq̇ of every link end at once (the dynamics' hot path).
     fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {

@@ -272,12 +272,31 @@ impl<const N: usize> Chain for Planar<N> {
         f
     }
 
+    #[inline(always)]
+    fn weighted_link_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
+        self.kinematics_and_link_sums_in(w, q, qd).1
+    }
+
     /// Column j of Jᵢ is R₉₀(pᵢ − p_{j−1}) (p₋₁ the base), so
     /// G_jk = Σ_{i ≥ max(j,k)} wᵢ (pᵢ − p_{j−1})·(pᵢ − p_{k−1}) and
     /// v_j = Σ_{i ≥ j} wᵢ R₉₀(pᵢ − p_{j−1})·aᵢ with aᵢ = J̇ᵢq̇: O(n³) on the
-    /// link-end positions, no Jacobian stored.
+    /// link-end positions, no Jacobian stored; the tip's x, J and J̇q̇ come
+    /// from the same positions.
     #[inline(always)]
-    fn weighted_link_sums_in<T: Real>(&self, w: &[f64], q: &[T], qd: &[T]) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
+    fn kinematics_and_link_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+    ) -> (
+        ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]),
+        ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]),
+    ) {
         let n = self.nl();
         let t = self.trig(q);
         let rates = rates(n, qd);
@@ -297,6 +316,16 @@ impl<const N: usize> Chain for Planar<N> {
             ax[i] = sx;
             ay[i] = sy;
         }
+        let mut jac = Jacobian::zeros(2, n);
+        for c in 0..n {
+            jac.a[0][c] = py[c] - py[n];
+            jac.a[1][c] = px[n] - px[c];
+        }
+        let tip = (
+            [px[n], py[n], T::zero()],
+            jac,
+            [ax[n - 1], ay[n - 1], T::zero()],
+        );
         let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
         let mut v = [T::zero(); MAX_DOF];
         for i in 0..n {
@@ -318,6 +347,6 @@ impl<const N: usize> Chain for Planar<N> {
                 g[k][j] = g[j][k];
             }
         }
-        (g, v)
+        (tip, (g, v))
     }
 }

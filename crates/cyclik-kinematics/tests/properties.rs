@@ -211,7 +211,10 @@ fn sin_cos_at_quadrant_boundaries() {
         for d in [-1e-12, 0.0, 1e-12] {
             let x = k as f64 * std::f64::consts::FRAC_PI_4 + d;
             let (s, c) = cyclik_kinematics::sin_cos(x);
-            assert!((s - x.sin()).abs() <= 4.5e-16 && (c - x.cos()).abs() <= 4.5e-16, "x = {x}");
+            assert!(
+                (s - x.sin()).abs() <= 4.5e-16 && (c - x.cos()).abs() <= 4.5e-16,
+                "x = {x}"
+            );
         }
     }
 }

@@ -49,6 +49,10 @@ fn bench(c: &mut Criterion) {
             dy
         })
     });
+    let masses = PointMasses::unit(&arm);
+    c.bench_function("rhs/inertia_and_coriolis_fixed3", |b| {
+        b.iter(|| masses.inertia_and_coriolis_in(&fixed, black_box(&y[..3]), black_box(&y[3..6])))
+    });
     c.bench_function("sin_cos/std_x4", |b| {
         b.iter(|| {
             let mut acc = 0.0;
@@ -76,7 +80,14 @@ fn bench(c: &mut Criterion) {
         })
     });
     c.bench_function("solve/newton_A", |b| {
-        b.iter(|| solve_newton(&p, black_box(&[0.0]), SearchOptions::new(default_h_tol(1e-10))).unwrap())
+        b.iter(|| {
+            solve_newton(
+                &p,
+                black_box(&[0.0]),
+                SearchOptions::new(default_h_tol(1e-10)),
+            )
+            .unwrap()
+        })
     });
     let w = p.start.w;
     let mus = linspace(-w, w, 2001);

@@ -107,12 +107,26 @@ pub fn integrate_sensitive<C: Chain>(
             let el = EulerLagrange::new(chain, &p.path, &p.cost);
             let mut sys = Variational::new(el, self.k);
             let mut int = Integrator::new(Method::Dop853, self.y.len());
-            int.integrate(&mut sys, 0.0, self.y, p.path.period(), &p.ode_options(), &mut NoObserver)
-                .map_err(|e| (e, sys.el.failure))
+            int.integrate(
+                &mut sys,
+                0.0,
+                self.y,
+                p.path.period(),
+                &p.ode_options(),
+                &mut NoObserver,
+            )
+            .map_err(|e| (e, sys.el.failure))
         }
     }
-    let stats = with_fast_chain(&problem.chain, Run { problem, y: &mut y, k })
-        .map_err(|(e, f)| crate::rhs::shot_error(e, f, n))?;
+    let stats = with_fast_chain(
+        &problem.chain,
+        Run {
+            problem,
+            y: &mut y,
+            k,
+        },
+    )
+    .map_err(|(e, f)| crate::rhs::shot_error(e, f, n))?;
     let mut dq1 = vec![];
     let mut dqd1 = vec![];
     for c in 0..k {

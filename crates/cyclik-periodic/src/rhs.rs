@@ -71,7 +71,16 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
     pub fn accel_in<R: Real>(&self, t: f64, q: &[R], qd: &[R]) -> Option<([R; MAX_DOF], R)> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
-        let (_x, j, jdqd) = self.chain.kinematics_in(q, qd);
+        // the kinetic cost needs M and V too: one pass over the chain for both
+        let ((_x, j, jdqd), dynamics) = match self.metric {
+            Metric::Velocity => (self.chain.kinematics_in(q, qd), None),
+            Metric::Kinetic(masses) => {
+                let (k, d) = self
+                    .chain
+                    .kinematics_and_link_sums_in(masses.weights(), q, qd);
+                (k, Some(d))
+            }
+        };
         let (_, _, xdd) = self.task.eval(t);
         let mut b = [R::zero(); MAX_TASK];
         for i in 0..m {
@@ -112,8 +121,8 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 }
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
-            Metric::Kinetic(masses) => {
-                let (mut mm, v) = masses.inertia_and_coriolis_in(self.chain, q, qd);
+            Metric::Kinetic(_) => {
+                let (mut mm, v) = dynamics?;
                 // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
                 let mut ke = R::zero();
                 for r in 0..n {
@@ -123,11 +132,15 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                     }
                     ke += qd[r] * row;
                 }
-                if !cholesky_in_place(&mut mm, n) {
-                    return None;
-                }
                 for i in 0..n {
                     f[i] -= v[i];
+                }
+                if m == 2 {
+                    return kinetic_planar(mm, &f, &j, &b, n)
+                        .map(|qdd| (qdd, R::from_f64(0.5) * ke + g));
+                }
+                if !cholesky_in_place(&mut mm, n) {
+                    return None;
                 }
                 let mut u = f;
                 cholesky_solve_in_place(&mm, n, &mut u[..n]);
@@ -261,7 +274,11 @@ pub(crate) fn with_fast_chain<C: Chain, V: ChainVisitor>(chain: &C, v: V) -> V::
 
 /// The error of a failed integration: a singular posture when the right-hand
 /// side met one, the integrator's own error otherwise.
-pub(crate) fn shot_error(e: cyclik_ode::OdeError, failure: Option<RhsFailure>, n: usize) -> crate::PeriodicError {
+pub(crate) fn shot_error(
+    e: cyclik_ode::OdeError,
+    failure: Option<RhsFailure>,
+    n: usize,
+) -> crate::PeriodicError {
     match (failure, &e) {
         (Some(f), cyclik_ode::OdeError::NonFinite { .. }) => crate::PeriodicError::SingularOnPath {
             t: f.t,
@@ -270,4 +287,81 @@ pub(crate) fn shot_error(e: cyclik_ode::OdeError, failure: Option<RhsFailure>, n
         },
         _ => crate::PeriodicError::Integration { source: e },
     }
+}
+
+/// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) for a 2-row J, with one Cholesky
+/// factor M = LLᵀ: F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the 2×2 system
+/// (YᵀY)λ = YᵀF − b in closed form, and q̈ = L⁻ᵀ(F − Yλ) by one backward sweep.
+/// The reciprocals of L's diagonal are taken once: the sweeps multiply.
+#[inline(always)]
+fn kinetic_planar<R: Real>(
+    mut l: [[R; MAX_DOF]; MAX_DOF],
+    f: &[R; MAX_DOF],
+    j: &cyclik_kinematics::Jacobian<R>,
+    b: &[R; MAX_TASK],
+    n: usize,
+) -> Option<[R; MAX_DOF]> {
+    let one = R::from_f64(1.0);
+    let mut inv = [R::zero(); MAX_DOF];
+    for c in 0..n {
+        let mut d = l[c][c];
+        for k in 0..c {
+            d -= l[c][k] * l[c][k];
+        }
+        if !(d.re() > 0.0) {
+            return None;
+        }
+        let s = d.sqrt();
+        let r = one / s;
+        l[c][c] = s;
+        inv[c] = r;
+        for i in (c + 1)..n {
+            let mut t = l[i][c];
+            for k in 0..c {
+                t -= l[i][k] * l[c][k];
+            }
+            l[i][c] = t * r;
+        }
+    }
+    let (mut ff, mut y0, mut y1) = (*f, j.a[0], j.a[1]);
+    for i in 0..n {
+        let (mut a, mut p, mut q) = (ff[i], y0[i], y1[i]);
+        for k in 0..i {
+            a -= l[i][k] * ff[k];
+            p -= l[i][k] * y0[k];
+            q -= l[i][k] * y1[k];
+        }
+        ff[i] = a * inv[i];
+        y0[i] = p * inv[i];
+        y1[i] = q * inv[i];
+    }
+    let (mut g00, mut g01, mut g11, mut r0, mut r1) =
+        (R::zero(), R::zero(), R::zero(), R::zero(), R::zero());
+    for i in 0..n {
+        g00 += y0[i] * y0[i];
+        g01 += y0[i] * y1[i];
+        g11 += y1[i] * y1[i];
+        r0 += y0[i] * ff[i];
+        r1 += y1[i] * ff[i];
+    }
+    r0 -= b[0];
+    r1 -= b[1];
+    let det = g00 * g11 - g01 * g01;
+    if !(det.re() > 0.0) {
+        return None;
+    }
+    let l0 = (g11 * r0 - g01 * r1) / det;
+    let l1 = (g00 * r1 - g01 * r0) / det;
+    let mut z = [R::zero(); MAX_DOF];
+    for i in 0..n {
+        z[i] = ff[i] - y0[i] * l0 - y1[i] * l1;
+    }
+    for i in (0..n).rev() {
+        let mut t = z[i];
+        for k in (i + 1)..n {
+            t -= l[k][i] * z[k];
+        }
+        z[i] = t * inv[i];
+    }
+    Some(z)
 }

@@ -131,8 +131,15 @@ pub fn integrate_from<C: Chain, O: Observer + ?Sized>(
             let p = self.problem;
             let mut sys = EulerLagrange::new(chain, &p.path, &p.cost);
             let mut int = Integrator::new(Method::Dop853, self.y.len());
-            int.integrate(&mut sys, 0.0, self.y, p.path.period(), &p.ode_options(), self.obs)
-                .map_err(|e| (e, sys.failure))
+            int.integrate(
+                &mut sys,
+                0.0,
+                self.y,
+                p.path.period(),
+                &p.ode_options(),
+                self.obs,
+            )
+            .map_err(|e| (e, sys.failure))
         }
     }
     let run = Run {

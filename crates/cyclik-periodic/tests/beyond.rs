@@ -256,3 +256,28 @@ fn sweep_and_extremals_refuse_redundancy_above_one() {
         Err(PeriodicError::Unsupported { .. })
     ));
 }
+
+#[test]
+fn the_fig2_sweep_at_tol_1e_10_is_within_1e_6_of_a_tol_1e_13_reference() {
+    // Issue 8's accuracy bar, on every 10th of the 2001 Fig. 2 samples.
+    let p = problem(&A, Cost::velocity());
+    let mut reference = p.clone();
+    reference.tol = 1e-13;
+    let w = p.start.w;
+    let mus: Vec<f64> = linspace(-w, w, 2001).into_iter().step_by(10).collect();
+    let fast = sweep(&p, &mus).unwrap();
+    let slow = sweep(&reference, &mus).unwrap();
+    for (a, b) in fast.iter().zip(&slow) {
+        let ((h, r), (h_ref, r_ref)) = (a.result.clone().unwrap(), b.result.clone().unwrap());
+        assert!(
+            (r - r_ref).abs() <= 1e-6 * r_ref,
+            "mu {}: r {r} vs {r_ref}",
+            a.mu
+        );
+        assert!(
+            (h - h_ref).abs() <= 1e-6 * h_ref.max(1e-3),
+            "mu {}: H {h} vs {h_ref}",
+            a.mu
+        );
+    }
+}
