@@ -194,6 +194,7 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
         match self.accel(t, q, qd) {
             Some((qdd, rdot)) => {
                 // element loops: a memcpy call costs more than 3 moves
+                #[allow(clippy::manual_memcpy)]
                 for i in 0..n {
                     dy[i] = qd[i];
                     dy[n + i] = qdd[i];
