@@ -259,6 +259,33 @@ pub trait Chain: Send + Sync {
     }
     /// A length scale of the arm (its reach Σ lᵢ), for relative tolerances.
     fn reach(&self) -> f64;
+    /// J at a posture of dual numbers: its ε part is the derivative of J along
+    /// the posture's ε parts. Object-safe (posture costs reach the chain as
+    /// `&dyn Chain`). The default is a central difference of [`Chain::jacobian`];
+    /// [`PlanarChain`] gives it exactly.
+    fn jacobian_dual(&self, q: &[Dual]) -> Jacobian<Dual> {
+        let n = self.dof();
+        let h = 1e-6;
+        let mut re = [0.0; MAX_DOF];
+        let (mut qp, mut qm) = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
+        for i in 0..n {
+            re[i] = q[i].re;
+            qp[i] = q[i].re + h * q[i].eps;
+            qm[i] = q[i].re - h * q[i].eps;
+        }
+        let (j, jp, jm) = (
+            self.jacobian(&re[..n]),
+            self.jacobian(&qp[..n]),
+            self.jacobian(&qm[..n]),
+        );
+        let mut out = Jacobian::zeros(j.rows, j.cols);
+        for r in 0..j.rows {
+            for c in 0..j.cols {
+                out.a[r][c] = Dual::new(j.a[r][c], (jp.a[r][c] - jm.a[r][c]) / (2.0 * h));
+            }
+        }
+        out
+    }
     /// The chain as a [`PlanarChain`], when it is one: the integrators then run
     /// its compile-time-sized twin ([`PlanarChain::fixed`]).
     fn as_planar(&self) -> Option<PlanarChain> {

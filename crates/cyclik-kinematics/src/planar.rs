@@ -146,6 +146,10 @@ impl<const N: usize> Chain for Planar<N> {
     fn reach(&self) -> f64 {
         self.reach
     }
+    fn jacobian_dual(&self, q: &[crate::Dual]) -> Jacobian<crate::Dual> {
+        let t = self.trig(q);
+        self.link_jac_from(&t, self.nl() - 1)
+    }
     fn as_planar(&self) -> Option<PlanarChain> {
         Some(Planar {
             n: self.nl(),

@@ -1,7 +1,7 @@
 //! Costs p = ½q̇ᵀMq̇ + ρg(q) (SPEC eq. 1, 6).
 
 use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::{Chain, MAX_DOF, Vector, manipulability};
+use cyclik_kinematics::{Chain, Dual, MAX_DOF, Real, Vector, manipulability};
 use std::sync::Arc;
 
 /// The metric of the kinetic part ½q̇ᵀMq̇.
@@ -46,6 +46,32 @@ pub struct NegManipulability;
 impl PostureCost for NegManipulability {
     fn value(&self, chain: &dyn Chain, q: &[f64]) -> f64 {
         -manipulability(&chain.jacobian(q))
+    }
+    /// Exact: w = √det(JJᵀ) evaluated in dual numbers seeded along each joint
+    /// (a difference quotient here would be differenced again by the
+    /// variational equations, and their noise would stall the integrator).
+    fn gradient(&self, chain: &dyn Chain, q: &[f64]) -> Vector {
+        let n = chain.dof();
+        let mut g = [0.0; MAX_DOF];
+        for k in 0..n {
+            let mut qq = [Dual::default(); MAX_DOF];
+            for i in 0..n {
+                qq[i] = Dual::new(q[i], if i == k { 1.0 } else { 0.0 });
+            }
+            let j = chain.jacobian_dual(&qq[..n]);
+            let gm = j.gram();
+            let det = match j.rows {
+                1 => gm[0][0],
+                2 => gm[0][0] * gm[1][1] - gm[0][1] * gm[1][0],
+                _ => {
+                    gm[0][0] * (gm[1][1] * gm[2][2] - gm[1][2] * gm[2][1])
+                        - gm[0][1] * (gm[1][0] * gm[2][2] - gm[1][2] * gm[2][0])
+                        + gm[0][2] * (gm[1][0] * gm[2][1] - gm[1][1] * gm[2][0])
+                }
+            };
+            g[k] = -det.sqrt().eps;
+        }
+        g
     }
 }
 

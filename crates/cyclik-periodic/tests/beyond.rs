@@ -281,3 +281,71 @@ fn the_fig2_sweep_at_tol_1e_10_is_within_1e_6_of_a_tol_1e_13_reference() {
         );
     }
 }
+
+#[test]
+fn posture_terms_shape_the_motion_and_enter_the_cost() {
+    use std::sync::Arc;
+    let limits = JointLimits {
+        center: vec![0.8, -0.8, -1.3],
+        half_range: vec![1.5, 1.5, 1.5],
+    };
+    for g in [
+        Arc::new(limits) as Arc<dyn PostureCost>,
+        Arc::new(NegManipulability),
+    ] {
+        let rho = 0.05;
+        let cost = Cost::velocity().with_posture(rho, g.clone());
+        let p = problem(&A, cost);
+        let s = solve_newton(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+        assert!(s.converged, "{g:?}: {s:?}");
+        // still on the path
+        follows_the_path(&p, &s.shot.mu);
+        // the running cost is ∫ ½‖q̇‖² + ρ g(q) dt
+        let chain = arm();
+        let quad = path_integral(&p, &s.shot.mu, |_t, q, qd| {
+            0.5 * qd.iter().map(|v| v * v).sum::<f64>() + rho * g.value(&chain, q)
+        })
+        .unwrap();
+        assert!(
+            (quad - s.shot.cost).abs() < 1e-7 * (1.0 + quad.abs()),
+            "{quad} vs {}",
+            s.shot.cost
+        );
+        // and the term changes the optimum
+        let plain = solve_newton(
+            &problem(&A, Cost::velocity()),
+            &[0.0],
+            SearchOptions::new(default_h_tol(1e-10)),
+        )
+        .unwrap();
+        assert!((plain.shot.mu[0] - s.shot.mu[0]).abs() > 1e-4);
+    }
+    // Newton works for the kinetic energy too
+    let pk = problem(&A, Cost::kinetic(PointMasses::unit(&arm())));
+    let k = solve_newton(&pk, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
+    assert!(k.converged && (k.shot.mu[0] - 0.0096894).abs() < 1e-6 && k.shots <= 6);
+}
+
+#[test]
+fn posture_gradients_match_central_differences() {
+    let chain = arm();
+    let limits = JointLimits {
+        center: vec![0.1, 0.2, 0.3],
+        half_range: vec![1.0, 2.0, 3.0],
+    };
+    let q = [0.7, -0.9, -1.2];
+    for g in [&limits as &dyn PostureCost, &NegManipulability] {
+        let grad = g.gradient(&chain, &q);
+        for k in 0..3 {
+            let (mut qp, mut qm) = (q, q);
+            qp[k] += 1e-6;
+            qm[k] -= 1e-6;
+            let fd = (g.value(&chain, &qp) - g.value(&chain, &qm)) / 2e-6;
+            assert!(
+                (fd - grad[k]).abs() < 1e-7 * (1.0 + fd.abs()),
+                "{g:?} [{k}]: {fd} vs {}",
+                grad[k]
+            );
+        }
+    }
+}

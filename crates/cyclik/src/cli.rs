@@ -605,6 +605,7 @@ fn run_extremals(a: ExtremalsArgs) -> Result<(), Failure> {
     }
     let h_tol = a.h_tol.unwrap_or_else(|| default_h_tol(spec.tol));
     let found = crate::extremals(&p, lo, hi, a.samples, h_tol)?;
+    // none found is a search that failed: exit 1, the output still printed
     if a.json {
         let list: Vec<Value> = found
             .iter()
@@ -645,7 +646,11 @@ fn run_extremals(a: ExtremalsArgs) -> Result<(), Failure> {
             );
         }
     }
-    Ok(())
+    if found.is_empty() {
+        Err(Failure::Search)
+    } else {
+        Ok(())
+    }
 }
 
 fn run_periodic(a: PeriodicArgs) -> Result<(), Failure> {

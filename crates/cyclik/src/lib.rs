@@ -130,6 +130,74 @@ impl Default for ProblemSpec {
     }
 }
 
+/// The builder: start from [`ProblemSpec::default`] (the paper's Task 1 from
+/// posture A) and change what differs, then [`ProblemSpec::build`].
+///
+/// ```
+/// use cyclik::{CostKind, ProblemSpec};
+/// let p = ProblemSpec::default()
+///     .links(&[3.0, 2.5, 2.0])
+///     .masses(&[1.0, 2.0, 1.0])
+///     .cost(CostKind::Kinetic)
+///     .q0(&[-0.47124, 1.7875, -1.8734])
+///     .tol(1e-9)
+///     .build()
+///     .unwrap();
+/// assert_eq!(p.cost.name(), "kinetic");
+/// ```
+impl ProblemSpec {
+    /// Link lengths.
+    pub fn links(mut self, l: &[f64]) -> Self {
+        self.links = l.to_vec();
+        self
+    }
+    /// Point masses at the link ends.
+    pub fn masses(mut self, m: &[f64]) -> Self {
+        self.masses = Some(m.to_vec());
+        self
+    }
+    /// The task circle (CX, CY, R).
+    pub fn circle(mut self, cx: f64, cy: f64, r: f64) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (Some(vec![cx, cy, r]), None, None);
+        self
+    }
+    /// An ellipse task (CX, CY, A, B).
+    pub fn ellipse(mut self, cx: f64, cy: f64, a: f64, b: f64) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (None, Some(vec![cx, cy, a, b]), None);
+        self
+    }
+    /// A waypoint-spline task from a CSV file.
+    pub fn waypoints(mut self, file: impl Into<PathBuf>) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (None, None, Some(file.into()));
+        self
+    }
+    /// The start posture.
+    pub fn q0(mut self, q: &[f64]) -> Self {
+        self.q0 = q.to_vec();
+        self
+    }
+    /// The cost.
+    pub fn cost(mut self, c: CostKind) -> Self {
+        self.cost = c;
+        self
+    }
+    /// The integrator tolerance.
+    pub fn tol(mut self, tol: f64) -> Self {
+        self.tol = tol;
+        self
+    }
+    /// The period.
+    pub fn period(mut self, t: f64) -> Self {
+        self.period = t;
+        self
+    }
+    /// The step budget of one shot.
+    pub fn max_steps(mut self, m: usize) -> Self {
+        self.max_steps = Some(m);
+        self
+    }
+}
+
 impl ProblemSpec {
     /// Reads a TOML problem file; unknown keys are refused, errors name the line
     /// and column.
