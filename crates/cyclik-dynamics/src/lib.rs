@@ -107,26 +107,26 @@ impl PointMasses {
     }
 
     /// M(q) = Σ mᵢ JᵢᵀJᵢ.
-    pub fn inertia<C: Chain + ?Sized>(&self, chain: &C, q: &[f64]) -> Square {
+    pub fn inertia<C: Chain>(&self, chain: &C, q: &[f64]) -> Square {
         let zero = [0.0; MAX_DOF];
         self.inertia_and_coriolis(chain, q, &zero[..chain.dof()]).0
     }
 
     /// V(q, q̇) = Σ mᵢ Jᵢᵀ(J̇ᵢq̇).
-    pub fn coriolis<C: Chain + ?Sized>(&self, chain: &C, q: &[f64], qd: &[f64]) -> Vector {
+    pub fn coriolis<C: Chain>(&self, chain: &C, q: &[f64], qd: &[f64]) -> Vector {
         self.inertia_and_coriolis(chain, q, qd).1
     }
 
-    /// M(q) and V(q, q̇) from one evaluation of the link frames.
+    /// M(q) and V(q, q̇) together: [`Chain::weighted_link_sums_in`] with the
+    /// masses as weights.
     #[inline]
-    pub fn inertia_and_coriolis<C: Chain + ?Sized>(
+    pub fn inertia_and_coriolis<C: Chain>(
         &self,
         chain: &C,
         q: &[f64],
         qd: &[f64],
     ) -> (Square, Vector) {
-        let f = chain.link_frames(q, qd);
-        self.assemble(chain.dof(), chain.space_dim(), &f)
+        self.inertia_and_coriolis_in(chain, q, qd)
     }
 
     /// The masses as weights for [`Chain::weighted_link_sums_in`].
@@ -143,41 +143,7 @@ impl PointMasses {
         q: &[T],
         qd: &[T],
     ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
-        chain.weighted_link_sums_in(&self.m[..self.links], q, qd)
-    }
-
-    #[inline]
-    fn assemble<T: Real>(
-        &self,
-        n: usize,
-        d: usize,
-        f: &cyclik_kinematics::LinkFrames<T>,
-    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
-        let mut m = [[T::zero(); MAX_DOF]; MAX_DOF];
-        let mut v = [T::zero(); MAX_DOF];
-        for i in 0..f.links {
-            let (mi, jac, a) = (T::from_f64(self.m[i]), &f.jac[i], &f.jdot_qdot[i]);
-            for r in 0..n {
-                let mut vr = T::zero();
-                for k in 0..d {
-                    vr += jac.a[k][r] * a[k];
-                }
-                v[r] += mi * vr;
-                for c in 0..=r {
-                    let mut s = T::zero();
-                    for k in 0..d {
-                        s += jac.a[k][r] * jac.a[k][c];
-                    }
-                    m[r][c] += mi * s;
-                }
-            }
-        }
-        for r in 0..n {
-            for c in 0..r {
-                m[c][r] = m[r][c];
-            }
-        }
-        (m, v)
+        chain.weighted_link_sums_in(self.weights(), q, qd)
     }
 
     /// The Coriolis matrix C(q, q̇) = Σ mᵢ JᵢᵀJ̇ᵢ: V = Cq̇ and Ṁ − 2C is skew.

@@ -1,7 +1,7 @@
 //! Beyond the paper: the variational equations, Newton on μ, every extremal,
 //! and the fully periodic optimum (SPEC §6).
 
-use crate::rhs::{ChainVisitor, EulerLagrange, with_fast_chain};
+use crate::rhs::EulerLagrange;
 use crate::search::{SearchOptions, Solution};
 use crate::shoot::{Shot, ShotOptions, measure, shoot};
 use crate::task::Task;
@@ -10,7 +10,7 @@ use cyclik_kinematics::{
     Chain, Dual, MAX_DOF, NullBasis, PROJECTION_TOL, Vector, check_regular, manipulability,
     pinv_apply, project_onto,
 };
-use cyclik_ode::{Integrator, Method, NoObserver, OdeError, Stats, System};
+use cyclik_ode::{NoObserver, Stats, System};
 use rayon::prelude::*;
 
 /// The Euler–Lagrange system with its variational equations: the state is
@@ -22,9 +22,15 @@ pub struct Variational<'a, C: Chain, T: Task + ?Sized> {
 }
 
 impl<'a, C: Chain, T: Task + ?Sized> Variational<'a, C, T> {
-    /// The variational system of `el` with `k` tangent directions.
+    /// The variational system of `el` with `k` tangent directions (k = 0:
+    /// the plain Euler–Lagrange system).
     pub fn new(el: EulerLagrange<'a, C, T>, k: usize) -> Self {
         Self { el, k }
+    }
+
+    /// Where the right-hand side met a singular posture, if it did.
+    pub fn failure(&self) -> Option<crate::RhsFailure> {
+        self.el.failure
     }
 }
 
@@ -95,38 +101,7 @@ pub fn integrate_sensitive<C: Chain>(
         y[base..base + n].copy_from_slice(&dq[..n]);
         y[base + n..base + 2 * n].copy_from_slice(&dqd[..n]);
     }
-    struct Run<'a, C: Chain> {
-        problem: &'a Problem<C>,
-        y: &'a mut [f64],
-        k: usize,
-    }
-    impl<C: Chain> ChainVisitor for Run<'_, C> {
-        type Out = Result<Stats, (OdeError, Option<crate::RhsFailure>)>;
-        fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
-            let p = self.problem;
-            let el = EulerLagrange::new(chain, &p.path, &p.cost);
-            let mut sys = Variational::new(el, self.k);
-            let mut int = Integrator::new(Method::Dop853, self.y.len());
-            int.integrate(
-                &mut sys,
-                0.0,
-                self.y,
-                p.path.period(),
-                &p.ode_options(),
-                &mut NoObserver,
-            )
-            .map_err(|e| (e, sys.el.failure))
-        }
-    }
-    let stats = with_fast_chain(
-        &problem.chain,
-        Run {
-            problem,
-            y: &mut y,
-            k,
-        },
-    )
-    .map_err(|(e, f)| crate::rhs::shot_error(e, f, n))?;
+    let stats = crate::shoot::integrate_state(problem, &mut y, k, &mut NoObserver)?;
     let mut dq1 = vec![];
     let mut dqd1 = vec![];
     for c in 0..k {

@@ -120,16 +120,32 @@ pub fn integrate_from<C: Chain, O: Observer + ?Sized>(
     let mut y = vec![0.0; 2 * n + 1];
     y[..n].copy_from_slice(&q0[..n]);
     y[n..2 * n].copy_from_slice(&qd0[..n]);
+    let stats = integrate_state(problem, &mut y, 0, obs)?;
+    Ok((y, stats))
+}
+
+/// Integrates the state y = (q, q̇, r, k tangent pairs) over one period, on the
+/// fastest twin of the chain ([`with_fast_chain`]); a failure names the
+/// singular posture when the right-hand side met one.
+pub(crate) fn integrate_state<C: Chain, O: Observer + ?Sized>(
+    problem: &Problem<C>,
+    y: &mut [f64],
+    k: usize,
+    obs: &mut O,
+) -> Result<Stats, PeriodicError> {
     struct Run<'a, C: Chain, O: Observer + ?Sized> {
         problem: &'a Problem<C>,
         y: &'a mut [f64],
+        k: usize,
         obs: &'a mut O,
     }
     impl<C: Chain, O: Observer + ?Sized> ChainVisitor for Run<'_, C, O> {
         type Out = Result<Stats, (cyclik_ode::OdeError, Option<crate::RhsFailure>)>;
         fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
             let p = self.problem;
-            let mut sys = EulerLagrange::new(chain, &p.path, &p.cost);
+            let el = EulerLagrange::new(chain, &p.path, &p.cost);
+            // with k = 0 this is the plain Euler–Lagrange system
+            let mut sys = crate::Variational::new(el, self.k);
             let mut int = Integrator::new(Method::Dop853, self.y.len());
             int.integrate(
                 &mut sys,
@@ -139,18 +155,12 @@ pub fn integrate_from<C: Chain, O: Observer + ?Sized>(
                 &p.ode_options(),
                 self.obs,
             )
-            .map_err(|e| (e, sys.failure))
+            .map_err(|e| (e, sys.failure()))
         }
     }
-    let run = Run {
-        problem,
-        y: &mut y,
-        obs,
-    };
-    match with_fast_chain(&problem.chain, run) {
-        Ok(stats) => Ok((y, stats)),
-        Err((e, failure)) => Err(crate::rhs::shot_error(e, failure, n)),
-    }
+    let n = problem.chain.dof();
+    with_fast_chain(&problem.chain, Run { problem, y, k, obs })
+        .map_err(|(e, failure)| crate::rhs::shot_error(e, failure, n))
 }
 
 /// One shot for μ (length n − m): e, H, Nᵀe, the cost and the velocity mismatch.

@@ -58,21 +58,16 @@ impl Task for Circle {
     fn period(&self) -> f64 {
         self.period
     }
+    /// The ellipse with equal semi-axes.
     #[inline]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
-        let w = TAU / self.period;
-        let (s, c) = cyclik_kinematics::sin_cos(w * t);
-        let r = self.radius;
-        let mut x = [0.0; MAX_TASK];
-        let mut v = [0.0; MAX_TASK];
-        let mut a = [0.0; MAX_TASK];
-        x[0] = self.center[0] - r * c;
-        x[1] = self.center[1] - r * s;
-        v[0] = r * w * s;
-        v[1] = -r * w * c;
-        a[0] = r * w * w * c;
-        a[1] = r * w * w * s;
-        (x, v, a)
+        Ellipse {
+            center: self.center,
+            a: self.radius,
+            b: self.radius,
+            period: self.period,
+        }
+        .eval(t)
     }
 }
 
