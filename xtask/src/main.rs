@@ -41,8 +41,21 @@ fn figures() -> Result<(), cyclik::Error> {
     let root = root();
     reproduce::write_files(&root.join("data/figures"), &report.csv_files())?;
     let mut docs = report.svg_files()?;
-    docs.push(("table.md", report.table_md()));
+    let table = report.table_md();
+    docs.push(("table.md", table.clone()));
     reproduce::write_files(&root.join("docs/figures"), &docs)?;
-    eprintln!("wrote data/figures/*.csv and docs/figures/*.svg, table.md");
+    // the README shows the table between its markers
+    let readme = root.join("README.md");
+    let text = std::fs::read_to_string(&readme).map_err(|source| cyclik::Error::Io {
+        path: readme.clone(),
+        source,
+    })?;
+    let updated =
+        cyclik::reproduce::splice_table(&text, &table).ok_or_else(|| cyclik::Error::BadInput {
+            what: "README.md",
+            message: "has no <!-- table:start --> / <!-- table:end --> markers".into(),
+        })?;
+    cyclik::write_atomic(&readme, updated.as_bytes())?;
+    eprintln!("wrote data/figures/*.csv, docs/figures/*.svg, table.md and the README's table");
     Ok(())
 }

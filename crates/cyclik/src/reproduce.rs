@@ -634,6 +634,32 @@ impl Report {
     }
 }
 
+/// `readme` with the text between `<!-- table:start -->` and
+/// `<!-- table:end -->` replaced by `table` (its title line dropped); `None`
+/// without the markers.
+pub fn splice_table(readme: &str, table: &str) -> Option<String> {
+    const START: &str = "<!-- table:start -->";
+    const END: &str = "<!-- table:end -->";
+    let a = readme.find(START)? + START.len();
+    let b = readme[a..].find(END)? + a;
+    // the title dropped, sub-headings demoted below the README's own
+    let body: String = table
+        .lines()
+        .skip_while(|l| l.starts_with('#') || l.is_empty())
+        .map(|l| match l.strip_prefix("## ") {
+            Some(rest) => format!("#### {rest}"),
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    Some(format!(
+        "{}\n{}\n{}",
+        &readme[..a],
+        body.trim_end(),
+        &readme[b..]
+    ))
+}
+
 /// Writes every file of the report into `dir` (created if missing), each
 /// atomically.
 pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> {

@@ -129,6 +129,12 @@ fn every_figure_and_the_table_exist() {
         );
     }
     let table = read("docs/figures/table.md");
+    let readme = read("README.md");
+    assert_eq!(
+        cyclik::reproduce::splice_table(&readme, &table).as_deref(),
+        Some(readme.as_str()),
+        "the README's table {FIX}"
+    );
     assert!(
         table.contains("| solution A: μ (μ0 = 0) | -0.0345 | -0.03451039 |"),
         "docs/figures/table.md {FIX}"
