@@ -2,7 +2,6 @@
 //! drive its parsers. Exit status: 0 on success, 1 when a search did not
 //! converge or a shot failed on the way (the output still says what was
 //! reached), 2 on bad input (one line on stderr).
-#![allow(missing_docs)]
 
 use crate::Chain;
 use crate::{
