@@ -122,14 +122,8 @@ pub fn shoot_sensitive<C: Chain>(
     problem: &Problem<C>,
     mu: &[f64],
 ) -> Result<SensitiveShot, PeriodicError> {
+    problem.check_mu(mu)?;
     let k = problem.redundancy();
-    if mu.len() != k {
-        return Err(PeriodicError::Mismatch {
-            what: "mu",
-            expected: k,
-            got: mu.len(),
-        });
-    }
     let n = problem.chain.dof();
     let q0 = problem.start.q0;
     let qd0 = problem.initial_velocity(mu);

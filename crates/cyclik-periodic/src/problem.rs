@@ -169,6 +169,26 @@ impl<C: Chain> Problem<C> {
         o
     }
 
+    /// Checks μ: n − m finite values.
+    pub fn check_mu(&self, mu: &[f64]) -> Result<(), PeriodicError> {
+        let k = self.redundancy();
+        if mu.len() != k {
+            return Err(PeriodicError::Mismatch {
+                what: "mu",
+                expected: k,
+                got: mu.len(),
+            });
+        }
+        if let Some(&v) = mu.iter().find(|v| !v.is_finite()) {
+            return Err(PeriodicError::BadValue {
+                what: "mu",
+                value: v,
+                want: "finite",
+            });
+        }
+        Ok(())
+    }
+
     /// The initial velocity for μ (eq. 19, 22): q̇(t0) = J⁺ẋ(t0) − Nμ.
     pub fn initial_velocity(&self, mu: &[f64]) -> Vector {
         let nm = self.start.null.mul(mu);

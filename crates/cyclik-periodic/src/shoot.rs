@@ -169,21 +169,7 @@ pub fn shoot<C: Chain>(
     mu: &[f64],
     opts: ShotOptions,
 ) -> Result<Shot, PeriodicError> {
-    let k = problem.redundancy();
-    if mu.len() != k {
-        return Err(PeriodicError::Mismatch {
-            what: "mu",
-            expected: k,
-            got: mu.len(),
-        });
-    }
-    if let Some(&v) = mu.iter().find(|v| !v.is_finite()) {
-        return Err(PeriodicError::BadValue {
-            what: "mu",
-            value: v,
-            want: "finite",
-        });
-    }
+    problem.check_mu(mu)?;
     let n = problem.chain.dof();
     let q0: Vector = problem.start.q0;
     let qd0 = problem.initial_velocity(mu);
