@@ -54,9 +54,13 @@ pub type TaskVector = [f64; MAX_TASK];
 /// J is called singular when `det(JJᵀ) ≤ SINGULAR_RATIO · (tr(JJᵀ)/m)^m`, i.e.
 /// when the product of the squared singular values is that small against their
 /// mean to the m-th power. Scale-free: the same arm in millimetres or metres is
-/// singular at the same postures. 1e-14 corresponds to a condition number of
-/// J of about 1e7 for m = 2.
-pub const SINGULAR_RATIO: f64 = 1e-14;
+/// singular at the same postures. 1e-10 corresponds to a condition number of
+/// J of about 2e5 for m = 2: near a singular posture the joint accelerations of
+/// the Euler–Lagrange motion grow like the condition number, and beyond that
+/// the integrator only crawls (a motion into the stretched posture of the
+/// paper's arm is stopped and named at t = 0.49998 of 0.5, instead of spending
+/// its step budget). The paper's postures have ratios near 0.3.
+pub const SINGULAR_RATIO: f64 = 1e-10;
 
 /// Errors of the kinematics crate.
 #[derive(Error, Debug, Clone, PartialEq)]
@@ -481,7 +485,11 @@ pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> 
             g11 += b[k] * b[k];
         }
         let det = g00 * g11 - g01 * g01;
-        if !(det.re() > 0.0) {
+        // the same test as check_regular: singular when det(JJᵀ) is at most
+        // SINGULAR_RATIO·(tr/2)², so that a motion running into a singular
+        // posture stops there, named, instead of crawling towards it
+        let half_tr = 0.5 * (g00.re() + g11.re());
+        if !(det.re() > SINGULAR_RATIO * half_tr * half_tr) {
             return None;
         }
         let y0 = (g11 * u[0] - g01 * u[1]) / det;
@@ -493,6 +501,16 @@ pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> 
         return Some(out);
     }
     let mut g = j.gram();
+    let mut re = [[0.0; MAX_TASK]; MAX_TASK];
+    for r in 0..j.rows {
+        for c in 0..j.rows {
+            re[r][c] = g[r][c].re();
+        }
+    }
+    let tr: f64 = (0..j.rows).map(|i| re[i][i]).sum::<f64>() / j.rows as f64;
+    if !(linalg::det_small(&re, j.rows) > SINGULAR_RATIO * tr.powi(j.rows as i32)) {
+        return None;
+    }
     let mut y = [T::zero(); MAX_TASK];
     y[..j.rows].copy_from_slice(&u[..j.rows]);
     if !cholesky_in_place(&mut g, j.rows) {

@@ -22,7 +22,9 @@ impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
         match pinv_apply(&j, &xd[..m]) {
             Ok(v) => dy.copy_from_slice(&v[..n]),
             Err(_) => {
-                self.failure = Some((t, y.to_vec(), manipulability(&j)));
+                if y.iter().all(|v| v.is_finite()) {
+                    self.failure = Some((t, y.to_vec(), manipulability(&j)));
+                }
                 dy.fill(f64::NAN);
             }
         }

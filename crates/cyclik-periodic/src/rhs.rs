@@ -202,14 +202,17 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
                 dy[2 * n] = rdot;
             }
             None => {
-                // the latest failure is the one where the integrator stops
-                let mut qq = [0.0; MAX_DOF];
-                qq[..n].copy_from_slice(q);
-                self.failure = Some(RhsFailure {
-                    t,
-                    q: qq,
-                    w: manipulability(&self.chain.jacobian(q)),
-                });
+                // the latest failure at a finite posture is the one where the
+                // integrator stops (later stages of the step see the NaNs)
+                if q.iter().all(|v| v.is_finite()) {
+                    let mut qq = [0.0; MAX_DOF];
+                    qq[..n].copy_from_slice(q);
+                    self.failure = Some(RhsFailure {
+                        t,
+                        q: qq,
+                        w: manipulability(&self.chain.jacobian(q)),
+                    });
+                }
                 dy.fill(f64::NAN);
             }
         }

@@ -349,3 +349,36 @@ fn posture_gradients_match_central_differences() {
         }
     }
 }
+
+#[test]
+fn a_motion_into_a_singular_posture_stops_there_and_says_where() {
+    // A circle that touches the outer edge of the workspace at t = 1/2: the tip
+    // must pass radius 7.5 = Σl, where the only posture is the stretched one.
+    let c = Circle::new([6.5, 0.0], 1.0, 1.0).unwrap();
+    let p = Problem::new(
+        arm(),
+        Path::Circle(c),
+        Cost::velocity(),
+        &[0.8139, -0.9894, -0.8842],
+        1e-10,
+    )
+    .unwrap();
+    for r in [
+        shoot(&p, &[0.0], ShotOptions::default()).map(|_| ()),
+        drift(&p, 1).map(|_| ()),
+    ] {
+        match r {
+            Err(PeriodicError::SingularOnPath { t, q, w }) => {
+                assert!((t - 0.5).abs() < 1e-4, "t = {t}");
+                assert!(q.iter().all(|v| v.abs() < 1e-3), "not stretched: {q:?}");
+                assert!(w < 1e-2 && w.is_finite());
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+    // a search from there reports it as its failure
+    match solve_gradient(&p, &[0.0], SearchOptions::new(1e-14)) {
+        Err(PeriodicError::SingularOnPath { .. }) => {}
+        other => panic!("{other:?}"),
+    }
+}
