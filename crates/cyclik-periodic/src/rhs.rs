@@ -122,7 +122,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
             Metric::Kinetic(_) => {
-                let (mut mm, v) = dynamics?;
+                let (mm, v) = dynamics?;
                 // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
                 let mut ke = R::zero();
                 for r in 0..n {
@@ -135,46 +135,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 for i in 0..n {
                     f[i] -= v[i];
                 }
-                if m == 2 {
-                    return kinetic_planar(mm, &f, &j, &b, n)
-                        .map(|qdd| (qdd, R::from_f64(0.5) * ke + g));
-                }
-                if !cholesky_in_place(&mut mm, n) {
-                    return None;
-                }
-                let mut u = f;
-                cholesky_solve_in_place(&mm, n, &mut u[..n]);
-                let mut w = [[R::zero(); MAX_DOF]; MAX_TASK];
-                for r in 0..m {
-                    for k in 0..n {
-                        w[r][k] = j.a[r][k];
-                    }
-                    cholesky_solve_in_place(&mm, n, &mut w[r][..n]);
-                }
-                let mut a = [[R::zero(); MAX_TASK]; MAX_TASK];
-                let mut lam = [R::zero(); MAX_TASK];
-                let ju = j.mul(&u);
-                for r in 0..m {
-                    for c in 0..m {
-                        let mut s = R::zero();
-                        for k in 0..n {
-                            s += j.a[r][k] * w[c][k];
-                        }
-                        a[r][c] = s;
-                    }
-                    lam[r] = ju[r] - b[r];
-                }
-                if !cholesky_in_place(&mut a, m) {
-                    return None;
-                }
-                cholesky_solve_in_place(&a, m, &mut lam);
-                let mut qdd = u;
-                for r in 0..m {
-                    for k in 0..n {
-                        qdd[k] -= w[r][k] * lam[r];
-                    }
-                }
-                Some((qdd, R::from_f64(0.5) * ke + g))
+                kinetic_accel(mm, &f, &j, &b, n).map(|qdd| (qdd, R::from_f64(0.5) * ke + g))
             }
         }
     }
@@ -293,18 +254,20 @@ pub(crate) fn shot_error(
     }
 }
 
-/// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) for a 2-row J, with one Cholesky
-/// factor M = LLᵀ: F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the 2×2 system
-/// (YᵀY)λ = YᵀF − b in closed form, and q̈ = L⁻ᵀ(F − Yλ) by one backward sweep.
-/// The reciprocals of L's diagonal are taken once: the sweeps multiply.
+/// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) with one Cholesky factor M = LLᵀ:
+/// F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the m×m system
+/// (YᵀY)λ = YᵀF − b (in closed form for m = 2, the planar case), and
+/// q̈ = L⁻ᵀ(F − Yλ) by one backward sweep. The reciprocals of L's diagonal are
+/// taken once: the sweeps multiply.
 #[inline(always)]
-fn kinetic_planar<R: Real>(
+fn kinetic_accel<R: Real>(
     mut l: [[R; MAX_DOF]; MAX_DOF],
     f: &[R; MAX_DOF],
     j: &cyclik_kinematics::Jacobian<R>,
     b: &[R; MAX_TASK],
     n: usize,
 ) -> Option<[R; MAX_DOF]> {
+    let m = j.rows;
     let one = R::from_f64(1.0);
     let mut inv = [R::zero(); MAX_DOF];
     for c in 0..n {
@@ -327,38 +290,61 @@ fn kinetic_planar<R: Real>(
             l[i][c] = t * r;
         }
     }
-    let (mut ff, mut y0, mut y1) = (*f, j.a[0], j.a[1]);
+    let mut ff = *f;
+    let mut y = j.a;
     for i in 0..n {
-        let (mut a, mut p, mut q) = (ff[i], y0[i], y1[i]);
+        let mut a = ff[i];
         for k in 0..i {
             a -= l[i][k] * ff[k];
-            p -= l[i][k] * y0[k];
-            q -= l[i][k] * y1[k];
         }
         ff[i] = a * inv[i];
-        y0[i] = p * inv[i];
-        y1[i] = q * inv[i];
+        for row in y.iter_mut().take(m) {
+            let mut p = row[i];
+            for k in 0..i {
+                p -= l[i][k] * row[k];
+            }
+            row[i] = p * inv[i];
+        }
     }
-    let (mut g00, mut g01, mut g11, mut r0, mut r1) =
-        (R::zero(), R::zero(), R::zero(), R::zero(), R::zero());
-    for i in 0..n {
-        g00 += y0[i] * y0[i];
-        g01 += y0[i] * y1[i];
-        g11 += y1[i] * y1[i];
-        r0 += y0[i] * ff[i];
-        r1 += y1[i] * ff[i];
+    // G = YᵀY (m×m), r = YᵀF − b
+    let mut gm = [[R::zero(); MAX_TASK]; MAX_TASK];
+    let mut lam = [R::zero(); MAX_TASK];
+    for r in 0..m {
+        for c in 0..=r {
+            let mut s = R::zero();
+            for i in 0..n {
+                s += y[r][i] * y[c][i];
+            }
+            gm[r][c] = s;
+            gm[c][r] = s;
+        }
+        let mut s = R::zero();
+        for i in 0..n {
+            s += y[r][i] * ff[i];
+        }
+        lam[r] = s - b[r];
     }
-    r0 -= b[0];
-    r1 -= b[1];
-    let det = g00 * g11 - g01 * g01;
-    if !(det.re() > 0.0) {
-        return None;
+    if m == 2 {
+        let det = gm[0][0] * gm[1][1] - gm[0][1] * gm[0][1];
+        if !(det.re() > 0.0) {
+            return None;
+        }
+        let (r0, r1) = (lam[0], lam[1]);
+        lam[0] = (gm[1][1] * r0 - gm[0][1] * r1) / det;
+        lam[1] = (gm[0][0] * r1 - gm[0][1] * r0) / det;
+    } else {
+        if !cholesky_in_place(&mut gm, m) {
+            return None;
+        }
+        cholesky_solve_in_place(&gm, m, &mut lam);
     }
-    let l0 = (g11 * r0 - g01 * r1) / det;
-    let l1 = (g00 * r1 - g01 * r0) / det;
     let mut z = [R::zero(); MAX_DOF];
     for i in 0..n {
-        z[i] = ff[i] - y0[i] * l0 - y1[i] * l1;
+        let mut t = ff[i];
+        for r in 0..m {
+            t -= y[r][i] * lam[r];
+        }
+        z[i] = t;
     }
     for i in (0..n).rev() {
         let mut t = z[i];

@@ -1,0 +1,73 @@
+//! The Euler–Lagrange right-hand side against eq. (11) written out with the
+//! kinematics crate's pseudo-inverses, for random arms and states.
+
+use cyclik_dynamics::PointMasses;
+use cyclik_kinematics::{Chain, MAX_DOF, PlanarChain, check_regular, pinv, weighted_pinv};
+use cyclik_periodic::{Circle, Cost, EulerLagrange, Metric, Task};
+use proptest::prelude::*;
+
+fn state() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>, f64)> {
+    (3usize..=8).prop_flat_map(|n| {
+        (
+            prop::collection::vec(0.2f64..3.0, n),
+            prop::collection::vec(-2.5f64..2.5, n),
+            prop::collection::vec(-2.0f64..2.0, n),
+            0.0f64..1.0,
+        )
+    })
+}
+
+proptest! {
+    #[test]
+    fn rhs_is_equation_11((l, q, qd, t) in state()) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let j = arm.jacobian(&q);
+        prop_assume!(check_regular(&j).is_ok());
+        let g = j.gram();
+        prop_assume!((g[0][0] * g[1][1] - g[0][1] * g[1][0]) / (0.25 * (g[0][0] + g[1][1]).powi(2)) > 1e-4);
+        let task = Circle::paper();
+        let (_, _, xdd) = task.eval(t);
+        let jdqd = arm.jdot_qdot(&q, &qd);
+        let b = [xdd[0] - jdqd[0], xdd[1] - jdqd[1]];
+        let masses = PointMasses::new(&arm, &vec![1.0; n].iter().enumerate().map(|(i, _)| 0.5 + 0.3 * i as f64).collect::<Vec<_>>()).unwrap();
+        for cost in [Cost::velocity(), Cost::kinetic(masses)] {
+            let el = EulerLagrange::new(&arm, &task, &cost);
+            let (qdd, rdot) = el.accel(t, &q, &qd).unwrap();
+            // eq. (11) by the book: J_M⁺ b − (I − J_M⁺J) M⁻¹ V
+            let (jp, minv_v, ke) = match cost.metric {
+                Metric::Velocity => (pinv(&j).unwrap(), [0.0; MAX_DOF], 0.5 * qd.iter().map(|v| v * v).sum::<f64>()),
+                Metric::Kinetic(pm) => {
+                    let m = pm.inertia(&arm, &q);
+                    let v = pm.coriolis(&arm, &q, &qd);
+                    let chol = cyclik_dynamics::Cholesky::factor(&m, n).unwrap();
+                    let mut mv = v;
+                    chol.solve_in_place(&mut mv[..n]);
+                    (weighted_pinv(&j, &m).unwrap(), mv, pm.kinetic_energy(&arm, &q, &qd))
+                }
+            };
+            let jmv = j.mul(&minv_v);
+            let scale = 1.0 + qdd[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+            for i in 0..n {
+                let mut want = -minv_v[i];
+                for r in 0..2 {
+                    want += jp[r][i] * (b[r] + jmv[r]);
+                }
+                prop_assert!((qdd[i] - want).abs() < 1e-9 * scale, "{}: q̈[{i}] {} vs {want}", cost.name(), qdd[i]);
+            }
+            // the tip stays on the path: J q̈ = ẍ − J̇q̇
+            let jq = j.mul(&qdd);
+            prop_assert!((jq[0] - b[0]).abs() < 1e-9 * scale && (jq[1] - b[1]).abs() < 1e-9 * scale);
+            prop_assert!((rdot - ke).abs() < 1e-12 * (1.0 + ke));
+            // the compile-time-sized twin gives the same, to round-off
+            if n == 3 {
+                let fixed = arm.fixed::<3>().unwrap();
+                let (q2, r2) = EulerLagrange::new(&fixed, &task, &cost).accel(t, &q, &qd).unwrap();
+                for i in 0..3 {
+                    prop_assert!((q2[i] - qdd[i]).abs() < 1e-12 * scale);
+                }
+                prop_assert!((r2 - rdot).abs() < 1e-12 * (1.0 + ke));
+            }
+        }
+    }
+}
