@@ -337,8 +337,8 @@ impl Observer for Sampler {
         let (lo, hi) = (s.t_old.min(s.t), s.t_old.max(s.t));
         while self.next < self.times.len() {
             let t = self.times[self.next];
-            if t > hi && self.next < self.times.len() {
-                break;
+            if t > hi {
+                break; // a later step's
             }
             let mut v = vec![0.0; s.y.len()];
             if t < lo || !s.interpolate(t, &mut v) {

@@ -341,7 +341,6 @@ fn refine_in_bracket<C: Chain>(
     fb: f64,
     h_tol: f64,
 ) -> Option<Shot> {
-    let _ = fb;
     let mut mu = if fa.abs() < fb.abs() { a } else { b };
     for _ in 0..60 {
         let s = shoot_sensitive(problem, &[mu]).ok()?;

@@ -25,7 +25,8 @@ pub struct RhsFailure {
 ///
 /// For M = I (V = 0) this is q̈ = J⁺(ẍ − J̇q̇) + (I − J⁺J)ρg_q, computed as
 /// f + J⁺(b − Jf) with one 2×2 solve. For M = M(q), with f = ρg_q − V,
-/// u = M⁻¹f and W = M⁻¹Jᵀ: q̈ = u − W(JW)⁻¹(Ju − b). No matrix is inverted
+/// M = LLᵀ, F = L⁻¹f, Y = L⁻¹Jᵀ: q̈ = L⁻ᵀ(F − Y(YᵀY)⁻¹(YᵀF − b)), the same as
+/// u − W(JW)⁻¹(Ju − b) with u = M⁻¹f, W = M⁻¹Jᵀ. No matrix is inverted
 /// and nothing allocates.
 pub struct EulerLagrange<'a, C: Chain, T: Task + ?Sized> {
     /// the arm

@@ -428,6 +428,7 @@ pub fn write_atomic(path: &FsPath, bytes: &[u8]) -> Result<(), Error> {
 /// cost are empty (SPEC §5 header otherwise).
 pub fn sweep_csv(samples: &[SweepSample]) -> String {
     let failed = samples.iter().any(|s| s.result.is_err());
+    // writing into a Vec cannot fail: the results of write_record are moot
     let mut w = csv::Writer::from_writer(vec![]);
     let header: &[&str] = if failed {
         &["mu", "h", "cost", "status"]
