@@ -767,8 +767,19 @@ pub fn line_chart(
                     .map_err(plot_err)?
             };
             if let Some(name) = s.name {
+                let dashed = s.dashed;
+                // a dashed series gets a dashed legend key: three short strokes
                 anno.label(name).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                    let style = color.stroke_width(2);
+                    let k = if dashed {
+                        [(0, 5), (8, 13), (16, 20)]
+                    } else {
+                        [(0, 7), (7, 14), (14, 20)]
+                    };
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(k[0].0, 0), (k[0].1, 0)], style)
+                        + PathElement::new(vec![(k[1].0, 0), (k[1].1, 0)], style)
+                        + PathElement::new(vec![(k[2].0, 0), (k[2].1, 0)], style)
                 });
             }
         }
