@@ -8,7 +8,7 @@ use cyclik_kinematics::{
 use proptest::prelude::*;
 
 fn chain_and_posture() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
-    (3usize..=8).prop_flat_map(|n| {
+    (2usize..=8).prop_flat_map(|n| {
         (
             prop::collection::vec(0.1f64..5.0, n),
             prop::collection::vec(-3.0f64..3.0, n),
@@ -51,6 +51,11 @@ proptest! {
         let n = arm.dof();
         let j = arm.jacobian(&q);
         prop_assume!(well_conditioned(&j));
+        if n == 2 {
+            // square J: no null space, and the basis says so
+            prop_assert!(null_basis(&j).is_err());
+            return Ok(());
+        }
         let nb = null_basis(&j).unwrap();
         prop_assert_eq!(nb.dim, n - 2);
         let scale = arm.reach();
