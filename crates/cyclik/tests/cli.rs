@@ -23,6 +23,16 @@ fn json(out: &Output) -> Value {
         .unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)))
 }
 
+/// Exit 0, or the test fails showing stderr.
+fn ok(out: &Output) {
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 fn num(v: &Value, key: &str) -> f64 {
     v[key]
         .as_f64()
@@ -32,12 +42,7 @@ fn num(v: &Value, key: &str) -> f64 {
 #[test]
 fn solve_default_problem_is_solution_a() {
     let out = cyclik(&["solve", "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let v = json(&out);
     assert_eq!(v["converged"], Value::Bool(true));
     assert!((v["mu"][0].as_f64().unwrap() - -0.03451039).abs() < 1e-6);
@@ -147,12 +152,7 @@ fn sweep_writes_csv() {
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("s.csv");
     let out = cyclik(&["sweep", "--samples", "21", "--out", file.to_str().unwrap()]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let text = std::fs::read_to_string(&file).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("mu,h,cost"));
@@ -184,12 +184,7 @@ fn solve_with_newton() {
 #[test]
 fn extremals_json_lists_five_sorted_with_one_global() {
     let out = cyclik(&["extremals", "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let v = json(&out);
     let list = v["extremals"].as_array().unwrap();
     assert_eq!(list.len(), 5);
@@ -266,22 +261,12 @@ fn other_tasks_and_arms_from_the_command_line() {
         "newton",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     // the same from a problem file, the waypoints relative to it
     let toml = dir.join("p.toml");
     std::fs::write(&toml, "waypoints = \"wp.csv\"\n").unwrap();
     let out = cyclik(&["solve", "--problem", toml.to_str().unwrap(), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     std::fs::remove_dir_all(&dir).unwrap();
     // a 4-link arm: μ has two entries, winding is null
     let out = cyclik(&[
@@ -294,12 +279,7 @@ fn other_tasks_and_arms_from_the_command_line() {
         "newton",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let v = json(&out);
     assert_eq!(v["mu"].as_array().unwrap().len(), 2);
     assert!(v["winding"].is_null());
