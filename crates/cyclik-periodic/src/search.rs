@@ -66,7 +66,8 @@ pub struct Solution {
     pub shot: Shot,
     /// accepted iterations
     pub iterations: usize,
-    /// shots made in all
+    /// shots the search made, rejected steps included (the one extra shot that
+    /// counts the winding of the result is not a search step and not counted)
     pub shots: usize,
     /// "gradient" or "newton"
     pub method: &'static str,

@@ -47,20 +47,10 @@ pub struct ShotOptions {
 /// Counts the turns of (θ2, θ3) about (0, 0) from the dense output: the angle
 /// is unwrapped over sub-samples of each step, fine enough that no sample
 /// pair spans half a turn unless the path passes within round-off of (0, 0).
+#[derive(Default)]
 pub struct WindingCounter {
     last: Option<f64>,
     total: f64,
-    buf: [f64; 2 * MAX_DOF + 1],
-}
-
-impl Default for WindingCounter {
-    fn default() -> Self {
-        Self {
-            last: None,
-            total: 0.0,
-            buf: [0.0; 2 * MAX_DOF + 1],
-        }
-    }
 }
 
 impl WindingCounter {
@@ -94,16 +84,15 @@ impl Observer for WindingCounter {
         if self.last.is_none() {
             self.push(s.y_old[1], s.y_old[2]);
         }
-        let dim = s.y.len();
+        let mut buf = [0.0; 2 * MAX_DOF + 1];
+        let dim = s.y.len().min(buf.len());
         for k in 1..=Self::SUB {
             let t = s.t_old + (s.t - s.t_old) * k as f64 / Self::SUB as f64;
-            let mut buf = self.buf;
             if s.interpolate(t, &mut buf[..dim]) {
                 self.push(buf[1], buf[2]);
             } else {
                 self.push(s.y[1], s.y[2]);
             }
-            self.buf = buf;
         }
     }
 }
@@ -295,15 +284,9 @@ pub fn trajectory<C: Chain>(
     let n = problem.chain.dof();
     let qd0 = problem.initial_velocity(mu);
     let mut sampler = cyclik_ode::Sampler::new(times.to_vec());
-    let mut y0 = vec![0.0; 2 * n + 1];
-    y0[..n].copy_from_slice(&problem.start.q0[..n]);
-    y0[n..2 * n].copy_from_slice(&qd0[..n]);
-    // t = 0 is before the first step: the sampler takes it from y_old
-    integrate_from(problem, &problem.start.q0[..n], &qd0[..n], &mut sampler)?;
+    let (y1, _) = integrate_from(problem, &problem.start.q0[..n], &qd0[..n], &mut sampler)?;
     let mut out = sampler.values;
-    while out.len() < times.len() {
-        // times beyond the last step end (round-off at t1): the final state
-        out.push(out.last().cloned().unwrap_or(y0.clone()));
-    }
+    // times past the last step's end (round-off at t1) take the final state
+    out.resize(times.len(), y1);
     Ok(out)
 }
