@@ -43,7 +43,7 @@ use thiserror::Error;
 /// Largest number of joints the fixed-size path supports.
 pub const MAX_DOF: usize = 8;
 /// Largest task dimension the fixed-size path supports.
-pub const MAX_TASK: usize = 3;
+pub const MAX_TASK: usize = 6;
 
 /// A joint-space vector with room for [`MAX_DOF`] entries; the chain's `dof()`
 /// says how many are used, the rest stay zero.

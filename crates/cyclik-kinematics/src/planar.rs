@@ -271,7 +271,9 @@ impl<const N: usize> Chain for Planar<N> {
             let lw2 = li * w[i] * w[i];
             ax -= lw2 * ci;
             ay -= lw2 * si;
-            f.jdot_qdot[i] = [ax, ay, T::zero()];
+            let mut a = [T::zero(); MAX_TASK];
+            (a[0], a[1]) = (ax, ay);
+            f.jdot_qdot[i] = a;
         }
         f
     }
@@ -325,11 +327,9 @@ impl<const N: usize> Chain for Planar<N> {
             jac.a[0][c] = py[c] - py[n];
             jac.a[1][c] = px[n] - px[c];
         }
-        let tip = (
-            [px[n], py[n], T::zero()],
-            jac,
-            [ax[n - 1], ay[n - 1], T::zero()],
-        );
+        let (mut x, mut a) = ([T::zero(); MAX_TASK], [T::zero(); MAX_TASK]);
+        (x[0], x[1], a[0], a[1]) = (px[n], py[n], ax[n - 1], ay[n - 1]);
+        let tip = (x, jac, a);
         let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
         let mut v = [T::zero(); MAX_DOF];
         for i in 0..n {

@@ -39,15 +39,52 @@ mod dop853_tableau;
 
 use thiserror::Error;
 
-/// A first-order system y' = f(t, y).
-pub trait System {
-    /// Writes f(t, y) into `dy` (same length as `y`).
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+/// What a right-hand side says besides the derivative it wrote: go on, or
+/// stop the integration with a reason of the system's own type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use]
+pub enum Flow<S> {
+    /// the derivative is written; integrate on
+    Continue,
+    /// the derivative could not be evaluated here: stop, for this reason
+    Stop(S),
 }
 
+/// A first-order system y' = f(t, y).
+///
+/// A system writes its derivative into the caller's buffer and may stop the
+/// integration with a typed reason ([`Flow::Stop`]); the integrator then
+/// returns [`OdeError::Stopped`] with the time of that evaluation and the
+/// reason. Nothing is signalled by NaN.
+pub trait System {
+    /// Why this system may stop an integration
+    /// ([`std::convert::Infallible`] when it never does).
+    type Stop;
+    /// Writes f(t, y) into `dy` (same length as `y`), or says why it cannot.
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop>;
+}
+
+/// A closure `|t, y, dy|` is a system that never stops.
 impl<F: FnMut(f64, &[f64], &mut [f64]) + ?Sized> System for F {
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        self(t, y, dy)
+    type Stop = std::convert::Infallible;
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop> {
+        self(t, y, dy);
+        Flow::Continue
+    }
+}
+
+/// Evaluates `sys` and turns a stop into [`OdeError::Stopped`].
+#[inline(always)]
+fn eval<S: System + ?Sized>(
+    sys: &mut S,
+    t: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) -> Result<(), OdeError<S::Stop>> {
+    match sys.rhs(t, y, dy) {
+        Flow::Continue => Ok(()),
+        Flow::Stop(reason) => Err(OdeError::Stopped { t, reason }),
     }
 }
 
@@ -122,7 +159,7 @@ impl Options {
         }
     }
 
-    fn validate(&self, dim: usize) -> Result<(), OdeError> {
+    fn validate<S>(&self, dim: usize) -> Result<(), OdeError<S>> {
         let bad = |what: &'static str, value: f64| Err(OdeError::BadOption { what, value });
         if !(self.rtol.is_finite() && self.rtol > 0.0) {
             return bad("rtol", self.rtol);
@@ -183,9 +220,18 @@ impl std::ops::AddAssign for Stats {
     }
 }
 
-/// Why a solve failed. Each variant carries the time reached.
+/// Why a solve failed. Each variant carries the time reached; `S` is the
+/// reason type of the system ([`System::Stop`]).
 #[derive(Error, Debug, Clone, PartialEq)]
-pub enum OdeError {
+pub enum OdeError<S = std::convert::Infallible> {
+    /// The system stopped the integration ([`Flow::Stop`]).
+    #[error("the system stopped at t = {t}: {reason}")]
+    Stopped {
+        /// time of the evaluation that stopped
+        t: f64,
+        /// the system's reason
+        reason: S,
+    },
     /// The step size fell below 10 ulp of t.
     #[error("step size underflow at t = {t} (h = {h:e})")]
     StepSizeUnderflow {
@@ -505,7 +551,7 @@ impl Integrator {
         t1: f64,
         opts: &Options,
         obs: &mut O,
-    ) -> Result<Stats, OdeError> {
+    ) -> Result<Stats, OdeError<S::Stop>> {
         if y.len() != self.dim {
             return Err(OdeError::BadProblem {
                 what: "state length differs from the integrator's dimension",
@@ -536,7 +582,7 @@ impl Integrator {
         t1: f64,
         steps: usize,
         obs: &mut O,
-    ) -> Result<Stats, OdeError> {
+    ) -> Result<Stats, OdeError<S::Stop>> {
         if steps == 0 {
             return Err(OdeError::BadOption {
                 what: "steps",
@@ -552,19 +598,19 @@ impl Integrator {
         let (k3, k4) = rest.split_at_mut(n);
         for s in 0..steps {
             let t = t0 + s as f64 * h;
-            sys.rhs(t, y, k1);
+            eval(sys, t, y, k1)?;
             for i in 0..n {
                 tmp[i] = y[i] + 0.5 * h * k1[i];
             }
-            sys.rhs(t + 0.5 * h, tmp, k2);
+            eval(sys, t + 0.5 * h, tmp, k2)?;
             for i in 0..n {
                 tmp[i] = y[i] + 0.5 * h * k2[i];
             }
-            sys.rhs(t + 0.5 * h, tmp, k3);
+            eval(sys, t + 0.5 * h, tmp, k3)?;
             for i in 0..n {
                 tmp[i] = y[i] + h * k3[i];
             }
-            sys.rhs(t + h, tmp, k4);
+            eval(sys, t + h, tmp, k4)?;
             for i in 0..n {
                 ynew[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             }
@@ -596,7 +642,7 @@ impl Integrator {
         opts: &Options,
         order: f64,
         stats: &mut Stats,
-    ) -> f64 {
+    ) -> Result<f64, OdeError<S::Stop>> {
         let n = self.dim;
         let span = t1 - t0;
         let (f0, rest) = self.k.split_at_mut(n);
@@ -618,7 +664,7 @@ impl Integrator {
         for i in 0..n {
             self.y_tmp[i] = y[i] + h0 * f0[i];
         }
-        sys.rhs(t0 + h0, &self.y_tmp, f1);
+        eval(sys, t0 + h0, &self.y_tmp, f1)?;
         stats.evaluations += 1;
         let d2 = rms(&mut (0..n).map(|i| (f1[i] - f0[i]) / sc[i])) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
@@ -627,11 +673,11 @@ impl Integrator {
             (0.01 / d1.max(d2)).powf(1.0 / (order + 1.0))
         };
         let h = (100.0 * h0).min(h1).min(span).min(opts.max_step);
-        if h.is_finite() && h > 0.0 {
+        Ok(if h.is_finite() && h > 0.0 {
             h
         } else {
             span.min(opts.max_step)
-        }
+        })
     }
 
     fn adaptive<S: System + ?Sized, O: Observer + ?Sized>(
@@ -642,7 +688,7 @@ impl Integrator {
         t1: f64,
         opts: &Options,
         obs: &mut O,
-    ) -> Result<Stats, OdeError> {
+    ) -> Result<Stats, OdeError<S::Stop>> {
         let n = self.dim;
         let dop853 = matches!(self.method, Method::Dop853);
         // error-estimator order q: the step factor goes as err^(−1/(q+1))
@@ -658,20 +704,20 @@ impl Integrator {
         let want_dense = obs.wants_dense();
         let mut stats = Stats::default();
 
-        sys.rhs(t0, y, &mut self.k[..n]);
+        eval(sys, t0, y, &mut self.k[..n])?;
         stats.evaluations += 1;
         if self.k[..n].iter().any(|v| !v.is_finite()) {
             return Err(OdeError::NonFinite { t: t0 });
         }
         let mut h = match opts.first_step {
             Some(h) => h.min(t1 - t0),
-            None => self.initial_step(sys, t0, y, t1, opts, err_order, &mut stats),
+            None => self.initial_step(sys, t0, y, t1, opts, err_order, &mut stats)?,
         };
         let mut t = t0;
         let mut attempts = 0usize;
         let mut last_nan = false;
         while t < t1 {
-            let min_step = 10.0 * (next_up(t) - t);
+            let min_step = 10.0 * (t.next_up() - t);
             let mut rejected = false;
             loop {
                 attempts += 1;
@@ -714,7 +760,7 @@ impl Integrator {
                         }
                         target[i] = y[i] + hh * acc;
                     }
-                    sys.rhs(t + cs * hh, target, &mut rest[..n]);
+                    eval(sys, t + cs * hh, target, &mut rest[..n])?;
                 }
                 stats.evaluations += stages;
                 for i in 0..n {
@@ -742,7 +788,7 @@ impl Integrator {
                     }
                     stats.accepted += 1;
                     if want_dense {
-                        self.build_dense(sys, t, y, hh, &mut stats);
+                        self.build_dense(sys, t, y, hh, &mut stats)?;
                     }
                     {
                         let dense = if !want_dense {
@@ -828,7 +874,7 @@ impl Integrator {
         y: &[f64],
         h: f64,
         stats: &mut Stats,
-    ) {
+    ) -> Result<(), OdeError<S::Stop>> {
         let n = self.dim;
         match self.method {
             Method::Dopri5 => {
@@ -855,7 +901,7 @@ impl Integrator {
                         }
                     }
                     let (_, tail) = self.k.split_at_mut(s * n);
-                    sys.rhs(t + C[s] * h, &self.y_tmp, &mut tail[..n]);
+                    eval(sys, t + C[s] * h, &self.y_tmp, &mut tail[..n])?;
                 }
                 stats.evaluations += 3;
                 for i in 0..n {
@@ -876,17 +922,6 @@ impl Integrator {
             }
             Method::Rk4 { .. } => {}
         }
+        Ok(())
     }
-}
-
-/// The next representable double above t.
-fn next_up(t: f64) -> f64 {
-    if t.is_nan() || t == f64::INFINITY {
-        return t;
-    }
-    if t == 0.0 {
-        return f64::from_bits(1);
-    }
-    let bits = t.to_bits();
-    f64::from_bits(if t > 0.0 { bits + 1 } else { bits - 1 })
 }

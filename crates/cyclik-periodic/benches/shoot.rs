@@ -38,14 +38,14 @@ fn bench(c: &mut Criterion) {
     let mut el = EulerLagrange::new(&fixed, &p.path, &p.cost);
     c.bench_function("rhs/velocity", |b| {
         b.iter(|| {
-            el.rhs(black_box(0.3), black_box(&y), &mut dy);
+            let _ = black_box(el.rhs(black_box(0.3), black_box(&y), &mut dy));
             dy
         })
     });
     let mut elk = EulerLagrange::new(&fixed, &pk.path, &pk.cost);
     c.bench_function("rhs/kinetic", |b| {
         b.iter(|| {
-            elk.rhs(black_box(0.3), black_box(&y), &mut dy);
+            let _ = black_box(elk.rhs(black_box(0.3), black_box(&y), &mut dy));
             dy
         })
     });

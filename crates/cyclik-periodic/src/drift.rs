@@ -1,31 +1,38 @@
 //! The local baseline: resolved-rate control q̇ = J⁺ẋ over repeated cycles.
 
+use crate::RhsFailure;
 use crate::task::Task;
 use crate::{PeriodicError, Problem};
 use cyclik_kinematics::{Chain, MAX_DOF, manipulability, pinv_apply};
-use cyclik_ode::{Integrator, Method, NoObserver, OdeError, System};
+use cyclik_ode::{Flow, Integrator, Method, NoObserver, System};
 
 /// q̇ = J⁺(q)ẋ(t): the minimal-norm velocity at every instant. It is not
 /// conservative: after a cycle the arm is not where it started.
 struct ResolvedRate<'a, C: Chain, T: Task + ?Sized> {
     chain: &'a C,
     task: &'a T,
-    failure: Option<(f64, Vec<f64>, f64)>,
 }
 
 impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+    type Stop = RhsFailure;
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
         let j = self.chain.jacobian(y);
         let (_, xd, _) = self.task.eval(t);
         match pinv_apply(&j, &xd[..m]) {
-            Ok(v) => dy.copy_from_slice(&v[..n]),
+            Ok(v) => {
+                dy.copy_from_slice(&v[..n]);
+                Flow::Continue
+            }
             Err(_) => {
-                if y.iter().all(|v| v.is_finite()) {
-                    self.failure = Some((t, y.to_vec(), manipulability(&j)));
-                }
-                dy.fill(f64::NAN);
+                let mut q = [0.0; MAX_DOF];
+                q[..n].copy_from_slice(&y[..n]);
+                Flow::Stop(RhsFailure {
+                    t,
+                    q,
+                    w: manipulability(&j),
+                })
             }
         }
     }
@@ -48,7 +55,6 @@ pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, 
     let mut sys = ResolvedRate {
         chain: &problem.chain,
         task: &problem.path,
-        failure: None,
     };
     let period = problem.path.period();
     let mut int = Integrator::new(Method::Dop853, n);
@@ -56,14 +62,8 @@ pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, 
     let mut out = Vec::with_capacity(cycles);
     for k in 0..cycles {
         let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);
-        if let Err(e) = int.integrate(&mut sys, t0, &mut y, t1, &opts, &mut NoObserver) {
-            return Err(match (sys.failure.take(), &e) {
-                (Some((t, q, w)), OdeError::NonFinite { .. }) => {
-                    PeriodicError::SingularOnPath { t, q, w }
-                }
-                _ => PeriodicError::Integration { source: e },
-            });
-        }
+        int.integrate(&mut sys, t0, &mut y, t1, &opts, &mut NoObserver)
+            .map_err(|e| crate::rhs::shot_error(e, n))?;
         let mut d = [0.0; MAX_DOF];
         for i in 0..n {
             d[i] = y[i] - q0[i];

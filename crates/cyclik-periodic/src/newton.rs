@@ -10,7 +10,7 @@ use cyclik_kinematics::{
     Chain, Dual, MAX_DOF, NullBasis, PROJECTION_TOL, Vector, check_regular, manipulability,
     pinv_apply, project_onto,
 };
-use cyclik_ode::{NoObserver, Stats, System};
+use cyclik_ode::{Flow, NoObserver, Stats, System};
 use rayon::prelude::*;
 
 /// The Euler–Lagrange system with its variational equations: the state is
@@ -27,15 +27,11 @@ impl<'a, C: Chain, T: Task + ?Sized> Variational<'a, C, T> {
     pub fn new(el: EulerLagrange<'a, C, T>, k: usize) -> Self {
         Self { el, k }
     }
-
-    /// Where the right-hand side met a singular posture, if it did.
-    pub fn failure(&self) -> Option<crate::RhsFailure> {
-        self.el.failure
-    }
 }
 
 impl<C: Chain, T: Task + ?Sized> System for Variational<'_, C, T> {
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+    type Stop = crate::RhsFailure;
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<crate::RhsFailure> {
         let n = self.el.chain.dof();
         if self.k == 0 {
             return self.el.rhs(t, y, dy);
@@ -62,14 +58,10 @@ impl<C: Chain, T: Task + ?Sized> System for Variational<'_, C, T> {
                         dy[base + n + i] = qdd[i].eps;
                     }
                 }
-                None => {
-                    // let the plain right-hand side record the failure
-                    self.el.rhs(t, y, dy);
-                    dy.fill(f64::NAN);
-                    return;
-                }
+                None => return Flow::Stop(self.el.failure_at(t, &y[..n])),
             }
         }
+        Flow::Continue
     }
 }
 

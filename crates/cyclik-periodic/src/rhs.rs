@@ -6,7 +6,7 @@ use cyclik_kinematics::{
     Chain, MAX_DOF, MAX_TASK, Real, Vector, cholesky_in_place, cholesky_solve_in_place,
     manipulability, pinv_apply_in,
 };
-use cyclik_ode::System;
+use cyclik_ode::{Flow, System};
 
 /// Where and why the right-hand side could not be evaluated.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,9 +37,6 @@ pub struct EulerLagrange<'a, C: Chain, T: Task + ?Sized> {
     pub metric: Metric,
     /// ρ and g
     pub posture: Option<(f64, &'a dyn PostureCost)>,
-    /// set when the right-hand side met a singular posture (the state
-    /// derivative is then NaN, so the integrator stops there)
-    pub failure: Option<RhsFailure>,
 }
 
 impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
@@ -50,7 +47,6 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
             task,
             metric: cost.metric,
             posture: cost.posture.as_ref().map(|(r, g)| (*r, g.as_ref())),
-            failure: None,
         }
     }
 
@@ -149,8 +145,9 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
 }
 
 impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
+    type Stop = RhsFailure;
     #[inline]
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.chain.dof();
         let (q, qd) = (&y[..n], &y[n..2 * n]);
         match self.accel(t, q, qd) {
@@ -162,21 +159,23 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
                     dy[n + i] = qdd[i];
                 }
                 dy[2 * n] = rdot;
+                Flow::Continue
             }
-            None => {
-                // the latest failure at a finite posture is the one where the
-                // integrator stops (later stages of the step see the NaNs)
-                if q.iter().all(|v| v.is_finite()) {
-                    let mut qq = [0.0; MAX_DOF];
-                    qq[..n].copy_from_slice(q);
-                    self.failure = Some(RhsFailure {
-                        t,
-                        q: qq,
-                        w: manipulability(&self.chain.jacobian(q)),
-                    });
-                }
-                dy.fill(f64::NAN);
-            }
+            None => Flow::Stop(self.failure_at(t, q)),
+        }
+    }
+}
+
+impl<C: Chain, T: Task + ?Sized> EulerLagrange<'_, C, T> {
+    /// The reason to stop at a posture where the right-hand side has no value.
+    pub(crate) fn failure_at(&self, t: f64, q: &[f64]) -> RhsFailure {
+        let n = self.chain.dof();
+        let mut qq = [0.0; MAX_DOF];
+        qq[..n].copy_from_slice(&q[..n]);
+        RhsFailure {
+            t,
+            q: qq,
+            w: manipulability(&self.chain.jacobian(&q[..n])),
         }
     }
 }
@@ -240,19 +239,23 @@ pub(crate) fn with_fast_chain<C: Chain, V: ChainVisitor>(chain: &C, v: V) -> V::
 
 /// The error of a failed integration: a singular posture when the right-hand
 /// side met one, the integrator's own error otherwise.
-pub(crate) fn shot_error(
-    e: cyclik_ode::OdeError,
-    failure: Option<RhsFailure>,
-    n: usize,
-) -> crate::PeriodicError {
-    match (failure, &e) {
-        (Some(f), cyclik_ode::OdeError::NonFinite { .. }) => crate::PeriodicError::SingularOnPath {
-            t: f.t,
-            q: f.q[..n].to_vec(),
-            w: f.w,
-        },
-        _ => crate::PeriodicError::Integration { source: e },
-    }
+pub(crate) fn shot_error(e: cyclik_ode::OdeError<RhsFailure>, n: usize) -> crate::PeriodicError {
+    use cyclik_ode::OdeError as E;
+    let source = match e {
+        E::Stopped { reason: f, .. } => {
+            return crate::PeriodicError::SingularOnPath {
+                t: f.t,
+                q: f.q[..n].to_vec(),
+                w: f.w,
+            };
+        }
+        E::StepSizeUnderflow { t, h } => E::StepSizeUnderflow { t, h },
+        E::StepBudget { t, max_steps } => E::StepBudget { t, max_steps },
+        E::NonFinite { t } => E::NonFinite { t },
+        E::BadOption { what, value } => E::BadOption { what, value },
+        E::BadProblem { what } => E::BadProblem { what },
+    };
+    crate::PeriodicError::Integration { source }
 }
 
 /// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) with one Cholesky factor M = LLᵀ:

@@ -129,7 +129,7 @@ pub(crate) fn integrate_state<C: Chain, O: Observer + ?Sized>(
         obs: &'a mut O,
     }
     impl<C: Chain, O: Observer + ?Sized> ChainVisitor for Run<'_, C, O> {
-        type Out = Result<Stats, (cyclik_ode::OdeError, Option<crate::RhsFailure>)>;
+        type Out = Result<Stats, cyclik_ode::OdeError<crate::RhsFailure>>;
         fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
             let p = self.problem;
             let el = EulerLagrange::new(chain, &p.path, &p.cost);
@@ -144,12 +144,11 @@ pub(crate) fn integrate_state<C: Chain, O: Observer + ?Sized>(
                 &p.ode_options(),
                 self.obs,
             )
-            .map_err(|e| (e, sys.failure()))
         }
     }
     let n = problem.chain.dof();
     with_fast_chain(&problem.chain, Run { problem, y, k, obs })
-        .map_err(|(e, failure)| crate::rhs::shot_error(e, failure, n))
+        .map_err(|e| crate::rhs::shot_error(e, n))
 }
 
 /// One shot for μ (length n − m): e, H, Nᵀe, the cost and the velocity mismatch.
