@@ -3,7 +3,7 @@
 //! `cargo xtask figures` recomputes the paper's section IV and writes the
 //! figure data into `data/figures/` (CSV) and the figures and the table into
 //! `docs/figures/` (SVG, table.md). Both folders are committed; the test
-//! `figures_are_fresh` in crates/cyclik fails when they are stale.
+//! `figures_are_fresh` in crates/cyclik-cli fails when they are stale.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -34,7 +34,7 @@ fn root() -> PathBuf {
 }
 
 fn figures() -> Result<(), cyclik::Error> {
-    use cyclik::reproduce;
+    use cyclik_cli::reproduce;
     let report = reproduce::compute(reproduce::SWEEP_SAMPLES, &mut |stage| {
         eprintln!("  {stage}")
     })?;
@@ -50,11 +50,12 @@ fn figures() -> Result<(), cyclik::Error> {
         path: readme.clone(),
         source,
     })?;
-    let updated =
-        cyclik::reproduce::splice_table(&text, &table).ok_or_else(|| cyclik::Error::BadInput {
+    let updated = cyclik_cli::reproduce::splice_table(&text, &table).ok_or_else(|| {
+        cyclik::Error::BadInput {
             what: "README.md",
             message: "has no <!-- table:start --> / <!-- table:end --> markers".into(),
-        })?;
+        }
+    })?;
     cyclik::write_atomic(&readme, updated.as_bytes())?;
     eprintln!("wrote data/figures/*.csv, docs/figures/*.svg, table.md and the README's table");
     Ok(())

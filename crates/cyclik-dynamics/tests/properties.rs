@@ -145,11 +145,11 @@ fn masses_are_validated() {
     );
     assert!(matches!(
         PointMasses::new(&arm, &[1.0, 0.0, 1.0]),
-        Err(DynamicsError::BadMass { index: 1, .. })
+        Err(DynamicsError::BadMass { link: 2, value }) if value == 0.0
     ));
     assert!(matches!(
         PointMasses::new(&arm, &[1.0, 1.0, f64::NAN]),
-        Err(DynamicsError::BadMass { index: 2, .. })
+        Err(DynamicsError::BadMass { link: 3, value }) if value.is_nan()
     ));
     assert_eq!(PointMasses::unit(&arm).masses(), &[1.0, 1.0, 1.0]);
 }
@@ -161,6 +161,68 @@ fn a_matrix_that_is_not_positive_definite_is_refused() {
     m[1][1] = -1.0;
     assert!(matches!(
         Cholesky::factor(&m, 2),
-        Err(DynamicsError::NotPositiveDefinite { .. })
+        Err(DynamicsError::NotPositiveDefinite { pivot: 2, value }) if value == -1.0
     ));
+}
+
+#[test]
+fn the_failing_pivot_is_named_one_based() {
+    // [[1, 2], [2, 1]]: the first pivot is 1 > 0, the second 1 − 2² = −3 fails.
+    let mut m = [[0.0; 8]; 8];
+    m[0][..2].copy_from_slice(&[1.0, 2.0]);
+    m[1][..2].copy_from_slice(&[2.0, 1.0]);
+    assert_eq!(
+        Cholesky::factor(&m, 2).err(),
+        Some(DynamicsError::NotPositiveDefinite {
+            pivot: 2,
+            value: -3.0
+        })
+    );
+    // a failing first pivot is pivot 1
+    let mut n = [[0.0; 8]; 8];
+    n[0][0] = -0.5;
+    n[1][1] = 1.0;
+    assert_eq!(
+        Cholesky::factor(&n, 2).err(),
+        Some(DynamicsError::NotPositiveDefinite {
+            pivot: 1,
+            value: -0.5
+        })
+    );
+}
+
+proptest! {
+    #[test]
+    fn the_inertia_trait_gives_what_the_methods_give((l, m, q, qd) in arm_state()) {
+        use cyclik_dynamics::Inertia;
+        let arm = PlanarChain::new(&l).unwrap();
+        let pm = PointMasses::new(&arm, &m).unwrap();
+        let n = arm.dof();
+        prop_assert!(pm.check(&arm).is_ok());
+        let (mm, v) = pm.inertia_and_coriolis(&arm, &q, &qd);
+        let (mt, vt) = pm.inertia_in(&arm.link_frames_in(&q, &qd), &qd);
+        prop_assert_eq!(mm, mt);
+        prop_assert_eq!(v, vt);
+        prop_assert_eq!(mm, pm.inertia(&arm, &q));
+        prop_assert_eq!(v, pm.coriolis(&arm, &q, &qd));
+        // V is quadratic in q̇: no velocity, no Coriolis force
+        let zero = vec![0.0; n];
+        prop_assert!(pm.coriolis(&arm, &q, &zero).iter().all(|x| *x == 0.0));
+    }
+}
+
+#[test]
+fn a_mass_model_for_another_arm_is_refused() {
+    use cyclik_dynamics::Inertia;
+    let three = PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap();
+    let four = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
+    let pm = PointMasses::unit(&three);
+    assert_eq!(
+        pm.check(&four),
+        Err(DynamicsError::WrongCount {
+            expected: 4,
+            got: 3
+        })
+    );
+    assert_eq!(pm.check(&three), Ok(()));
 }

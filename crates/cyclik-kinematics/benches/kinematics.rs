@@ -18,7 +18,10 @@ fn bench(c: &mut Criterion) {
             b.iter(|| arm.jdot_qdot(black_box(&q), black_box(&qd)))
         });
         c.bench_function(&format!("n{n}/kinematics"), |b| {
-            b.iter(|| arm.kinematics(black_box(&q), black_box(&qd)))
+            b.iter(|| arm.kinematics_in(black_box(&q[..]), black_box(&qd[..])))
+        });
+        c.bench_function(&format!("n{n}/link_frames"), |b| {
+            b.iter(|| arm.link_frames_in(black_box(&q[..]), black_box(&qd[..])))
         });
         c.bench_function(&format!("n{n}/pinv"), |b| b.iter(|| pinv(black_box(&j))));
         c.bench_function(&format!("n{n}/pinv_apply"), |b| {

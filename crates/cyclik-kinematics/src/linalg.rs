@@ -1,25 +1,42 @@
-//! Tiny dense linear algebra on fixed arrays, for the hot path.
+//! The one home of cyclik's small dense linear algebra.
 //!
-//! faer is the right tool for general matrices, not for 2×2 and 3×3 ones solved
-//! millions of times per sweep: these loops are unrolled by the compiler and
-//! allocate nothing.
+//! faer is the right tool for general matrices ([`solve_dense`]), not for 2×2
+//! to 8×8 ones factored millions of times per sweep: the fixed-array loops
+//! here are unrolled by the compiler and allocate nothing. Everything else in
+//! the workspace calls these: one Cholesky, one determinant, one regularity
+//! test ([`regular_gram`] with [`SINGULAR_RATIO`]), one angle wrap.
 
 use crate::{MAX_DOF, MAX_TASK, Real};
 
-/// An n×n matrix (n ≤ [`MAX_DOF`]) in a fixed array, by rows.
-pub type Square = [[f64; MAX_DOF]; MAX_DOF];
+/// J is called singular when `det(JJᵀ) ≤ SINGULAR_RATIO · (tr(JJᵀ)/m)^m`, i.e.
+/// when the product of the squared singular values is that small against their
+/// mean to the m-th power. Scale-free: the same arm in millimetres or metres is
+/// singular at the same postures. 1e-10 corresponds to a condition number of
+/// J of about 2e5 for m = 2: near a singular posture the joint accelerations of
+/// the Euler–Lagrange motion grow like the condition number, and beyond that
+/// the integrator only crawls (a motion into the stretched posture of the
+/// paper's arm is stopped and named at t = 0.49998 of 0.5, instead of spending
+/// its step budget). The paper's postures have ratios near 0.3.
+pub const SINGULAR_RATIO: f64 = 1e-10;
 
-/// Cholesky factorisation A = LLᵀ of the leading n×n block, in place (the lower triangle receives L).
-/// Returns false when A is not (numerically) positive definite.
+/// An n×n matrix (n ≤ [`MAX_DOF`]) in a fixed array, by rows.
+pub type Square<T = f64> = [[T; MAX_DOF]; MAX_DOF];
+
+/// Cholesky factorisation A = LLᵀ of the leading n×n block, in place (the
+/// lower triangle receives L). On failure, the 0-based pivot that was not
+/// positive and its value.
 #[inline(always)]
-pub fn cholesky_in_place<T: Real, const N: usize>(a: &mut [[T; N]; N], n: usize) -> bool {
+pub fn cholesky_in_place<T: Real, const N: usize>(
+    a: &mut [[T; N]; N],
+    n: usize,
+) -> Result<(), (usize, f64)> {
     for j in 0..n {
         let mut d = a[j][j];
         for k in 0..j {
             d -= a[j][k] * a[j][k];
         }
         if !(d.re() > 0.0) {
-            return false;
+            return Err((j, d.re()));
         }
         let d = d.sqrt();
         a[j][j] = d;
@@ -31,7 +48,7 @@ pub fn cholesky_in_place<T: Real, const N: usize>(a: &mut [[T; N]; N], n: usize)
             a[i][j] = s / d;
         }
     }
-    true
+    Ok(())
 }
 
 /// Solves LLᵀ x = b in place, with L from [`cholesky_in_place`].
@@ -53,9 +70,13 @@ pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usiz
     }
 }
 
-/// Determinant of an m×m matrix, m ≤ 3.
-pub(crate) fn det_small(g: &[[f64; MAX_TASK]; MAX_TASK], m: usize) -> f64 {
+/// Determinant of the leading m×m block, m ≤ 3 by cofactors, larger m by an
+/// unpivoted elimination (the callers pass symmetric positive semidefinite
+/// Gram matrices, for which that is stable enough to tell regular from not).
+#[inline(always)]
+pub fn det_small<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> T {
     match m {
+        0 => T::from_f64(1.0),
         1 => g[0][0],
         2 => g[0][0] * g[1][1] - g[0][1] * g[1][0],
         3 => {
@@ -63,6 +84,71 @@ pub(crate) fn det_small(g: &[[f64; MAX_TASK]; MAX_TASK], m: usize) -> f64 {
                 - g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0])
                 + g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0])
         }
-        _ => f64::NAN,
+        _ => {
+            let mut a = *g;
+            let mut det = T::from_f64(1.0);
+            for c in 0..m {
+                let p = a[c][c];
+                if p.re() == 0.0 {
+                    return T::zero();
+                }
+                det *= p;
+                for r in (c + 1)..m {
+                    let f = a[r][c] / p;
+                    for k in c..m {
+                        let v = a[c][k];
+                        a[r][k] -= f * v;
+                    }
+                }
+            }
+            det
+        }
     }
+}
+
+/// The regularity ratio det(G)/(tr(G)/m)^m of an m×m Gram matrix (0 when its
+/// trace is not positive), and whether it exceeds [`SINGULAR_RATIO`]: the one
+/// test of "singular" in cyclik.
+#[inline(always)]
+pub fn regular_gram<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> (bool, f64) {
+    let det = det_small(g, m).re();
+    let mut tr = 0.0;
+    for i in 0..m {
+        tr += g[i][i].re();
+    }
+    let scale = (tr / m as f64).powi(m as i32);
+    let ratio = if scale > 0.0 { det / scale } else { 0.0 };
+    (ratio > SINGULAR_RATIO, ratio)
+}
+
+/// The angle a wrapped into [−π, π).
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
+/// Solves the k×k system A x = b (A by rows) with faer's partially pivoted LU;
+/// `None` when A is singular to working precision (a pivot below 1e-13 of
+/// the largest entry) or the solution is not finite. For the Newton steps
+/// (k ≤ 2·[`MAX_DOF`]), off the hot path.
+pub fn solve_dense(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
+    let k = b.len();
+    if a.len() != k || a.iter().any(|r| r.len() != k) {
+        return None;
+    }
+    let scale = a.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    let m = faer::Mat::<f64>::from_fn(k, k, |r, c| a[r][c]);
+    let lu = m.partial_piv_lu();
+    // the pivots are the diagonal of U
+    let u = lu.U();
+    if (0..k).any(|i| !(u[(i, i)].abs() > 1e-13 * scale)) {
+        return None;
+    }
+    let rhs = faer::Mat::<f64>::from_fn(k, 1, |r, _| b[r]);
+    let x = faer::linalg::solvers::Solve::solve(&lu, &rhs);
+    let out: Vec<f64> = (0..k).map(|r| x[(r, 0)]).collect();
+    out.iter().all(|v| v.is_finite()).then_some(out)
 }

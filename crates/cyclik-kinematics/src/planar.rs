@@ -1,16 +1,19 @@
 //! The planar n-link chain of the paper (eq. 25), joint angles relative.
 
-use crate::{Chain, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, Real, TaskVector};
+use crate::{
+    Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK, Real,
+    TaskKinematics,
+};
 
 /// A planar serial chain of revolute joints with relative angles: link k points
 /// along φ_k = q_1 + … + q_k, and the task point is the tip,
-/// x = Σ l_k cos φ_k, y = Σ l_k sin φ_k (SPEC eq. 25, with the scan's `l1 s1`
-/// in the x row corrected to `l1 c1`).
+/// x = Σ l_k cos φ_k, y = Σ l_k sin φ_k (the paper's eq. 25, with the scan's
+/// `l1 s1` in the x row corrected to `l1 c1`).
 ///
 /// `N` = 0 (the [`PlanarChain`] alias) keeps the number of links at run time;
 /// `Planar<3>` … `Planar<8>` fix it at compile time, so that every loop of the
-/// hot path unrolls. The integrators use the fixed twin ([`PlanarChain::fixed`])
-/// behind the scenes; the results are the same.
+/// hot path unrolls. The integrators reach the fixed twin through
+/// [`Chain::with_twin`], once per shot; the results are the same.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Planar<const N: usize> {
     n: usize,
@@ -27,19 +30,17 @@ struct Trig<T> {
     s: [T; MAX_DOF],
 }
 
-impl PlanarChain {
+impl<const N: usize> Planar<N> {
     /// The twin of this chain with its number of links fixed at compile time;
     /// `None` unless it has exactly `M` links.
     pub fn fixed<const M: usize>(&self) -> Option<Planar<M>> {
-        (M == self.n && M > 0).then_some(Planar {
-            n: self.n,
+        (M == self.nl() && M > 0).then_some(Planar {
+            n: self.nl(),
             lengths: self.lengths,
             reach: self.reach,
         })
     }
-}
 
-impl<const N: usize> Planar<N> {
     /// Number of links: the constant N, or the stored count for N = 0.
     #[inline(always)]
     fn nl(&self) -> usize {
@@ -67,7 +68,10 @@ impl<const N: usize> Planar<N> {
         let mut l = [0.0; MAX_DOF];
         for (i, &v) in lengths.iter().enumerate() {
             if !(v.is_finite() && v > 0.0) {
-                return Err(KinematicsError::BadLength { index: i, value: v });
+                return Err(KinematicsError::BadLength {
+                    link: i + 1,
+                    value: v,
+                });
             }
             l[i] = v;
         }
@@ -88,6 +92,17 @@ impl<const N: usize> Planar<N> {
         let l = self.lengths();
         let longest = l.iter().cloned().fold(0.0, f64::max);
         ((2.0 * longest - self.reach).max(0.0), self.reach)
+    }
+
+    /// Position of link end i (0-based) in the plane.
+    pub fn link_end(&self, i: usize, q: &[f64]) -> [f64; 2] {
+        let t = self.trig(q);
+        let mut p = [0.0; 2];
+        for k in 0..=i {
+            p[0] += self.lengths[k] * t.c[k];
+            p[1] += self.lengths[k] * t.s[k];
+        }
+        p
     }
 
     #[inline(always)]
@@ -140,48 +155,12 @@ impl<const N: usize> Chain for Planar<N> {
     fn task_dim(&self) -> usize {
         2
     }
-    fn space_dim(&self) -> usize {
-        2
-    }
     fn reach(&self) -> f64 {
         self.reach
     }
-    fn jacobian_dual(&self, q: &[crate::Dual]) -> Jacobian<crate::Dual> {
-        let t = self.trig(q);
-        self.link_jac_from(&t, self.nl() - 1)
-    }
-    fn as_planar(&self) -> Option<PlanarChain> {
-        Some(Planar {
-            n: self.nl(),
-            lengths: self.lengths,
-            reach: self.reach,
-        })
-    }
-
-    fn forward(&self, q: &[f64]) -> TaskVector {
-        self.link_end(self.nl() - 1, q)
-    }
-
-    fn jacobian(&self, q: &[f64]) -> Jacobian {
-        let t = self.trig(q);
-        self.link_jac_from(&t, self.nl() - 1)
-    }
-
-    fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
-        self.link_jdot_qdot(self.nl() - 1, q, qd)
-    }
-
-    #[inline]
-    fn kinematics(&self, q: &[f64], qd: &[f64]) -> (TaskVector, Jacobian, TaskVector) {
-        self.kinematics_in(q, qd)
-    }
 
     #[inline(always)]
-    fn kinematics_in<T: Real>(
-        &self,
-        q: &[T],
-        qd: &[T],
-    ) -> ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]) {
+    fn kinematics_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
         let t = self.trig(q);
         let w = rates(self.nl(), qd);
         let mut x = [T::zero(); MAX_TASK];
@@ -194,54 +173,11 @@ impl<const N: usize> Chain for Planar<N> {
             a[0] -= lw2 * t.c[k];
             a[1] -= lw2 * t.s[k];
         }
-        (x, self.link_jac_from(&t, self.nl() - 1), a)
-    }
-
-    fn link_end(&self, i: usize, q: &[f64]) -> TaskVector {
-        let t = self.trig(q);
-        let mut p = [0.0; MAX_TASK];
-        for k in 0..=i {
-            p[0] += self.lengths[k] * t.c[k];
-            p[1] += self.lengths[k] * t.s[k];
+        TaskKinematics {
+            x,
+            jac: self.link_jac_from(&t, self.nl() - 1),
+            jdot_qdot: a,
         }
-        p
-    }
-
-    fn link_jacobian(&self, i: usize, q: &[f64]) -> Jacobian {
-        let t = self.trig(q);
-        self.link_jac_from(&t, i)
-    }
-
-    fn link_jdot_qdot(&self, i: usize, q: &[f64], qd: &[f64]) -> TaskVector {
-        let t = self.trig(q);
-        let w = rates(self.nl(), qd);
-        let mut a = [0.0; MAX_TASK];
-        for k in 0..=i {
-            let lw2 = self.lengths[k] * w[k] * w[k];
-            a[0] -= lw2 * t.c[k];
-            a[1] -= lw2 * t.s[k];
-        }
-        a
-    }
-
-    fn link_jacobian_dot(&self, i: usize, q: &[f64], qd: &[f64]) -> Jacobian {
-        let t = self.trig(q);
-        let w = rates(self.nl(), qd);
-        let mut jac = Jacobian::zeros(2, self.nl());
-        let (mut ax, mut ay) = (0.0, 0.0);
-        for j in (0..=i).rev() {
-            let lw = self.lengths[j] * w[j];
-            ax -= lw * t.c[j];
-            ay -= lw * t.s[j];
-            jac.a[0][j] = ax;
-            jac.a[1][j] = ay;
-        }
-        jac
-    }
-
-    #[inline]
-    fn link_frames(&self, q: &[f64], qd: &[f64]) -> LinkFrames {
-        self.link_frames_in(q, qd)
     }
 
     #[inline(always)]
@@ -250,11 +186,14 @@ impl<const N: usize> Chain for Planar<N> {
         let w = rates(self.nl(), qd);
         let mut f = LinkFrames {
             links: self.nl(),
+            dim: 2,
+            pos: [[T::zero(); 3]; MAX_DOF],
             jac: [Jacobian::zeros(2, self.nl()); MAX_DOF],
             jdot_qdot: [[T::zero(); MAX_TASK]; MAX_DOF],
         };
         // Column j of Jᵢ is column j of Jᵢ₋₁ plus the contribution of link i.
         let (mut ax, mut ay) = (T::zero(), T::zero());
+        let (mut px, mut py) = (T::zero(), T::zero());
         for i in 0..self.nl() {
             let (li, ci, si) = (T::from_f64(self.lengths[i]), t.c[i], t.s[i]);
             let mut jac = if i > 0 {
@@ -268,89 +207,63 @@ impl<const N: usize> Chain for Planar<N> {
                 jac.a[1][j] += dy;
             }
             f.jac[i] = jac;
+            px += li * ci;
+            py += li * si;
+            f.pos[i][0] = px;
+            f.pos[i][1] = py;
             let lw2 = li * w[i] * w[i];
             ax -= lw2 * ci;
             ay -= lw2 * si;
-            let mut a = [T::zero(); MAX_TASK];
-            (a[0], a[1]) = (ax, ay);
-            f.jdot_qdot[i] = a;
+            f.jdot_qdot[i][0] = ax;
+            f.jdot_qdot[i][1] = ay;
         }
         f
     }
 
+    /// The tip is the last link end: its x, J and J̇q̇ come from the frames.
     #[inline(always)]
-    fn weighted_link_sums_in<T: Real>(
+    fn kinematics_and_frames_in<T: Real>(
         &self,
-        w: &[f64],
         q: &[T],
         qd: &[T],
-    ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
-        self.kinematics_and_link_sums_in(w, q, qd).1
+    ) -> (TaskKinematics<T>, LinkFrames<T>) {
+        let f = self.link_frames_in(q, qd);
+        let last = self.nl() - 1;
+        let mut x = [T::zero(); MAX_TASK];
+        (x[0], x[1]) = (f.pos[last][0], f.pos[last][1]);
+        let k = TaskKinematics {
+            x,
+            jac: f.jac[last],
+            jdot_qdot: f.jdot_qdot[last],
+        };
+        (k, f)
     }
 
-    /// Column j of Jᵢ is R₉₀(pᵢ − p_{j−1}) (p₋₁ the base), so
-    /// G_jk = Σ_{i ≥ max(j,k)} wᵢ (pᵢ − p_{j−1})·(pᵢ − p_{k−1}) and
-    /// v_j = Σ_{i ≥ j} wᵢ R₉₀(pᵢ − p_{j−1})·aᵢ with aᵢ = J̇ᵢq̇: O(n³) on the
-    /// link-end positions, no Jacobian stored; the tip's x, J and J̇q̇ come
-    /// from the same positions.
-    #[inline(always)]
-    fn kinematics_and_link_sums_in<T: Real>(
-        &self,
-        w: &[f64],
-        q: &[T],
-        qd: &[T],
-    ) -> (
-        ([T; MAX_TASK], Jacobian<T>, [T; MAX_TASK]),
-        ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]),
-    ) {
-        let n = self.nl();
-        let t = self.trig(q);
-        let rates = rates(n, qd);
-        // p[i + 1] is link end i, p[0] the base; a[i] = J̇ᵢq̇
-        let mut px = [T::zero(); MAX_DOF + 1];
-        let mut py = [T::zero(); MAX_DOF + 1];
-        let mut ax = [T::zero(); MAX_DOF];
-        let mut ay = [T::zero(); MAX_DOF];
-        let (mut sx, mut sy) = (T::zero(), T::zero());
-        for i in 0..n {
-            let l = T::from_f64(self.lengths[i]);
-            px[i + 1] = px[i] + l * t.c[i];
-            py[i + 1] = py[i] + l * t.s[i];
-            let lw2 = l * rates[i] * rates[i];
-            sx -= lw2 * t.c[i];
-            sy -= lw2 * t.s[i];
-            ax[i] = sx;
-            ay[i] = sy;
-        }
-        let mut jac = Jacobian::zeros(2, n);
-        for c in 0..n {
-            jac.a[0][c] = py[c] - py[n];
-            jac.a[1][c] = px[n] - px[c];
-        }
-        let (mut x, mut a) = ([T::zero(); MAX_TASK], [T::zero(); MAX_TASK]);
-        (x[0], x[1], a[0], a[1]) = (px[n], py[n], ax[n - 1], ay[n - 1]);
-        let tip = (x, jac, a);
-        let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
-        let mut v = [T::zero(); MAX_DOF];
-        for i in 0..n {
-            let wi = T::from_f64(w[i]);
-            // d_j = pᵢ − p_{j−1} for j ≤ i
-            let mut dx = [T::zero(); MAX_DOF];
-            let mut dy = [T::zero(); MAX_DOF];
-            for j in 0..=i {
-                dx[j] = px[i + 1] - px[j];
-                dy[j] = py[i + 1] - py[j];
-                v[j] += wi * (dx[j] * ay[i] - dy[j] * ax[i]);
-                for k in 0..=j {
-                    g[j][k] += wi * (dx[j] * dx[k] + dy[j] * dy[k]);
-                }
+    /// Inside the annulus [max(0, 2·longest − reach), reach] about the base,
+    /// by a margin of 1e-6·reach (closer to its rims the arm is all but
+    /// stretched or folded: singular).
+    fn reaches(&self, x: &[f64]) -> Option<bool> {
+        let (inner, outer) = self.workspace();
+        let margin = 1e-6 * self.reach;
+        let r = x[0].hypot(x[1]);
+        Some(r <= outer - margin && (inner == 0.0 || r >= inner + margin))
+    }
+
+    /// A run-time-sized chain of 3 to 8 links hands over its compile-time
+    /// twin (every loop of the right-hand side unrolls; a shot takes about
+    /// half the time); others, and the fixed twins themselves, go as they are.
+    fn with_twin<V: ChainVisitor>(&self, v: V) -> V::Out {
+        if N == 0 {
+            macro_rules! fixed {
+                ($($n:literal),*) => {
+                    match self.n {
+                        $($n => if let Some(f) = self.fixed::<$n>() { return v.visit(&f) },)*
+                        _ => {}
+                    }
+                };
             }
+            fixed!(3, 4, 5, 6, 7, 8);
         }
-        for j in 0..n {
-            for k in 0..j {
-                g[k][j] = g[j][k];
-            }
-        }
-        (tip, (g, v))
+        v.visit(self)
     }
 }

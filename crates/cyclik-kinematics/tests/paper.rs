@@ -56,15 +56,15 @@ fn bad_chains_are_typed_errors() {
     ));
     assert!(matches!(
         PlanarChain::new(&[1.0, -2.0]),
-        Err(KinematicsError::BadLength { index: 1, .. })
+        Err(KinematicsError::BadLength { link: 2, value }) if value == -2.0
     ));
     assert!(matches!(
         PlanarChain::new(&[1.0, f64::NAN]),
-        Err(KinematicsError::BadLength { index: 1, .. })
+        Err(KinematicsError::BadLength { link: 2, value }) if value.is_nan()
     ));
     assert!(matches!(
         PlanarChain::new(&[0.0]),
-        Err(KinematicsError::BadLength { index: 0, .. })
+        Err(KinematicsError::BadLength { link: 1, value }) if value == 0.0
     ));
 }
 
@@ -101,7 +101,11 @@ fn projection_errors() {
     // Non-finite.
     assert!(matches!(
         project_onto(&arm(), &START, &[0.1, f64::INFINITY, 0.0], PROJECTION_TOL),
-        Err(KinematicsError::NonFinite { .. })
+        Err(KinematicsError::NonFinite {
+            what: "start posture",
+            entry: 2,
+            value,
+        }) if value == f64::INFINITY
     ));
     // A target out of reach never converges: it stalls or meets a singularity.
     let r = project_onto(&arm(), &[20.0, 0.0], &[0.3, 0.4, 0.5], PROJECTION_TOL);

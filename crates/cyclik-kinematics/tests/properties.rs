@@ -123,7 +123,8 @@ proptest! {
         let jp = arm.jacobian(&shifted(h)).mul(&qd);
         let jm = arm.jacobian(&shifted(-h)).mul(&qd);
         let a = arm.jdot_qdot(&q, &qd);
-        let (x, jac, a2) = arm.kinematics(&q, &qd);
+        let k = arm.kinematics_in(&q, &qd);
+        let (x, jac, a2) = (k.x, k.jac, k.jdot_qdot);
         let scale = arm.reach() * (1.0 + qd.iter().map(|v| v * v).sum::<f64>());
         for r in 0..2 {
             let fd = (jp[r] - jm[r]) / (2.0 * h);
@@ -133,16 +134,54 @@ proptest! {
         prop_assert_eq!(jac, arm.jacobian(&q));
         let f = arm.forward(&q);
         prop_assert!((x[0] - f[0]).abs() < 1e-12 * scale && (x[1] - f[1]).abs() < 1e-12 * scale);
-        // Link frames agree with the per-link methods.
-        let frames = arm.link_frames(&q, &qd);
+        // Link frames agree with the per-link quantities computed another way:
+        // link end i is the tip of the chain of the first i + 1 links, whose
+        // x, J and J̇q̇ come from `kinematics_in` (columns beyond joint i are zero),
+        // and its position is `Planar::link_end`.
+        let frames = arm.link_frames_in(&q, &qd);
+        prop_assert_eq!((frames.links, frames.dim), (n, 2));
         for i in 0..n {
-            let ji = arm.link_jacobian(i, &q);
-            let ai = arm.link_jdot_qdot(i, &q, &qd);
+            let sub = PlanarChain::new(&l[..=i]).unwrap();
+            let ks = sub.kinematics_in(&q[..=i], &qd[..=i]);
+            let pe = arm.link_end(i, &q);
+            prop_assert_eq!((frames.jac[i].rows, frames.jac[i].cols), (2, n));
             for r in 0..2 {
+                prop_assert!((frames.pos[i][r] - pe[r]).abs() < 1e-12 * scale);
+                prop_assert!((frames.pos[i][r] - ks.x[r]).abs() < 1e-12 * scale);
                 for c in 0..n {
-                    prop_assert!((frames.jac[i].a[r][c] - ji.a[r][c]).abs() < 1e-12 * scale);
+                    let want = if c <= i { ks.jac.a[r][c] } else { 0.0 };
+                    prop_assert!((frames.jac[i].a[r][c] - want).abs() < 1e-12 * scale);
                 }
-                prop_assert!((frames.jdot_qdot[i][r] - ai[r]).abs() < 1e-12 * scale);
+                prop_assert!((frames.jdot_qdot[i][r] - ks.jdot_qdot[r]).abs() < 1e-12 * scale);
+            }
+        }
+        // J̇ᵢ is the ε part of Jᵢ at the dual posture q + εq̇, and J̇ᵢq̇ is J̇ᵢ times q̇.
+        {
+            use cyclik_kinematics::Dual;
+            let qq: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], qd[i])).collect();
+            let zero = vec![Dual::default(); n];
+            let fd = arm.link_frames_in(&qq, &zero);
+            for i in 0..n {
+                for r in 0..2 {
+                    let jdot_qdot: f64 = (0..n).map(|c| fd.jac[i].a[r][c].eps * qd[c]).sum();
+                    prop_assert!((jdot_qdot - frames.jdot_qdot[i][r]).abs() < 1e-12 * scale);
+                    for c in 0..n {
+                        prop_assert_eq!(fd.jac[i].a[r][c].re, frames.jac[i].a[r][c]);
+                    }
+                }
+            }
+        }
+        // The shared pass gives the same as the two separate ones.
+        let (kk, ff) = arm.kinematics_and_frames_in(&q, &qd);
+        for r in 0..2 {
+            prop_assert!((kk.x[r] - x[r]).abs() < 1e-12 * scale);
+            prop_assert!((kk.jdot_qdot[r] - a2[r]).abs() < 1e-12 * scale);
+            for c in 0..n {
+                prop_assert!((kk.jac.a[r][c] - jac.a[r][c]).abs() < 1e-12 * scale);
+            }
+            for i in 0..n {
+                prop_assert!((ff.pos[i][r] - frames.pos[i][r]).abs() < 1e-12 * scale);
+                prop_assert!((ff.jdot_qdot[i][r] - frames.jdot_qdot[i][r]).abs() < 1e-12 * scale);
             }
         }
     }
@@ -176,12 +215,14 @@ proptest! {
         let (dq, dqd) = (&dir[..n], &dir[8..8 + n]);
         let qq: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dq[i])).collect();
         let vv: Vec<Dual> = (0..n).map(|i| Dual::new(qd[i], dqd[i])).collect();
-        let (x, j, a) = arm.kinematics_in(&qq, &vv);
+        let k = arm.kinematics_in(&qq, &vv);
+        let (x, j, a) = (k.x, k.jac, k.jdot_qdot);
         let h = 1e-6;
         let at = |s: f64| {
             let qs: Vec<f64> = (0..n).map(|i| q[i] + s * dq[i]).collect();
             let vs: Vec<f64> = (0..n).map(|i| qd[i] + s * dqd[i]).collect();
-            arm.kinematics(&qs, &vs)
+            let k = arm.kinematics_in(&qs, &vs);
+            (k.x, k.jac, k.jdot_qdot)
         };
         let (p, m) = (at(h), at(-h));
         let scale = arm.reach() * (1.0 + qd.iter().map(|v| v * v).sum::<f64>());

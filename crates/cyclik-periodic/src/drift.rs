@@ -1,10 +1,9 @@
 //! The local baseline: resolved-rate control q̇ = J⁺ẋ over repeated cycles.
 
 use crate::RhsFailure;
-use crate::task::Task;
-use crate::{PeriodicError, Problem};
+use crate::{Metric, PeriodicError, Problem, SearchOptions, Task};
 use cyclik_kinematics::{Chain, MAX_DOF, manipulability, pinv_apply};
-use cyclik_ode::{Flow, Integrator, Method, NoObserver, System};
+use cyclik_ode::{Flow, Integrator, NoObserver, System};
 
 /// q̇ = J⁺(q)ẋ(t): the minimal-norm velocity at every instant. It is not
 /// conservative: after a cycle the arm is not where it started.
@@ -41,29 +40,32 @@ impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
 /// ‖q(kT) − q0‖ after each of `cycles` cycles of resolved-rate control from
 /// the problem's (projected) start posture, integrated by DOP853 at the
 /// problem's tolerance over all cycles in one run.
-pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, PeriodicError> {
+pub fn drift<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    cycles: usize,
+) -> Result<Vec<f64>, PeriodicError> {
     if cycles == 0 || cycles > 100_000 {
-        return Err(PeriodicError::BadValue {
+        return Err(PeriodicError::BadCount {
             what: "cycles",
-            value: cycles as f64,
+            value: cycles,
             want: "between 1 and 100000",
         });
     }
-    let n = problem.chain.dof();
-    let q0 = problem.start.q0;
-    let mut y = q0[..n].to_vec();
+    let n = problem.chain().dof();
+    let q0 = problem.start().q0();
+    let mut y = q0.to_vec();
     let mut sys = ResolvedRate {
-        chain: &problem.chain,
-        task: &problem.path,
+        chain: problem.chain(),
+        task: problem.task(),
     };
-    let period = problem.path.period();
-    let mut int = Integrator::new(Method::Dop853, n);
+    let period = problem.task().period();
+    let mut int = Integrator::new(problem.method(), n);
     let opts = problem.ode_options();
     let mut out = Vec::with_capacity(cycles);
     for k in 0..cycles {
         let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);
         int.integrate(&mut sys, t0, &mut y, t1, &opts, &mut NoObserver)
-            .map_err(|e| crate::rhs::shot_error(e, n))?;
+            .map_err(|e| crate::integrate::ode_error(e, n))?;
         let mut d = [0.0; MAX_DOF];
         for i in 0..n {
             d[i] = y[i] - q0[i];
@@ -79,19 +81,19 @@ pub fn drift<C: Chain>(problem: &Problem<C>, cycles: usize) -> Result<Vec<f64>, 
 /// re-integrating with a fixed μ would not do: the return map is unstable along
 /// the self-motion manifold, so the 1e-8 closure error of one plan would grow
 /// about twofold per cycle.
-pub fn repeat_solution<C: Chain + Clone>(
-    problem: &Problem<C>,
+pub fn repeat_solution<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
+    problem: &Problem<C, T, K>,
     mu: &[f64],
     cycles: usize,
     h_tol: f64,
 ) -> Result<Vec<f64>, PeriodicError> {
-    let n = problem.chain.dof();
-    let q0 = problem.start.q0;
+    let n = problem.chain().dof();
+    let q0 = problem.start().q0().to_vec();
     let mut p = problem.clone();
     let mut mu = mu.to_vec();
     let mut out = vec![];
     for _ in 0..cycles {
-        let s = crate::solve_newton(&p, &mu, crate::SearchOptions::new(h_tol))?;
+        let s = crate::solve_newton(&p, &mu, SearchOptions::new(h_tol))?;
         out.push(
             (0..n)
                 .map(|i| (s.shot.q1[i] - q0[i]).powi(2))

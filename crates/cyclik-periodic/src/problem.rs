@@ -1,168 +1,240 @@
-//! A cyclic-task problem: arm, path, cost, start posture and tolerance, checked
-//! and prepared once (projection of the start posture, N and J⁺ẋ at t0).
+//! A cyclic-task problem: arm, task, cost, start posture and tolerance,
+//! checked once by [`ProblemBuilder::build`].
 
-use crate::PeriodicError;
-use crate::cost::Cost;
-use crate::task::{Circle, Ellipse, Spline, Task};
-use cyclik_kinematics::{
-    Chain, KinematicsError, MAX_DOF, NullBasis, PROJECTION_TOL, PlanarChain, TaskVector, Vector,
-    check_regular, manipulability, null_basis, pinv_apply, project_onto,
-};
+use crate::start::{Basis, Start};
+use crate::{Cost, Metric, PeriodicError, Task, VelocityNorm, linspace};
+use cyclik_kinematics::{Chain, KinematicsError};
+use cyclik_ode::Method;
 
-/// A start posture is accepted when its first residual ‖x(t0) − f(q)‖ is at
-/// most this fraction of the arm's reach Σlᵢ (SPEC §4).
+/// A start posture is accepted when its first residual ‖x(t0) ⊖ f(q)‖ is at
+/// most this fraction of the arm's reach (the paper prints postures to four
+/// decimals, so they sit up to 1e-4 off the path).
 pub const OFF_PATH_LIMIT: f64 = 1e-3;
-
-/// The task paths cyclik knows, behind one enum so that the integrator's inner
-/// loop dispatches statically.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Path {
-    /// a circle (SPEC §5)
-    Circle(Circle),
-    /// an ellipse
-    Ellipse(Ellipse),
-    /// a closed periodic cubic spline through waypoints
-    Spline(Spline),
-}
-
-impl Task for Path {
-    fn dim(&self) -> usize {
-        match self {
-            Path::Circle(c) => c.dim(),
-            Path::Ellipse(e) => e.dim(),
-            Path::Spline(s) => s.dim(),
-        }
-    }
-    fn period(&self) -> f64 {
-        match self {
-            Path::Circle(c) => c.period(),
-            Path::Ellipse(e) => e.period(),
-            Path::Spline(s) => s.period(),
-        }
-    }
-    #[inline]
-    fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
-        match self {
-            Path::Circle(c) => c.eval(t),
-            Path::Ellipse(e) => e.eval(t),
-            Path::Spline(s) => s.eval(t),
-        }
-    }
-}
-
-/// Everything fixed at t0 once the start posture is known.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Start {
-    /// the start posture as given
-    pub q_given: Vector,
-    /// the projected start posture, f(q0) = x(t0) to 1e-13
-    pub q0: Vector,
-    /// ‖x(t0) − f(q_given)‖
-    pub first_residual: f64,
-    /// orthonormal null-space basis N of J(q0)
-    pub null: NullBasis,
-    /// the particular (minimal-norm) initial velocity J⁺ẋ(t0)
-    pub qd_particular: Vector,
-    /// manipulability w at q0
-    pub w: f64,
-}
-
-/// A cyclic-task problem.
-#[derive(Clone, Debug)]
-pub struct Problem<C: Chain = PlanarChain> {
-    /// the arm
-    pub chain: C,
-    /// the path
-    pub path: Path,
-    /// the cost
-    pub cost: Cost,
-    /// integrator tolerance (rtol = atol)
-    pub tol: f64,
-    /// most integrator steps per shot (accepted and rejected): a shot never
-    /// runs away ([`DEFAULT_MAX_STEPS`])
-    pub max_steps: usize,
-    /// the prepared start
-    pub start: Start,
-}
 
 /// Default step budget of one shot: Task 1 needs 40 to 400 steps at tol 1e-10.
 pub const DEFAULT_MAX_STEPS: usize = 100_000;
 
-impl<C: Chain> Problem<C> {
-    /// Checks the parts against each other and prepares the start: the given
-    /// posture is projected onto the path (SPEC §4), rejected when it is more
-    /// than [`OFF_PATH_LIMIT`]·Σlᵢ off, and must not be singular.
-    pub fn new(
-        chain: C,
-        path: Path,
-        cost: Cost,
-        q0: &[f64],
-        tol: f64,
-    ) -> Result<Self, PeriodicError> {
-        let n = chain.dof();
-        let m = chain.task_dim();
-        if path.dim() != m {
+/// Samples of the path checked against the chain's workspace.
+pub const REACH_SAMPLES: usize = 20_000;
+
+/// A cyclic-task problem. Built by [`Problem::builder`]; every field is
+/// checked there, once, and none changes afterwards.
+#[derive(Clone, Debug)]
+pub struct Problem<C: Chain, T: Task, K: Metric = VelocityNorm> {
+    chain: C,
+    task: T,
+    cost: Cost<K>,
+    tol: f64,
+    max_steps: usize,
+    method: Method,
+    start: Start,
+}
+
+/// The builder of a [`Problem`]: the chain and the task first, then what
+/// differs from the defaults (velocity-norm cost, tolerance 1e-10, DOP853,
+/// [`DEFAULT_MAX_STEPS`]), then the start posture, then [`ProblemBuilder::build`].
+#[derive(Clone, Debug)]
+#[must_use]
+pub struct ProblemBuilder<C: Chain, T: Task, K: Metric = VelocityNorm> {
+    chain: C,
+    task: T,
+    cost: Cost<K>,
+    tol: f64,
+    max_steps: usize,
+    method: Method,
+    q0: Option<Vec<f64>>,
+}
+
+impl<C: Chain, T: Task> Problem<C, T, VelocityNorm> {
+    /// Starts building a problem for this arm and this task.
+    pub fn builder(chain: C, task: T) -> ProblemBuilder<C, T, VelocityNorm> {
+        ProblemBuilder {
+            chain,
+            task,
+            cost: Cost::velocity(),
+            tol: 1e-10,
+            max_steps: DEFAULT_MAX_STEPS,
+            method: Method::Dop853,
+            q0: None,
+        }
+    }
+}
+
+impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
+    /// The cost.
+    pub fn cost<K2: Metric>(self, cost: Cost<K2>) -> ProblemBuilder<C, T, K2> {
+        ProblemBuilder {
+            chain: self.chain,
+            task: self.task,
+            cost,
+            tol: self.tol,
+            max_steps: self.max_steps,
+            method: self.method,
+            q0: self.q0,
+        }
+    }
+    /// The integrator tolerance (rtol = atol), in [1e-15, 1e-2].
+    pub fn tol(mut self, tol: f64) -> Self {
+        self.tol = tol;
+        self
+    }
+    /// The most integrator steps per shot (accepted and rejected), ≥ 1.
+    pub fn max_steps(mut self, max_steps: usize) -> Self {
+        self.max_steps = max_steps;
+        self
+    }
+    /// The integration method (an adaptive one).
+    pub fn method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+    /// The start posture (projected onto x(t0) by the build).
+    pub fn start(mut self, q0: &[f64]) -> Self {
+        self.q0 = Some(q0.to_vec());
+        self
+    }
+
+    /// Checks everything against everything, once: the task dimension
+    /// against the chain's, the redundancy, the cost against the chain, the
+    /// tolerance, the step budget, the path against the workspace (sampled at
+    /// [`REACH_SAMPLES`] times, when the chain can tell), and the start
+    /// posture (at most [`OFF_PATH_LIMIT`]·reach off the path, regular once
+    /// projected).
+    pub fn build(self) -> Result<Problem<C, T, K>, PeriodicError> {
+        let (n, m) = (self.chain.dof(), self.chain.task_dim());
+        if self.task.dim() != m {
             return Err(PeriodicError::Mismatch {
                 what: "task dimension",
                 expected: m,
-                got: path.dim(),
+                got: self.task.dim(),
             });
         }
         if n <= m {
             return Err(KinematicsError::NotRedundant { dof: n, task: m }.into());
         }
-        if q0.len() != n {
-            return Err(PeriodicError::Mismatch {
-                what: "start posture q0",
-                expected: n,
-                got: q0.len(),
-            });
-        }
-        cyclik_kinematics::check_len("start posture", q0, n)?;
-        if !(1e-15..=1e-2).contains(&tol) {
+        if !(1e-15..=1e-2).contains(&self.tol) {
             return Err(PeriodicError::BadValue {
                 what: "tolerance",
-                value: tol,
+                value: self.tol,
                 want: "between 1e-15 and 1e-2",
             });
         }
-        if let Some((rho, _)) = &cost.posture {
-            crate::task::finite("rho", *rho)?;
+        if self.max_steps == 0 {
+            return Err(PeriodicError::BadCount {
+                what: "max_steps",
+                value: 0,
+                want: "at least 1",
+            });
         }
-        let start = prepare_start(&chain, &path, q0)?;
-        Ok(Self {
-            chain,
-            path,
-            cost,
-            tol,
-            max_steps: DEFAULT_MAX_STEPS,
+        if matches!(self.method, Method::Rk4 { .. }) {
+            return Err(PeriodicError::FixedStepMethod);
+        }
+        crate::task::positive("period", self.task.period())?;
+        self.cost.metric().check(&self.chain)?;
+        if let Some((_, g)) = self.cost.posture() {
+            g.check(n)?;
+        }
+        check_reach(&self.chain, &self.task)?;
+        let q0 = self.q0.ok_or(PeriodicError::Mismatch {
+            what: "start posture q0",
+            expected: n,
+            got: 0,
+        })?;
+        let limit = OFF_PATH_LIMIT * self.chain.reach();
+        let start = Start::new(&self.chain, &self.task, &q0, Basis::Fresh, limit)?;
+        Ok(Problem {
+            chain: self.chain,
+            task: self.task,
+            cost: self.cost,
+            tol: self.tol,
+            max_steps: self.max_steps,
+            method: self.method,
             start,
         })
     }
+}
 
+/// Every sampled point of the path must be reachable, when the chain knows.
+fn check_reach<C: Chain, T: Task>(chain: &C, task: &T) -> Result<(), PeriodicError> {
+    let m = chain.task_dim();
+    for t in linspace(0.0, task.period(), REACH_SAMPLES) {
+        let (x, _, _) = task.eval(t);
+        if chain.reaches(&x[..m]) == Some(false) {
+            return Err(PeriodicError::Unreachable {
+                t,
+                x: x[..m].to_vec(),
+            });
+        }
+    }
+    Ok(())
+}
+
+impl<C: Chain, T: Task, K: Metric> Problem<C, T, K> {
+    /// The arm.
+    pub fn chain(&self) -> &C {
+        &self.chain
+    }
+    /// The task.
+    pub fn task(&self) -> &T {
+        &self.task
+    }
+    /// The cost.
+    pub fn cost(&self) -> &Cost<K> {
+        &self.cost
+    }
+    /// The integrator tolerance (rtol = atol).
+    pub fn tol(&self) -> f64 {
+        self.tol
+    }
+    /// The step budget of one shot.
+    pub fn max_steps(&self) -> usize {
+        self.max_steps
+    }
+    /// The integration method.
+    pub fn method(&self) -> Method {
+        self.method
+    }
+    /// The prepared start.
+    pub fn start(&self) -> &Start {
+        &self.start
+    }
     /// n − m, the degree of redundancy (the length of μ).
     pub fn redundancy(&self) -> usize {
         self.chain.dof() - self.chain.task_dim()
     }
 
-    /// The same problem from another start posture.
+    /// The same problem from another start posture (checked like the first).
     pub fn with_start(&self, q0: &[f64]) -> Result<Self, PeriodicError>
     where
         C: Clone,
+        T: Clone,
+        K: Clone,
     {
-        let mut p = Self::new(
-            self.chain.clone(),
-            self.path.clone(),
-            self.cost.clone(),
+        let limit = OFF_PATH_LIMIT * self.chain.reach();
+        Ok(self.with_prepared_start(Start::new(
+            &self.chain,
+            &self.task,
             q0,
-            self.tol,
-        )?;
-        p.max_steps = self.max_steps;
-        Ok(p)
+            Basis::Fresh,
+            limit,
+        )?))
     }
 
-    /// The integrator options of one shot: DOP853 at rtol = atol = tol, the
-    /// step budget [`Problem::max_steps`].
+    /// The same problem from a start prepared elsewhere (the fully periodic
+    /// search moves its start along the self-motion manifold).
+    pub(crate) fn with_prepared_start(&self, start: Start) -> Self
+    where
+        C: Clone,
+        T: Clone,
+        K: Clone,
+    {
+        Self {
+            start,
+            ..self.clone()
+        }
+    }
+
+    /// The integrator options of one shot: rtol = atol = tol, the step budget.
     pub fn ode_options(&self) -> cyclik_ode::Options {
         let mut o = cyclik_ode::Options::tol(self.tol);
         o.max_steps = self.max_steps;
@@ -189,51 +261,11 @@ impl<C: Chain> Problem<C> {
         Ok(())
     }
 
-    /// The initial velocity for μ (eq. 19, 22): q̇(t0) = J⁺ẋ(t0) − Nμ.
-    pub fn initial_velocity(&self, mu: &[f64]) -> Vector {
-        let nm = self.start.null.mul(mu);
-        let mut qd = [0.0; MAX_DOF];
-        for i in 0..self.chain.dof() {
-            qd[i] = self.start.qd_particular[i] - nm[i];
+    /// Fails with [`PeriodicError::NotScalar`] unless the redundancy is 1.
+    pub fn require_scalar(&self, what: &'static str) -> Result<(), PeriodicError> {
+        match self.redundancy() {
+            1 => Ok(()),
+            redundancy => Err(PeriodicError::NotScalar { what, redundancy }),
         }
-        qd
     }
-}
-
-pub(crate) fn prepare_start<C: Chain>(
-    chain: &C,
-    path: &Path,
-    q0: &[f64],
-) -> Result<Start, PeriodicError> {
-    let n = chain.dof();
-    let (x0, xd0, _) = path.eval(0.0);
-    let m = chain.task_dim();
-    // First residual before projecting, to accept or reject the posture.
-    let f = chain.forward(q0);
-    let first = (0..m).map(|i| (x0[i] - f[i]).powi(2)).sum::<f64>().sqrt();
-    let limit = OFF_PATH_LIMIT * chain.reach();
-    if !(first <= limit) {
-        return Err(PeriodicError::OffPath {
-            residual: first,
-            limit,
-        });
-    }
-    let p = project_onto(chain, &x0[..m], q0, PROJECTION_TOL)?;
-    let j = chain.jacobian(&p.q[..n]);
-    check_regular(&j).map_err(|_| PeriodicError::SingularStart {
-        w: manipulability(&j),
-        q: p.q[..n].to_vec(),
-    })?;
-    let null = null_basis(&j)?;
-    let qd_particular = pinv_apply(&j, &xd0[..m])?;
-    let mut q_given = [0.0; MAX_DOF];
-    q_given[..n].copy_from_slice(q0);
-    Ok(Start {
-        q_given,
-        q0: p.q,
-        first_residual: first,
-        null,
-        qd_particular,
-        w: manipulability(&j),
-    })
 }

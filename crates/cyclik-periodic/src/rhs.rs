@@ -1,14 +1,14 @@
-//! The Euler–Lagrange right-hand side (SPEC eq. 11; eq. 28 for M = I).
+//! The Euler–Lagrange right-hand side (the paper's eq. 11; eq. 28 for M = I).
 
-use crate::cost::{Metric, PostureCost};
-use crate::task::Task;
+use crate::{Cost, Metric, PostureCost, Task};
+use cyclik_kinematics::linalg::regular_gram;
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Real, Vector, cholesky_in_place, cholesky_solve_in_place,
-    manipulability, pinv_apply_in,
+    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_in, solve_gram_in_place,
 };
 use cyclik_ode::{Flow, System};
 
-/// Where and why the right-hand side could not be evaluated.
+/// Where and why the right-hand side could not be evaluated: the posture is
+/// singular (J, or JM⁻¹Jᵀ, fails the regularity test of `cyclik_kinematics::linalg`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RhsFailure {
     /// time
@@ -24,30 +24,32 @@ pub struct RhsFailure {
 /// q̈ = J_M⁺(ẍ − J̇q̇) + (I − J_M⁺J) M⁻¹(ρg_q − V), ṙ = ½q̇ᵀMq̇ + ρg.
 ///
 /// For M = I (V = 0) this is q̈ = J⁺(ẍ − J̇q̇) + (I − J⁺J)ρg_q, computed as
-/// f + J⁺(b − Jf) with one 2×2 solve. For M = M(q), with f = ρg_q − V,
+/// f + J⁺(b − Jf) with one m×m solve. For M = M(q), with f = ρg_q − V,
 /// M = LLᵀ, F = L⁻¹f, Y = L⁻¹Jᵀ: q̈ = L⁻ᵀ(F − Y(YᵀY)⁻¹(YᵀF − b)), the same as
 /// u − W(JW)⁻¹(Ju − b) with u = M⁻¹f, W = M⁻¹Jᵀ. No matrix is inverted
-/// and nothing allocates.
-pub struct EulerLagrange<'a, C: Chain, T: Task + ?Sized> {
-    /// the arm
-    pub chain: &'a C,
-    /// the path
-    pub task: &'a T,
-    /// M = I or M(q)
-    pub metric: Metric,
-    /// ρ and g
-    pub posture: Option<(f64, &'a dyn PostureCost)>,
+/// and nothing allocates. A singular posture stops the integration with an
+/// [`RhsFailure`].
+pub struct EulerLagrange<'a, C: Chain, T: Task + ?Sized, K: Metric> {
+    chain: &'a C,
+    task: &'a T,
+    metric: &'a K,
+    posture: Option<(f64, &'a dyn PostureCost)>,
 }
 
-impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
+impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
     /// The right-hand side for a chain, a task and a cost.
-    pub fn new(chain: &'a C, task: &'a T, cost: &'a crate::Cost) -> Self {
+    pub fn new(chain: &'a C, task: &'a T, cost: &'a Cost<K>) -> Self {
         Self {
             chain,
             task,
-            metric: cost.metric,
-            posture: cost.posture.as_ref().map(|(r, g)| (*r, g.as_ref())),
+            metric: cost.metric(),
+            posture: cost.posture(),
         }
+    }
+
+    /// The chain.
+    pub fn chain(&self) -> &C {
+        self.chain
     }
 
     /// q̈ and ṙ at (t, q, q̇); None at a singular posture.
@@ -68,16 +70,9 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
     pub fn accel_in<R: Real>(&self, t: f64, q: &[R], qd: &[R]) -> Option<([R; MAX_DOF], R)> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
-        // the kinetic cost needs M and V too: one pass over the chain for both
-        let ((_x, j, jdqd), dynamics) = match self.metric {
-            Metric::Velocity => (self.chain.kinematics_in(q, qd), None),
-            Metric::Kinetic(masses) => {
-                let (k, d) = self
-                    .chain
-                    .kinematics_and_link_sums_in(masses.weights(), q, qd);
-                (k, Some(d))
-            }
-        };
+        // one pass over the chain for x, J, J̇q̇ and (for a kinetic cost) M, V
+        let eval = self.metric.evaluate_in(self.chain, q, qd);
+        let (j, jdqd) = (&eval.kinematics.jac, &eval.kinematics.jdot_qdot);
         let (_, _, xdd) = self.task.eval(t);
         let mut b = [R::zero(); MAX_TASK];
         for i in 0..m {
@@ -85,7 +80,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
         }
         let (mut f, g) = match self.posture {
             Some((rho, g)) => {
-                let chain = self.chain_dyn();
+                let chain: &dyn cyclik_kinematics::ArmView = self.chain;
                 let grad = lift_vector(q, n, |p| g.gradient(chain, p));
                 let val = lift_vector(q, n, |p| {
                     let mut v = [0.0; MAX_DOF];
@@ -101,14 +96,14 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
             }
             None => ([R::zero(); MAX_DOF], R::zero()),
         };
-        match self.metric {
-            Metric::Velocity => {
+        match eval.inertia {
+            None => {
                 let mut qdd = f;
                 let jf = j.mul(&f);
                 for i in 0..m {
                     b[i] -= jf[i];
                 }
-                let corr = pinv_apply_in(&j, &b)?;
+                let corr = pinv_apply_in(j, &b)?;
                 for i in 0..n {
                     qdd[i] += corr[i];
                 }
@@ -118,8 +113,7 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 }
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
-            Metric::Kinetic(_) => {
-                let (mm, v) = dynamics?;
+            Some((mm, v)) => {
                 // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
                 let mut ke = R::zero();
                 for r in 0..n {
@@ -132,19 +126,25 @@ impl<'a, C: Chain, T: Task + ?Sized> EulerLagrange<'a, C, T> {
                 for i in 0..n {
                     f[i] -= v[i];
                 }
-                kinetic_accel(mm, &f, &j, &b, n).map(|qdd| (qdd, R::from_f64(0.5) * ke + g))
+                kinetic_accel(mm, &f, j, &b, n).map(|qdd| (qdd, R::from_f64(0.5) * ke + g))
             }
         }
     }
 
-    fn chain_dyn(&self) -> &dyn Chain {
-        // the posture term is the only user of dynamic dispatch, off the
-        // default path
-        self.chain
+    /// The reason to stop at a posture where the right-hand side has no value.
+    pub(crate) fn failure_at(&self, t: f64, q: &[f64]) -> RhsFailure {
+        let n = self.chain.dof();
+        let mut qq = [0.0; MAX_DOF];
+        qq[..n].copy_from_slice(&q[..n]);
+        RhsFailure {
+            t,
+            q: qq,
+            w: manipulability(&self.chain.jacobian(&q[..n])),
+        }
     }
 }
 
-impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
+impl<C: Chain, T: Task + ?Sized, K: Metric> System for EulerLagrange<'_, C, T, K> {
     type Stop = RhsFailure;
     #[inline]
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
@@ -162,20 +162,6 @@ impl<C: Chain, T: Task + ?Sized> System for EulerLagrange<'_, C, T> {
                 Flow::Continue
             }
             None => Flow::Stop(self.failure_at(t, q)),
-        }
-    }
-}
-
-impl<C: Chain, T: Task + ?Sized> EulerLagrange<'_, C, T> {
-    /// The reason to stop at a posture where the right-hand side has no value.
-    pub(crate) fn failure_at(&self, t: f64, q: &[f64]) -> RhsFailure {
-        let n = self.chain.dof();
-        let mut qq = [0.0; MAX_DOF];
-        qq[..n].copy_from_slice(&q[..n]);
-        RhsFailure {
-            t,
-            q: qq,
-            w: manipulability(&self.chain.jacobian(&q[..n])),
         }
     }
 }
@@ -212,55 +198,9 @@ fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; 
     out
 }
 
-/// Something to do with a chain whose type is chosen at run time.
-pub(crate) trait ChainVisitor {
-    type Out;
-    fn visit<C2: Chain>(self, chain: &C2) -> Self::Out;
-}
-
-/// Calls the visitor with the fastest equivalent of `chain`: for a planar
-/// chain of 2 to 8 links its compile-time-sized twin (every loop of the
-/// right-hand side unrolls; a shot takes about half the time), otherwise the
-/// chain itself. One branch per shot, none per step.
-pub(crate) fn with_fast_chain<C: Chain, V: ChainVisitor>(chain: &C, v: V) -> V::Out {
-    if let Some(p) = chain.as_planar() {
-        macro_rules! fixed {
-            ($($n:literal),*) => {
-                match p.dof() {
-                    $($n => if let Some(f) = p.fixed::<$n>() { return v.visit(&f) },)*
-                    _ => {}
-                }
-            };
-        }
-        fixed!(2, 3, 4, 5, 6, 7, 8);
-    }
-    v.visit(chain)
-}
-
-/// The error of a failed integration: a singular posture when the right-hand
-/// side met one, the integrator's own error otherwise.
-pub(crate) fn shot_error(e: cyclik_ode::OdeError<RhsFailure>, n: usize) -> crate::PeriodicError {
-    use cyclik_ode::OdeError as E;
-    let source = match e {
-        E::Stopped { reason: f, .. } => {
-            return crate::PeriodicError::SingularOnPath {
-                t: f.t,
-                q: f.q[..n].to_vec(),
-                w: f.w,
-            };
-        }
-        E::StepSizeUnderflow { t, h } => E::StepSizeUnderflow { t, h },
-        E::StepBudget { t, max_steps } => E::StepBudget { t, max_steps },
-        E::NonFinite { t } => E::NonFinite { t },
-        E::BadOption { what, value } => E::BadOption { what, value },
-        E::BadProblem { what } => E::BadProblem { what },
-    };
-    crate::PeriodicError::Integration { source }
-}
-
 /// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) with one Cholesky factor M = LLᵀ:
 /// F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the m×m system
-/// (YᵀY)λ = YᵀF − b (in closed form for m = 2, the planar case), and
+/// (YᵀY)λ = YᵀF − b ([`solve_gram_in_place`]; closed form for m = 2), and
 /// q̈ = L⁻ᵀ(F − Yλ) by one backward sweep. The reciprocals of L's diagonal are
 /// taken once: the sweeps multiply.
 #[inline(always)]
@@ -328,20 +268,11 @@ fn kinetic_accel<R: Real>(
         }
         lam[r] = s - b[r];
     }
-    if m == 2 {
-        let det = gm[0][0] * gm[1][1] - gm[0][1] * gm[0][1];
-        if !(det.re() > 0.0) {
-            return None;
-        }
-        let (r0, r1) = (lam[0], lam[1]);
-        lam[0] = (gm[1][1] * r0 - gm[0][1] * r1) / det;
-        lam[1] = (gm[0][0] * r1 - gm[0][1] * r0) / det;
-    } else {
-        if !cholesky_in_place(&mut gm, m) {
-            return None;
-        }
-        cholesky_solve_in_place(&gm, m, &mut lam);
+    // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀY
+    if !regular_gram(&gm, m).0 {
+        return None;
     }
+    solve_gram_in_place(&mut gm, m, &mut lam)?;
     let mut z = [R::zero(); MAX_DOF];
     for i in 0..n {
         let mut t = ff[i];

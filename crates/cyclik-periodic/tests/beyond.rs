@@ -2,7 +2,7 @@
 //! periodic optimum, drift, redundancy above 1 and other tasks.
 
 use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::{Chain, PlanarChain};
+use cyclik_kinematics::{Chain, NullBasis, PlanarChain};
 use cyclik_periodic::*;
 
 const A: [f64; 3] = [0.7854, -0.8488, -1.3143];
@@ -12,8 +12,15 @@ fn arm() -> PlanarChain {
     PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap()
 }
 
-fn problem(q0: &[f64], cost: Cost) -> Problem {
-    Problem::new(arm(), Path::Circle(Circle::paper()), cost, q0, 1e-10).unwrap()
+type P<K = VelocityNorm> = Problem<PlanarChain, Circle, K>;
+
+fn problem<K: Metric>(q0: &[f64], cost: Cost<K>) -> P<K> {
+    Problem::builder(arm(), Circle::paper())
+        .cost(cost)
+        .start(q0)
+        .tol(1e-10)
+        .build()
+        .unwrap()
 }
 
 #[test]
@@ -26,6 +33,12 @@ fn newton_reaches_the_gradient_solutions_in_a_handful_of_shots() {
         let g = solve_gradient(&p, &[mu0], opts).unwrap();
         let n = solve_newton(&p, &[mu0], opts).unwrap();
         assert!(g.converged && n.converged);
+        assert_eq!(
+            (g.method, n.method),
+            (SearchMethod::Gradient, SearchMethod::Newton)
+        );
+        assert_eq!((g.stop, n.stop), (Stop::Converged, Stop::Converged));
+        assert!(g.shot.h <= 1e-20 && n.shot.h <= 1e-20);
         assert!(
             (g.shot.mu[0] - n.shot.mu[0]).abs() < 1e-9,
             "{mu0}: {} vs {}",
@@ -37,43 +50,57 @@ fn newton_reaches_the_gradient_solutions_in_a_handful_of_shots() {
     }
 }
 
+fn sensitivity_matches_a_central_difference<K: Metric>(p: &P<K>) {
+    let mu = 0.3;
+    let s = shoot_sensitive(p, p.start(), &[mu]).unwrap();
+    let h = 1e-4;
+    let sp = shoot(p, &[mu + h], ShotOptions::default()).unwrap();
+    let sm = shoot(p, &[mu - h], ShotOptions::default()).unwrap();
+    // central difference error: h²·q''' ~ 1e-8, plus integrator noise tol/h ~ 1e-6
+    for i in 0..3 {
+        let fd = (sp.q1[i] - sm.q1[i]) / (2.0 * h);
+        let fdd = (sp.qd1[i] - sm.qd1[i]) / (2.0 * h);
+        assert!(
+            (fd - s.dq1[0][i]).abs() < 1e-5 * (1.0 + fd.abs()),
+            "{} dq[{i}]: {fd} vs {}",
+            p.cost().name(),
+            s.dq1[0][i]
+        );
+        assert!(
+            (fdd - s.dqd1[0][i]).abs() < 1e-5 * (1.0 + fdd.abs()),
+            "{} dqd[{i}]: {fdd} vs {}",
+            p.cost().name(),
+            s.dqd1[0][i]
+        );
+    }
+    // and the shot itself is the plain shot to the tolerance
+    let plain = shoot(p, &[mu], ShotOptions::default()).unwrap();
+    for i in 0..3 {
+        assert!((plain.q1[i] - s.shot.q1[i]).abs() < 1e-8);
+    }
+}
+
 #[test]
 fn sensitivity_matches_a_central_difference_of_shots() {
-    for cost in [Cost::velocity(), Cost::kinetic(PointMasses::unit(&arm()))] {
-        let p = problem(&A, cost);
-        let mu = 0.3;
-        let s = shoot_sensitive(&p, &[mu]).unwrap();
-        let h = 1e-4;
-        let sp = shoot(&p, &[mu + h], ShotOptions::default()).unwrap();
-        let sm = shoot(&p, &[mu - h], ShotOptions::default()).unwrap();
-        // central difference error: h²·q''' ~ 1e-8, plus integrator noise tol/h ~ 1e-6
-        for i in 0..3 {
-            let fd = (sp.q1[i] - sm.q1[i]) / (2.0 * h);
-            let fdd = (sp.qd1[i] - sm.qd1[i]) / (2.0 * h);
-            assert!(
-                (fd - s.dq1[0][i]).abs() < 1e-5 * (1.0 + fd.abs()),
-                "dq[{i}]: {fd} vs {}",
-                s.dq1[0][i]
-            );
-            assert!(
-                (fdd - s.dqd1[0][i]).abs() < 1e-5 * (1.0 + fdd.abs()),
-                "dqd[{i}]: {fdd} vs {}",
-                s.dqd1[0][i]
-            );
-        }
-        // and the shot itself is the plain shot to the tolerance
-        let plain = shoot(&p, &[mu], ShotOptions::default()).unwrap();
-        for i in 0..3 {
-            assert!((plain.q1[i] - s.shot.q1[i]).abs() < 1e-8);
-        }
-    }
+    sensitivity_matches_a_central_difference(&problem(&A, Cost::velocity()));
+    sensitivity_matches_a_central_difference(&problem(
+        &A,
+        Cost::kinetic(PointMasses::unit(&arm())),
+    ));
 }
 
 #[test]
 fn task_1_has_five_extremals_and_the_one_near_zero_is_global() {
     let p = problem(&A, Cost::velocity());
-    let w = p.start.w;
-    let ex = extremals(&p, -w, w, 401, default_h_tol(1e-10)).unwrap();
+    let w = p.start().manipulability();
+    let ex = extremals(
+        &p,
+        ExtremalOptions::default()
+            .range(-w, w)
+            .samples(401)
+            .h_tol(default_h_tol(1e-10)),
+    )
+    .unwrap();
     let mus: Vec<f64> = ex.iter().map(|e| e.shot.mu[0]).collect();
     assert_eq!(ex.len(), 5, "{mus:?}");
     for (m, want) in mus.iter().zip([-10.5, -5.0, 0.0, 5.0, 10.5]) {
@@ -91,8 +118,13 @@ fn task_1_has_five_extremals_and_the_one_near_zero_is_global() {
 fn the_fully_periodic_optimum_has_no_velocity_jump_and_costs_less() {
     let p = problem(&A, Cost::velocity());
     let a = solve_gradient(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
-    let s = solve_periodic(&p, &[0.0], 50.0 * 1e-20, 200).unwrap();
+    let opts = PeriodicOptions::default()
+        .g_tol(50.0 * 1e-20)
+        .max_shots(200);
+    let s = solve_periodic(&p, &[0.0], opts).unwrap();
     assert!(s.converged, "{s:?}");
+    assert_eq!(s.stop, Stop::Converged);
+    assert!(s.residual <= 50.0 * 1e-20);
     let mism = s.shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
     assert!(mism < 1e-8, "velocity mismatch {mism}");
     assert!(s.shot.h < 1e-18, "H = {}", s.shot.h);
@@ -102,11 +134,12 @@ fn the_fully_periodic_optimum_has_no_velocity_jump_and_costs_less() {
         s.shot.cost,
         a.shot.cost
     );
-    // its start posture is on the path
-    let x = p.chain.forward(&s.shot.q0);
+    // its start posture is on the path, and it is the start the solution holds
+    let x = p.chain().forward(&s.shot.q0);
     assert!((x[0] - 5.0).abs() < 1e-12 && x[1].abs() < 1e-12);
+    assert_eq!(s.start.q0(), &s.shot.q0[..]);
     // the global search over the manifold finds no worse
-    let g = solve_periodic_global(&p, 16, 50.0 * 1e-20, 200).unwrap();
+    let g = solve_periodic_global(&p, opts.seeds(16)).unwrap();
     assert!(g.converged && g.shot.cost <= s.shot.cost + 1e-9);
 }
 
@@ -122,17 +155,44 @@ fn resolved_rate_drifts_and_the_global_solution_does_not() {
     assert!(r.iter().all(|v| *v < 1e-8), "{r:?}");
 }
 
-fn four_link() -> Problem {
+fn four_link() -> P {
     let arm = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
     // a posture near x(0) = (5, 0), projected by the problem
-    Problem::new(
-        arm,
-        Path::Circle(Circle::paper()),
-        Cost::velocity(),
-        &[0.8267, -0.7205, -1.1012, -1.2279],
-        1e-10,
-    )
-    .unwrap()
+    Problem::builder(arm, Circle::paper())
+        .start(&[0.8267, -0.7205, -1.1012, -1.2279])
+        .tol(1e-10)
+        .build()
+        .unwrap()
+}
+
+/// Damped Newton on Nᵀe(μ) = 0 from μ = 0, from `start` (with its own basis),
+/// driven to H ≤ `h_tol`: what `solve_newton` does from the problem's start.
+fn newton_from(p: &P, start: &Start, h_tol: f64) -> Shot {
+    let k = p.redundancy();
+    let mut mu = vec![0.0; k];
+    let mut s = shoot_sensitive(p, start, &mu).unwrap();
+    for _ in 0..20 {
+        if s.shot.h <= h_tol {
+            return shoot_from(p, start, &mu, ShotOptions::default()).unwrap();
+        }
+        let jac: Vec<Vec<f64>> = (0..k)
+            .map(|r| (0..k).map(|c| start.null().mul_t(&s.dq1[c])[r]).collect())
+            .collect();
+        let minus_g: Vec<f64> = s.shot.nte.iter().map(|v| -v).collect();
+        let step = cyclik_kinematics::linalg::solve_dense(&jac, &minus_g).unwrap();
+        let mut lambda = 1.0;
+        loop {
+            let cand: Vec<f64> = mu.iter().zip(&step).map(|(m, d)| m + lambda * d).collect();
+            let c = shoot_sensitive(p, start, &cand).unwrap();
+            if c.shot.h < s.shot.h {
+                (mu, s) = (cand, c);
+                break;
+            }
+            lambda *= 0.5;
+            assert!(lambda > 1e-9, "the line search failed at H = {}", s.shot.h);
+        }
+    }
+    panic!("no convergence: H = {}", s.shot.h);
 }
 
 #[test]
@@ -147,36 +207,69 @@ fn a_four_link_arm_converges_and_the_basis_does_not_matter() {
         assert!((g.shot.qd0[i] - n.shot.qd0[i]).abs() < 1e-5);
     }
     // rotate N by 0.7 rad within the null space: μ changes, q̇(t0) does not
-    let mut r = p.clone();
     let (c, s) = (0.7f64.cos(), 0.7f64.sin());
-    let (n0, n1) = (p.start.null.cols[0], p.start.null.cols[1]);
+    let null = p.start().null();
+    let (n0, n1) = (null.cols[0], null.cols[1]);
+    let mut rotated: NullBasis = *null;
     for i in 0..4 {
-        r.start.null.cols[0][i] = c * n0[i] + s * n1[i];
-        r.start.null.cols[1][i] = -s * n0[i] + c * n1[i];
+        rotated.cols[0][i] = c * n0[i] + s * n1[i];
+        rotated.cols[1][i] = -s * n0[i] + c * n1[i];
     }
-    let m = solve_newton(&r, &[0.0, 0.0], SearchOptions::new(1e-20)).unwrap();
-    assert!(m.converged);
+    let start = Start::new(
+        p.chain(),
+        p.task(),
+        p.start().q0(),
+        Basis::ContinuedFrom(&rotated),
+        f64::INFINITY,
+    )
+    .unwrap();
+    // the continued basis of a rotated orthonormal basis of the same null
+    // space is that basis
+    assert_eq!(start.q0(), p.start().q0());
+    for col in 0..2 {
+        for i in 0..4 {
+            assert!(
+                (start.null().cols[col][i] - rotated.cols[col][i]).abs() < 1e-12,
+                "column {col}: {:?} vs {:?}",
+                start.null().col(col),
+                rotated.col(col)
+            );
+        }
+    }
+    let m = newton_from(&p, &start, 1e-20);
+    assert!(m.h <= 1e-20);
     assert!(
-        (m.shot.mu[0] - n.shot.mu[0]).abs() > 1e-3,
+        (m.mu[0] - n.shot.mu[0]).abs() > 1e-3,
         "the basis did rotate"
     );
     for i in 0..4 {
         assert!(
-            (m.shot.qd0[i] - n.shot.qd0[i]).abs() < 1e-8,
+            (m.qd0[i] - n.shot.qd0[i]).abs() < 1e-8,
             "{:?} vs {:?}",
-            m.shot.qd0,
+            m.qd0,
             n.shot.qd0
         );
+    }
+    // the rotated coordinates of the first solution's μ give its motion
+    let mu_r = [
+        c * n.shot.mu[0] + s * n.shot.mu[1],
+        -s * n.shot.mu[0] + c * n.shot.mu[1],
+    ];
+    let same = shoot_from(&p, &start, &mu_r, ShotOptions::default()).unwrap();
+    for i in 0..4 {
+        assert!((same.qd0[i] - n.shot.qd0[i]).abs() < 1e-12);
+        assert!((same.q1[i] - n.shot.q1[i]).abs() < 1e-8);
     }
     assert_eq!(n.shot.winding, None, "winding is for 3-link arms");
 }
 
-fn follows_the_path(p: &Problem, mu: &[f64]) {
-    let times = linspace(0.0, p.path.period(), 301);
+fn follows_the_path<T: Task, K: Metric>(p: &Problem<PlanarChain, T, K>, mu: &[f64]) {
+    let times = linspace(0.0, p.task().period(), 301);
     let traj = trajectory(p, mu, &times).unwrap();
+    assert_eq!(traj.len(), times.len());
     for (t, y) in times.iter().zip(&traj) {
-        let x = p.chain.forward(&y[..p.chain.dof()]);
-        let (want, _, _) = p.path.eval(*t);
+        let x = p.chain().forward(&y[..p.chain().dof()]);
+        let (want, _, _) = p.task().eval(*t);
         let d = ((x[0] - want[0]).powi(2) + (x[1] - want[1]).powi(2)).sqrt();
         assert!(d < 1e-8, "t {t}: off the path by {d}");
     }
@@ -184,8 +277,12 @@ fn follows_the_path(p: &Problem, mu: &[f64]) {
 
 #[test]
 fn an_ellipse_is_followed_and_solved() {
-    let path = Path::Ellipse(Ellipse::new([6.0, 0.0], 1.0, 0.6, 1.0).unwrap());
-    let p = Problem::new(arm(), path, Cost::velocity(), &A, 1e-10).unwrap();
+    let path = Ellipse::new([6.0, 0.0], 1.0, 0.6, 1.0).unwrap();
+    let p = Problem::builder(arm(), path)
+        .start(&A)
+        .tol(1e-10)
+        .build()
+        .unwrap();
     let s = solve_gradient(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
     assert!(s.converged);
     follows_the_path(&p, &s.shot.mu);
@@ -218,7 +315,11 @@ fn a_waypoint_spline_is_c2_periodic_followed_and_solved() {
     let (_, v0, _) = sp.eval(0.37);
     let _ = v;
     assert!(((xp[0] - xm[0]) / (2.0 * h) - v0[0]).abs() < 1e-6);
-    let p = Problem::new(arm(), Path::Spline(sp), Cost::velocity(), &A, 1e-10).unwrap();
+    let p = Problem::builder(arm(), sp)
+        .start(&A)
+        .tol(1e-10)
+        .build()
+        .unwrap();
     let s = solve_newton(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
     assert!(s.converged, "{s:?}");
     follows_the_path(&p, &s.shot.mu);
@@ -228,12 +329,18 @@ fn a_waypoint_spline_is_c2_periodic_followed_and_solved() {
 fn bad_waypoints_are_refused() {
     assert!(matches!(
         Spline::new(&[[0.0, 0.0], [1.0, 0.0]], 1.0),
-        Err(PeriodicError::BadValue { .. })
+        Err(PeriodicError::BadCount { value: 2, .. })
     ));
-    assert!(matches!(
+    // waypoint 2 repeats waypoint 1
+    assert_eq!(
         Spline::new(&[[0.0, 0.0], [0.0, 0.0], [1.0, 0.0]], 1.0),
-        Err(PeriodicError::BadValue { .. })
-    ));
+        Err(PeriodicError::RepeatedWaypoint { index: 2 })
+    );
+    // across the period: waypoint 1 repeats the last one
+    assert_eq!(
+        Spline::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]], 1.0),
+        Err(PeriodicError::RepeatedWaypoint { index: 1 })
+    );
     assert!(matches!(
         Spline::new(&[[0.0, f64::NAN], [1.0, 0.0], [1.0, 1.0]], 1.0),
         Err(PeriodicError::BadValue { .. })
@@ -249,11 +356,21 @@ fn sweep_and_extremals_refuse_redundancy_above_one() {
     let p = four_link();
     assert!(matches!(
         sweep(&p, &[0.0]),
-        Err(PeriodicError::Unsupported { .. })
+        Err(PeriodicError::NotScalar { redundancy: 2, .. })
     ));
     assert!(matches!(
-        extremals(&p, -1.0, 1.0, 11, 1e-14),
-        Err(PeriodicError::Unsupported { .. })
+        extremals(
+            &p,
+            ExtremalOptions::default()
+                .range(-1.0, 1.0)
+                .samples(11)
+                .h_tol(1e-14)
+        ),
+        Err(PeriodicError::NotScalar { redundancy: 2, .. })
+    ));
+    assert!(matches!(
+        solve_periodic_global(&p, PeriodicOptions::default()),
+        Err(PeriodicError::NotScalar { redundancy: 2, .. })
     ));
 }
 
@@ -261,9 +378,13 @@ fn sweep_and_extremals_refuse_redundancy_above_one() {
 fn the_fig2_sweep_at_tol_1e_10_is_within_1e_6_of_a_tol_1e_13_reference() {
     // Issue 8's accuracy bar, on every 10th of the 2001 Fig. 2 samples.
     let p = problem(&A, Cost::velocity());
-    let mut reference = p.clone();
-    reference.tol = 1e-13;
-    let w = p.start.w;
+    let reference = Problem::builder(arm(), Circle::paper())
+        .start(&A)
+        .tol(1e-13)
+        .build()
+        .unwrap();
+    assert_eq!(reference.start(), p.start());
+    let w = p.start().manipulability();
     let mus: Vec<f64> = linspace(-w, w, 2001).into_iter().step_by(10).collect();
     let fast = sweep(&p, &mus).unwrap();
     let slow = sweep(&reference, &mus).unwrap();
@@ -285,16 +406,14 @@ fn the_fig2_sweep_at_tol_1e_10_is_within_1e_6_of_a_tol_1e_13_reference() {
 #[test]
 fn posture_terms_shape_the_motion_and_enter_the_cost() {
     use std::sync::Arc;
-    let limits = JointLimits {
-        center: vec![0.8, -0.8, -1.3],
-        half_range: vec![1.5, 1.5, 1.5],
-    };
+    let limits = JointLimits::new(&[0.8, -0.8, -1.3], &[1.5, 1.5, 1.5]).unwrap();
     for g in [
         Arc::new(limits) as Arc<dyn PostureCost>,
         Arc::new(NegManipulability),
     ] {
         let rho = 0.05;
-        let cost = Cost::velocity().with_posture(rho, g.clone());
+        let cost = Cost::velocity().with_posture(rho, g.clone()).unwrap();
+        assert_eq!(cost.posture().map(|(r, _)| r), Some(rho));
         let p = problem(&A, cost);
         let s = solve_newton(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
         assert!(s.converged, "{g:?}: {s:?}");
@@ -329,10 +448,7 @@ fn posture_terms_shape_the_motion_and_enter_the_cost() {
 #[test]
 fn posture_gradients_match_central_differences() {
     let chain = arm();
-    let limits = JointLimits {
-        center: vec![0.1, 0.2, 0.3],
-        half_range: vec![1.0, 2.0, 3.0],
-    };
+    let limits = JointLimits::new(&[0.1, 0.2, 0.3], &[1.0, 2.0, 3.0]).unwrap();
     let q = [0.7, -0.9, -1.2];
     for g in [&limits as &dyn PostureCost, &NegManipulability] {
         let grad = g.gradient(&chain, &q);
@@ -355,14 +471,11 @@ fn a_motion_into_a_singular_posture_stops_there_and_says_where() {
     // A circle that touches the outer edge of the workspace at t = 1/2: the tip
     // must pass radius 7.5 = Σl, where the only posture is the stretched one.
     let c = Circle::new([6.5, 0.0], 1.0, 1.0).unwrap();
-    let p = Problem::new(
-        arm(),
-        Path::Circle(c),
-        Cost::velocity(),
-        &[0.8139, -0.9894, -0.8842],
-        1e-10,
-    )
-    .unwrap();
+    let p = Problem::builder(arm(), c)
+        .start(&[0.8139, -0.9894, -0.8842])
+        .tol(1e-10)
+        .build()
+        .unwrap();
     for r in [
         shoot(&p, &[0.0], ShotOptions::default()).map(|_| ()),
         drift(&p, 1).map(|_| ()),

@@ -1,8 +1,8 @@
 //! Every row of the SPEC §4 table that needs a shot, with its tolerance.
 //! The integrator runs at tol 1e-10 (the default) unless said otherwise.
 
-use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::{Chain, PlanarChain};
+use cyclik_dynamics::{DynamicsError, PointMasses};
+use cyclik_kinematics::{Chain, KinematicsError, PROJECTION_TOL, PlanarChain, project_onto};
 use cyclik_periodic::*;
 
 const A: [f64; 3] = [0.7854, -0.8488, -1.3143];
@@ -12,17 +12,26 @@ fn arm() -> PlanarChain {
     PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap()
 }
 
-fn problem(q0: &[f64], cost: Cost) -> Problem {
-    Problem::new(arm(), Path::Circle(Circle::paper()), cost, q0, 1e-10).unwrap()
+type P<K> = Problem<PlanarChain, Circle, K>;
+
+fn problem<K: Metric>(q0: &[f64], cost: Cost<K>) -> P<K> {
+    Problem::builder(arm(), Circle::paper())
+        .cost(cost)
+        .start(q0)
+        .tol(1e-10)
+        .build()
+        .unwrap()
 }
 
-fn solve(p: &Problem, mu0: f64) -> Solution {
-    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol))).unwrap();
+fn solve<K: Metric>(p: &P<K>, mu0: f64) -> Solution {
+    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol()))).unwrap();
     assert!(s.converged, "{s:?}");
+    assert_eq!(s.stop, Stop::Converged);
+    assert_eq!(s.method, SearchMethod::Gradient);
     s
 }
 
-fn kinetic_energy_of(p: &Problem, mu: &[f64]) -> f64 {
+fn kinetic_energy_of<K: Metric>(p: &P<K>, mu: &[f64]) -> f64 {
     let chain = arm();
     let masses = PointMasses::unit(&chain);
     path_integral(p, mu, |_t, q, qd| masses.kinetic_energy(&chain, q, qd)).unwrap()
@@ -98,88 +107,266 @@ fn kinetic_energy_optimum_from_a() {
     assert!(s.shot.cost < kinetic_energy_of(&p, &va.shot.mu));
 }
 
+/// r from the shot against ∫ `integrand` over the dense output: both are
+/// accurate to about the tolerance relative to r.
+fn running_cost_matches<K: Metric>(p: &P<K>, integrand: impl FnMut(f64, &[f64], &[f64]) -> f64) {
+    let shot = shoot(p, &[0.3], ShotOptions::default()).unwrap();
+    let quad = path_integral(p, &[0.3], integrand).unwrap();
+    assert!(
+        (quad - shot.cost).abs() < 1e-8 * shot.cost,
+        "{}: {quad} vs {}",
+        p.cost().name(),
+        shot.cost
+    );
+}
+
 #[test]
 fn running_cost_equals_a_quadrature_over_the_dense_output() {
-    for cost in [Cost::velocity(), Cost::kinetic(PointMasses::unit(&arm()))] {
-        let p = problem(&A, cost.clone());
-        let chain = arm();
-        let shot = shoot(&p, &[0.3], ShotOptions::default()).unwrap();
-        let quad = match cost.metric {
-            Metric::Velocity => path_integral(&p, &[0.3], |_t, _q, qd| {
-                0.5 * qd.iter().map(|v| v * v).sum::<f64>()
-            }),
-            Metric::Kinetic(m) => {
-                path_integral(&p, &[0.3], |_t, q, qd| m.kinetic_energy(&chain, q, qd))
-            }
+    let chain = arm();
+    let p = problem(&A, Cost::velocity());
+    running_cost_matches(&p, |_t, _q, qd| 0.5 * qd.iter().map(|v| v * v).sum::<f64>());
+    let p = problem(&A, Cost::kinetic(PointMasses::unit(&arm())));
+    let m = p.cost().metric().0;
+    running_cost_matches(&p, |_t, q, qd| m.kinetic_energy(&chain, q, qd));
+}
+
+fn tip_stays_on_the_circle<K: Metric>(p: &P<K>) {
+    let times = linspace(0.0, 1.0, 201);
+    let circle = Circle::paper();
+    for mu in [-0.0345, 4.88] {
+        let traj = trajectory(p, &[mu], &times).unwrap();
+        assert_eq!(traj.len(), times.len());
+        for (t, y) in times.iter().zip(&traj) {
+            let x = p.chain().forward(&y[..3]);
+            let (want, _, _) = circle.eval(*t);
+            let d = ((x[0] - want[0]).powi(2) + (x[1] - want[1]).powi(2)).sqrt();
+            assert!(d < 1e-8, "{} t {t}: off by {d}", p.cost().name());
         }
-        .unwrap();
-        // both are accurate to about the tolerance relative to r
-        assert!(
-            (quad - shot.cost).abs() < 1e-8 * shot.cost,
-            "{quad} vs {}",
-            shot.cost
-        );
     }
 }
 
 #[test]
 fn the_tip_stays_on_the_circle() {
-    for cost in [Cost::velocity(), Cost::kinetic(PointMasses::unit(&arm()))] {
-        let p = problem(&A, cost);
-        let times = linspace(0.0, 1.0, 201);
-        let circle = Circle::paper();
-        for mu in [-0.0345, 4.88] {
-            let traj = trajectory(&p, &[mu], &times).unwrap();
-            for (t, y) in times.iter().zip(&traj) {
-                let x = p.chain.forward(&y[..3]);
-                let (want, _, _) = circle.eval(*t);
-                let d = ((x[0] - want[0]).powi(2) + (x[1] - want[1]).powi(2)).sqrt();
-                assert!(d < 1e-8, "t {t}: off by {d}");
-            }
-        }
-    }
+    tip_stays_on_the_circle(&problem(&A, Cost::velocity()));
+    tip_stays_on_the_circle(&problem(&A, Cost::kinetic(PointMasses::unit(&arm()))));
 }
 
 #[test]
 fn off_path_start_is_rejected_and_near_path_start_projected() {
     let far = [0.8, -0.8488, -1.3143];
-    match Problem::new(
-        arm(),
-        Path::Circle(Circle::paper()),
-        Cost::velocity(),
-        &far,
-        1e-10,
-    ) {
-        Err(PeriodicError::OffPath { residual, limit }) => {
-            assert!(residual > limit && (limit - 7.5e-3).abs() < 1e-12)
+    match Problem::builder(arm(), Circle::paper())
+        .start(&far)
+        .tol(1e-10)
+        .build()
+    {
+        Err(PeriodicError::OffPath {
+            residual,
+            limit,
+            tip,
+            start,
+        }) => {
+            assert!(residual > limit && (limit - 7.5e-3).abs() < 1e-12);
+            // it says where the posture puts the tip and where the path starts
+            let f = arm().forward(&far);
+            assert_eq!(tip, f[..2].to_vec());
+            assert_eq!(start, vec![5.0, 0.0]);
+            let d = ((tip[0] - start[0]).powi(2) + (tip[1] - start[1]).powi(2)).sqrt();
+            assert!((d - residual).abs() < 1e-15, "{d} vs {residual}");
         }
         other => panic!("{other:?}"),
     }
     let p = problem(&A, Cost::velocity());
-    assert!(p.start.first_residual > 0.0 && p.start.first_residual < 1e-3);
+    let st = p.start();
+    assert!(st.first_residual() > 0.0 && st.first_residual() < 1e-3);
+    assert_eq!(st.q_given(), &A[..]);
+    // the projected posture is on the path
+    let x = p.chain().forward(st.q0());
+    assert!(((x[0] - 5.0).powi(2) + x[1].powi(2)).sqrt() <= PROJECTION_TOL);
 }
 
 #[test]
 fn wrong_lengths_are_mismatches() {
-    let r = Problem::new(
-        arm(),
-        Path::Circle(Circle::paper()),
-        Cost::velocity(),
-        &[0.1, 0.2],
-        1e-10,
+    let r = Problem::builder(arm(), Circle::paper())
+        .start(&[0.1, 0.2])
+        .tol(1e-10)
+        .build();
+    assert!(
+        matches!(
+            r,
+            Err(PeriodicError::Kinematics(KinematicsError::WrongLength {
+                expected: 3,
+                got: 2,
+                ..
+            }))
+        ),
+        "{r:?}"
     );
+    let p = problem(&A, Cost::velocity());
     assert!(matches!(
-        r,
+        shoot(&p, &[0.0, 1.0], ShotOptions::default()),
+        Err(PeriodicError::Mismatch {
+            expected: 1,
+            got: 2,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn a_missing_start_posture_is_refused() {
+    let r = Problem::builder(arm(), Circle::paper()).tol(1e-10).build();
+    assert!(
+        matches!(
+            r,
+            Err(PeriodicError::Mismatch {
+                what: "start posture q0",
+                expected: 3,
+                got: 0
+            })
+        ),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn masses_for_another_arm_are_refused_by_the_build() {
+    let three = arm();
+    let four = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
+    // three masses for four links: refused by the mass model itself ...
+    assert_eq!(
+        PointMasses::new(&four, &[1.0, 1.0, 1.0]),
+        Err(DynamicsError::WrongCount {
+            expected: 4,
+            got: 3
+        })
+    );
+    // ... and a three-mass model given to a four-link arm by the build
+    let three_masses = PointMasses::new(&three, &[1.0, 1.0, 1.0]).unwrap();
+    let r = Problem::builder(four, Circle::paper())
+        .cost(Cost::kinetic(three_masses))
+        .start(&[0.8267, -0.7205, -1.1012, -1.2279])
+        .tol(1e-10)
+        .build();
+    assert!(
+        matches!(
+            r,
+            Err(PeriodicError::Dynamics(DynamicsError::WrongCount {
+                expected: 4,
+                got: 3
+            }))
+        ),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn a_path_out_of_reach_is_refused_with_where() {
+    // wholly out of reach: the arm reaches 7.5, the circle starts at (9, 0)
+    let far = Circle::new([10.0, 0.0], 1.0, 1.0).unwrap();
+    match Problem::builder(arm(), far).start(&A).tol(1e-10).build() {
+        Err(PeriodicError::Unreachable { t, x }) => {
+            assert_eq!(t, 0.0);
+            assert_eq!(x, vec![9.0, 0.0]);
+        }
+        other => panic!("{other:?}"),
+    }
+    // leaving the workspace on the way: centre (7, 0), radius 1 starts at
+    // (6, 0), within reach, and crosses radius 7.5 where
+    // 50 − 14 cos(2πt) = 7.5², i.e. at t = acos(−6.25/14)/(2π)
+    let leaves = Circle::new([7.0, 0.0], 1.0, 1.0).unwrap();
+    let q6 = project_onto(&arm(), &[6.0, 0.0], &A, PROJECTION_TOL)
+        .unwrap()
+        .q;
+    match Problem::builder(arm(), leaves)
+        .start(&q6[..3])
+        .tol(1e-10)
+        .build()
+    {
+        Err(PeriodicError::Unreachable { t, x }) => {
+            let t_cross = (-6.25f64 / 14.0).acos() / std::f64::consts::TAU;
+            assert!(
+                t >= t_cross && t - t_cross <= 1.0 / (REACH_SAMPLES - 1) as f64,
+                "t = {t}"
+            );
+            assert!(x[0].hypot(x[1]) > 7.5, "{x:?}");
+            let (want, _, _) = leaves.eval(t);
+            assert_eq!(x, want[..2].to_vec());
+        }
+        other => panic!("{other:?}"),
+    }
+    // the same posture on a reachable circle through (6, 0) is accepted
+    let inside = Circle::new([6.5, 0.0], 0.5, 1.0).unwrap();
+    assert!(
+        Problem::builder(arm(), inside)
+            .start(&q6[..3])
+            .tol(1e-10)
+            .build()
+            .is_ok()
+    );
+}
+
+#[test]
+fn a_fixed_step_method_is_refused() {
+    let r = Problem::builder(arm(), Circle::paper())
+        .method(cyclik_ode::Method::Rk4 { steps: 1000 })
+        .start(&A)
+        .tol(1e-10)
+        .build();
+    assert!(matches!(r, Err(PeriodicError::FixedStepMethod)), "{r:?}");
+    // the adaptive ones are accepted
+    for method in [cyclik_ode::Method::Dop853, cyclik_ode::Method::Dopri5] {
+        let p = Problem::builder(arm(), Circle::paper())
+            .method(method)
+            .start(&A)
+            .tol(1e-10)
+            .build()
+            .unwrap();
+        assert_eq!(p.method(), method);
+    }
+}
+
+#[test]
+fn joint_limits_of_the_wrong_length_are_refused_by_the_build() {
+    use std::sync::Arc;
+    let two = JointLimits::new(&[0.0, 0.0], &[1.0, 1.0]).unwrap();
+    let cost = Cost::velocity().with_posture(0.05, Arc::new(two)).unwrap();
+    let r = Problem::builder(arm(), Circle::paper())
+        .cost(cost)
+        .start(&A)
+        .tol(1e-10)
+        .build();
+    assert!(
+        matches!(
+            r,
+            Err(PeriodicError::Mismatch {
+                expected: 3,
+                got: 2,
+                ..
+            })
+        ),
+        "{r:?}"
+    );
+    // and the limits themselves check their parts
+    assert!(matches!(
+        JointLimits::new(&[0.0, 0.0, 0.0], &[1.0, 1.0]),
         Err(PeriodicError::Mismatch {
             expected: 3,
             got: 2,
             ..
         })
     ));
-    let p = problem(&A, Cost::velocity());
     assert!(matches!(
-        shoot(&p, &[0.0, 1.0], ShotOptions::default()),
-        Err(PeriodicError::Mismatch { .. })
+        JointLimits::new(&[0.0, 0.0], &[1.0, -1.0]),
+        Err(PeriodicError::BadValue { value, .. }) if value == -1.0
+    ));
+    assert!(matches!(
+        JointLimits::new(&[f64::NAN, 0.0], &[1.0, 1.0]),
+        Err(PeriodicError::BadValue { value, .. }) if value.is_nan()
+    ));
+    // a non-finite weight ρ is refused by the cost
+    assert!(matches!(
+        Cost::velocity().with_posture(f64::INFINITY, Arc::new(NegManipulability)),
+        Err(PeriodicError::BadValue { what: "rho", .. })
     ));
 }
 

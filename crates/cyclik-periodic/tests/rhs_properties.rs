@@ -2,9 +2,12 @@
 //! kinematics crate's pseudo-inverses, for random arms and states.
 
 use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::{Chain, MAX_DOF, PlanarChain, check_regular, pinv, weighted_pinv};
+use cyclik_kinematics::{
+    Chain, Jacobian, MAX_DOF, MAX_TASK, PlanarChain, Vector, check_regular, pinv, weighted_pinv,
+};
 use cyclik_periodic::{Circle, Cost, EulerLagrange, Metric, Task};
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 
 fn state() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>, f64)> {
     (3usize..=8).prop_flat_map(|n| {
@@ -15,6 +18,55 @@ fn state() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>, f64)> {
             0.0f64..1.0,
         )
     })
+}
+
+/// q̈ and ṙ of `cost` against eq. (11) by the book, J_M⁺ b − (I − J_M⁺J) M⁻¹ V,
+/// given J_M⁺ (`jp`, by columns), M⁻¹V and the kinetic part of ṙ.
+#[allow(clippy::too_many_arguments)]
+fn check_against_the_book<K: Metric>(
+    arm: &PlanarChain,
+    task: &Circle,
+    cost: &Cost<K>,
+    (q, qd, t): (&[f64], &[f64], f64),
+    j: &Jacobian,
+    b: [f64; 2],
+    jp: [Vector; MAX_TASK],
+    minv_v: Vector,
+    ke: f64,
+) -> Result<(), TestCaseError> {
+    let n = arm.dof();
+    let el = EulerLagrange::new(arm, task, cost);
+    let (qdd, rdot) = el.accel(t, q, qd).unwrap();
+    let jmv = j.mul(&minv_v);
+    let scale = 1.0 + qdd[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+    for i in 0..n {
+        let mut want = -minv_v[i];
+        for r in 0..2 {
+            want += jp[r][i] * (b[r] + jmv[r]);
+        }
+        prop_assert!(
+            (qdd[i] - want).abs() < 1e-9 * scale,
+            "{}: q̈[{i}] {} vs {want}",
+            cost.name(),
+            qdd[i]
+        );
+    }
+    // the tip stays on the path: J q̈ = ẍ − J̇q̇
+    let jq = j.mul(&qdd);
+    prop_assert!((jq[0] - b[0]).abs() < 1e-9 * scale && (jq[1] - b[1]).abs() < 1e-9 * scale);
+    prop_assert!((rdot - ke).abs() < 1e-12 * (1.0 + ke));
+    // the compile-time-sized twin gives the same, to round-off
+    if n == 3 {
+        let fixed = arm.fixed::<3>().unwrap();
+        let (q2, r2) = EulerLagrange::new(&fixed, task, cost)
+            .accel(t, q, qd)
+            .unwrap();
+        for i in 0..3 {
+            prop_assert!((q2[i] - qdd[i]).abs() < 1e-12 * scale);
+        }
+        prop_assert!((r2 - rdot).abs() < 1e-12 * (1.0 + ke));
+    }
+    Ok(())
 }
 
 proptest! {
@@ -30,44 +82,17 @@ proptest! {
         let (_, _, xdd) = task.eval(t);
         let jdqd = arm.jdot_qdot(&q, &qd);
         let b = [xdd[0] - jdqd[0], xdd[1] - jdqd[1]];
-        let masses = PointMasses::new(&arm, &vec![1.0; n].iter().enumerate().map(|(i, _)| 0.5 + 0.3 * i as f64).collect::<Vec<_>>()).unwrap();
-        for cost in [Cost::velocity(), Cost::kinetic(masses)] {
-            let el = EulerLagrange::new(&arm, &task, &cost);
-            let (qdd, rdot) = el.accel(t, &q, &qd).unwrap();
-            // eq. (11) by the book: J_M⁺ b − (I − J_M⁺J) M⁻¹ V
-            let (jp, minv_v, ke) = match cost.metric {
-                Metric::Velocity => (pinv(&j).unwrap(), [0.0; MAX_DOF], 0.5 * qd.iter().map(|v| v * v).sum::<f64>()),
-                Metric::Kinetic(pm) => {
-                    let m = pm.inertia(&arm, &q);
-                    let v = pm.coriolis(&arm, &q, &qd);
-                    let chol = cyclik_dynamics::Cholesky::factor(&m, n).unwrap();
-                    let mut mv = v;
-                    chol.solve_in_place(&mut mv[..n]);
-                    (weighted_pinv(&j, &m).unwrap(), mv, pm.kinetic_energy(&arm, &q, &qd))
-                }
-            };
-            let jmv = j.mul(&minv_v);
-            let scale = 1.0 + qdd[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
-            for i in 0..n {
-                let mut want = -minv_v[i];
-                for r in 0..2 {
-                    want += jp[r][i] * (b[r] + jmv[r]);
-                }
-                prop_assert!((qdd[i] - want).abs() < 1e-9 * scale, "{}: q̈[{i}] {} vs {want}", cost.name(), qdd[i]);
-            }
-            // the tip stays on the path: J q̈ = ẍ − J̇q̇
-            let jq = j.mul(&qdd);
-            prop_assert!((jq[0] - b[0]).abs() < 1e-9 * scale && (jq[1] - b[1]).abs() < 1e-9 * scale);
-            prop_assert!((rdot - ke).abs() < 1e-12 * (1.0 + ke));
-            // the compile-time-sized twin gives the same, to round-off
-            if n == 3 {
-                let fixed = arm.fixed::<3>().unwrap();
-                let (q2, r2) = EulerLagrange::new(&fixed, &task, &cost).accel(t, &q, &qd).unwrap();
-                for i in 0..3 {
-                    prop_assert!((q2[i] - qdd[i]).abs() < 1e-12 * scale);
-                }
-                prop_assert!((r2 - rdot).abs() < 1e-12 * (1.0 + ke));
-            }
-        }
+        let masses = PointMasses::new(&arm, &(0..n).map(|i| 0.5 + 0.3 * i as f64).collect::<Vec<_>>()).unwrap();
+        // M = I
+        let ke = 0.5 * qd.iter().map(|v| v * v).sum::<f64>();
+        check_against_the_book(&arm, &task, &Cost::velocity(), (&q, &qd, t), &j, b, pinv(&j).unwrap(), [0.0; MAX_DOF], ke)?;
+        // M = M(q) of the point masses
+        let m = masses.inertia(&arm, &q);
+        let v = masses.coriolis(&arm, &q, &qd);
+        let chol = cyclik_dynamics::Cholesky::factor(&m, n).unwrap();
+        let mut mv = v;
+        chol.solve_in_place(&mut mv[..n]);
+        let ke = masses.kinetic_energy(&arm, &q, &qd);
+        check_against_the_book(&arm, &task, &Cost::kinetic(masses), (&q, &qd, t), &j, b, weighted_pinv(&j, &m).unwrap(), mv, ke)?;
     }
 }

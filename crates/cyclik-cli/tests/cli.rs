@@ -119,7 +119,8 @@ fn off_path_start_posture_is_exit_2_with_one_line() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(err.trim().lines().count(), 1, "{err}");
-    assert!(err.contains("off the path"), "{err}");
+    assert!(err.contains("from the path start (5, 0)"), "{err}");
+    assert!(err.contains("the tip at (4.9672817, 0.57185722)"), "{err}");
 }
 
 #[test]

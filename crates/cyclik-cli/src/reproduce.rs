@@ -6,12 +6,13 @@
 //! `cyclik reproduce` writes them all into one folder; `cargo xtask figures`
 //! writes the CSV into `data/figures/` and the SVG into `docs/figures/`.
 
-use crate::{Error, fmt_num};
+use crate::fmt_num;
+use cyclik::{AnyMetric, Error, Kinetic, Path, PlanarProblem as Problem, VelocityNorm};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::{Chain, PlanarChain};
 use cyclik_periodic::{
-    Circle, Cost, Path, Problem, SearchOptions, Solution, SweepSample, Task, default_h_tol, drift,
-    linspace, path_integral, repeat_solution, solve_gradient, sweep, trajectory,
+    Circle, Cost, SearchOptions, Solution, SweepSample, Task, default_h_tol, drift, linspace,
+    path_integral, repeat_solution, solve_gradient, sweep, trajectory,
 };
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -63,18 +64,18 @@ fn arm() -> PlanarChain {
     PlanarChain::new(&[3.0, 2.5, 2.0]).expect("the paper's arm is valid")
 }
 
-fn problem(q0: &[f64], cost: Cost) -> Result<Problem, Error> {
-    Ok(Problem::new(
-        arm(),
-        Path::Circle(Circle::paper()),
-        cost,
-        q0,
-        1e-10,
-    )?)
+fn problem(q0: &[f64], metric: AnyMetric) -> Result<Problem, Error> {
+    Ok(
+        cyclik::Problem::builder(arm(), Path::Circle(Circle::paper()))
+            .cost(Cost::new(metric))
+            .start(q0)
+            .tol(1e-10)
+            .build()?,
+    )
 }
 
 fn solve(p: &Problem, mu0: f64) -> Result<Solution, Error> {
-    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol)))?;
+    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol())))?;
     if !s.converged {
         return Err(Error::BadInput {
             what: "reproduce",
@@ -88,22 +89,22 @@ fn solve(p: &Problem, mu0: f64) -> Result<Solution, Error> {
 /// stage's name as it starts.
 pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<Report, Error> {
     progress("solutions A and B");
-    let problem_a = problem(&POSTURE_A, Cost::velocity())?;
+    let problem_a = problem(&POSTURE_A, AnyMetric::Velocity(VelocityNorm))?;
     let a = solve(&problem_a, 0.0)?;
     let b = solve(&problem_a, 5.0)?;
     progress("solution C");
-    let problem_c = problem(&POSTURE_C, Cost::velocity())?;
+    let problem_c = problem(&POSTURE_C, AnyMetric::Velocity(VelocityNorm))?;
     let c = solve(&problem_c, 0.0)?;
     progress("kinetic-energy optimum");
     let chain = arm();
     let masses = PointMasses::unit(&chain);
-    let problem_k = problem(&POSTURE_A, Cost::kinetic(masses))?;
+    let problem_k = problem(&POSTURE_A, AnyMetric::Kinetic(Kinetic(masses)))?;
     let k = solve(&problem_k, 0.0)?;
     let kinetic_of_a = path_integral(&problem_a, &a.shot.mu, |_t, q, qd| {
         masses.kinetic_energy(&chain, q, qd)
     })?;
     progress("Fig. 2 sweep");
-    let w = problem_a.start.w;
+    let w = problem_a.start().manipulability();
     let sweep = sweep(&problem_a, &linspace(-w, w, sweep_samples))?;
     progress("drift of the local method");
     let drift_local = drift(&problem_a, DRIFT_CYCLES)?;
@@ -271,7 +272,7 @@ impl Report {
         let chain = arm();
         let mut curves = vec![];
         for (name, t) in [("self-motion x(0)", 0.0), ("self-motion x(1/2)", 0.5)] {
-            let (x, _, _) = start.path.eval(t);
+            let (x, _, _) = start.task().eval(t);
             for (i, piece) in self_motion_set(&chain, [x[0], x[1]], 720)
                 .into_iter()
                 .enumerate()
@@ -531,7 +532,7 @@ impl Report {
         let mut t = String::new();
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let chain = arm();
-        let wc = cyclik_kinematics::manipulability(&chain.jacobian(&self.problem_c.start.q0[..3]));
+        let wc = cyclik_kinematics::manipulability(&chain.jacobian(&self.problem_c.start().q0()));
         let _ = writeln!(
             t,
             "# Section IV of Choi, Won and Chung (1991), reproduced\n"
@@ -554,15 +555,19 @@ impl Report {
             };
             let _ = writeln!(t, "| {name} | {p} | {measured:.8} | {d} |");
         };
-        let qa = &self.problem_a.start.q0;
+        let qa = &self.problem_a.start().q0();
         row("posture A, θ1", Some(0.7854), qa[0]);
         row("posture A, θ2", Some(-0.8488), qa[1]);
         row("posture A, θ3", Some(-1.3143), qa[2]);
-        let na = &self.problem_a.start.null.cols[0];
+        let na = &self.problem_a.start().null().cols[0];
         row("N at A, 1", Some(0.317), na[0]);
         row("N at A, 2", Some(-0.644), na[1]);
         row("N at A, 3", Some(0.696), na[2]);
-        row("manipulability w at A", Some(15.24), self.problem_a.start.w);
+        row(
+            "manipulability w at A",
+            Some(15.24),
+            self.problem_a.start().manipulability(),
+        );
         row("solution A: μ (μ0 = 0)", Some(-0.0345), self.a.shot.mu[0]);
         row("solution A: velocity cost r", None, self.a.shot.cost);
         row(
@@ -577,7 +582,7 @@ impl Report {
             None,
             norm(&self.b.shot.qd_mismatch),
         );
-        let nc = &self.problem_c.start.null.cols[0];
+        let nc = &self.problem_c.start().null().cols[0];
         row("N at C, 1", Some(0.4843), nc[0]);
         row("N at C, 2", Some(-0.5366), nc[1]);
         row("N at C, 3", Some(-0.6910), nc[2]);
@@ -668,7 +673,7 @@ pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> 
         source,
     })?;
     for (name, text) in files {
-        crate::write_atomic(&dir.join(name), text.as_bytes())?;
+        cyclik::write_atomic(&dir.join(name), text.as_bytes())?;
     }
     Ok(())
 }

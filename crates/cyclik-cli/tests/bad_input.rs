@@ -32,16 +32,16 @@ fn refused(args: &[&str], needle: &str) {
 
 #[test]
 fn non_finite_or_non_positive_values() {
-    refused(&["solve", "--links", "3,0,2"], "link length 1 is 0");
-    refused(&["solve", "--links", "3,nan,2"], "link length 1 is NaN");
-    refused(&["solve", "--links", "3,-2.5,2"], "link length 1 is -2.5");
+    refused(&["solve", "--links", "3,0,2"], "link length 2 is 0");
+    refused(&["solve", "--links", "3,nan,2"], "link length 2 is NaN");
+    refused(&["solve", "--links", "3,-2.5,2"], "link length 2 is -2.5");
     refused(
         &["solve", "--cost", "kinetic", "--masses", "1,-1,1"],
-        "mass 1 is -1",
+        "mass 2 is -1",
     );
     refused(
         &["solve", "--cost", "kinetic", "--masses", "1,inf,1"],
-        "mass 1 is inf",
+        "mass 2 is inf",
     );
     refused(&["solve", "--circle", "6,0,-1"], "circle radius is -1");
     refused(&["solve", "--circle", "6,nan,1"], "circle centre is NaN");
@@ -54,7 +54,7 @@ fn non_finite_or_non_positive_values() {
     refused(&["solve", "--mu0", "nan"], "mu is NaN");
     refused(
         &["solve", "--q0", "0.7854,inf,-1.3143"],
-        "start posture is not finite",
+        "start posture q0 entry 2 is inf, it must be finite",
     );
     refused(&["solve", "--max-steps", "0"], "max_steps");
     refused(
@@ -100,15 +100,12 @@ fn wrong_lengths_and_unknown_names() {
 
 #[test]
 fn paths_out_of_reach_and_bad_start_postures() {
-    refused(
-        &["solve", "--circle", "6,0,3"],
-        "outside the reachable annulus",
-    );
+    refused(&["solve", "--circle", "6,0,3"], "the arm cannot reach it");
     refused(
         &["solve", "--links", "5,1,1", "--q0", "0,0.5,0.5"],
-        "outside the reachable annulus",
+        "the arm cannot reach it",
     );
-    refused(&["solve", "--q0", "0.9,-0.8488,-1.3143"], "off the path");
+    refused(&["solve", "--q0", "0.9,-0.8488,-1.3143"], "from the path start");
     // on the path and singular: all links collinear (3 + 2.5 − 2 = 3.5)
     refused(
         &["solve", "--circle", "4.5,0,1", "--q0", "0,0,3.14159265"],

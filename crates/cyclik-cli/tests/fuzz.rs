@@ -76,6 +76,6 @@ proptest! {
         value in prop_oneof![number(), prop::collection::vec(number(), 0..6).prop_map(|v| v.join(",")), "\\PC{0,30}"],
         cmd in prop_oneof![Just("solve"), Just("sweep"), Just("extremals"), Just("periodic"), Just("drift")],
     ) {
-        let _ = cyclik::cli::check_args(["cyclik", cmd, flag, value.as_str()]);
+        let _ = cyclik_cli::check_args(["cyclik", cmd, flag, value.as_str()]);
     }
 }

@@ -1,7 +1,7 @@
 //! The main job: `cyclik reproduce`'s computations (target: at most 2 s).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use cyclik::reproduce::{SWEEP_SAMPLES, compute};
+use cyclik_cli::reproduce::{SWEEP_SAMPLES, compute};
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("reproduce");

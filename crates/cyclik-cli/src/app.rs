@@ -1,0 +1,114 @@
+//! Parsing, dispatch and exit codes.
+
+use crate::args::{Cli, Cmd};
+use crate::format::one_line;
+use clap::Parser;
+use cyclik::{Error, PeriodicError};
+use std::process::ExitCode;
+
+/// What went wrong, and with which exit status.
+pub(crate) enum Failure {
+    /// bad input: exit 2, one line on stderr
+    Input(Error),
+    /// a search or shot that failed: exit 1, the output already printed,
+    /// this one-line reason goes to stderr
+    Search(String),
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
+        Failure::Input(e)
+    }
+}
+
+impl From<PeriodicError> for Failure {
+    fn from(e: PeriodicError) -> Self {
+        Failure::Input(e.into())
+    }
+}
+
+/// Parses the arguments (the first is the program name) and checks the
+/// problem they describe, without running anything: what the fuzz tests call.
+pub fn check_args<I, T>(args: I) -> Result<(), String>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = Cli::try_parse_from(args).map_err(|e| e.to_string())?;
+    match cli.cmd.problem() {
+        Some(problem) => problem
+            .spec()
+            .and_then(|s| s.build())
+            .map(|_| ())
+            .map_err(|e| e.to_string()),
+        None => Ok(()),
+    }
+}
+
+/// Runs the command line; returns the exit status.
+pub fn run<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    let _ = e.print();
+                    return ExitCode::SUCCESS;
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    // no command given: the help on stderr, and bad input
+                    eprint!("{}", e.render());
+                    return ExitCode::from(2);
+                }
+                _ => {}
+            }
+            // clap's first line, and its "did you mean" / possible values tip
+            let text = e.to_string();
+            let mut line = text
+                .lines()
+                .next()
+                .unwrap_or("bad arguments")
+                .trim_start_matches("error: ")
+                .to_string();
+            if let Some(tip) = text
+                .lines()
+                .map(str::trim)
+                .find(|l| l.starts_with("tip:") || l.starts_with("[possible values:"))
+            {
+                line = format!("{line} ({})", tip.trim_start_matches("tip: "));
+            }
+            eprintln!("cyclik: error: {line}");
+            return ExitCode::from(2);
+        }
+    };
+    match crate::commands::dispatch(cli.cmd) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Search(why)) => {
+            eprintln!("cyclik: {}", one_line(&why));
+            ExitCode::from(1)
+        }
+        Err(Failure::Input(e)) => {
+            eprintln!("cyclik: error: {}", one_line(&e.to_string()));
+            ExitCode::from(2)
+        }
+    }
+}
+
+impl Cmd {
+    /// The problem options of the command, if it takes them.
+    pub(crate) fn problem(&self) -> Option<&crate::args::ProblemArgs> {
+        match self {
+            Cmd::Solve(a) => Some(&a.problem),
+            Cmd::Sweep(a) => Some(&a.problem),
+            Cmd::Extremals(a) => Some(&a.problem),
+            Cmd::Periodic(a) => Some(&a.problem),
+            Cmd::Drift(a) => Some(&a.problem),
+            Cmd::Reproduce(_) => None,
+        }
+    }
+}

@@ -1,0 +1,289 @@
+//! The command line's arguments (clap): the problem options every command
+//! shares, and each command's own.
+
+use clap::{Args, Parser, Subcommand};
+use cyclik::{CostKind, Error, ProblemSpec};
+use std::path::PathBuf;
+
+/// A positive whole number, or a one-line reason.
+fn positive_count(s: &str) -> Result<usize, String> {
+    match s.parse::<i64>() {
+        Ok(v) if v >= 1 => Ok(v as usize),
+        Ok(v) => Err(format!(
+            "{v} is not positive: give a whole number of at least 1"
+        )),
+        Err(_) => Err(format!("'{s}' is not a whole number")),
+    }
+}
+
+#[derive(Parser)]
+#[command(
+    name = "cyclik",
+    version,
+    about = "Globally optimal cyclic motion of a redundant arm"
+)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+pub(crate) enum Cmd {
+    /// Find the periodic extremal from μ0 (the paper's search, or Newton).
+    Solve(SolveArgs),
+    /// Sample H(μ) and r(μ) over a range (redundancy 1) and write CSV.
+    Sweep(SweepArgs),
+    /// Find every periodic extremal in [−w, w] (redundancy 1) and label the global one.
+    Extremals(ExtremalsArgs),
+    /// Find the fully periodic optimum: start posture free on its self-motion set.
+    Periodic(PeriodicArgs),
+    /// Run the local pseudo-inverse method q̇ = J⁺ẋ for K cycles and report the drift.
+    Drift(DriftArgs),
+    /// Write the paper's figures and table.
+    Reproduce(ReproduceArgs),
+}
+
+#[derive(Args)]
+pub(crate) struct ExtremalsArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// samples of H over [−w, w]
+    #[arg(long, default_value_t = 401)]
+    pub(crate) samples: usize,
+    /// lower end of the μ range (default −w)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) mu_min: Option<f64>,
+    /// upper end of the μ range (default +w)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) mu_max: Option<f64>,
+    /// an extremal is a zero with H at most this (default 1e6·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) h_tol: Option<f64>,
+    /// print one JSON object
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Args)]
+pub(crate) struct PeriodicArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// initial μ (n − m values)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V,..."
+    )]
+    pub(crate) mu0: Option<Vec<f64>>,
+    /// search the whole self-motion manifold of x(t0) and return the least cost
+    #[arg(long)]
+    pub(crate) global: bool,
+    /// stop when ½‖G‖² is at most this (default 50·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) g_tol: Option<f64>,
+    /// most shots of the search
+    #[arg(long, default_value_t = 400)]
+    pub(crate) max_shots: usize,
+    /// print one JSON object
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Args)]
+pub(crate) struct DriftArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// cycles to run (a positive whole number)
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true, value_parser = positive_count)]
+    pub(crate) cycles: usize,
+    /// print one JSON object
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+/// The problem options shared by every command (SPEC §5).
+#[derive(Args, Clone, Debug)]
+pub(crate) struct ProblemArgs {
+    /// TOML file with the same keys as these options (flags override it)
+    #[arg(long, value_name = "FILE.toml")]
+    pub(crate) problem: Option<PathBuf>,
+    /// link lengths
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "L1,L2,..."
+    )]
+    pub(crate) links: Option<Vec<f64>>,
+    /// point masses at the link ends (kinetic cost)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "M1,M2,..."
+    )]
+    pub(crate) masses: Option<Vec<f64>>,
+    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,R"
+    )]
+    pub(crate) circle: Option<Vec<f64>>,
+    /// an ellipse instead: x(t) = (CX − A cos 2πt/T, CY − B sin 2πt/T)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,A,B"
+    )]
+    pub(crate) ellipse: Option<Vec<f64>>,
+    /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) waypoints: Option<PathBuf>,
+    /// start posture (projected onto the path)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    pub(crate) q0: Option<Vec<f64>>,
+    /// the cost
+    #[arg(long, value_enum)]
+    pub(crate) cost: Option<CostArg>,
+    /// integrator tolerance
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) tol: Option<f64>,
+    /// period T
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) period: Option<f64>,
+    /// most integrator steps per shot (default 100000)
+    #[arg(long)]
+    pub(crate) max_steps: Option<usize>,
+}
+
+impl ProblemArgs {
+    pub(crate) fn spec(&self) -> Result<ProblemSpec, Error> {
+        let mut s = match &self.problem {
+            Some(p) => ProblemSpec::from_file(p)?,
+            None => ProblemSpec::default(),
+        };
+        if let Some(v) = &self.links {
+            s.links = v.clone();
+            if self.q0.is_none() && v.len() != s.q0.len() {
+                return Err(Error::BadInput {
+                    what: "q0",
+                    message: format!(
+                        "{} links need a start posture of {} angles (--q0)",
+                        v.len(),
+                        v.len()
+                    ),
+                });
+            }
+        }
+        if let Some(v) = &self.masses {
+            s.masses = Some(v.clone());
+        }
+        // a task given by flag replaces the file's task
+        if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
+            s.circle = self.circle.clone();
+            s.ellipse = self.ellipse.clone();
+            s.waypoints = self.waypoints.clone();
+        }
+        if let Some(v) = &self.q0 {
+            s.q0 = v.clone();
+        }
+        if let Some(v) = self.cost {
+            s.cost = match v {
+                CostArg::Velocity => CostKind::Velocity,
+                CostArg::Kinetic => CostKind::Kinetic,
+            };
+        }
+        if let Some(v) = self.tol {
+            s.tol = v;
+        }
+        if let Some(v) = self.period {
+            s.period = v;
+        }
+        if let Some(v) = self.max_steps {
+            s.max_steps = Some(v);
+        }
+        Ok(s)
+    }
+}
+
+/// The cost, as the command line names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum CostArg {
+    /// ½‖q̇‖²: the joint-velocity norm
+    Velocity,
+    /// ½q̇ᵀM(q)q̇ with point masses at the link ends
+    Kinetic,
+}
+
+/// The search method, as the command line names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum MethodArg {
+    Gradient,
+    Newton,
+}
+
+#[derive(Args)]
+pub(crate) struct SolveArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// initial μ (n − m values)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V,..."
+    )]
+    pub(crate) mu0: Option<Vec<f64>>,
+    /// the paper's step σ in (0, 1)
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    pub(crate) sigma: f64,
+    /// search method
+    #[arg(long, value_enum, default_value_t = MethodArg::Gradient)]
+    pub(crate) method: MethodArg,
+    /// stop when H = ½‖e‖² is at most this (default 1e6·tol²)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) h_tol: Option<f64>,
+    /// most iterations of the search
+    #[arg(long, default_value_t = 200)]
+    pub(crate) max_iterations: usize,
+    /// most shots of the search
+    #[arg(long, default_value_t = 2000)]
+    pub(crate) max_shots: usize,
+    /// print one JSON object
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Args)]
+pub(crate) struct SweepArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// lower end of the μ range (default −w, the manipulability at the start)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) mu_min: Option<f64>,
+    /// upper end of the μ range (default +w)
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) mu_max: Option<f64>,
+    /// number of samples
+    #[arg(long, default_value_t = 2001)]
+    pub(crate) samples: usize,
+    /// write the CSV here (atomically) instead of to standard output
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub(crate) struct ReproduceArgs {
+    /// output folder
+    #[arg(long, default_value = "cyclik-reproduce")]
+    pub(crate) out: PathBuf,
+}

@@ -1,0 +1,246 @@
+//! The JSON the commands print with `--json`: one typed struct per object,
+//! every field documented in docs/json.md (a test checks that the document
+//! and the output name the same fields). Non-finite numbers are written as
+//! `null` (serde_json's rule), never as NaN.
+
+use crate::format::one_line;
+use cyclik::{Chain, Metric, OdeError, PeriodicError, Problem, Solution, Task};
+use serde::Serialize;
+
+/// What a failed shot reached (the `failure` object).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct FailureJson {
+    /// "singular", "step_budget", "integration" or "other"
+    pub kind: &'static str,
+    /// the time reached
+    pub t: Option<f64>,
+    /// the posture there (singular)
+    pub q: Option<Vec<f64>>,
+    /// the manipulability there (singular)
+    pub manipulability: Option<f64>,
+    /// the step budget (step_budget)
+    pub max_steps: Option<usize>,
+    /// the error in one line
+    pub message: String,
+}
+
+impl FailureJson {
+    /// The failure object of an error.
+    pub fn of(e: &PeriodicError) -> Self {
+        let mut f = Self {
+            kind: "other",
+            t: None,
+            q: None,
+            manipulability: None,
+            max_steps: None,
+            message: one_line(&e.to_string()),
+        };
+        match e {
+            PeriodicError::SingularOnPath { t, q, w } => {
+                (f.kind, f.t, f.q, f.manipulability) =
+                    ("singular", Some(*t), Some(q.clone()), Some(*w));
+            }
+            PeriodicError::Integration {
+                source: OdeError::StepBudget { t, max_steps },
+            } => {
+                (f.kind, f.t, f.max_steps) = ("step_budget", Some(*t), Some(*max_steps));
+            }
+            PeriodicError::Integration { source } => {
+                f.kind = "integration";
+                f.t = match source {
+                    OdeError::StepSizeUnderflow { t, .. } | OdeError::NonFinite { t } => Some(*t),
+                    _ => None,
+                };
+            }
+            _ => {}
+        }
+        f
+    }
+}
+
+/// A search that failed before it had a solution (`solve`, `periodic`,
+/// `drift` when a shot fails outright).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SearchFailedJson {
+    /// always false
+    pub converged: bool,
+    /// the μ the search started from (solve), else empty
+    pub mu: Vec<f64>,
+    /// accepted iterations (0)
+    pub iterations: usize,
+    /// shots made
+    pub shots: usize,
+    /// the error in one line
+    pub error: String,
+    /// what the failed shot reached
+    pub failure: FailureJson,
+}
+
+/// `solve --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SolveJson {
+    /// H ≤ the H tolerance reached
+    pub converged: bool,
+    /// "gradient" or "newton"
+    pub method: &'static str,
+    /// "velocity" or "kinetic"
+    pub cost_kind: String,
+    /// the null-space parameter μ
+    pub mu: Vec<f64>,
+    /// the projected start posture
+    pub q0: Vec<f64>,
+    /// the start posture as given
+    pub q0_given: Vec<f64>,
+    /// ‖x(t0) − f(q0_given)‖ before the projection
+    pub start_residual: f64,
+    /// q̇(t0) = J⁺ẋ(t0) − Nμ
+    pub qd0: Vec<f64>,
+    /// H = ½‖e‖²
+    pub h: f64,
+    /// e = q(t1) − q(t0)
+    pub e: Vec<f64>,
+    /// the cost r over the period
+    pub cost: f64,
+    /// accepted iterations
+    pub iterations: usize,
+    /// shots made
+    pub shots: usize,
+    /// q̇(t1) − q̇(t0)
+    pub qd_mismatch: Vec<f64>,
+    /// ‖q̇(t1) − q̇(t0)‖
+    pub qd_mismatch_norm: f64,
+    /// turns of (θ2, θ3) about (0, 0), 3-link arms only
+    pub winding: Option<i64>,
+    /// right-hand-side evaluations of the final shot
+    pub evaluations: usize,
+    /// why the search stopped, when it did not converge
+    pub stop: Option<String>,
+    /// the last shot that failed on the way
+    pub failure: Option<FailureJson>,
+}
+
+impl SolveJson {
+    /// The object of a solution of a problem.
+    pub fn of<C: Chain, T: Task, K: Metric>(p: &Problem<C, T, K>, s: &Solution) -> Self {
+        let shot = &s.shot;
+        Self {
+            converged: s.converged,
+            method: s.method.name(),
+            cost_kind: p.cost().name().to_string(),
+            mu: shot.mu.clone(),
+            q0: shot.q0.clone(),
+            q0_given: p.start().q_given().to_vec(),
+            start_residual: p.start().first_residual(),
+            qd0: shot.qd0.clone(),
+            h: shot.h,
+            e: shot.e.clone(),
+            cost: shot.cost,
+            iterations: s.iterations,
+            shots: s.shots,
+            qd_mismatch: shot.qd_mismatch.clone(),
+            qd_mismatch_norm: norm(&shot.qd_mismatch),
+            winding: shot.winding,
+            evaluations: shot.stats.evaluations,
+            stop: (!s.converged).then(|| s.stop.to_string()),
+            failure: s.last_failure.as_ref().map(FailureJson::of),
+        }
+    }
+}
+
+/// One extremal in `extremals --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct ExtremalJson {
+    /// μ
+    pub mu: Vec<f64>,
+    /// the cost r
+    pub cost: f64,
+    /// turns of (θ2, θ3) about (0, 0), 3-link arms only
+    pub winding: Option<i64>,
+    /// H = ½‖e‖²
+    pub h: f64,
+    /// the least cost of all found
+    pub global: bool,
+    /// q̇(t0)
+    pub qd0: Vec<f64>,
+    /// q̇(t1) − q̇(t0)
+    pub qd_mismatch: Vec<f64>,
+}
+
+/// `extremals --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct ExtremalsJson {
+    /// the extremals found, sorted by μ
+    pub extremals: Vec<ExtremalJson>,
+    /// the μ range searched
+    pub mu_range: [f64; 2],
+    /// samples of Nᵀe over the range
+    pub samples: usize,
+}
+
+/// `periodic --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct PeriodicJson {
+    /// ½‖G‖² ≤ the tolerance reached
+    pub converged: bool,
+    /// the periodic start posture
+    pub q0: Vec<f64>,
+    /// its coordinates along the self-motion manifold from the given posture
+    pub alpha: Vec<f64>,
+    /// μ
+    pub mu: Vec<f64>,
+    /// q̇(t0)
+    pub qd0: Vec<f64>,
+    /// the cost r
+    pub cost: f64,
+    /// H = ½‖q(t1) − q(t0)‖²
+    pub h: f64,
+    /// ½‖G‖², G = (Nᵀ(q(t1) − q0), Nᵀ(q̇(t1) − q̇0))
+    pub residual: f64,
+    /// q̇(t1) − q̇(t0)
+    pub qd_mismatch: Vec<f64>,
+    /// ‖q̇(t1) − q̇(t0)‖
+    pub qd_mismatch_norm: f64,
+    /// turns of (θ2, θ3) about (0, 0), 3-link arms only
+    pub winding: Option<i64>,
+    /// accepted Newton iterations
+    pub iterations: usize,
+    /// shots made
+    pub shots: usize,
+    /// whether the whole manifold was searched (--global)
+    pub global_search: bool,
+    /// why the search stopped, when it did not converge
+    pub stop: Option<String>,
+}
+
+/// `drift --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct DriftJson {
+    /// ‖q(kT) − q0‖ after each cycle k
+    pub drift: Vec<f64>,
+    /// cycles run
+    pub cycles: usize,
+    /// the projected start posture
+    pub q0: Vec<f64>,
+}
+
+/// `drift --json` when a shot fails.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct DriftFailedJson {
+    /// the drift up to the failure (empty)
+    pub drift: Vec<f64>,
+    /// the error in one line
+    pub error: String,
+    /// what the failed shot reached
+    pub failure: FailureJson,
+}
+
+/// ‖v‖.
+pub fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// One JSON line of a value.
+pub fn line<T: Serialize>(v: &T) -> String {
+    // the structs above hold nothing serde_json cannot write
+    serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}

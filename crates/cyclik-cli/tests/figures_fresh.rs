@@ -1,0 +1,114 @@
+//! Fails when a committed generated file is stale against the code: every
+//! CSV in data/figures (numerically, to 1e-12 relative), every SVG and the
+//! table in docs/figures (to the byte), and the README's copy of the table.
+//! The whole report is recomputed (a few seconds).
+
+use cyclik_cli::reproduce::{SWEEP_SAMPLES, compute, splice_table};
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+
+const FIX: &str =
+    "is stale against the code: run `cargo xtask figures` and commit data/figures and docs/figures";
+
+fn root() -> PathBuf {
+    [env!("CARGO_MANIFEST_DIR"), "..", ".."].iter().collect()
+}
+
+fn read(rel: &str) -> String {
+    std::fs::read_to_string(root().join(rel))
+        .unwrap_or_else(|e| panic!("{rel} is missing ({e}): {FIX}"))
+}
+
+/// Same rows, same non-numeric fields, numbers within 1e-12 relative.
+fn same_csv(name: &str, committed: &str, fresh: &str) {
+    let (a, b): (Vec<&str>, Vec<&str>) = (committed.lines().collect(), fresh.lines().collect());
+    assert_eq!(a.len(), b.len(), "{name}: row count differs, {FIX}");
+    for (k, (ra, rb)) in a.iter().zip(&b).enumerate() {
+        let (fa, fb): (Vec<&str>, Vec<&str>) = (ra.split(',').collect(), rb.split(',').collect());
+        assert_eq!(fa.len(), fb.len(), "{name} line {}: {FIX}", k + 1);
+        for (x, y) in fa.iter().zip(&fb) {
+            match (x.parse::<f64>(), y.parse::<f64>()) {
+                (Ok(u), Ok(v)) => assert!(
+                    (u - v).abs() <= 1e-12 * u.abs().max(v.abs()).max(1.0),
+                    "{name} line {}: {u} against {v} now, {FIX}",
+                    k + 1
+                ),
+                _ => assert_eq!(x, y, "{name} line {}: {FIX}", k + 1),
+            }
+        }
+    }
+}
+
+fn listed(dir: &str, ext: &str) -> BTreeSet<String> {
+    std::fs::read_dir(root().join(dir))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(ext))
+        .collect()
+}
+
+#[test]
+fn every_generated_file_is_fresh() {
+    let report = compute(SWEEP_SAMPLES, &mut |_| {}).unwrap();
+    let csv = report.csv_files();
+    for (name, fresh) in &csv {
+        same_csv(name, &read(&format!("data/figures/{name}")), fresh);
+    }
+    let wanted: BTreeSet<String> = csv.iter().map(|(n, _)| n.to_string()).collect();
+    assert_eq!(
+        listed("data/figures", ".csv"),
+        wanted,
+        "data/figures holds files the report does not write, or lacks some: {FIX}"
+    );
+    let svg = report.svg_files().unwrap();
+    for (name, fresh) in &svg {
+        assert!(
+            read(&format!("docs/figures/{name}")) == *fresh,
+            "docs/figures/{name} {FIX}"
+        );
+    }
+    let table = report.table_md();
+    assert_eq!(
+        read("docs/figures/table.md"),
+        table,
+        "docs/figures/table.md {FIX}"
+    );
+    let readme = read("README.md");
+    assert_eq!(
+        splice_table(&readme, &table).as_deref(),
+        Some(readme.as_str()),
+        "the README's table {FIX}"
+    );
+}
+
+#[test]
+fn reproduce_writes_every_file() {
+    let dir = std::env::temp_dir().join(format!("cyclik-test-reproduce-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(["reproduce", "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = compute(201, &mut |_| {}).unwrap();
+    let mut names: Vec<&str> = report.csv_files().iter().map(|(n, _)| *n).collect();
+    names.extend(report.svg_files().unwrap().iter().map(|(n, _)| *n));
+    names.push("table.md");
+    for f in names {
+        let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} not written"));
+        assert!(meta.len() > 100, "{f} is empty");
+    }
+    // no temporary files left behind
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(leftovers.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

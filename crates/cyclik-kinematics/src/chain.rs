@@ -1,0 +1,147 @@
+//! The `Chain` trait: what cyclik needs to know about an arm's geometry.
+
+use crate::{Dual, Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
+
+/// The task point of a chain at (q, q̇): x = f(q), J = ∂f/∂q and J̇q̇, in one
+/// scalar type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaskKinematics<T = f64> {
+    /// x = f(q) (length m; for pose tasks the orientation part is the
+    /// rotation vector of R(q))
+    pub x: [T; MAX_TASK],
+    /// J = ∂f/∂q, m×n (for pose tasks the angular rows map q̇ to ω)
+    pub jac: Jacobian<T>,
+    /// J̇(q, q̇)q̇: the task acceleration at zero joint acceleration
+    pub jdot_qdot: [T; MAX_TASK],
+}
+
+/// The points of a chain that carry mass in the point-mass model (one per
+/// link: its far end), with their Jacobians and J̇ᵢq̇ in the chain's space
+/// (`dim` = 2 for a planar chain, 3 for a spatial one).
+#[derive(Clone, Copy, Debug)]
+pub struct LinkFrames<T = f64> {
+    /// number of points
+    pub links: usize,
+    /// coordinates used in `pos`, the rows of `jac` and `jdot_qdot`
+    pub dim: usize,
+    /// position pᵢ of each point
+    pub pos: [[T; 3]; MAX_DOF],
+    /// Jᵢ = ∂pᵢ/∂q, `dim`×n (zero columns beyond the joints that move it)
+    pub jac: [Jacobian<T>; MAX_DOF],
+    /// J̇ᵢ q̇
+    pub jdot_qdot: [[T; MAX_TASK]; MAX_DOF],
+}
+
+/// A serial chain: the forward kinematics of its task point and of its link
+/// points, in any [`Real`] scalar.
+///
+/// Implement the five required methods (`dof`, `task_dim`, `reach`,
+/// `kinematics_in`, `link_frames_in`) and every method of cyclik works on
+/// the arm: with [`Dual`] scalars the same code yields exact directional
+/// derivatives (the Newton search's variational equations). Implementations
+/// must not allocate: they run in the integrator's inner loop. Masses and
+/// inertias are not the chain's business: they live in `cyclik-dynamics`.
+pub trait Chain: Send + Sync {
+    /// Number of joints n (at most [`MAX_DOF`]).
+    fn dof(&self) -> usize;
+    /// Task dimension m (at most [`MAX_TASK`]).
+    fn task_dim(&self) -> usize;
+    /// A length scale of the arm (its reach), for relative tolerances.
+    fn reach(&self) -> f64;
+    /// x, J and J̇q̇ of the task point in one pass.
+    fn kinematics_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T>;
+    /// The link points, their Jacobians and J̇ᵢq̇ (for the dynamics).
+    fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T>;
+
+    /// The task residual target ⊖ f(q) that the start projection drives to
+    /// zero: `target − x` by default; a pose chain measures the orientation
+    /// part as log(R_target R(q)ᵀ).
+    fn residual(&self, target: &[f64], q: &[f64]) -> TaskVector {
+        let zero = [0.0; MAX_DOF];
+        let k = self.kinematics_in(q, &zero[..self.dof()]);
+        let mut r = [0.0; MAX_TASK];
+        for i in 0..self.task_dim() {
+            r[i] = target[i] - k.x[i];
+        }
+        r
+    }
+    /// [`Chain::kinematics_in`] and [`Chain::link_frames_in`] together (a
+    /// chain may share its trigonometry between them; the kinetic-energy
+    /// cost needs both at every step).
+    fn kinematics_and_frames_in<T: Real>(
+        &self,
+        q: &[T],
+        qd: &[T],
+    ) -> (TaskKinematics<T>, LinkFrames<T>) {
+        (self.kinematics_in(q, qd), self.link_frames_in(q, qd))
+    }
+    /// Whether the task point x can be reached at all, when the chain knows
+    /// (`None`: it cannot tell). A planar chain answers from its annulus.
+    fn reaches(&self, x: &[f64]) -> Option<bool> {
+        let _ = x;
+        None
+    }
+    /// Calls the visitor with the fastest equivalent of this chain (a chain
+    /// with a compile-time-sized twin hands that over; the default is the
+    /// chain itself). The integrators use it once per shot.
+    fn with_twin<V: ChainVisitor>(&self, v: V) -> V::Out
+    where
+        Self: Sized,
+    {
+        v.visit(self)
+    }
+
+    /// x = f(q).
+    fn forward(&self, q: &[f64]) -> TaskVector {
+        let zero = [0.0; MAX_DOF];
+        self.kinematics_in(q, &zero[..self.dof()]).x
+    }
+    /// J(q) = ∂f/∂q, m×n.
+    fn jacobian(&self, q: &[f64]) -> Jacobian {
+        let zero = [0.0; MAX_DOF];
+        self.kinematics_in(q, &zero[..self.dof()]).jac
+    }
+    /// J̇(q, q̇) q̇.
+    fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
+        self.kinematics_in(q, qd).jdot_qdot
+    }
+}
+
+/// Something to do with a chain whose concrete type the caller does not
+/// name ([`Chain::with_twin`]).
+pub trait ChainVisitor {
+    /// The result.
+    type Out;
+    /// Does it with `chain`.
+    fn visit<C: Chain>(self, chain: &C) -> Self::Out;
+}
+
+/// The object-safe view of a chain that posture costs see: the Jacobian, in
+/// `f64` and in dual numbers (for exact gradients of functions of J).
+pub trait ArmView: Send + Sync {
+    /// n.
+    fn dof(&self) -> usize;
+    /// m.
+    fn task_dim(&self) -> usize;
+    /// J(q).
+    fn jacobian(&self, q: &[f64]) -> Jacobian;
+    /// J at a posture of dual numbers: the ε part is the derivative of J
+    /// along the posture's ε parts.
+    fn jacobian_dual(&self, q: &[Dual]) -> Jacobian<Dual>;
+}
+
+impl<C: Chain> ArmView for C {
+    fn dof(&self) -> usize {
+        Chain::dof(self)
+    }
+    fn task_dim(&self) -> usize {
+        Chain::task_dim(self)
+    }
+    fn jacobian(&self, q: &[f64]) -> Jacobian {
+        Chain::jacobian(self, q)
+    }
+    fn jacobian_dual(&self, q: &[Dual]) -> Jacobian<Dual> {
+        let zero = [Dual::default(); MAX_DOF];
+        self.kinematics_in(q, &zero[..Chain::dof(self)]).jac
+    }
+}

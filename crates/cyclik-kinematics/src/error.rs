@@ -1,0 +1,109 @@
+//! The errors of the kinematics crate.
+
+use thiserror::Error;
+
+/// Errors of the kinematics crate. Indices in payloads are 1-based, as
+/// people count links and joints.
+#[derive(Error, Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum KinematicsError {
+    /// A chain needs at least one link.
+    #[error("the chain has no links: give at least one link length")]
+    EmptyChain,
+    /// More links than the fixed-size path holds.
+    #[error("the chain has {links} links, at most {max} are supported")]
+    TooManyLinks {
+        /// links given
+        links: usize,
+        /// the limit, [`crate::MAX_DOF`]
+        max: usize,
+    },
+    /// A link length is not a finite positive number.
+    #[error("link length {link} is {value}, it must be finite and positive")]
+    BadLength {
+        /// 1-based link number
+        link: usize,
+        /// the offending value
+        value: f64,
+    },
+    /// A vector has the wrong number of entries.
+    #[error("{what} has {got} entries, expected {expected}")]
+    WrongLength {
+        /// which vector
+        what: &'static str,
+        /// entries needed
+        expected: usize,
+        /// entries given
+        got: usize,
+    },
+    /// A value that must be finite is not.
+    #[error("{what} entry {entry} is {value}, it must be finite")]
+    NonFinite {
+        /// which vector
+        what: &'static str,
+        /// 1-based entry
+        entry: usize,
+        /// the value
+        value: f64,
+    },
+    /// The Jacobian is (numerically) singular.
+    #[error(
+        "the Jacobian is singular: det(JJᵀ) ratio {ratio:e} is below {limit:e} (manipulability {w:e})"
+    )]
+    Singular {
+        /// det(JJᵀ) / (tr(JJᵀ)/m)^m
+        ratio: f64,
+        /// [`crate::SINGULAR_RATIO`]
+        limit: f64,
+        /// manipulability √det(JJᵀ)
+        w: f64,
+    },
+    /// A weighting matrix is not positive definite.
+    #[error("the weighting matrix is not positive definite (pivot {pivot} is {value:e})")]
+    NotPositiveDefinite {
+        /// 1-based pivot that failed
+        pivot: usize,
+        /// its value before the square root
+        value: f64,
+    },
+    /// The chain is not redundant for this task.
+    #[error("the chain has {dof} joints for a {task}-dimensional task: it is not redundant")]
+    NotRedundant {
+        /// n
+        dof: usize,
+        /// m
+        task: usize,
+    },
+    /// The projection onto a task point did not converge.
+    #[error(
+        "projection onto the task point stalled at residual {residual:e} after {iterations} iterations"
+    )]
+    ProjectionFailed {
+        /// ‖x − f(q)‖ reached
+        residual: f64,
+        /// iterations made
+        iterations: usize,
+    },
+    /// The SVD of faer failed to converge.
+    #[error("the SVD of the Jacobian did not converge")]
+    Svd,
+}
+
+/// Checks that a slice has the length a chain expects and finite entries.
+pub fn check_len(what: &'static str, v: &[f64], expected: usize) -> Result<(), KinematicsError> {
+    if v.len() != expected {
+        return Err(KinematicsError::WrongLength {
+            what,
+            expected,
+            got: v.len(),
+        });
+    }
+    if let Some((i, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(KinematicsError::NonFinite {
+            what,
+            entry: i + 1,
+            value,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,143 @@
+//! Manipulability, the regularity test, and the pseudo-inverses J⁺ and J_M⁺.
+
+use crate::linalg::{cholesky_in_place, cholesky_solve_in_place, det_small, regular_gram};
+use crate::{Jacobian, KinematicsError, MAX_DOF, MAX_TASK, Real, SINGULAR_RATIO, Square, Vector};
+
+/// Manipulability w = √det(JJᵀ) (Yoshikawa), in any scalar.
+#[inline]
+pub fn manipulability_in<T: Real>(j: &Jacobian<T>) -> T {
+    let d = det_small(&j.gram(), j.rows);
+    if d.re() > 0.0 { d.sqrt() } else { T::zero() }
+}
+
+/// Manipulability w = √det(JJᵀ) (Yoshikawa).
+pub fn manipulability(j: &Jacobian) -> f64 {
+    manipulability_in(j)
+}
+
+/// Fails with [`KinematicsError::Singular`] when J is numerically singular
+/// (see [`SINGULAR_RATIO`]).
+pub fn check_regular(j: &Jacobian) -> Result<(), KinematicsError> {
+    let (ok, ratio) = regular_gram(&j.gram(), j.rows);
+    if !ok {
+        return Err(KinematicsError::Singular {
+            ratio,
+            limit: SINGULAR_RATIO,
+            w: manipulability(j),
+        });
+    }
+    Ok(())
+}
+
+/// J⁺ u = Jᵀ(JJᵀ)⁻¹ u, without forming J⁺: one m×m solve.
+///
+/// Singular J is an error naming its regularity ratio, never a division by
+/// zero.
+pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
+    check_regular(j)?;
+    // regular by the test above, so the solve succeeds
+    pinv_apply_in(j, u).ok_or_else(|| KinematicsError::Singular {
+        ratio: regular_gram(&j.gram(), j.rows).1,
+        limit: SINGULAR_RATIO,
+        w: manipulability(j),
+    })
+}
+
+/// [`pinv_apply`] in any [`Real`] scalar; `None` when J fails the regularity
+/// test. The hot path's version: no error value to build.
+#[inline(always)]
+pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> {
+    let mut g = j.gram();
+    if !regular_gram(&g, j.rows).0 {
+        return None;
+    }
+    let mut y = [T::zero(); MAX_TASK];
+    y[..j.rows].copy_from_slice(&u[..j.rows]);
+    solve_gram_in_place(&mut g, j.rows, &mut y)?;
+    Some(j.mul_t(&y))
+}
+
+/// Solves G y = b in place for a symmetric positive definite m×m G (closed
+/// form for m = 2, the planar case; Cholesky otherwise). `None` when G is not
+/// positive definite.
+#[inline(always)]
+pub fn solve_gram_in_place<T: Real>(
+    g: &mut [[T; MAX_TASK]; MAX_TASK],
+    m: usize,
+    b: &mut [T; MAX_TASK],
+) -> Option<()> {
+    if m == 2 {
+        let det = g[0][0] * g[1][1] - g[0][1] * g[0][1];
+        if !(det.re() > 0.0) {
+            return None;
+        }
+        let (r0, r1) = (b[0], b[1]);
+        b[0] = (g[1][1] * r0 - g[0][1] * r1) / det;
+        b[1] = (g[0][0] * r1 - g[0][1] * r0) / det;
+        return Some(());
+    }
+    cholesky_in_place(g, m).ok()?;
+    cholesky_solve_in_place(g, m, b);
+    Some(())
+}
+
+/// The pseudo-inverse J⁺ = Jᵀ(JJᵀ)⁻¹ as an n×m matrix, stored by columns
+/// (`out[c]` is column c, of length n).
+pub fn pinv(j: &Jacobian) -> Result<[Vector; MAX_TASK], KinematicsError> {
+    let mut out = [[0.0; MAX_DOF]; MAX_TASK];
+    for c in 0..j.rows {
+        let mut e = [0.0; MAX_TASK];
+        e[c] = 1.0;
+        out[c] = pinv_apply(j, &e)?;
+    }
+    Ok(out)
+}
+
+/// The M-weighted pseudo-inverse J_M⁺ = M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹, n×m, stored by columns.
+///
+/// `m` must be symmetric positive definite (n×n); it is taken by value and
+/// factored here. Minimises q̇ᵀMq̇ among the solutions of Jq̇ = ẋ.
+pub fn weighted_pinv(j: &Jacobian, m: &Square) -> Result<[Vector; MAX_TASK], KinematicsError> {
+    check_regular(j)?;
+    let n = j.cols;
+    let mut l = *m;
+    cholesky_in_place(&mut l, n).map_err(|(pivot, value)| {
+        KinematicsError::NotPositiveDefinite {
+            pivot: pivot + 1,
+            value,
+        }
+    })?;
+    // W = M⁻¹Jᵀ, column by column.
+    let mut w = [[0.0; MAX_DOF]; MAX_TASK];
+    for r in 0..j.rows {
+        w[r][..n].copy_from_slice(&j.a[r][..n]);
+        cholesky_solve_in_place(&l, n, &mut w[r]);
+    }
+    // A = J W (m×m, SPD).
+    let mut a = [[0.0; MAX_TASK]; MAX_TASK];
+    for r in 0..j.rows {
+        for c in 0..j.rows {
+            a[r][c] = (0..n).map(|k| j.a[r][k] * w[c][k]).sum();
+        }
+    }
+    let (ok, ratio) = regular_gram(&a, j.rows);
+    if !ok || cholesky_in_place(&mut a, j.rows).is_err() {
+        return Err(KinematicsError::Singular {
+            ratio,
+            limit: SINGULAR_RATIO,
+            w: manipulability(j),
+        });
+    }
+    let mut out = [[0.0; MAX_DOF]; MAX_TASK];
+    for c in 0..j.rows {
+        let mut e = [0.0; MAX_TASK];
+        e[c] = 1.0;
+        cholesky_solve_in_place(&a, j.rows, &mut e);
+        for r in 0..j.rows {
+            for k in 0..n {
+                out[c][k] += w[r][k] * e[r];
+            }
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,95 @@
+//! The small dense linear algebra of `cyclik_kinematics::linalg`.
+
+use cyclik_kinematics::MAX_TASK;
+use cyclik_kinematics::linalg::{
+    cholesky_in_place, cholesky_solve_in_place, det_small, regular_gram, solve_dense, wrap_angle,
+};
+use proptest::prelude::*;
+
+#[test]
+fn cholesky_names_the_failing_pivot_zero_based() {
+    // [[1, 2], [2, 1]]: the first pivot is 1, the second 1 − 2² = −3.
+    let mut a = [[0.0; 8]; 8];
+    a[0] = [1.0, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    a[1] = [2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    assert_eq!(cholesky_in_place(&mut a, 2), Err((1, -3.0)));
+    // a non-positive first pivot is pivot 0
+    let mut b = [[0.0; 8]; 8];
+    b[0][0] = -1.0;
+    b[1][1] = 1.0;
+    assert_eq!(cholesky_in_place(&mut b, 2), Err((0, -1.0)));
+    // a NaN pivot is refused too
+    let mut c = [[0.0; 8]; 8];
+    c[0][0] = f64::NAN;
+    assert!(matches!(cholesky_in_place(&mut c, 1), Err((0, v)) if v.is_nan()));
+}
+
+#[test]
+fn cholesky_solves_a_known_system() {
+    // [[4, 2], [2, 3]] x = [2, 1]  →  x = [0.5, 0]
+    let mut a = [[0.0; 8]; 8];
+    a[0][..2].copy_from_slice(&[4.0, 2.0]);
+    a[1][..2].copy_from_slice(&[2.0, 3.0]);
+    cholesky_in_place(&mut a, 2).unwrap();
+    assert_eq!((a[0][0], a[1][0]), (2.0, 1.0));
+    assert!((a[1][1] - 2f64.sqrt()).abs() < 1e-15);
+    let mut b = [2.0, 1.0];
+    cholesky_solve_in_place(&a, 2, &mut b);
+    assert!((b[0] - 0.5).abs() < 1e-15 && b[1].abs() < 1e-15, "{b:?}");
+}
+
+#[test]
+fn wrap_angle_lands_in_minus_pi_to_pi() {
+    use std::f64::consts::PI;
+    assert_eq!(wrap_angle(0.0), 0.0);
+    assert!((wrap_angle(3.0 * PI) - -PI).abs() < 1e-15);
+    assert!((wrap_angle(-PI) - -PI).abs() < 1e-15);
+    assert!((wrap_angle(7.0) - (7.0 - 2.0 * PI)).abs() < 1e-15);
+    assert!((wrap_angle(-7.0) - (-7.0 + 2.0 * PI)).abs() < 1e-15);
+}
+
+#[test]
+fn solve_dense_refuses_singular_and_ragged_systems() {
+    assert_eq!(
+        solve_dense(&[vec![1.0, 2.0], vec![2.0, 4.0]], &[1.0, 1.0]),
+        None
+    );
+    assert_eq!(solve_dense(&[vec![1.0, 2.0]], &[1.0, 1.0]), None);
+    assert_eq!(
+        solve_dense(&[vec![0.0, 0.0], vec![0.0, 0.0]], &[1.0, 1.0]),
+        None
+    );
+    let x = solve_dense(&[vec![0.0, 1.0], vec![2.0, 0.0]], &[3.0, 4.0]).unwrap();
+    assert!(
+        (x[0] - 2.0).abs() < 1e-15 && (x[1] - 3.0).abs() < 1e-15,
+        "{x:?}"
+    );
+}
+
+proptest! {
+    #[test]
+    fn det_small_and_regular_gram_agree_with_an_explicit_gram(
+        m in 1usize..=6,
+        seed in prop::collection::vec(-2.0f64..2.0, 6 * 8),
+    ) {
+        // G = BBᵀ + I with B m×8: symmetric positive definite, det G = Π of
+        // the Cholesky pivots squared.
+        let mut g = [[0.0; MAX_TASK]; MAX_TASK];
+        for r in 0..m {
+            for c in 0..m {
+                g[r][c] = (0..8).map(|k| seed[r * 8 + k] * seed[c * 8 + k]).sum::<f64>()
+                    + if r == c { 1.0 } else { 0.0 };
+            }
+        }
+        let mut l = [[0.0; MAX_TASK]; MAX_TASK];
+        l[..m].copy_from_slice(&g[..m]);
+        cholesky_in_place(&mut l, m).unwrap();
+        let det: f64 = (0..m).map(|i| l[i][i] * l[i][i]).product();
+        let d = det_small(&g, m);
+        prop_assert!((d - det).abs() < 1e-10 * det, "{d} vs {det}");
+        let tr: f64 = (0..m).map(|i| g[i][i]).sum();
+        let (ok, ratio) = regular_gram(&g, m);
+        prop_assert!((ratio - det / (tr / m as f64).powi(m as i32)).abs() < 1e-10 * ratio);
+        prop_assert_eq!(ok, ratio > cyclik_kinematics::SINGULAR_RATIO);
+    }
+}

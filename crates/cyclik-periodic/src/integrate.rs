@@ -1,0 +1,150 @@
+//! Integration of one period, with or without the sensitivities: the one
+//! entry every shot goes through.
+
+use crate::rhs::{EulerLagrange, RhsFailure};
+use crate::{Metric, PeriodicError, Problem, Task};
+use cyclik_kinematics::{Chain, ChainVisitor, Dual, MAX_DOF, Vector};
+use cyclik_ode::{Flow, Integrator, Observer, OdeError, Stats, System};
+
+/// The Euler–Lagrange system with its variational equations: the state is
+/// (q, q̇, r) followed by k tangent pairs (δq_c, δq̇_c), each obeying
+/// δq̇' = ∂q̈/∂q δq + ∂q̈/∂q̇ δq̇, evaluated exactly by dual numbers. With
+/// k = 0 it is the plain Euler–Lagrange system.
+pub struct Variational<'a, C: Chain, T: Task + ?Sized, K: Metric> {
+    el: EulerLagrange<'a, C, T, K>,
+    k: usize,
+}
+
+impl<'a, C: Chain, T: Task + ?Sized, K: Metric> Variational<'a, C, T, K> {
+    /// The variational system of `el` with `k` tangent directions.
+    pub fn new(el: EulerLagrange<'a, C, T, K>, k: usize) -> Self {
+        Self { el, k }
+    }
+}
+
+impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> {
+    type Stop = RhsFailure;
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
+        let n = self.el.chain().dof();
+        if self.k == 0 {
+            return self.el.rhs(t, y, dy);
+        }
+        for c in 0..self.k {
+            let base = 2 * n + 1 + 2 * n * c;
+            let mut q = [Dual::default(); MAX_DOF];
+            let mut qd = [Dual::default(); MAX_DOF];
+            for i in 0..n {
+                q[i] = Dual::new(y[i], y[base + i]);
+                qd[i] = Dual::new(y[n + i], y[base + n + i]);
+            }
+            let Some((qdd, rdot)) = self.el.accel_in(t, &q[..n], &qd[..n]) else {
+                return Flow::Stop(self.el.failure_at(t, &y[..n]));
+            };
+            if c == 0 {
+                dy[..n].copy_from_slice(&y[n..2 * n]);
+                for i in 0..n {
+                    dy[n + i] = qdd[i].re;
+                }
+                dy[2 * n] = rdot.re;
+            }
+            dy[base..base + n].copy_from_slice(&y[base + n..base + 2 * n]);
+            for i in 0..n {
+                dy[base + n + i] = qdd[i].eps;
+            }
+        }
+        Flow::Continue
+    }
+}
+
+/// Integrates the state y = (q, q̇, r, k tangent pairs) over one period, on
+/// the fastest twin of the chain ([`Chain::with_twin`]), observing every
+/// accepted step; a singular posture met on the way is named.
+pub fn integrate_state<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
+    problem: &Problem<C, T, K>,
+    y: &mut [f64],
+    k: usize,
+    obs: &mut O,
+) -> Result<Stats, PeriodicError> {
+    struct Run<'a, C: Chain, T: Task, K: Metric, O: Observer + ?Sized> {
+        problem: &'a Problem<C, T, K>,
+        y: &'a mut [f64],
+        k: usize,
+        obs: &'a mut O,
+    }
+    impl<C: Chain, T: Task, K: Metric, O: Observer + ?Sized> ChainVisitor for Run<'_, C, T, K, O> {
+        type Out = Result<Stats, OdeError<RhsFailure>>;
+        fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
+            let p = self.problem;
+            let el = EulerLagrange::new(chain, p.task(), p.cost());
+            let mut sys = Variational::new(el, self.k);
+            let mut int = Integrator::new(p.method(), self.y.len());
+            int.integrate(
+                &mut sys,
+                0.0,
+                self.y,
+                p.task().period(),
+                &p.ode_options(),
+                self.obs,
+            )
+        }
+    }
+    let n = problem.chain().dof();
+    problem
+        .chain()
+        .with_twin(Run { problem, y, k, obs })
+        .map_err(|e| ode_error(e, n))
+}
+
+/// A shot of `n` joints that failed: the singular posture when the system
+/// stopped at one, the integrator's own failure otherwise.
+pub(crate) fn ode_error(e: OdeError<RhsFailure>, n: usize) -> PeriodicError {
+    use cyclik_ode::OdeError as E;
+    let source = match e {
+        E::Stopped { reason: f, .. } => {
+            return PeriodicError::SingularOnPath {
+                t: f.t,
+                q: f.q[..n].to_vec(),
+                w: f.w,
+            };
+        }
+        E::StepSizeUnderflow { t, h } => E::StepSizeUnderflow { t, h },
+        E::StepBudget { t, max_steps } => E::StepBudget { t, max_steps },
+        E::NonFinite { t } => E::NonFinite { t },
+        E::BadOption { what, value } => E::BadOption { what, value },
+        E::BadProblem { what } => E::BadProblem { what },
+    };
+    PeriodicError::Integration { source }
+}
+
+/// Integrates one period from (q0, q̇0) together with the tangents
+/// (δq0, δq̇0) of `dirs`: the end state y(t1), the tangents at t1 (∂q, ∂q̇),
+/// and the integrator's statistics.
+pub fn integrate_sensitive<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    q0: &[f64],
+    qd0: &[f64],
+    dirs: &[(Vector, Vector)],
+) -> Result<(Vec<f64>, Vec<(Vector, Vector)>, Stats), PeriodicError> {
+    let n = problem.chain().dof();
+    let k = dirs.len();
+    let mut y = vec![0.0; 2 * n + 1 + 2 * n * k];
+    y[..n].copy_from_slice(&q0[..n]);
+    y[n..2 * n].copy_from_slice(&qd0[..n]);
+    for (c, (dq, dqd)) in dirs.iter().enumerate() {
+        let base = 2 * n + 1 + 2 * n * c;
+        y[base..base + n].copy_from_slice(&dq[..n]);
+        y[base + n..base + 2 * n].copy_from_slice(&dqd[..n]);
+    }
+    let stats = integrate_state(problem, &mut y, k, &mut cyclik_ode::NoObserver)?;
+    let tangents = (0..k)
+        .map(|c| {
+            let base = 2 * n + 1 + 2 * n * c;
+            let (mut a, mut b) = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
+            a[..n].copy_from_slice(&y[base..base + n]);
+            b[..n].copy_from_slice(&y[base + n..base + 2 * n]);
+            (a, b)
+        })
+        .collect();
+    Ok((y, tangents, stats))
+}

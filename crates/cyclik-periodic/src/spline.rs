@@ -1,0 +1,147 @@
+//! The closed periodic cubic spline through waypoints.
+
+use crate::task::{finite, positive};
+use crate::{PeriodicError, Task};
+use cyclik_kinematics::{MAX_TASK, TaskVector};
+
+/// Most waypoints a [`Spline`] takes (its set-up solves a dense system).
+pub const MAX_WAYPOINTS: usize = 2000;
+
+/// The closed C² periodic cubic spline through waypoints P₀ … P_{N−1}, passed
+/// at equal time intervals T/N from P₀ (uniform parameter), so that x, ẋ and ẍ
+/// are continuous, also across the period.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spline {
+    points: Vec<[f64; 2]>,
+    /// second derivatives with respect to the segment parameter at the knots
+    second: Vec<[f64; 2]>,
+    period: f64,
+}
+
+impl Spline {
+    /// The spline through `points` (at least 3, at most [`MAX_WAYPOINTS`],
+    /// finite, consecutive points distinct).
+    pub fn new(points: &[[f64; 2]], period: f64) -> Result<Self, PeriodicError> {
+        positive("period", period)?;
+        let n = points.len();
+        if !(3..=MAX_WAYPOINTS).contains(&n) {
+            return Err(PeriodicError::BadCount {
+                what: "number of waypoints",
+                value: n,
+                want: "between 3 and 2000",
+            });
+        }
+        for p in points {
+            finite("waypoint", p[0])?;
+            finite("waypoint", p[1])?;
+        }
+        for i in 0..n {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            if (a[0] - b[0]).hypot(a[1] - b[1]) == 0.0 {
+                // 1-based: waypoint (i + 1) % n repeats waypoint i
+                return Err(PeriodicError::RepeatedWaypoint {
+                    index: (i + 1) % n + 1,
+                });
+            }
+        }
+        // Cyclic tridiagonal system M_{i−1} + 4 M_i + M_{i+1} = 6 (P_{i+1} − 2 P_i + P_{i−1}),
+        // strictly diagonally dominant: always solvable.
+        let mut second = vec![[0.0; 2]; n];
+        for d in 0..2 {
+            let rhs: Vec<f64> = (0..n)
+                .map(|i| {
+                    6.0 * (points[(i + 1) % n][d] - 2.0 * points[i][d] + points[(i + n - 1) % n][d])
+                })
+                .collect();
+            let m = solve_cyclic_tridiagonal(1.0, 4.0, 1.0, &rhs);
+            for i in 0..n {
+                second[i][d] = m[i];
+            }
+        }
+        Ok(Self {
+            points: points.to_vec(),
+            second,
+            period,
+        })
+    }
+
+    /// The waypoints.
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.points
+    }
+}
+
+impl Task for Spline {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn period(&self) -> f64 {
+        self.period
+    }
+    fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
+        let n = self.points.len();
+        let u = (t / self.period).rem_euclid(1.0) * n as f64;
+        let i = (u.floor() as usize).min(n - 1);
+        let s = u - i as f64;
+        let j = (i + 1) % n;
+        let rate = n as f64 / self.period;
+        let (p0, p1, m0, m1) = (
+            self.points[i],
+            self.points[j],
+            self.second[i],
+            self.second[j],
+        );
+        let r = 1.0 - s;
+        let mut x = [0.0; MAX_TASK];
+        let mut v = [0.0; MAX_TASK];
+        let mut a = [0.0; MAX_TASK];
+        for d in 0..2 {
+            x[d] =
+                r * p0[d] + s * p1[d] + ((r * r * r - r) * m0[d] + (s * s * s - s) * m1[d]) / 6.0;
+            v[d] = (p1[d] - p0[d]
+                + ((1.0 - 3.0 * r * r) * m0[d] + (3.0 * s * s - 1.0) * m1[d]) / 6.0)
+                * rate;
+            a[d] = (r * m0[d] + s * m1[d]) * rate * rate;
+        }
+        (x, v, a)
+    }
+}
+
+/// Solves the cyclic tridiagonal system with constant bands (sub `a`,
+/// diagonal `b`, super `c`, corners `a` at (0, n−1) and `c` at (n−1, 0)) by
+/// the Sherman–Morrison correction of the Thomas algorithm, O(n). The bands
+/// must be diagonally dominant (|b| > |a| + |c|), as the spline's are.
+pub fn solve_cyclic_tridiagonal(a: f64, b: f64, c: f64, d: &[f64]) -> Vec<f64> {
+    let n = d.len();
+    // A = T + u vᵀ with u = (γ, 0, …, 0, c), v = (1, 0, …, 0, a/γ)
+    let gamma = -b;
+    let mut diag = vec![b; n];
+    diag[0] = b - gamma;
+    diag[n - 1] = b - a * c / gamma;
+    let thomas = |rhs: &[f64]| {
+        let mut cp = vec![0.0; n];
+        let mut dp = vec![0.0; n];
+        cp[0] = c / diag[0];
+        dp[0] = rhs[0] / diag[0];
+        for i in 1..n {
+            let m = diag[i] - a * cp[i - 1];
+            cp[i] = c / m;
+            dp[i] = (rhs[i] - a * dp[i - 1]) / m;
+        }
+        let mut x = vec![0.0; n];
+        x[n - 1] = dp[n - 1];
+        for i in (0..n - 1).rev() {
+            x[i] = dp[i] - cp[i] * x[i + 1];
+        }
+        x
+    };
+    let y = thomas(d);
+    let mut u = vec![0.0; n];
+    u[0] = gamma;
+    u[n - 1] = c;
+    let z = thomas(&u);
+    let vy = y[0] + a / gamma * y[n - 1];
+    let vz = z[0] + a / gamma * z[n - 1];
+    let f = vy / (1.0 + vz);
+    y.iter().zip(&z).map(|(yi, zi)| yi - f * zi).collect()
+}

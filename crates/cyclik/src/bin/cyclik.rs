@@ -1,5 +1,0 @@
-//! The `cyclik` binary: see `cyclik::cli`.
-
-fn main() -> std::process::ExitCode {
-    cyclik::cli::run(std::env::args_os())
-}

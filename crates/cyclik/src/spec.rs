@@ -1,0 +1,242 @@
+//! Problem files and the builder of planar problems: [`ProblemSpec`].
+
+use crate::files::{line_col, read_waypoints};
+use crate::{AnyMetric, Error, Path, PlanarProblem};
+use cyclik_dynamics::PointMasses;
+use cyclik_kinematics::PlanarChain;
+use cyclik_periodic::{Circle, Cost, Ellipse, Kinetic, Problem, Spline, VelocityNorm};
+use serde::{Deserialize, Serialize};
+use std::path::{Path as FsPath, PathBuf};
+
+/// Which cost the problem minimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CostKind {
+    /// ½‖q̇‖²: the joint-velocity norm
+    Velocity,
+    /// ½q̇ᵀM(q)q̇ with point masses at the link ends
+    Kinetic,
+}
+
+/// A problem as the command line and problem files give it (README, "The
+/// command line"). Every
+/// key is optional in a file; missing keys take the paper's Task 1 values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProblemSpec {
+    /// link lengths
+    pub links: Vec<f64>,
+    /// point masses at the link ends (default: one per link, unit)
+    pub masses: Option<Vec<f64>>,
+    /// circle centre x, centre y, radius (the default task: the paper's (6, 0, 1))
+    pub circle: Option<Vec<f64>>,
+    /// ellipse centre x, centre y, semi-axes a, b (instead of the circle)
+    pub ellipse: Option<Vec<f64>>,
+    /// CSV file of closed-path waypoints `x,y` (instead of the circle), relative
+    /// to the problem file's folder when read from one
+    pub waypoints: Option<PathBuf>,
+    /// start posture (projected onto the path before use)
+    pub q0: Vec<f64>,
+    /// the cost
+    pub cost: CostKind,
+    /// integrator tolerance (rtol = atol)
+    pub tol: f64,
+    /// period T
+    pub period: f64,
+    /// most integrator steps per shot (default 100000)
+    pub max_steps: Option<usize>,
+}
+
+impl Default for ProblemSpec {
+    fn default() -> Self {
+        Self {
+            links: vec![3.0, 2.5, 2.0],
+            masses: None,
+            circle: None,
+            ellipse: None,
+            waypoints: None,
+            q0: vec![0.7854, -0.8488, -1.3143],
+            cost: CostKind::Velocity,
+            tol: 1e-10,
+            period: 1.0,
+            max_steps: None,
+        }
+    }
+}
+
+/// The builder: start from [`ProblemSpec::default`] (the paper's Task 1 from
+/// posture A) and change what differs, then [`ProblemSpec::build`].
+///
+/// ```
+/// use cyclik::{CostKind, ProblemSpec};
+/// let p = ProblemSpec::default()
+///     .links(&[3.0, 2.5, 2.0])
+///     .masses(&[1.0, 2.0, 1.0])
+///     .cost(CostKind::Kinetic)
+///     .q0(&[-0.47124, 1.7875, -1.8734])
+///     .tol(1e-9)
+///     .build()
+///     .unwrap();
+/// assert_eq!(p.cost().name(), "kinetic");
+/// ```
+impl ProblemSpec {
+    /// Link lengths.
+    pub fn links(mut self, l: &[f64]) -> Self {
+        self.links = l.to_vec();
+        self
+    }
+    /// Point masses at the link ends.
+    pub fn masses(mut self, m: &[f64]) -> Self {
+        self.masses = Some(m.to_vec());
+        self
+    }
+    /// The task circle (CX, CY, R).
+    pub fn circle(mut self, cx: f64, cy: f64, r: f64) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (Some(vec![cx, cy, r]), None, None);
+        self
+    }
+    /// An ellipse task (CX, CY, A, B).
+    pub fn ellipse(mut self, cx: f64, cy: f64, a: f64, b: f64) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (None, Some(vec![cx, cy, a, b]), None);
+        self
+    }
+    /// A waypoint-spline task from a CSV file.
+    pub fn waypoints(mut self, file: impl Into<PathBuf>) -> Self {
+        (self.circle, self.ellipse, self.waypoints) = (None, None, Some(file.into()));
+        self
+    }
+    /// The start posture.
+    pub fn q0(mut self, q: &[f64]) -> Self {
+        self.q0 = q.to_vec();
+        self
+    }
+    /// The cost.
+    pub fn cost(mut self, c: CostKind) -> Self {
+        self.cost = c;
+        self
+    }
+    /// The integrator tolerance.
+    pub fn tol(mut self, tol: f64) -> Self {
+        self.tol = tol;
+        self
+    }
+    /// The period.
+    pub fn period(mut self, t: f64) -> Self {
+        self.period = t;
+        self
+    }
+    /// The step budget of one shot.
+    pub fn max_steps(mut self, m: usize) -> Self {
+        self.max_steps = Some(m);
+        self
+    }
+}
+
+impl ProblemSpec {
+    /// Reads a TOML problem file; unknown keys are refused, errors name the line
+    /// and column.
+    pub fn from_file(path: &FsPath) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut spec = Self::from_toml(&text).map_err(|message| Error::ProblemFile {
+            path: path.to_path_buf(),
+            message,
+        })?;
+        if let Some(w) = &spec.waypoints
+            && w.is_relative()
+            && let Some(dir) = path.parent()
+        {
+            spec.waypoints = Some(dir.join(w));
+        }
+        Ok(spec)
+    }
+
+    /// Parses TOML text; the error is one line with the line and column.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        toml::from_str::<Self>(text).map_err(|e| {
+            let msg = e.message().replace('\n', " ");
+            match e.span() {
+                Some(span) => {
+                    let (line, col) = line_col(text, span.start);
+                    format!("line {line}, column {col}: {msg}")
+                }
+                None => msg,
+            }
+        })
+    }
+
+    /// The TOML text of this spec.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// The task path of the spec: the circle (default), an ellipse or a
+    /// waypoint spline; at most one may be given.
+    pub fn path(&self) -> Result<Path, Error> {
+        let given = [
+            self.circle.is_some(),
+            self.ellipse.is_some(),
+            self.waypoints.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(Error::BadInput {
+                what: "task",
+                message: "give one of circle, ellipse and waypoints".into(),
+            });
+        }
+        let count = |what: &'static str, v: &[f64], want: usize, form: &str| {
+            if v.len() != want {
+                return Err(Error::BadInput {
+                    what,
+                    message: format!("needs {form} ({want} numbers), got {}", v.len()),
+                });
+            }
+            Ok(())
+        };
+        if let Some(e) = &self.ellipse {
+            count("ellipse", e, 4, "CX,CY,A,B")?;
+            return Ok(Path::Ellipse(Ellipse::new(
+                [e[0], e[1]],
+                e[2],
+                e[3],
+                self.period,
+            )?));
+        }
+        if let Some(file) = &self.waypoints {
+            let points = read_waypoints(file)?;
+            return Ok(Path::Spline(Spline::new(&points, self.period)?));
+        }
+        let c = self.circle.clone().unwrap_or_else(|| vec![6.0, 0.0, 1.0]);
+        count("circle", &c, 3, "CX,CY,R")?;
+        Ok(Path::Circle(Circle::new([c[0], c[1]], c[2], self.period)?))
+    }
+
+    /// Checks the spec and builds the problem (the start posture projected).
+    pub fn build(&self) -> Result<PlanarProblem, Error> {
+        let chain = PlanarChain::new(&self.links)?;
+        let path = self.path()?;
+        let metric = match self.cost {
+            CostKind::Velocity => {
+                if let Some(m) = &self.masses {
+                    // validated even when unused, so a typo is not silent
+                    PointMasses::new(&chain, m)?;
+                }
+                AnyMetric::Velocity(VelocityNorm)
+            }
+            CostKind::Kinetic => AnyMetric::Kinetic(Kinetic(match &self.masses {
+                Some(m) => PointMasses::new(&chain, m)?,
+                None => PointMasses::unit(&chain),
+            })),
+        };
+        let mut b = Problem::builder(chain, path)
+            .cost(Cost::new(metric))
+            .start(&self.q0)
+            .tol(self.tol);
+        if let Some(m) = self.max_steps {
+            b = b.max_steps(m);
+        }
+        Ok(b.build()?)
+    }
+}
