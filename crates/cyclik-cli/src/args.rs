@@ -102,7 +102,7 @@ pub(crate) struct DriftArgs {
     pub(crate) json: bool,
 }
 
-/// The problem options shared by every command (SPEC §5).
+/// The problem options shared by every command (README, "The command line").
 #[derive(Args, Clone, Debug)]
 pub(crate) struct ProblemArgs {
     /// TOML file with the same keys as these options (flags override it)

@@ -1,5 +1,5 @@
 //! The paper's section IV in one run: the data of Figures 2 to 7, the figures
-//! as SVG, and the table of SPEC §4, paper against measured.
+//! as SVG, and the table of the paper's section IV, paper against measured.
 //!
 //! [`compute`] does the numerics (a few seconds), [`Report::csv_files`],
 //! [`Report::svg_files`] and [`Report::table_md`] turn them into files.
@@ -527,7 +527,7 @@ impl Report {
         Ok(svg)
     }
 
-    /// The SPEC §4 table, paper against measured.
+    /// The table of section IV, paper against measured.
     pub fn table_md(&self) -> String {
         let mut t = String::new();
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -539,7 +539,7 @@ impl Report {
         );
         let _ = writeln!(
             t,
-            "Task 1, 3-link arm l = (3, 2.5, 2), DOP853 at tol 1e-10, start postures projected onto the path (SPEC §4), \
+            "Task 1, 3-link arm l = (3, 2.5, 2), DOP853 at tol 1e-10, start postures projected onto the path (docs/method.md), \
              the paper's search (eq. 23) with σ = 0.5 and H ≤ {:.0e}. Kinetic energies with unit point masses.\n",
             default_h_tol(1e-10)
         );

@@ -105,7 +105,10 @@ fn paths_out_of_reach_and_bad_start_postures() {
         &["solve", "--links", "5,1,1", "--q0", "0,0.5,0.5"],
         "the arm cannot reach it",
     );
-    refused(&["solve", "--q0", "0.9,-0.8488,-1.3143"], "from the path start");
+    refused(
+        &["solve", "--q0", "0.9,-0.8488,-1.3143"],
+        "from the path start",
+    );
     // on the path and singular: all links collinear (3 + 2.5 − 2 = 3.5)
     refused(
         &["solve", "--circle", "4.5,0,1", "--q0", "0,0,3.14159265"],

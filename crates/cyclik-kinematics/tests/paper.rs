@@ -1,4 +1,4 @@
-//! The paper's section IV values that belong to kinematics (SPEC §4 table).
+//! The paper's section IV values that belong to kinematics (its table).
 
 use cyclik_kinematics::{
     Chain, KinematicsError, PROJECTION_TOL, PlanarChain, manipulability, null_basis,
@@ -19,7 +19,7 @@ fn posture_a_projects_to_the_reference() {
         assert!((p.q[i] - reference[i]).abs() < 1e-7, "q[{i}] = {}", p.q[i]);
     }
     assert!(p.residual <= PROJECTION_TOL);
-    // The printed posture is off the path by about 1e-4 (SPEC §4).
+    // The printed posture is off the path by about 1e-4 (docs/method.md).
     assert!(p.first_residual > 1e-6 && p.first_residual < 1e-3);
 }
 

@@ -63,6 +63,12 @@ pub enum PeriodicError {
         /// the task point there
         x: Vec<f64>,
     },
+    /// No start posture was given to the builder.
+    #[error("no start posture: give q0, {dof} joint values on the path's start")]
+    MissingStart {
+        /// n, the values needed
+        dof: usize,
+    },
     /// The start posture is too far from x(t0) to be a rounding of a point on it.
     #[error(
         "the start posture puts the tip at {}, {} from the path start {} (allowed {}): give a posture whose tip is at the path start",

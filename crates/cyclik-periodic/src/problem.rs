@@ -135,11 +135,7 @@ impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
             g.check(n)?;
         }
         check_reach(&self.chain, &self.task)?;
-        let q0 = self.q0.ok_or(PeriodicError::Mismatch {
-            what: "start posture q0",
-            expected: n,
-            got: 0,
-        })?;
+        let q0 = self.q0.ok_or(PeriodicError::MissingStart { dof: n })?;
         let limit = OFF_PATH_LIMIT * self.chain.reach();
         let start = Start::new(&self.chain, &self.task, &q0, Basis::Fresh, limit)?;
         Ok(Problem {

@@ -1,4 +1,4 @@
-//! Beyond the paper (SPEC §6): Newton, sensitivities, extremals, the fully
+//! Beyond the paper (docs/method.md): Newton, sensitivities, extremals, the fully
 //! periodic optimum, drift, redundancy above 1 and other tasks.
 
 use cyclik_dynamics::PointMasses;
@@ -466,13 +466,56 @@ fn posture_gradients_match_central_differences() {
     }
 }
 
+/// The paper's arm, for a chain that cannot tell its workspace: `reaches`
+/// keeps the default `None`, so the build lets every path through and only
+/// the motion can find out.
+#[derive(Clone, Copy, Debug)]
+struct Unbounded(PlanarChain);
+
+impl Chain for Unbounded {
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn task_dim(&self) -> usize {
+        self.0.task_dim()
+    }
+    fn reach(&self) -> f64 {
+        self.0.reach()
+    }
+    fn kinematics_in<T: cyclik_kinematics::Real>(
+        &self,
+        q: &[T],
+        qd: &[T],
+    ) -> cyclik_kinematics::TaskKinematics<T> {
+        self.0.kinematics_in(q, qd)
+    }
+    fn link_frames_in<T: cyclik_kinematics::Real>(
+        &self,
+        q: &[T],
+        qd: &[T],
+    ) -> cyclik_kinematics::LinkFrames<T> {
+        self.0.link_frames_in(q, qd)
+    }
+}
+
 #[test]
 fn a_motion_into_a_singular_posture_stops_there_and_says_where() {
     // A circle that touches the outer edge of the workspace at t = 1/2: the tip
     // must pass radius 7.5 = Σl, where the only posture is the stretched one.
     let c = Circle::new([6.5, 0.0], 1.0, 1.0).unwrap();
-    let p = Problem::builder(arm(), c)
-        .start(&[0.8139, -0.9894, -0.8842])
+    let q0 = [0.8139, -0.9894, -0.8842];
+    // the planar chain knows its workspace (to a margin of 1e-6·reach) and
+    // refuses the path at the build, near t = 1/2
+    match Problem::builder(arm(), c).start(&q0).tol(1e-10).build() {
+        Err(PeriodicError::Unreachable { t, x }) => {
+            assert!((t - 0.5).abs() < 1e-3, "t = {t}");
+            assert!(x[0].hypot(x[1]) > 7.5 * (1.0 - 1e-6), "{x:?}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // a chain that cannot tell is stopped by the motion, which says where
+    let p = Problem::builder(Unbounded(arm()), c)
+        .start(&q0)
         .tol(1e-10)
         .build()
         .unwrap();

@@ -1,4 +1,4 @@
-//! Every row of the SPEC §4 table that needs a shot, with its tolerance.
+//! Every row of the paper's section IV table that needs a shot, with its tolerance.
 //! The integrator runs at tol 1e-10 (the default) unless said otherwise.
 
 use cyclik_dynamics::{DynamicsError, PointMasses};
@@ -216,14 +216,7 @@ fn wrong_lengths_are_mismatches() {
 fn a_missing_start_posture_is_refused() {
     let r = Problem::builder(arm(), Circle::paper()).tol(1e-10).build();
     assert!(
-        matches!(
-            r,
-            Err(PeriodicError::Mismatch {
-                what: "start posture q0",
-                expected: 3,
-                got: 0
-            })
-        ),
+        matches!(r, Err(PeriodicError::MissingStart { dof: 3 })),
         "{r:?}"
     );
 }
@@ -271,9 +264,12 @@ fn a_path_out_of_reach_is_refused_with_where() {
         other => panic!("{other:?}"),
     }
     // leaving the workspace on the way: centre (7, 0), radius 1 starts at
-    // (6, 0), within reach, and crosses radius 7.5 where
-    // 50 − 14 cos(2πt) = 7.5², i.e. at t = acos(−6.25/14)/(2π)
+    // (6, 0), within reach, and crosses radius ρ where 50 − 14 cos(2πt) = ρ²;
+    // the arm reaches 7.5 and the planar chain keeps a margin of 1e-6·7.5
+    // from the rim, so the first sample refused is the first past
+    // ρ = 7.5·(1 − 1e-6)
     let leaves = Circle::new([7.0, 0.0], 1.0, 1.0).unwrap();
+    let rim = 7.5 * (1.0 - 1e-6);
     let q6 = project_onto(&arm(), &[6.0, 0.0], &A, PROJECTION_TOL)
         .unwrap()
         .q;
@@ -283,12 +279,16 @@ fn a_path_out_of_reach_is_refused_with_where() {
         .build()
     {
         Err(PeriodicError::Unreachable { t, x }) => {
-            let t_cross = (-6.25f64 / 14.0).acos() / std::f64::consts::TAU;
+            let t_cross = ((50.0 - rim * rim) / 14.0f64).acos() / std::f64::consts::TAU;
+            let spacing = 1.0 / (REACH_SAMPLES - 1) as f64;
             assert!(
-                t >= t_cross && t - t_cross <= 1.0 / (REACH_SAMPLES - 1) as f64,
-                "t = {t}"
+                t >= t_cross - 1e-12 && t - t_cross <= spacing,
+                "t = {t} vs {t_cross}"
             );
-            assert!(x[0].hypot(x[1]) > 7.5, "{x:?}");
+            assert!(x[0].hypot(x[1]) > rim, "{x:?}");
+            // the sample before it was within reach
+            let (before, _, _) = leaves.eval(t - spacing);
+            assert!(before[0].hypot(before[1]) <= rim);
             let (want, _, _) = leaves.eval(t);
             assert_eq!(x, want[..2].to_vec());
         }

@@ -1,0 +1,198 @@
+//! Tidy tests (rust-analyzer's habit): they fail on structure, not on
+//! numbers, and each says how to fix what it found.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// Every workspace crate: name → (directory, the workspace crates and the
+/// external crates in its [dependencies]).
+fn crates() -> BTreeMap<String, (PathBuf, BTreeSet<String>)> {
+    let mut out = BTreeMap::new();
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root().join("crates"))
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("Cargo.toml").exists())
+        .collect();
+    dirs.push(root().join("xtask"));
+    for dir in dirs {
+        let text = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
+        let name = text
+            .lines()
+            .find_map(|l| l.strip_prefix("name = "))
+            .unwrap()
+            .trim_matches('"')
+            .to_string();
+        let mut deps = BTreeSet::new();
+        let mut in_deps = false;
+        for line in text.lines() {
+            let line = line.trim();
+            if line.starts_with('[') {
+                in_deps = line == "[dependencies]";
+                continue;
+            }
+            if in_deps && !line.is_empty() && !line.starts_with('#') {
+                let dep = line.split(['.', '=', ' ']).next().unwrap().to_string();
+                deps.insert(dep);
+            }
+        }
+        out.insert(name, (dir, deps));
+    }
+    out
+}
+
+fn internal(deps: &BTreeSet<String>) -> BTreeSet<String> {
+    deps.iter()
+        .filter(|d| d.starts_with("cyclik") || *d == "xtask")
+        .cloned()
+        .collect()
+}
+
+#[test]
+fn dependencies_flow_one_way() {
+    let all = crates();
+    // what each crate may depend on, among the workspace's crates
+    let allowed: BTreeMap<&str, &[&str]> = BTreeMap::from([
+        ("cyclik-kinematics", &[][..]),
+        ("cyclik-ode", &[][..]),
+        ("cyclik-figures", &[][..]),
+        ("cyclik-dynamics", &["cyclik-kinematics"][..]),
+        ("cyclik-urdf", &["cyclik-kinematics", "cyclik-dynamics"][..]),
+        (
+            "cyclik-periodic",
+            &["cyclik-kinematics", "cyclik-dynamics", "cyclik-ode"][..],
+        ),
+        (
+            "cyclik",
+            &[
+                "cyclik-kinematics",
+                "cyclik-dynamics",
+                "cyclik-ode",
+                "cyclik-periodic",
+                "cyclik-urdf",
+            ][..],
+        ),
+    ]);
+    for (name, (_, deps)) in &all {
+        let got = internal(deps);
+        if let Some(ok) = allowed.get(name.as_str()) {
+            let bad: Vec<&String> = got.iter().filter(|d| !ok.contains(&d.as_str())).collect();
+            assert!(
+                bad.is_empty(),
+                "{name} depends on {bad:?}: data flow one way (kinematics → dynamics → periodic → facade → command line; ode and figures depend on no cyclik crate). Move the code that needs it up a layer."
+            );
+        }
+        if name != "xtask" {
+            assert!(
+                !got.contains("cyclik-cli") || name == "cyclik-python",
+                "{name} depends on the command line crate: nothing may; put what it needs in the facade"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_facade_compiles_no_command_line_and_no_plotting() {
+    let all = crates();
+    // the facade and everything it reaches
+    let mut todo = vec!["cyclik".to_string()];
+    let mut seen = BTreeSet::new();
+    while let Some(c) = todo.pop() {
+        if !seen.insert(c.clone()) {
+            continue;
+        }
+        let (_, deps) = &all[&c];
+        for d in deps {
+            for banned in ["clap", "plotters", "indicatif", "serde_json", "csv"] {
+                assert!(
+                    d != banned,
+                    "{c} (reached from the facade) depends on {banned}: keep it in cyclik-cli"
+                );
+            }
+        }
+        todo.extend(internal(deps).into_iter().filter(|d| all.contains_key(d)));
+    }
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in std::fs::read_dir(dir).unwrap().filter_map(|e| e.ok()) {
+        let p = e.path();
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        if p.is_dir() && name != "target" && !name.starts_with('.') {
+            rust_files(&p, out);
+        } else if name.ends_with(".rs") {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn no_source_file_is_over_600_lines() {
+    let mut files = vec![];
+    rust_files(&root().join("crates"), &mut files);
+    rust_files(&root().join("xtask"), &mut files);
+    let mut long = vec![];
+    for f in files {
+        let name = f.to_string_lossy().into_owned();
+        if name.contains("tableau") || name.contains("generated") {
+            continue;
+        }
+        let lines = std::fs::read_to_string(&f).unwrap().lines().count();
+        if lines > 600 {
+            long.push(format!("{name} ({lines} lines)"));
+        }
+    }
+    assert!(
+        long.is_empty(),
+        "one concept per file, at most 600 lines: split {long:?} by concept"
+    );
+}
+
+#[test]
+fn every_library_opens_with_an_essay_and_a_doctest() {
+    for (name, (dir, _)) in crates() {
+        let lib = dir.join("src/lib.rs");
+        let Ok(text) = std::fs::read_to_string(&lib) else {
+            continue;
+        };
+        assert!(
+            text.starts_with("//!"),
+            "{name}: src/lib.rs must open with a //! essay saying what the crate is for"
+        );
+        let head: String = text.lines().take_while(|l| l.starts_with("//!")).collect();
+        assert!(
+            head.contains("```"),
+            "{name}: the essay of src/lib.rs needs a doctest showing the crate in use"
+        );
+    }
+}
+
+#[test]
+fn docs_cite_nothing_outside_the_repository() {
+    let mut files = vec![];
+    rust_files(&root().join("crates"), &mut files);
+    let mut docs: Vec<PathBuf> = std::fs::read_dir(root().join("docs"))
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .collect();
+    docs.push(root().join("docs/figures/table.md"));
+    docs.push(root().join("README.md"));
+    files.extend(docs);
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for bad in ["SPEC §", "SPEC eq", "../shared", "SPEC.md"] {
+            assert!(
+                !text.contains(bad),
+                "{} cites `{bad}`, a file outside the repository: cite the paper or docs/method.md",
+                f.display()
+            );
+        }
+    }
+}
