@@ -2,7 +2,9 @@
 //! as SVG, and the table of SPEC §4, paper against measured.
 //!
 //! [`compute`] does the numerics (a few seconds), [`Report::csv_files`],
-//! [`Report::svg_files`] and [`Report::table_md`] turn them into files.
+//! [`Report::svg_files`] and [`Report::table_md`] turn them into files; the
+//! drawing is `cyclik-figures`' ([`Report::figures`] says where each legend
+//! went), the animations are [`motion`]'s.
 //! `cyclik reproduce` writes them all into one folder; `cargo xtask figures`
 //! writes the CSV into `data/figures/` and the SVG into `docs/figures/`.
 
@@ -13,9 +15,11 @@ use cyclik_periodic::{
     Circle, Cost, Path, Problem, SearchOptions, Solution, SweepSample, Task, default_h_tol, drift,
     linspace, path_integral, repeat_solution, solve_gradient, sweep, trajectory,
 };
-use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
+
+pub mod motion;
+mod plots;
 
 /// Samples of the Fig. 2 sweep over [−w, w].
 pub const SWEEP_SAMPLES: usize = 2001;
@@ -348,184 +352,6 @@ impl Report {
         ]
     }
 
-    /// (file name, contents) of every SVG figure.
-    pub fn svg_files(&self) -> Result<Vec<(&'static str, String)>, Error> {
-        let sweep_h: Vec<(f64, f64)> = self
-            .sweep
-            .iter()
-            .filter_map(|s| s.result.as_ref().ok().map(|(h, _)| (s.mu, *h)))
-            .collect();
-        let sweep_r: Vec<(f64, f64)> = self
-            .sweep
-            .iter()
-            .filter_map(|s| s.result.as_ref().ok().map(|(_, r)| (s.mu, 0.02 * r)))
-            .collect();
-        let fig2 = line_chart(
-            "Fig. 2: H(μ) and 0.02·r(μ) from posture A (Task 1)",
-            "μ",
-            "H, 0.02 r",
-            vec![
-                Series::solid("H = ½‖q(1) − q(0)‖²", sweep_h, 0),
-                Series::dashed("0.02 · r (velocity cost)", sweep_r, 1),
-            ],
-        )?;
-        let angles = |labels: &[&str]| {
-            let mut v = vec![];
-            for (c, l) in labels.iter().enumerate() {
-                let (_, times, ys) = self.traj(l);
-                for j in 0..3 {
-                    let pts = times.iter().zip(ys).map(|(t, y)| (*t, y[j])).collect();
-                    let name = format!("{l}: θ{}", j + 1);
-                    v.push(if c == 0 {
-                        Series::solid(&name, pts, j)
-                    } else {
-                        Series::dashed(&name, pts, j)
-                    });
-                }
-            }
-            v
-        };
-        let fig3 = line_chart(
-            "Fig. 3: joint angles of solutions A (solid) and B (dashed)",
-            "t",
-            "θ [rad]",
-            angles(&["A", "B"]),
-        )?;
-        let fig5 = line_chart(
-            "Fig. 5: joint angles of solution C",
-            "t",
-            "θ [rad]",
-            angles(&["C"]),
-        )?;
-        let plane = |curves: Vec<(String, Vec<(f64, f64)>)>, title: &str| {
-            let series = curves
-                .into_iter()
-                .map(|(name, pts)| {
-                    if name.starts_with("path") {
-                        Series::solid(&name, pts, if name.ends_with('B') { 3 } else { 0 })
-                    } else {
-                        let c = if name.contains("1/2") { 2 } else { 4 };
-                        let mut s = Series::dashed(&name, pts, c);
-                        // one legend entry per set, not per piece
-                        match name.strip_suffix(" #1") {
-                            Some(set) => s.name = Some(set.to_string()),
-                            None => s.name = None,
-                        }
-                        s
-                    }
-                })
-                .collect();
-            line_chart(title, "θ2 [rad]", "θ3 [rad]", series)
-        };
-        let fig4 = plane(
-            self.plane_curves(&self.problem_a, &["A", "B"]),
-            "Fig. 4: (θ2, θ3) plane: self-motion sets of x(0), x(1/2) and paths A, B",
-        )?;
-        let fig6 = plane(
-            self.plane_curves(&self.problem_c, &["C"]),
-            "Fig. 6: (θ2, θ3) plane: self-motion sets and path C",
-        )?;
-        let fig7 = self.stick_figures()?;
-        let cycles = |v: &[f64]| {
-            v.iter()
-                .enumerate()
-                .map(|(k, d)| ((k + 1) as f64, *d))
-                .collect()
-        };
-        let fig8 = line_chart(
-            "Fig. 8: drift ‖q(kT) − q(0)‖ over repeated cycles from posture A",
-            "cycle k",
-            "‖q(kT) − q(0)‖ [rad]",
-            vec![
-                Series::solid("local: resolved rate q̇ = J⁺ẋ", cycles(&self.drift_local), 1),
-                Series::solid(
-                    "global: periodic extremal, re-solved each cycle",
-                    cycles(&self.drift_global),
-                    0,
-                ),
-            ],
-        )?;
-        Ok(vec![
-            ("fig2.svg", fig2),
-            ("fig3.svg", fig3),
-            ("fig4.svg", fig4),
-            ("fig5.svg", fig5),
-            ("fig6.svg", fig6),
-            ("fig7.svg", fig7),
-            ("fig8.svg", fig8),
-        ])
-    }
-
-    fn stick_figures(&self) -> Result<String, Error> {
-        let chain = arm();
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, (1100, 520)).into_drawing_area();
-            root.fill(&WHITE).map_err(plot_err)?;
-            let root = root
-                .titled(
-                    "Fig. 7: stroboscopic motion, (a) solution A, (b) kinetic-energy optimum",
-                    ("sans-serif", 20),
-                )
-                .map_err(plot_err)?;
-            let panels = root.split_evenly((1, 2));
-            for (panel, (label, title)) in panels.iter().zip([
-                ("A", "(a) velocity norm, solution A"),
-                ("kinetic", "(b) kinetic energy optimum"),
-            ]) {
-                let mut chart = ChartBuilder::on(panel)
-                    .caption(title, ("sans-serif", 16))
-                    .margin(10)
-                    .x_label_area_size(35)
-                    .y_label_area_size(45)
-                    .build_cartesian_2d(-0.5f64..7.5, -2.0f64..4.0)
-                    .map_err(plot_err)?;
-                chart
-                    .configure_mesh()
-                    .x_desc("x")
-                    .y_desc("y")
-                    .light_line_style(WHITE.mix(0.0))
-                    .draw()
-                    .map_err(plot_err)?;
-                let (_, times, ys) = self.traj(label);
-                let step = (times.len() - 1) / (STROBE - 1);
-                for k in (0..times.len()).step_by(step.max(1)) {
-                    let y = &ys[k];
-                    let mut pts = vec![(0.0, 0.0)];
-                    for i in 0..3 {
-                        let p = chain.link_end(i, &y[..3]);
-                        pts.push((p[0], p[1]));
-                    }
-                    chart
-                        .draw_series(LineSeries::new(pts, BLUE.mix(0.5).stroke_width(1)))
-                        .map_err(plot_err)?;
-                }
-                let circle = Circle::paper();
-                let path: Vec<(f64, f64)> = linspace(0.0, 1.0, 200)
-                    .into_iter()
-                    .map(|t| {
-                        let (x, _, _) = circle.eval(t);
-                        (x[0], x[1])
-                    })
-                    .collect();
-                chart
-                    .draw_series(LineSeries::new(path, RED.stroke_width(2)))
-                    .map_err(plot_err)?
-                    .label("task circle")
-                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperLeft)
-                    .background_style(WHITE.mix(0.8))
-                    .border_style(BLACK)
-                    .draw()
-                    .map_err(plot_err)?;
-            }
-            root.present().map_err(plot_err)?;
-        }
-        Ok(svg)
-    }
-
     /// The SPEC §4 table, paper against measured.
     pub fn table_md(&self) -> String {
         let mut t = String::new();
@@ -671,126 +497,4 @@ pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> 
         crate::write_atomic(&dir.join(name), text.as_bytes())?;
     }
     Ok(())
-}
-
-/// One line of a chart.
-pub struct Series {
-    name: Option<String>,
-    points: Vec<(f64, f64)>,
-    dashed: bool,
-    color: usize,
-}
-
-impl Series {
-    fn solid(name: &str, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Self {
-            name: Some(name.to_string()),
-            points,
-            dashed: false,
-            color,
-        }
-    }
-    fn dashed(name: &str, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Self {
-            dashed: true,
-            ..Self::solid(name, points, color)
-        }
-    }
-}
-
-fn plot_err<E: std::fmt::Display>(e: E) -> Error {
-    Error::BadInput {
-        what: "figure",
-        message: e.to_string(),
-    }
-}
-
-const PALETTE: [RGBColor; 5] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(127, 127, 127),
-];
-
-/// A line chart with axes, ticks, labels, a legend and a title.
-pub fn line_chart(
-    title: &str,
-    xlabel: &str,
-    ylabel: &str,
-    series: Vec<Series>,
-) -> Result<String, Error> {
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for s in &series {
-        for &(x, y) in &s.points {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
-        }
-    }
-    if !(x0 < x1) {
-        (x0, x1) = (x0 - 1.0, x0 + 1.0);
-    }
-    if !(y0 < y1) {
-        (y0, y1) = (y0 - 1.0, y0 + 1.0);
-    }
-    let pad = 0.04 * (y1 - y0);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(xlabel)
-            .y_desc(ylabel)
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(plot_err)?;
-        for s in series {
-            let color = PALETTE[s.color % PALETTE.len()];
-            let style = color.stroke_width(2);
-            let anno = if s.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(s.points, 6, 4, style))
-                    .map_err(plot_err)?
-            } else {
-                chart
-                    .draw_series(LineSeries::new(s.points, style))
-                    .map_err(plot_err)?
-            };
-            if let Some(name) = s.name {
-                let dashed = s.dashed;
-                // a dashed series gets a dashed legend key: three short strokes
-                anno.label(name).legend(move |(x, y)| {
-                    let style = color.stroke_width(2);
-                    let k = if dashed {
-                        [(0, 5), (8, 13), (16, 20)]
-                    } else {
-                        [(0, 7), (7, 14), (14, 20)]
-                    };
-                    EmptyElement::at((x, y))
-                        + PathElement::new(vec![(k[0].0, 0), (k[0].1, 0)], style)
-                        + PathElement::new(vec![(k[1].0, 0), (k[1].1, 0)], style)
-                        + PathElement::new(vec![(k[2].0, 0), (k[2].1, 0)], style)
-                });
-            }
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
 }

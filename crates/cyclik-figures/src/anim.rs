@@ -1,0 +1,298 @@
+//! A planar arm's motion as one self-contained animated SVG: SMIL
+//! `<animate>` and `<animateTransform>`, no script, no external files.
+
+use crate::chart::Rgb;
+use crate::geom::{Rect, text_width};
+use crate::render::{FONT, FigureError, TICK_FONT};
+use std::fmt::Write as _;
+
+/// One arm's motion: the joint positions (base to tip) of every frame.
+#[derive(Clone, Debug)]
+pub struct ArmTrack {
+    /// the caption over its panel
+    pub label: String,
+    /// `frames[k]` at `Animation::times[k]`; every frame has as many points
+    pub frames: Vec<Vec<(f64, f64)>>,
+    /// the links' colour
+    pub color: Rgb,
+}
+
+/// What [`animate`] draws: arms side by side over the same frame times.
+#[derive(Clone, Debug)]
+pub struct Animation {
+    /// over all panels
+    pub title: String,
+    /// frame times in periods, ascending (0 to K for K cycles)
+    pub times: Vec<f64>,
+    /// the task path, drawn in every panel
+    pub path: Vec<(f64, f64)>,
+    /// one panel each
+    pub arms: Vec<ArmTrack>,
+    /// playing time of one period
+    pub seconds_per_period: f64,
+    /// the time (in periods) shown when the document loads: the animations
+    /// begin that much in the past (0 to play from the start)
+    pub start_at: f64,
+    /// width of one panel in display pixels
+    pub panel_width: f64,
+}
+
+impl Animation {
+    /// Arms over `times`, 4 s a period, panels 480 pixels wide.
+    pub fn new(title: &str, times: Vec<f64>, path: Vec<(f64, f64)>, arms: Vec<ArmTrack>) -> Self {
+        Self {
+            title: title.to_string(),
+            times,
+            path,
+            arms,
+            seconds_per_period: 4.0,
+            start_at: 0.0,
+            panel_width: 480.0,
+        }
+    }
+}
+
+/// The written document and where the panels went.
+#[derive(Clone, Debug)]
+pub struct AnimatedSvg {
+    /// the SVG document
+    pub svg: String,
+    /// width and height in display pixels
+    pub size: (f64, f64),
+    /// the drawing area of each panel
+    pub panels: Vec<Rect>,
+    /// display pixels per unit of length
+    pub scale: f64,
+    origin: Vec<(f64, f64)>,
+}
+
+impl AnimatedSvg {
+    /// The display position of the world point `p` in panel `i`.
+    pub fn to_px(&self, i: usize, p: (f64, f64)) -> (f64, f64) {
+        let o = self.origin[i];
+        (o.0 + p.0 * self.scale, o.1 - p.1 * self.scale)
+    }
+}
+
+/// The colour of the tip and its trace.
+pub const TIP: Rgb = Rgb(214, 39, 40);
+const PATH: Rgb = Rgb(170, 170, 170);
+const GHOST: Rgb = Rgb(205, 205, 205);
+
+fn pts(v: &[(f64, f64)]) -> String {
+    let mut s = String::new();
+    for (i, p) in v.iter().enumerate() {
+        if i > 0 {
+            s.push(' ');
+        }
+        let _ = write!(s, "{:.2},{:.2}", p.0, p.1);
+    }
+    s
+}
+
+fn length(v: &[(f64, f64)]) -> Vec<f64> {
+    let mut cum = vec![0.0];
+    for w in v.windows(2) {
+        let d = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
+        cum.push(cum.last().copied().unwrap_or(0.0) + d);
+    }
+    cum
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Writes the animation. Fails on frames that do not match the times or each
+/// other, on fewer than two frames, and on non-finite points.
+pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
+    let bad = |m: &str| Err(FigureError(m.to_string()));
+    let n = a.times.len();
+    if n < 2 || a.arms.is_empty() {
+        return bad("an animation needs an arm and at least two frames");
+    }
+    if a.times.windows(2).any(|w| !(w[1] > w[0])) || !a.times.iter().all(|t| t.is_finite()) {
+        return bad("frame times must be finite and ascending");
+    }
+    if !(a.seconds_per_period > 0.0 && a.seconds_per_period.is_finite() && a.start_at.is_finite()) {
+        return bad("seconds per period must be positive, start finite");
+    }
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for arm in &a.arms {
+        let joints = arm.frames.first().map_or(0, |f| f.len());
+        if arm.frames.len() != n || joints < 2 || arm.frames.iter().any(|f| f.len() != joints) {
+            return bad(
+                "every arm needs one frame per time, each of the same joints (two at least)",
+            );
+        }
+        for p in arm.frames.iter().flatten().chain(&a.path) {
+            if !(p.0.is_finite() && p.1.is_finite()) {
+                return bad("a point is not finite");
+            }
+            (x0, x1, y0, y1) = (x0.min(p.0), x1.max(p.0), y0.min(p.1), y1.max(p.1));
+        }
+    }
+    let pad = 0.06 * (x1 - x0).max(y1 - y0).max(1e-9);
+    (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
+    let w = a.panel_width;
+    let scale = w / (x1 - x0);
+    let ph = scale * (y1 - y0);
+    let top = FONT * 1.9 + FONT * 1.5;
+    let foot = FONT * 2.2;
+    let width = (w * a.arms.len() as f64).ceil();
+    let height = (top + ph + foot).ceil();
+    let t0 = a.times[0];
+    let span = a.times[n - 1] - t0;
+    let dur = span * a.seconds_per_period;
+    let begin = -a.start_at * a.seconds_per_period;
+    let key_times = a
+        .times
+        .iter()
+        .map(|t| format!("{:.6}", (t - t0) / span))
+        .collect::<Vec<_>>()
+        .join(";");
+    let timing = format!("dur=\"{dur}s\" begin=\"{begin}s\" repeatCount=\"indefinite\"");
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\">"
+    );
+    let _ = writeln!(s, "<title>{}</title>", esc(&a.title));
+    let _ = writeln!(
+        s,
+        "<rect width=\"{width}\" height=\"{height}\" fill=\"#ffffff\"/>"
+    );
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{FONT}\" text-anchor=\"middle\">{}</text>",
+        0.5 * width,
+        FONT * 1.3,
+        esc(&a.title)
+    );
+    let mut panels = vec![];
+    let mut origin = vec![];
+    for (i, arm) in a.arms.iter().enumerate() {
+        let px0 = i as f64 * w;
+        let o = (px0 - x0 * scale, top + y1 * scale);
+        let map = |p: &(f64, f64)| (o.0 + p.0 * scale, o.1 - p.1 * scale);
+        panels.push(Rect::at(px0, top, w, ph));
+        origin.push(o);
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{FONT}\" text-anchor=\"middle\">{}</text>",
+            px0 + 0.5 * w,
+            top - 0.45 * FONT,
+            esc(&arm.label)
+        );
+        let path: Vec<(f64, f64)> = a.path.iter().map(map).collect();
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.5\"/>",
+            pts(&path),
+            PATH.hex()
+        );
+        let frames: Vec<Vec<(f64, f64)>> = arm
+            .frames
+            .iter()
+            .map(|f| f.iter().map(map).collect())
+            .collect();
+        let joints = frames[0].len();
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>",
+            pts(&frames[0]),
+            GHOST.hex()
+        );
+        // traces: the elbows faint, the tip strong, each growing with time
+        for j in 1..joints {
+            let trace: Vec<(f64, f64)> = frames.iter().map(|f| f[j]).collect();
+            let cum = length(&trace);
+            let total = cum[n - 1].max(1e-6);
+            let offsets = cum
+                .iter()
+                .map(|c| format!("{:.2}", total - c))
+                .collect::<Vec<_>>()
+                .join(";");
+            let (color, width, opacity) = if j + 1 == joints {
+                (TIP, 2.5, 1.0)
+            } else {
+                (arm.color, 1.3, 0.45)
+            };
+            let _ = writeln!(
+                s,
+                "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{width}\" stroke-opacity=\"{opacity}\" stroke-dasharray=\"{total:.2} {:.2}\" stroke-dashoffset=\"{total:.2}\"><animate attributeName=\"stroke-dashoffset\" values=\"{offsets}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
+                pts(&trace),
+                color.hex(),
+                total + 10.0
+            );
+        }
+        let values = frames.iter().map(|f| pts(f)).collect::<Vec<_>>().join(";");
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"><animate attributeName=\"points\" values=\"{values}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
+            pts(&frames[0]),
+            arm.color.hex()
+        );
+        let base = frames[0][0];
+        let _ = writeln!(
+            s,
+            "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"14\" height=\"14\" fill=\"#333333\"/>",
+            base.0 - 7.0,
+            base.1 - 7.0
+        );
+        let tips = frames
+            .iter()
+            .map(|f| format!("{:.2} {:.2}", f[joints - 1].0, f[joints - 1].1))
+            .collect::<Vec<_>>()
+            .join(";");
+        let t = frames[0][joints - 1];
+        let _ = writeln!(
+            s,
+            "<circle r=\"6\" fill=\"{}\" transform=\"translate({:.2} {:.2})\"><animateTransform attributeName=\"transform\" type=\"translate\" values=\"{tips}\" keyTimes=\"{key_times}\" {timing}/></circle>",
+            TIP.hex(),
+            t.0,
+            t.1
+        );
+    }
+    // the cycle counter and a legend line
+    let cycles = span.round() as usize;
+    let fy = top + ph + 1.4 * FONT;
+    if cycles > 1 {
+        for k in 1..=cycles {
+            let (a0, a1) = ((k - 1) as f64 / cycles as f64, k as f64 / cycles as f64);
+            let _ = writeln!(
+                s,
+                "<text x=\"10\" y=\"{fy:.1}\" font-size=\"{FONT}\" visibility=\"hidden\">cycle {k} of {cycles}<animate attributeName=\"visibility\" values=\"hidden;visible;hidden\" keyTimes=\"0;{a0:.6};{a1:.6}\" calcMode=\"discrete\" {timing}/></text>"
+            );
+        }
+    }
+    let mut x = width - 10.0;
+    for (name, color) in [
+        ("start posture", GHOST),
+        ("tip trace", TIP),
+        ("task path", PATH),
+    ] {
+        let tw = text_width(name, TICK_FONT);
+        x -= tw;
+        let _ = writeln!(
+            s,
+            "<text x=\"{x:.1}\" y=\"{fy:.1}\" font-size=\"{TICK_FONT}\">{name}</text><line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-width=\"4\"/>",
+            x - 32.0,
+            fy - 0.35 * TICK_FONT,
+            x - 6.0,
+            fy - 0.35 * TICK_FONT,
+            color.hex()
+        );
+        x -= 50.0;
+    }
+    s.push_str("</svg>\n");
+    Ok(AnimatedSvg {
+        svg: s,
+        size: (width, height),
+        panels,
+        scale,
+        origin,
+    })
+}

@@ -1,0 +1,178 @@
+//! The arm in motion: a solution sampled frame by frame, the local method
+//! q̇ = J⁺ẋ sampled over K cycles, and both as animated SVG (`cyclik animate`,
+//! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
+
+use super::plots::plot_err;
+use crate::Error;
+use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
+use cyclik_kinematics::{Chain, MAX_DOF, pinv_apply};
+use cyclik_ode::{Flow, Integrator, Method, Sampler, System};
+use cyclik_periodic::{Problem, Task, linspace, trajectory};
+
+/// Frames per period of an animation.
+pub const FRAMES_PER_PERIOD: usize = 96;
+/// Cycles of `drift-compare.svg`.
+pub const COMPARE_CYCLES: usize = 10;
+
+/// The base and the end of every link of `chain` at posture `q`.
+pub fn arm_points<C: Chain>(chain: &C, q: &[f64]) -> Vec<(f64, f64)> {
+    let mut pts = vec![(0.0, 0.0)];
+    for i in 0..chain.dof() {
+        let p = chain.link_end(i, q);
+        pts.push((p[0], p[1]));
+    }
+    pts
+}
+
+/// q̇ = J⁺(q)ẋ(t); stops (with the time) where J loses rank.
+struct ResolvedRate<'a, C: Chain> {
+    problem: &'a Problem<C>,
+}
+
+impl<C: Chain> System for ResolvedRate<'_, C> {
+    type Stop = f64;
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<f64> {
+        let j = self.problem.chain.jacobian(y);
+        let (_, xd, _) = self.problem.path.eval(t);
+        match pinv_apply(&j, &xd[..self.problem.chain.task_dim()]) {
+            Ok(v) => {
+                dy.copy_from_slice(&v[..y.len()]);
+                Flow::Continue
+            }
+            Err(_) => Flow::Stop(t),
+        }
+    }
+}
+
+/// The postures of resolved-rate control from the problem's start at the
+/// (ascending, non-negative) `times`, which may span many periods: one DOP853
+/// run at the problem's tolerance, sampled from its dense output.
+pub fn local_motion<C: Chain>(problem: &Problem<C>, times: &[f64]) -> Result<Vec<Vec<f64>>, Error> {
+    let n = problem.chain.dof();
+    debug_assert!(n <= MAX_DOF);
+    let mut y = problem.start.q0[..n].to_vec();
+    let t1 = times.last().copied().unwrap_or(0.0);
+    if times.is_empty() || !(t1 > 0.0) {
+        return Err(Error::BadInput {
+            what: "local motion",
+            message: "needs ascending times ending after 0".into(),
+        });
+    }
+    let mut sampler = Sampler::new(times.to_vec());
+    let mut int = Integrator::new(Method::Dop853, n);
+    int.integrate(
+        &mut ResolvedRate { problem },
+        0.0,
+        &mut y,
+        t1,
+        &problem.ode_options(),
+        &mut sampler,
+    )
+    .map_err(|e| Error::BadInput {
+        what: "local motion",
+        message: format!("resolved-rate control failed: {e:?}"),
+    })?;
+    let mut out = sampler.values;
+    out.resize(times.len(), y);
+    Ok(out)
+}
+
+/// `cycles` periods of the solution with null-space start `mu`, sampled
+/// [`FRAMES_PER_PERIOD`] times a period: one period integrated and replayed
+/// (it closes: q(T) = q(0) to the search's tolerance). Times in periods.
+pub fn periodic_frames<C: Chain>(
+    problem: &Problem<C>,
+    mu: &[f64],
+    cycles: usize,
+) -> Result<(Vec<f64>, Vec<Vec<(f64, f64)>>), Error> {
+    let period = problem.path.period();
+    let times = linspace(0.0, period, FRAMES_PER_PERIOD + 1);
+    let qs = trajectory(problem, mu, &times)?;
+    let mut t = vec![];
+    let mut frames = vec![];
+    for k in 0..cycles {
+        for (i, q) in qs.iter().enumerate() {
+            if i == 0 && k > 0 {
+                continue;
+            }
+            t.push(k as f64 + i as f64 / FRAMES_PER_PERIOD as f64);
+            frames.push(arm_points(&problem.chain, q));
+        }
+    }
+    Ok((t, frames))
+}
+
+fn task_path<C: Chain>(problem: &Problem<C>) -> Vec<(f64, f64)> {
+    let period = problem.path.period();
+    linspace(0.0, period, 241)
+        .into_iter()
+        .map(|t| {
+            let (x, _, _) = problem.path.eval(t);
+            (x[0], x[1])
+        })
+        .collect()
+}
+
+/// One arm over `cycles` periods of the solution from `mu`.
+pub fn motion_svg<C: Chain>(
+    problem: &Problem<C>,
+    mu: &[f64],
+    cycles: usize,
+    label: &str,
+) -> Result<AnimatedSvg, Error> {
+    let (times, frames) = periodic_frames(problem, mu, cycles.max(1))?;
+    let mut a = Animation::new(
+        &format!("cyclik: {label}, one period"),
+        times,
+        task_path(problem),
+        vec![ArmTrack {
+            label: format!(
+                "{} cost, μ = {:.5}",
+                problem.cost.name(),
+                mu.first().copied().unwrap_or(0.0)
+            ),
+            frames,
+            color: PALETTE[0],
+        }],
+    );
+    if cycles > 1 {
+        a.title = format!("cyclik: {label}, {cycles} cycles");
+    }
+    a.panel_width = 640.0;
+    animate(&a).map_err(plot_err)
+}
+
+/// Side by side over `cycles` periods: resolved-rate control, whose posture
+/// wanders, and the periodic solution from `mu`, which closes.
+pub fn compare_svg<C: Chain>(
+    problem: &Problem<C>,
+    mu: &[f64],
+    cycles: usize,
+) -> Result<AnimatedSvg, Error> {
+    let cycles = cycles.max(1);
+    let (times, global) = periodic_frames(problem, mu, cycles)?;
+    let period = problem.path.period();
+    let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
+    let local = local_motion(problem, &abs)?
+        .iter()
+        .map(|q| arm_points(&problem.chain, q))
+        .collect();
+    let a = Animation::new(
+        &format!("{cycles} cycles of the same task: local pseudo-inverse vs cyclik"),
+        times,
+        task_path(problem),
+        vec![
+            ArmTrack {
+                label: "local: q̇ = J⁺ẋ (drifts)".into(),
+                frames: local,
+                color: PALETTE[5],
+            },
+            ArmTrack {
+                label: "cyclik: periodic optimum (closes)".into(),
+                frames: global,
+                color: PALETTE[0],
+            },
+        ],
+    );
+    animate(&a).map_err(plot_err)
+}
