@@ -146,7 +146,11 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
     let t0 = a.times[0];
     let span = a.times[n - 1] - t0;
     let dur = span * a.seconds_per_period;
-    let begin = -a.start_at * a.seconds_per_period;
+    let begin = if a.start_at == 0.0 {
+        0.0
+    } else {
+        -a.start_at * a.seconds_per_period
+    };
     let key_times = a
         .times
         .iter()
@@ -271,6 +275,7 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
     let mut x = width - 10.0;
     for (name, color) in [
         ("start posture", GHOST),
+        ("joint traces", Rgb(150, 180, 210)),
         ("tip trace", TIP),
         ("task path", PATH),
     ] {

@@ -258,7 +258,7 @@ fn place(panel: &Panel, x0: f64, top: f64, width: f64) -> Placed<'_> {
             .flat_map(|s| s.points.iter().map(|p| p.1)),
     );
     let cap = if panel.title.is_some() {
-        FONT * 1.7
+        FONT * 2.0
     } else {
         TICK_FONT * 0.8
     };

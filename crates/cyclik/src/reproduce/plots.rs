@@ -146,12 +146,31 @@ impl Report {
             self.plane_curves(&self.problem_c, &["C"]),
             "Fig. 6: (θ2, θ3) plane, path C",
         );
+        // both panels over the same ranges, so that the arms compare
+        let mut sticks = vec![
+            self.stick_panel("A", "(a) velocity norm, solution A"),
+            self.stick_panel("kinetic", "(b) kinetic-energy optimum"),
+        ];
+        let all = || {
+            sticks
+                .iter()
+                .flat_map(|p| p.series.iter().flat_map(|s| s.points.iter()))
+        };
+        let span = |f: fn(&(f64, f64)) -> f64| {
+            let (lo, hi) = all()
+                .map(f)
+                .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+            let pad = 0.04 * (hi - lo);
+            (lo - pad, hi + pad)
+        };
+        let ((x0, x1), (y0, y1)) = (span(|p| p.0), span(|p| p.1));
+        for p in &mut sticks {
+            p.x.range = Some((x0, x1));
+            p.y.range = Some((y0, y1));
+        }
         let fig7 = Figure::new(
             "Fig. 7: stroboscopic motion, (a) solution A, (b) kinetic-energy optimum",
-            vec![
-                self.stick_panel("A", "(a) velocity norm, solution A"),
-                self.stick_panel("kinetic", "(b) kinetic-energy optimum"),
-            ],
+            sticks,
         )
         .width(1280.0);
         let cycles = |v: &[f64]| {
