@@ -301,3 +301,58 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
         origin,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_frames() -> Animation {
+        let arm = |a: f64| vec![(0.0, 0.0), (a.cos(), a.sin()), (a.cos() + 1.0, a.sin())];
+        Animation::new(
+            "t & <b>",
+            vec![0.0, 0.5, 1.0],
+            vec![(1.0, 0.0), (2.0, 0.0)],
+            vec![ArmTrack {
+                label: "arm".into(),
+                frames: vec![arm(0.0), arm(0.5), arm(1.0)],
+                color: Rgb(0, 0, 255),
+            }],
+        )
+    }
+
+    #[test]
+    fn writes_smil_with_matching_key_times() {
+        let doc = animate(&two_frames()).unwrap();
+        let s = &doc.svg;
+        assert!(s.contains("<title>t &amp; &lt;b&gt;</title>"));
+        assert!(s.contains("keyTimes=\"0.000000;0.500000;1.000000\""));
+        assert!(s.contains("attributeName=\"points\""));
+        assert!(s.contains("begin=\"0s\""));
+        assert!(!s.contains("<script"));
+        // world to display: y up on the page is y down in pixels
+        let (a, b) = (doc.to_px(0, (0.0, 0.0)), doc.to_px(0, (0.0, 1.0)));
+        assert!((a.1 - b.1 - doc.scale).abs() < 1e-9 && a.0 == b.0);
+        let mut late = two_frames();
+        late.start_at = 0.25;
+        assert!(animate(&late).unwrap().svg.contains("begin=\"-1s\""));
+    }
+
+    #[test]
+    fn refuses_bad_frames() {
+        let mut a = two_frames();
+        a.times = vec![0.0, 0.0, 1.0];
+        assert!(animate(&a).is_err());
+        let mut a = two_frames();
+        a.arms[0].frames.pop();
+        assert!(animate(&a).is_err());
+        let mut a = two_frames();
+        a.arms[0].frames[1][1].0 = f64::NAN;
+        assert!(animate(&a).is_err());
+        let mut a = two_frames();
+        a.arms[0].frames[1].pop();
+        assert!(animate(&a).is_err());
+        let mut a = two_frames();
+        a.seconds_per_period = 0.0;
+        assert!(animate(&a).is_err());
+    }
+}

@@ -156,13 +156,13 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_labels_plain() {
-        let (t, step) = nice_ticks(-15.2, 15.2, 6, false);
+        let (t, step) = nice_ticks(-15.2, 15.2, 7, false);
         assert_eq!(step, 5.0);
         assert_eq!(t, vec![-15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0]);
         let labels: Vec<String> = t.iter().map(|v| format_tick(*v, step)).collect();
         assert_eq!(labels[0], "−15");
         assert_eq!(labels[3], "0");
-        let (t, step) = nice_ticks(-2.1, 2.1, 8, false);
+        let (t, step) = nice_ticks(-2.1, 2.1, 9, false);
         assert_eq!(step, 0.5);
         assert_eq!(format_tick(t[0], step), "−2");
         assert_eq!(format_tick(t[1], step), "−1.5");

@@ -48,6 +48,10 @@ pub struct PanelLayout {
     pub segments: Vec<((f64, f64), (f64, f64))>,
     /// the boxes of dots, markers and arrowheads
     pub marks: Vec<Rect>,
+    /// the horizontal range in axis coordinates (log10 of the value on a log axis)
+    pub x_range: (f64, f64),
+    /// the vertical range, likewise
+    pub y_range: (f64, f64),
 }
 
 impl PanelLayout {
@@ -320,6 +324,8 @@ fn place(panel: &Panel, x0: f64, top: f64, width: f64) -> Placed<'_> {
         legend_inside: false,
         segments,
         marks,
+        x_range: xr,
+        y_range: yr,
     };
     let entries = legend_entries(panel);
     let mut height = cap + ph + bottom;

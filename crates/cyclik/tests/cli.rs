@@ -293,3 +293,52 @@ fn other_tasks_and_arms_from_the_command_line() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn animate_writes_self_contained_animated_svg() {
+    let dir = std::env::temp_dir().join(format!("cyclik-test-animate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let one = dir.join("one.svg");
+    let out = cyclik(&["animate", "--out", one.to_str().unwrap()]);
+    ok(&out);
+    let svg = std::fs::read_to_string(&one).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert_eq!(svg.matches("<animate attributeName=\"points\"").count(), 1);
+    assert!(svg.contains("<animateTransform"));
+    assert!(
+        !svg.contains("<script") && !svg.contains("href="),
+        "self-contained"
+    );
+    let two = dir.join("two.svg");
+    let out = cyclik(&[
+        "animate",
+        "--compare",
+        "local",
+        "--cycles",
+        "2",
+        "--out",
+        two.to_str().unwrap(),
+    ]);
+    ok(&out);
+    let svg = std::fs::read_to_string(&two).unwrap();
+    assert_eq!(svg.matches("<animate attributeName=\"points\"").count(), 2);
+    assert!(svg.contains("cycle 2 of 2") && svg.contains("J⁺ẋ"));
+    // bad input: exit 2 with one line, nothing written
+    let bad = dir.join("bad.svg");
+    for args in [
+        vec!["animate", "--cycles", "0", "--out", bad.to_str().unwrap()],
+        vec!["animate", "--mu0", "1,2", "--out", bad.to_str().unwrap()],
+        vec!["animate", "--compare", "nope"],
+        vec!["animate", "--out", "/nonexistent-dir/x.svg"],
+    ] {
+        let out = cyclik(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr).lines().count(),
+            1,
+            "{args:?}"
+        );
+    }
+    assert!(!bad.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

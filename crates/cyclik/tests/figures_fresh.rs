@@ -128,6 +128,13 @@ fn every_figure_and_the_table_exist() {
             "docs/figures/fig{n}.svg {FIX}"
         );
     }
+    for f in ["motion-a.svg", "drift-compare.svg"] {
+        let svg = read(&format!("docs/figures/{f}"));
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<animate") && !svg.contains("<script"),
+            "docs/figures/{f} {FIX}"
+        );
+    }
     let table = read("docs/figures/table.md");
     let readme = read("README.md");
     assert_eq!(
@@ -167,6 +174,9 @@ fn reproduce_writes_every_file() {
         "fig6.svg",
         "fig7-motions.csv",
         "fig7.svg",
+        "fig8.svg",
+        "motion-a.svg",
+        "drift-compare.svg",
         "table.md",
     ] {
         let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} not written"));

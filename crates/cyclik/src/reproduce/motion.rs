@@ -9,8 +9,10 @@ use cyclik_kinematics::{Chain, MAX_DOF, pinv_apply};
 use cyclik_ode::{Flow, Integrator, Method, Sampler, System};
 use cyclik_periodic::{Problem, Task, linspace, trajectory};
 
-/// Frames per period of an animation.
+/// Frames per period of a one-arm animation.
 pub const FRAMES_PER_PERIOD: usize = 96;
+/// Frames per period of a comparison (many cycles: a smaller file).
+pub const COMPARE_FRAMES_PER_PERIOD: usize = 48;
 /// Cycles of `drift-compare.svg`.
 pub const COMPARE_CYCLES: usize = 10;
 
@@ -78,15 +80,17 @@ pub fn local_motion<C: Chain>(problem: &Problem<C>, times: &[f64]) -> Result<Vec
 }
 
 /// `cycles` periods of the solution with null-space start `mu`, sampled
-/// [`FRAMES_PER_PERIOD`] times a period: one period integrated and replayed
+/// `per_period` times a period: one period integrated and replayed
 /// (it closes: q(T) = q(0) to the search's tolerance). Times in periods.
 pub fn periodic_frames<C: Chain>(
     problem: &Problem<C>,
     mu: &[f64],
     cycles: usize,
+    per_period: usize,
 ) -> Result<(Vec<f64>, Vec<Vec<(f64, f64)>>), Error> {
     let period = problem.path.period();
-    let times = linspace(0.0, period, FRAMES_PER_PERIOD + 1);
+    let per_period = per_period.max(2);
+    let times = linspace(0.0, period, per_period + 1);
     let qs = trajectory(problem, mu, &times)?;
     let mut t = vec![];
     let mut frames = vec![];
@@ -95,7 +99,7 @@ pub fn periodic_frames<C: Chain>(
             if i == 0 && k > 0 {
                 continue;
             }
-            t.push(k as f64 + i as f64 / FRAMES_PER_PERIOD as f64);
+            t.push(k as f64 + i as f64 / per_period as f64);
             frames.push(arm_points(&problem.chain, q));
         }
     }
@@ -120,7 +124,7 @@ pub fn motion_svg<C: Chain>(
     cycles: usize,
     label: &str,
 ) -> Result<AnimatedSvg, Error> {
-    let (times, frames) = periodic_frames(problem, mu, cycles.max(1))?;
+    let (times, frames) = periodic_frames(problem, mu, cycles.max(1), FRAMES_PER_PERIOD)?;
     let mut a = Animation::new(
         &format!("cyclik: {label}, one period"),
         times,
@@ -150,7 +154,7 @@ pub fn compare_svg<C: Chain>(
     cycles: usize,
 ) -> Result<AnimatedSvg, Error> {
     let cycles = cycles.max(1);
-    let (times, global) = periodic_frames(problem, mu, cycles)?;
+    let (times, global) = periodic_frames(problem, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
     let period = problem.path.period();
     let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
     let local = local_motion(problem, &abs)?
