@@ -49,8 +49,8 @@ fn the_legend_takes_a_free_corner_or_goes_below() {
 
 #[test]
 fn log_axes_equal_aspect_and_marks() {
-    let decay: Vec<(f64, f64)> = (1..=20)
-        .map(|k| (k as f64, 10f64.powi(-(k as i32) / 2)))
+    let decay: Vec<(f64, f64)> = (1..=20i32)
+        .map(|k| (k as f64, 10f64.powi(-k / 2)))
         .collect();
     let panel = Panel::new(
         Axis::new("cycle k").integer(),
