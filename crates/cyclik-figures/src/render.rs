@@ -268,7 +268,7 @@ fn place(panel: &Panel, x0: f64, top: f64, width: f64) -> Placed<'_> {
     };
     // the y tick labels decide the left margin; their count depends on the
     // height, which depends on the width: one estimate from a nominal height
-    let yt0 = ticks(&panel.y, yr.0, yr.1, 0.6 * width);
+    let yt0 = ticks(&panel.y, yr.0, yr.1, 0.8 * width);
     let ylab_w = yt0
         .0
         .iter()
@@ -286,7 +286,7 @@ fn place(panel: &Panel, x0: f64, top: f64, width: f64) -> Placed<'_> {
     let plot = Rect::at(x0 + left, top + cap, pw, ph);
     let map = Map { plot, x: xr, y: yr };
     let xt = ticks(&panel.x, xr.0, xr.1, pw);
-    let yt = ticks(&panel.y, yr.0, yr.1, ph);
+    let yt = ticks(&panel.y, yr.0, yr.1, 1.8 * ph);
     let mut lines = vec![];
     let mut segments = vec![];
     let mut marks = vec![];
@@ -378,6 +378,8 @@ fn place(panel: &Panel, x0: f64, top: f64, width: f64) -> Placed<'_> {
                 legend_cols =
                     (((width - left - 2.0 * PAD) / col_w).floor() as usize).clamp(1, entries.len());
                 let rows = entries.len().div_ceil(legend_cols);
+                // as few columns as that many rows need: rows evenly filled
+                legend_cols = entries.len().div_ceil(rows);
                 let lw = 2.0 * PAD + legend_cols as f64 * col_w - 18.0;
                 let lh = 2.0 * PAD + rows as f64 * ROW;
                 let lx = plot.x0 + (0.5 * (pw - lw)).max(-left + 4.0);
