@@ -140,8 +140,36 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
     let scale = w / (x1 - x0);
     let ph = scale * (y1 - y0);
     let top = FONT * 1.9 + FONT * 1.5;
-    let foot = FONT * 2.2;
     let width = (w * a.arms.len() as f64).ceil();
+    let cycles = (a.times[n - 1] - a.times[0]).round() as usize;
+    // the legend line, wrapped to the width, right of the cycle counter
+    // (name, swatch colours, opacity): the faint marks take each arm's colour
+    let arm_colors: Vec<Rgb> = a.arms.iter().map(|arm| arm.color).collect();
+    let mut entries = vec![
+        ("task path", vec![PATH], 1.0),
+        ("tip trace", vec![TIP], 1.0),
+        ("joint traces", arm_colors.clone(), 0.45),
+        ("start posture", vec![GHOST], 1.0),
+    ];
+    if cycles > 1 {
+        entries.push(("posture after each cycle", arm_colors, 0.4));
+    }
+    let x_start = if cycles > 1 {
+        10.0 + text_width("cycle 10 of 10", FONT) + 24.0
+    } else {
+        10.0
+    };
+    let mut legend = vec![];
+    let (mut x, mut row) = (x_start, 0usize);
+    for (name, colors, opacity) in entries {
+        let item = 32.0 + text_width(name, TICK_FONT) + 22.0;
+        if x + item > width - 6.0 && x > x_start {
+            (x, row) = (x_start, row + 1);
+        }
+        legend.push((name, colors, opacity, x, row));
+        x += item;
+    }
+    let foot = FONT * 0.9 + (row + 1) as f64 * 1.4 * FONT;
     let height = (top + ph + foot).ceil();
     let t0 = a.times[0];
     let span = a.times[n - 1] - t0;
@@ -232,6 +260,21 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
                 total + 10.0
             );
         }
+        // over many cycles: the posture at the end of each cycle stays on
+        // screen from then on, so that a wandering posture fans out
+        for (k, f) in frames.iter().enumerate() {
+            let t = a.times[k];
+            if k == 0 || (t - t.round()).abs() > 1e-9 || span < 1.5 {
+                continue;
+            }
+            let at = (t - t0) / span;
+            let _ = writeln!(
+                s,
+                "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" stroke-opacity=\"0.4\" visibility=\"hidden\"><animate attributeName=\"visibility\" values=\"hidden;visible\" keyTimes=\"0;{at:.6}\" calcMode=\"discrete\" {timing}/></polyline>",
+                pts(f),
+                arm.color.hex()
+            );
+        }
         let values = frames.iter().map(|f| pts(f)).collect::<Vec<_>>().join(";");
         let _ = writeln!(
             s,
@@ -261,7 +304,6 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
         );
     }
     // the cycle counter and a legend line
-    let cycles = span.round() as usize;
     let fy = top + ph + 1.4 * FONT;
     if cycles > 1 {
         for k in 1..=cycles {
@@ -272,25 +314,24 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
             );
         }
     }
-    let mut x = width - 10.0;
-    for (name, color) in [
-        ("start posture", GHOST),
-        ("joint traces", Rgb(150, 180, 210)),
-        ("tip trace", TIP),
-        ("task path", PATH),
-    ] {
-        let tw = text_width(name, TICK_FONT);
-        x -= tw;
+    for (name, colors, opacity, x, row) in &legend {
+        let y = fy + *row as f64 * 1.4 * FONT - 0.35 * TICK_FONT;
+        let part = 26.0 / colors.len() as f64;
+        for (i, c) in colors.iter().enumerate() {
+            let x0 = x + i as f64 * part;
+            let _ = writeln!(
+                s,
+                "<line x1=\"{x0:.1}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"{}\" stroke-opacity=\"{opacity}\" stroke-width=\"4\"/>",
+                x0 + part,
+                c.hex()
+            );
+        }
         let _ = writeln!(
             s,
-            "<text x=\"{x:.1}\" y=\"{fy:.1}\" font-size=\"{TICK_FONT}\">{name}</text><line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-width=\"4\"/>",
-            x - 32.0,
-            fy - 0.35 * TICK_FONT,
-            x - 6.0,
-            fy - 0.35 * TICK_FONT,
-            color.hex()
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{TICK_FONT}\">{name}</text>",
+            x + 32.0,
+            y + 0.35 * TICK_FONT
         );
-        x -= 50.0;
     }
     s.push_str("</svg>\n");
     Ok(AnimatedSvg {
