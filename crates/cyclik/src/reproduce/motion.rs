@@ -134,7 +134,8 @@ pub fn motion_svg<C: Chain>(
                 "{} cost, μ = {:.5}",
                 problem.cost.name(),
                 mu.first().copied().unwrap_or(0.0)
-            ),
+            )
+            .replace('-', "−"),
             frames,
             color: PALETTE[0],
         }],
