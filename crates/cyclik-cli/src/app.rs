@@ -108,6 +108,7 @@ impl Cmd {
             Cmd::Extremals(a) => Some(&a.problem),
             Cmd::Periodic(a) => Some(&a.problem),
             Cmd::Drift(a) => Some(&a.problem),
+            Cmd::Animate(a) => Some(&a.problem),
             Cmd::Reproduce(_) => None,
         }
     }

@@ -41,6 +41,8 @@ pub(crate) enum Cmd {
     Drift(DriftArgs),
     /// Write the paper's figures and table.
     Reproduce(ReproduceArgs),
+    /// Write an animated SVG of the solution (optionally beside the local method).
+    Animate(AnimateArgs),
 }
 
 #[derive(Args)]
@@ -286,4 +288,35 @@ pub(crate) struct ReproduceArgs {
     /// output folder
     #[arg(long, default_value = "cyclik-reproduce")]
     pub(crate) out: PathBuf,
+}
+
+/// What `animate --compare` plays beside the solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum CompareWith {
+    /// resolved-rate control q̇ = J⁺ẋ
+    Local,
+}
+
+/// `cyclik animate`.
+#[derive(Args)]
+pub(crate) struct AnimateArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// initial μ of the gradient search (n − m values)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V,..."
+    )]
+    pub(crate) mu0: Option<Vec<f64>>,
+    /// the SVG file to write (atomically)
+    #[arg(long, value_name = "FILE.svg", default_value = "cyclik-motion.svg")]
+    pub(crate) out: PathBuf,
+    /// cycles to play [default: 1, or 10 with --compare]
+    #[arg(long, allow_negative_numbers = true, value_parser = positive_count)]
+    pub(crate) cycles: Option<usize>,
+    /// play another method beside the solution
+    #[arg(long, value_enum)]
+    pub(crate) compare: Option<CompareWith>,
 }

@@ -1,5 +1,6 @@
 //! One file per command.
 
+mod animate;
 mod drift;
 mod extremals;
 mod periodic;
@@ -20,6 +21,7 @@ pub(crate) fn dispatch(cmd: Cmd) -> Result<(), Failure> {
         Cmd::Periodic(a) => periodic::run(a),
         Cmd::Drift(a) => drift::run(a),
         Cmd::Reproduce(a) => reproduce::run(a),
+        Cmd::Animate(a) => animate::run(a),
     }
 }
 
