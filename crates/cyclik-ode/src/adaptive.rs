@@ -1,0 +1,214 @@
+//! The step control shared by the embedded pairs (Hairer, Nørsett and Wanner,
+//! *Solving ODE I*, §II.4): an error estimate of the lower-order member in the
+//! mixed scale `atol + rtol·max(|y|, |y_new|)` and the RMS norm, the step factor
+//! `safety · err^(−1/(q+1))` with q the lower order, bounded below and above
+//! (and not above 1 right after a rejection), Hairer's initial-step heuristic,
+//! a step budget, and a step-size floor of 10 ulp of t.
+//!
+//! A method supplies its stages, its error norm, what it does when a step is
+//! accepted (FSAL copy, the derivative at the new point, dense output) through
+//! [`Pair`]; the driver [`integrate`] does the rest.
+
+use crate::integrator::Work;
+use crate::observer::DenseRef;
+use crate::system::eval;
+use crate::{Observer, OdeError, Options, Stats, StepView, System};
+
+/// One embedded Runge–Kutta pair, as the driver sees it.
+///
+/// On entry to [`Pair::stages`], stage 0 (`w.k[..dim]`) holds f(t, y).
+pub(crate) trait Pair {
+    /// Order q of the error estimate: the step factor goes as err^(−1/(q+1)),
+    /// and Hairer's initial step uses the exponent 1/(q+1) too.
+    fn err_order(&self) -> f64;
+    /// Default (smallest, largest) step-size factor.
+    fn factor_bounds(&self) -> (f64, f64);
+    /// Computes the stages of a step of size `h` from (t, y) and the candidate
+    /// state into `w.y_new`; returns the number of evaluations.
+    fn stages<S: System + ?Sized>(
+        &self,
+        w: &mut Work,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<usize, OdeError<S::Stop>>;
+    /// The scaled error norm of the step just computed (`w.scale` is set).
+    fn error(&self, w: &Work, h: f64) -> f64;
+    /// Whether what [`Pair::stages`] computed at the new point besides
+    /// `y_new` (the FSAL stage) is finite.
+    fn new_point_finite(&self, w: &Work) -> bool;
+    /// The step passed the error test: evaluate what the next step needs
+    /// at the new point (not after the `last` step, unless for dense output),
+    /// and the continuous extension if `dense`. Returns false if the derivative
+    /// at the new point is not finite: the driver then refuses the step.
+    fn accept<S: System + ?Sized>(
+        &self,
+        w: &mut Work,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+        dense: bool,
+        last: bool,
+        stats: &mut Stats,
+    ) -> Result<bool, OdeError<S::Stop>>;
+    /// The continuous extension [`Pair::accept`] built.
+    fn dense<'a>(&self, w: &'a Work, h: f64) -> DenseRef<'a>;
+    /// Makes f(t_new, y_new) stage 0 for the next step (not after the last).
+    fn advance(&self, w: &mut Work, last: bool);
+}
+
+/// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
+/// stage 1 is scratch.
+fn initial_step<S: System + ?Sized>(
+    w: &mut Work,
+    sys: &mut S,
+    t0: f64,
+    y: &[f64],
+    t1: f64,
+    opts: &Options,
+    order: f64,
+    stats: &mut Stats,
+) -> Result<f64, OdeError<S::Stop>> {
+    let n = w.dim;
+    let span = t1 - t0;
+    let (f0, rest) = w.k.split_at_mut(n);
+    let f1 = &mut rest[..n];
+    let rms = |v: &mut dyn Iterator<Item = f64>| (v.map(|x| x * x).sum::<f64>() / n as f64).sqrt();
+    for i in 0..n {
+        w.scale[i] = opts.atol.get(i) + y[i].abs() * opts.rtol;
+    }
+    let sc = &w.scale;
+    let d0 = rms(&mut (0..n).map(|i| y[i] / sc[i]));
+    let d1 = rms(&mut (0..n).map(|i| f0[i] / sc[i]));
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(span);
+    for i in 0..n {
+        w.y_tmp[i] = y[i] + h0 * f0[i];
+    }
+    eval(sys, t0 + h0, &w.y_tmp, f1)?;
+    stats.evaluations += 1;
+    let d2 = rms(&mut (0..n).map(|i| (f1[i] - f0[i]) / sc[i])) / h0;
+    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / (order + 1.0))
+    };
+    let h = (100.0 * h0).min(h1).min(span).min(opts.max_step);
+    Ok(if h.is_finite() && h > 0.0 {
+        h
+    } else {
+        span.min(opts.max_step)
+    })
+}
+
+/// Integrates from (t0, y) to t1 with `pair` under `opts` (already validated).
+pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
+    pair: &P,
+    w: &mut Work,
+    sys: &mut S,
+    t0: f64,
+    y: &mut [f64],
+    t1: f64,
+    opts: &Options,
+    obs: &mut O,
+) -> Result<Stats, OdeError<S::Stop>> {
+    let n = w.dim;
+    let err_order = pair.err_order();
+    let exponent = -1.0 / (err_order + 1.0);
+    let (min_factor, max_factor) = pair.factor_bounds();
+    let min_factor = opts.min_factor.unwrap_or(min_factor);
+    let max_factor = opts.max_factor.unwrap_or(max_factor);
+    let want_dense = obs.wants_dense();
+    let mut stats = Stats::default();
+
+    eval(sys, t0, y, &mut w.k[..n])?;
+    stats.evaluations += 1;
+    if w.k[..n].iter().any(|v| !v.is_finite()) {
+        return Err(OdeError::NonFinite { t: t0 });
+    }
+    let mut h = match opts.first_step {
+        Some(h) => h.min(t1 - t0),
+        None => initial_step(w, sys, t0, y, t1, opts, err_order, &mut stats)?,
+    };
+    let mut t = t0;
+    let mut attempts = 0usize;
+    let mut last_nan = false;
+    while t < t1 {
+        let min_step = 10.0 * (t.next_up() - t);
+        let mut rejected = false;
+        loop {
+            attempts += 1;
+            if attempts > opts.max_steps {
+                return Err(OdeError::StepBudget {
+                    t,
+                    max_steps: opts.max_steps,
+                });
+            }
+            if h < min_step {
+                return Err(if last_nan {
+                    OdeError::NonFinite { t }
+                } else {
+                    OdeError::StepSizeUnderflow { t, h }
+                });
+            }
+            let mut t_new = t + h;
+            if t_new > t1 {
+                t_new = t1;
+            }
+            let hh = t_new - t;
+            stats.evaluations += pair.stages(w, sys, t, y, hh)?;
+            for i in 0..n {
+                w.scale[i] = opts.atol.get(i) + y[i].abs().max(w.y_new[i].abs()) * opts.rtol;
+            }
+            let err = pair.error(w, hh);
+            last_nan =
+                err.is_nan() || w.y_new.iter().any(|v| !v.is_finite()) || !pair.new_point_finite(w);
+            let last = t_new >= t1;
+            if !last_nan
+                && err < 1.0
+                && pair.accept(w, sys, t, y, hh, want_dense, last, &mut stats)?
+            {
+                let mut factor = if err == 0.0 {
+                    max_factor
+                } else {
+                    max_factor.min(opts.safety * err.powf(exponent))
+                };
+                if rejected {
+                    factor = factor.min(1.0);
+                }
+                stats.accepted += 1;
+                obs.step(&StepView {
+                    t_old: t,
+                    t: t_new,
+                    y_old: y,
+                    y: &w.y_new,
+                    dense: want_dense.then(|| pair.dense(w, hh)),
+                });
+                y.copy_from_slice(&w.y_new);
+                pair.advance(w, last);
+                t = t_new;
+                h = (hh * factor).min(opts.max_step);
+                break;
+            } else {
+                // a step that passed the error test but whose derivative at the
+                // new point is not finite is refused like a NaN step
+                last_nan |= err < 1.0;
+                let factor = if last_nan {
+                    min_factor
+                } else {
+                    min_factor.max(opts.safety * err.powf(exponent))
+                };
+                h = hh * factor;
+                rejected = true;
+                stats.rejected += 1;
+            }
+        }
+    }
+    Ok(stats)
+}

@@ -1,0 +1,144 @@
+//! Dormand–Prince 8(5,3) (Solving ODE I, §II.5, the code dop853.f of Hairer
+//! and Wanner): Hairer's combined 5th/3rd-order error estimate and the
+//! 7th-order continuous extension (three extra stages); FSAL.
+
+use crate::adaptive::Pair;
+use crate::dop853_tableau::{A, C, D, E3, E5};
+use crate::integrator::Work;
+use crate::observer::DenseRef;
+use crate::system::eval;
+use crate::{OdeError, Stats, System};
+
+/// The DOP853 pair.
+pub(crate) struct Dop853;
+
+/// Stages per step (stage 12 is the FSAL evaluation at the new point).
+const STAGES: usize = 12;
+
+impl Pair for Dop853 {
+    fn err_order(&self) -> f64 {
+        7.0
+    }
+
+    fn factor_bounds(&self) -> (f64, f64) {
+        (1.0 / 3.0, 6.0)
+    }
+
+    fn stages<S: System + ?Sized>(
+        &self,
+        w: &mut Work,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<usize, OdeError<S::Stop>> {
+        let n = w.dim;
+        // stages 1..STAGES, then the new point and its derivative (FSAL)
+        for s in 1..=STAGES {
+            let (cs, arow): (f64, &[f64]) = (C[s], &A[s][..s]);
+            // y + h Σ_j a_sj k_j, component by component (no copy)
+            let (done, rest) = w.k.split_at_mut(s * n);
+            let target: &mut [f64] = if s == STAGES {
+                &mut w.y_new[..n]
+            } else {
+                &mut w.y_tmp[..n]
+            };
+            for i in 0..n {
+                let mut acc = 0.0;
+                for (j, &a) in arow.iter().enumerate() {
+                    acc += a * done[j * n + i];
+                }
+                target[i] = y[i] + h * acc;
+            }
+            eval(sys, t + cs * h, target, &mut rest[..n])?;
+        }
+        Ok(STAGES)
+    }
+
+    /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.
+    fn error(&self, w: &Work, h: f64) -> f64 {
+        let n = w.dim;
+        let (mut e5, mut e3) = (0.0, 0.0);
+        for i in 0..n {
+            let (mut a, mut b) = (0.0, 0.0);
+            for s in 0..13 {
+                let k = w.k[s * n + i];
+                a += E5[s] * k;
+                b += E3[s] * k;
+            }
+            let sc = w.scale[i];
+            e5 += (a / sc) * (a / sc);
+            e3 += (b / sc) * (b / sc);
+        }
+        if e5 == 0.0 && e3 == 0.0 {
+            return 0.0;
+        }
+        h.abs() * e5 / ((e5 + 0.01 * e3) * n as f64).sqrt()
+    }
+
+    fn new_point_finite(&self, w: &Work) -> bool {
+        let n = w.dim;
+        w.k[STAGES * n..(STAGES + 1) * n]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+
+    /// The continuous extension of the step from (t, y) of size h (the new
+    /// state is in y_new, its derivative in stage 12): three extra stages.
+    fn accept<S: System + ?Sized>(
+        &self,
+        w: &mut Work,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+        dense: bool,
+        _last: bool,
+        stats: &mut Stats,
+    ) -> Result<bool, OdeError<S::Stop>> {
+        if !dense {
+            return Ok(true);
+        }
+        let n = w.dim;
+        for s in 13..16 {
+            w.y_tmp.copy_from_slice(y);
+            for j in 0..s {
+                let a = A[s][j];
+                if a != 0.0 {
+                    for i in 0..n {
+                        w.y_tmp[i] += h * a * w.k[j * n + i];
+                    }
+                }
+            }
+            let (_, tail) = w.k.split_at_mut(s * n);
+            eval(sys, t + C[s] * h, &w.y_tmp, &mut tail[..n])?;
+        }
+        stats.evaluations += 3;
+        for i in 0..n {
+            let dy = w.y_new[i] - y[i];
+            let f_old = w.k[i];
+            let f_new = w.k[12 * n + i];
+            w.dense[i] = dy;
+            w.dense[n + i] = h * f_old - dy;
+            w.dense[2 * n + i] = 2.0 * dy - h * (f_new + f_old);
+            for r in 0..4 {
+                let mut acc = 0.0;
+                for s in 0..16 {
+                    acc += D[r][s] * w.k[s * n + i];
+                }
+                w.dense[(3 + r) * n + i] = h * acc;
+            }
+        }
+        Ok(true)
+    }
+
+    fn dense<'a>(&self, w: &'a Work, _h: f64) -> DenseRef<'a> {
+        DenseRef::Dop853 { f: &w.dense }
+    }
+
+    fn advance(&self, w: &mut Work, _last: bool) {
+        // FSAL: the last stage is the first of the next step
+        let n = w.dim;
+        w.k.copy_within(STAGES * n..(STAGES + 1) * n, 0);
+    }
+}
