@@ -22,10 +22,10 @@ impl std::ops::AddAssign for Stats {
 }
 
 /// Why a solve failed. Each variant carries the time reached; `S` is the
-/// reason type of the system ([`System::Stop`]).
+/// reason type of the system ([`System::Stop`](crate::System::Stop)).
 #[derive(Error, Debug, Clone, PartialEq)]
 pub enum OdeError<S = std::convert::Infallible> {
-    /// The system stopped the integration ([`Flow::Stop`]).
+    /// The system stopped the integration ([`Flow::Stop`](crate::Flow::Stop)).
     #[error("the system stopped at t = {t}: {reason}")]
     Stopped {
         /// time of the evaluation that stopped
@@ -41,7 +41,7 @@ pub enum OdeError<S = std::convert::Infallible> {
         /// the step that was too small
         h: f64,
     },
-    /// More steps were attempted than [`Options::max_steps`].
+    /// More steps were attempted than [`Options::max_steps`](crate::Options::max_steps).
     #[error("step budget of {max_steps} exceeded at t = {t}")]
     StepBudget {
         /// time reached
