@@ -138,6 +138,20 @@ fn solve(
     (y, stats)
 }
 
+/// The fastest of 50 batches of 20 calls, per call, in ns: on a shared
+/// machine the minimum is what the code costs, the mean what the neighbours do.
+fn min_ns(mut f: impl FnMut()) -> f64 {
+    (0..50)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for _ in 0..20 {
+                f();
+            }
+            t.elapsed().as_nanos() as f64 / 20.0
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn dist(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
@@ -153,6 +167,19 @@ const METHODS: [(&str, Method); 3] = [
 ];
 
 fn bench(c: &mut Criterion) {
+    let mut dy = [0.0; 7];
+    let ya = arm_start();
+    let rhs_arm = min_ns(|| {
+        for _ in 0..100 {
+            arm(0.3, black_box(&ya), black_box(&mut dy));
+        }
+    }) / 100.0;
+    let rhs_aren = min_ns(|| {
+        for _ in 0..100 {
+            arenstorf(0.3, black_box(&Y0), black_box(&mut dy[..4]));
+        }
+    }) / 100.0;
+    eprintln!("one evaluation: Arenstorf {rhs_aren:.1} ns, arm {rhs_arm:.1} ns (min)");
     for tol in [1e-8, 1e-10, 1e-12] {
         for (name, m) in METHODS {
             let (y, stats) = solve(m, arenstorf, &Y0, T, tol);
@@ -165,6 +192,19 @@ fn bench(c: &mut Criterion) {
             );
             let opts = Options::tol(tol);
             let mut int = Integrator::new(m, 4);
+            let ns = min_ns(|| {
+                let mut y = Y0;
+                int.integrate(
+                    &mut arenstorf,
+                    0.0,
+                    black_box(&mut y),
+                    T,
+                    &opts,
+                    &mut NoObserver,
+                )
+                .unwrap();
+            });
+            eprintln!("arenstorf/{name}/{tol:e}: min {:.1} µs per solve", ns / 1e3);
             c.bench_function(&format!("arenstorf/{name}/{tol:e}"), |b| {
                 b.iter(|| {
                     let mut y = Y0;
@@ -197,6 +237,19 @@ fn bench(c: &mut Criterion) {
             );
             let opts = Options::tol(tol);
             let mut int = Integrator::new(m, 7);
+            let ns = min_ns(|| {
+                let mut y = y0;
+                int.integrate(
+                    &mut arm,
+                    0.0,
+                    black_box(&mut y),
+                    1.0,
+                    &opts,
+                    &mut NoObserver,
+                )
+                .unwrap();
+            });
+            eprintln!("arm3/{name}/{tol:e}: min {:.1} µs per shot", ns / 1e3);
             c.bench_function(&format!("arm3/{name}/{tol:e}"), |b| {
                 b.iter(|| {
                     let mut y = y0;
