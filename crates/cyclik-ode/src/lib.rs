@@ -37,7 +37,8 @@
 //! [0.2, 10] for DOPRI5 and [1/3, 6] for DOP853 (Hairer's dopri5.f, dop853.f),
 //! and [1/3, 6] for the Verner pairs, whose error estimates follow h^(q+1) as
 //! closely as DOP853's (the bounds seldom bind: scipy's [0.2, 10] changes
-//! their evaluation counts by under 1 % on the tests' orbits). The step factor
+//! their evaluation counts by under 1 % on the Arenstorf orbit and the 3-link
+//! shot). The step factor
 //! goes as err^(−1/(q+1)), q the order of the error estimate: 4 (DOPRI5), 7
 //! (DOP853), 6 (Vern7), 8 (Vern9).
 //!

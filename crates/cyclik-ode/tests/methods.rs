@@ -252,7 +252,7 @@ fn step_budget_is_an_error_with_the_time_reached() {
 #[test]
 fn blow_up_is_an_error_not_a_nan() {
     // y' = y², y(0) = 1 blows up at t = 1.
-    for m in [Method::Dopri5, Method::Dop853] {
+    for m in [Method::Dopri5, Method::Dop853, Method::Vern7, Method::Vern9] {
         let mut y = vec![1.0];
         let r = Integrator::new(m, 1).integrate(
             &mut |_t: f64, y: &[f64], dy: &mut [f64]| dy[0] = y[0] * y[0],
@@ -298,9 +298,22 @@ fn nan_derivative_is_an_error() {
 #[test]
 fn bad_options_and_problems_are_refused() {
     let mut y = vec![1.0, 0.0];
-    let mut int = Integrator::new(Method::Dop853, 2);
     let mut opts = Options::tol(1e-8);
     opts.rtol = -1.0;
+    for m in [Method::Dopri5, Method::Vern7, Method::Vern9] {
+        assert!(matches!(
+            Integrator::new(m, 2).integrate(
+                &mut oscillator,
+                0.0,
+                &mut y,
+                1.0,
+                &opts,
+                &mut NoObserver
+            ),
+            Err(OdeError::BadOption { what: "rtol", .. })
+        ));
+    }
+    let mut int = Integrator::new(Method::Dop853, 2);
     assert!(matches!(
         int.integrate(&mut oscillator, 0.0, &mut y, 1.0, &opts, &mut NoObserver),
         Err(OdeError::BadOption { what: "rtol", .. })

@@ -582,3 +582,31 @@ fn evaluations_are_counted_as_documented() {
         );
     }
 }
+
+#[test]
+fn a_reused_integrator_repeats_itself() {
+    // stage 0 is rebuilt at every solve, whatever the last step left behind
+    for m in VERNER {
+        let mut int = Integrator::new(m, 4);
+        let run = |int: &mut Integrator, dense: bool| {
+            let mut y = kepler_start(0.6);
+            let opts = Options::tol(1e-9);
+            let s = if dense {
+                int.integrate(
+                    &mut kepler,
+                    0.0,
+                    &mut y,
+                    4.0,
+                    &opts,
+                    &mut Sampler::new(vec![2.0]),
+                )
+            } else {
+                int.integrate(&mut kepler, 0.0, &mut y, 4.0, &opts, &mut NoObserver)
+            };
+            (y, s.unwrap().accepted)
+        };
+        let first = run(&mut int, false);
+        assert_eq!(run(&mut int, true), first, "{m:?}");
+        assert_eq!(run(&mut int, false), first, "{m:?}");
+    }
+}
