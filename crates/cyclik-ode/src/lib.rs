@@ -38,9 +38,8 @@
 //! and [1/3, 6] for the Verner pairs, whose error estimates follow h^(q+1) as
 //! closely as DOP853's (the bounds seldom bind: scipy's [0.2, 10] changes
 //! their evaluation counts by under 1 % on the Arenstorf orbit and the 3-link
-//! shot). The step factor
-//! goes as err^(−1/(q+1)), q the order of the error estimate: 4 (DOPRI5), 7
-//! (DOP853), 6 (Vern7), 8 (Vern9).
+//! shot). The step factor goes as err^(−1/(q+1)), q the order of the error
+//! estimate: 4 (DOPRI5), 7 (DOP853), 6 (Vern7), 8 (Vern9).
 //!
 //! Failures are typed ([`OdeError`]) and carry the time reached: the system
 //! stops, the step size underflows, the step budget is exhausted, or the state
