@@ -66,15 +66,23 @@ pub(crate) const VERN9: Verner<9> = Verner {
     r: &v9::R,
 };
 
-/// y_tmp = y + h Σ_j a_j k_j over the sparse `row`.
+/// out = y + h Σ_j a_j k_j over the sparse `row` (not empty), stage by stage
+/// over contiguous rows of `k`, so the inner loops run over components.
 #[inline(always)]
 fn combine(out: &mut [f64], y: &[f64], h: f64, row: &[(usize, f64)], k: &[f64], n: usize) {
-    for i in 0..n {
-        let mut acc = 0.0;
-        for &(j, a) in row {
-            acc += a * k[j * n + i];
+    let out = &mut out[..n];
+    let stage = |j: usize| &k[j * n..(j + 1) * n];
+    let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
+    for (o, &kv) in out.iter_mut().zip(stage(j0)) {
+        *o = a0 * kv;
+    }
+    for &(j, a) in rest {
+        for (o, &kv) in out.iter_mut().zip(stage(j)) {
+            *o += a * kv;
         }
-        out[i] = y[i] + h * acc;
+    }
+    for (o, &yv) in out.iter_mut().zip(&y[..n]) {
+        *o = yv + h * *o;
     }
 }
 
