@@ -1,4 +1,5 @@
-//! Accuracy, order, dense output and failures of the three methods.
+//! Accuracy, order, dense output and failures of RK4, DOPRI5 and DOP853 (the
+//! Verner pairs join the failure tests; their own tests are in verner.rs).
 
 use cyclik_ode::{Integrator, Method, NoObserver, Observer, OdeError, Options, Sampler, StepView};
 
