@@ -147,7 +147,8 @@ impl Inertia for PointMasses {
         let mut v = [T::zero(); MAX_DOF];
         for i in 0..f.links {
             let (wi, jac, a) = (T::from_f64(self.m[i]), &f.jac[i], &f.jdot_qdot[i]);
-            for r in 0..n {
+            // columns beyond i are zero (serial chain)
+            for r in 0..n.min(i + 1) {
                 let mut vr = T::zero();
                 for k in 0..d {
                     vr += jac.a[k][r] * a[k];

@@ -1,6 +1,6 @@
 //! The `Chain` trait: what cyclik needs to know about an arm's geometry.
 
-use crate::{Dual, Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
+use crate::{Dual, Jacobian, MAX_DOF, MAX_TASK, POINT_ROWS, Real, TaskVector};
 
 /// The task point of a chain at (q, q̇): x = f(q), J = ∂f/∂q and J̇q̇, in one
 /// scalar type.
@@ -26,8 +26,9 @@ pub struct LinkFrames<T = f64> {
     pub dim: usize,
     /// position pᵢ of each point
     pub pos: [[T; 3]; MAX_DOF],
-    /// Jᵢ = ∂pᵢ/∂q, `dim`×n (zero columns beyond the joints that move it)
-    pub jac: [Jacobian<T>; MAX_DOF],
+    /// Jᵢ = ∂pᵢ/∂q, `dim`×n; in a serial chain point i moves with joints
+    /// 1 … i only, so columns beyond i are zero (the dynamics rely on it)
+    pub jac: [Jacobian<T, POINT_ROWS>; MAX_DOF],
     /// J̇ᵢ q̇
     pub jdot_qdot: [[T; MAX_TASK]; MAX_DOF],
 }

@@ -3,32 +3,48 @@
 
 use crate::{MAX_DOF, MAX_TASK, Real, Vector};
 
-/// A Jacobian (or any m×n matrix with m ≤ [`MAX_TASK`], n ≤ [`MAX_DOF`]),
-/// stored by rows in fixed arrays.
+/// A Jacobian (or any m×n matrix with m ≤ `R`, n ≤ [`MAX_DOF`]), stored by
+/// rows in fixed arrays. `R` is the row capacity: [`MAX_TASK`] for task
+/// Jacobians, [`POINT_ROWS`] for the link points of [`crate::LinkFrames`]
+/// (smaller arrays to copy on the hot path).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Jacobian<T = f64> {
+pub struct Jacobian<T = f64, const R: usize = MAX_TASK> {
     /// rows used (m)
     pub rows: usize,
     /// columns used (n)
     pub cols: usize,
     /// entries, `a[i][j]` is row i, column j
-    pub a: [[T; MAX_DOF]; MAX_TASK],
+    pub a: [[T; MAX_DOF]; R],
 }
 
-impl<T: Real> Jacobian<T> {
+/// Row capacity of a link point's Jacobian (a point in 3-D space).
+pub const POINT_ROWS: usize = 3;
+
+impl<T: Real, const R: usize> Jacobian<T, R> {
     /// A zero m×n matrix.
-    #[inline]
+    #[inline(always)]
     pub fn zeros(rows: usize, cols: usize) -> Self {
-        debug_assert!(rows <= MAX_TASK && cols <= MAX_DOF);
+        debug_assert!(rows <= R && cols <= MAX_DOF);
         Self {
             rows,
             cols,
-            a: [[T::zero(); MAX_DOF]; MAX_TASK],
+            a: [[T::zero(); MAX_DOF]; R],
         }
     }
 
+    /// The same matrix with row capacity `R2` (which must hold its rows).
+    #[inline(always)]
+    pub fn resized<const R2: usize>(&self) -> Jacobian<T, R2> {
+        debug_assert!(self.rows <= R2);
+        let mut out = Jacobian::<T, R2>::zeros(self.rows, self.cols);
+        for r in 0..self.rows.min(R2) {
+            out.a[r] = self.a[r];
+        }
+        out
+    }
+
     /// J v (length m).
-    #[inline]
+    #[inline(always)]
     pub fn mul(&self, v: &[T]) -> [T; MAX_TASK] {
         let mut out = [T::zero(); MAX_TASK];
         for i in 0..self.rows {
@@ -42,7 +58,7 @@ impl<T: Real> Jacobian<T> {
     }
 
     /// Jᵀ u (length n).
-    #[inline]
+    #[inline(always)]
     pub fn mul_t(&self, u: &[T]) -> [T; MAX_DOF] {
         let mut out = [T::zero(); MAX_DOF];
         for i in 0..self.rows {
@@ -54,7 +70,7 @@ impl<T: Real> Jacobian<T> {
     }
 
     /// The Gram matrix JJᵀ (m×m).
-    #[inline]
+    #[inline(always)]
     pub fn gram(&self) -> [[T; MAX_TASK]; MAX_TASK] {
         let mut g = [[T::zero(); MAX_TASK]; MAX_TASK];
         for i in 0..self.rows {

@@ -43,7 +43,7 @@ mod real;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
 pub use error::{KinematicsError, check_len};
-pub use jacobian::{Jacobian, NullBasis};
+pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};
 pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{

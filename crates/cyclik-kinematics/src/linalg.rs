@@ -111,12 +111,18 @@ pub fn det_small<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> T {
 /// test of "singular" in cyclik.
 #[inline(always)]
 pub fn regular_gram<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> (bool, f64) {
-    let det = det_small(g, m).re();
     let mut tr = 0.0;
     for i in 0..m {
         tr += g[i][i].re();
     }
-    let scale = (tr / m as f64).powi(m as i32);
+    regular_det(det_small(g, m).re(), tr, m)
+}
+
+/// [`regular_gram`] from the determinant and the trace of the m×m Gram
+/// matrix (for callers that have them already).
+#[inline(always)]
+pub fn regular_det(det: f64, trace: f64, m: usize) -> (bool, f64) {
+    let scale = (trace / m as f64).powi(m as i32);
     let ratio = if scale > 0.0 { det / scale } else { 0.0 };
     (ratio > SINGULAR_RATIO, ratio)
 }

@@ -1,6 +1,8 @@
 //! Manipulability, the regularity test, and the pseudo-inverses J⁺ and J_M⁺.
 
-use crate::linalg::{cholesky_in_place, cholesky_solve_in_place, det_small, regular_gram};
+use crate::linalg::{
+    cholesky_in_place, cholesky_solve_in_place, det_small, regular_det, regular_gram,
+};
 use crate::{Jacobian, KinematicsError, MAX_DOF, MAX_TASK, Real, SINGULAR_RATIO, Square, Vector};
 
 /// Manipulability w = √det(JJᵀ) (Yoshikawa), in any scalar.
@@ -47,6 +49,28 @@ pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
 /// test. The hot path's version: no error value to build.
 #[inline(always)]
 pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> {
+    if j.rows == 2 {
+        // the planar case: (JJᵀ)⁻¹ of the 2×2 Gram matrix in closed form, from
+        // three sums over the columns (no Gram array)
+        let (a, b) = (&j.a[0], &j.a[1]);
+        let (mut g00, mut g01, mut g11) = (T::zero(), T::zero(), T::zero());
+        for k in 0..j.cols {
+            g00 += a[k] * a[k];
+            g01 += a[k] * b[k];
+            g11 += b[k] * b[k];
+        }
+        let det = g00 * g11 - g01 * g01;
+        if !regular_det(det.re(), g00.re() + g11.re(), 2).0 {
+            return None;
+        }
+        let y0 = (g11 * u[0] - g01 * u[1]) / det;
+        let y1 = (g00 * u[1] - g01 * u[0]) / det;
+        let mut out = [T::zero(); MAX_DOF];
+        for k in 0..j.cols {
+            out[k] = a[k] * y0 + b[k] * y1;
+        }
+        return Some(out);
+    }
     let mut g = j.gram();
     if !regular_gram(&g, j.rows).0 {
         return None;

@@ -233,7 +233,7 @@ impl<const N: usize> Chain for Planar<N> {
         (x[0], x[1]) = (f.pos[last][0], f.pos[last][1]);
         let k = TaskKinematics {
             x,
-            jac: f.jac[last],
+            jac: f.jac[last].resized(),
             jdot_qdot: f.jdot_qdot[last],
         };
         (k, f)

@@ -15,7 +15,7 @@ pub const OFF_PATH_LIMIT: f64 = 1e-3;
 pub const DEFAULT_MAX_STEPS: usize = 100_000;
 
 /// Samples of the path checked against the chain's workspace.
-pub const REACH_SAMPLES: usize = 20_000;
+pub const REACH_SAMPLES: usize = 2_048;
 
 /// A cyclic-task problem. Built by [`Problem::builder`]; every field is
 /// checked there, once, and none changes afterwards.

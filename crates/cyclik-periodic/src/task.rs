@@ -66,7 +66,7 @@ impl Task for Circle {
         self.period
     }
     /// The ellipse with equal semi-axes.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         Ellipse {
             center: self.center,
@@ -122,7 +122,7 @@ impl Task for Ellipse {
     fn period(&self) -> f64 {
         self.period
     }
-    #[inline]
+    #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         let w = TAU / self.period;
         let (s, c) = cyclik_kinematics::sin_cos(w * t);

@@ -36,7 +36,7 @@ impl Chain for Telescope {
         (x[0], x[1]) = (f.pos[2][0], f.pos[2][1]);
         TaskKinematics {
             x,
-            jac: f.jac[2],
+            jac: f.jac[2].resized(),
             jdot_qdot: f.jdot_qdot[2],
         }
     }

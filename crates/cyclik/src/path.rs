@@ -32,7 +32,7 @@ impl Task for Path {
             Path::Spline(s) => s.period(),
         }
     }
-    #[inline]
+    #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         match self {
             Path::Circle(c) => c.eval(t),
