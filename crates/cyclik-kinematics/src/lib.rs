@@ -30,13 +30,20 @@
 //! masses. It answers questions about one posture (and one joint velocity).
 #![deny(missing_docs)]
 
+mod frames;
 mod linalg;
 mod planar;
 mod real;
+mod so3;
+mod spatial;
+pub mod vec3;
 
+pub use frames::{Frames, JointKind};
 pub use linalg::{Square, cholesky_in_place, cholesky_solve_in_place};
 pub use planar::{Planar, PlanarChain};
 pub use real::{Dual, Real, sin_cos};
+pub use so3::{exp_so3, log_so3};
+pub use spatial::{JointSpec, Placement, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL};
 
 use thiserror::Error;
 

@@ -354,3 +354,26 @@ impl<const N: usize> Chain for Planar<N> {
         (tip, (g, v))
     }
 }
+
+impl<const N: usize> Planar<N> {
+    /// The chain embedded in 3-D as a [`crate::Frames`]: every axis is +z,
+    /// joint j's origin is the end of link j − 1 (the base for the first),
+    /// body i's frame sits at joint i with rotation Rz(q₁ + … + qᵢ). The
+    /// point mass of link i is at (lᵢ, 0, 0) in body i's frame.
+    pub fn frames_in<T: Real>(&self, q: &[T]) -> crate::Frames<T> {
+        let n = self.nl();
+        let t = self.trig(q);
+        let mut f = crate::Frames::empty(n);
+        let (o, l) = (T::zero(), T::from_f64(1.0));
+        let (mut x, mut y) = (T::zero(), T::zero());
+        for i in 0..n {
+            f.axis[i] = [o, o, l];
+            f.origin[i] = [x, y, o];
+            f.rot[i] = [[t.c[i], -t.s[i], o], [t.s[i], t.c[i], o], [o, o, l]];
+            let li = T::from_f64(self.lengths[i]);
+            x += li * t.c[i];
+            y += li * t.s[i];
+        }
+        f
+    }
+}

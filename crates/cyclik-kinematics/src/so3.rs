@@ -1,0 +1,133 @@
+//! Rotation vectors ↔ rotation matrices: the exponential and logarithm of SO(3).
+//!
+//! The orientation error of a pose task is the rotation vector
+//! log(R_target R(q)ᵀ) in the base frame (SPEC §7). Both maps here are
+//! robust where the textbook formulas are not: near the identity (θ → 0,
+//! where θ/sin θ is 0/0) they use Taylor series, and near a half turn
+//! (θ → π, where sin θ → 0 and the skew part of R carries no direction)
+//! the logarithm reads the axis from the symmetric part of R instead.
+
+use crate::vec3::M3;
+
+/// R = exp([w]×): the rotation by the angle ‖w‖ about w/‖w‖ (Rodrigues).
+pub fn exp_so3(w: &[f64; 3]) -> M3<f64> {
+    let t2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    let t = t2.sqrt();
+    // a = sin θ / θ, b = (1 − cos θ)/θ²; series below θ = 1e-4 (error θ⁶/5040)
+    let (a, b) = if t < 1e-4 {
+        (
+            1.0 - t2 / 6.0 + t2 * t2 / 120.0,
+            0.5 - t2 / 24.0 + t2 * t2 / 720.0,
+        )
+    } else {
+        let (s, c) = t.sin_cos();
+        (s / t, (1.0 - c) / t2)
+    };
+    let k = [[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]];
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            // K² = w wᵀ − θ² I
+            let k2 = w[i] * w[j] - if i == j { t2 } else { 0.0 };
+            r[i][j] = if i == j { 1.0 } else { 0.0 } + a * k[i][j] + b * k2;
+        }
+    }
+    r
+}
+
+/// w = log(R) with ‖w‖ ∈ [0, π]: the rotation vector of a rotation matrix.
+///
+/// R is assumed orthonormal (to round-off). At exactly a half turn the sign
+/// of w is arbitrary (both are correct); just below it, it is the one of the
+/// skew part of R.
+pub fn log_so3(r: &M3<f64>) -> [f64; 3] {
+    // 2 sin θ · u = vee(R − Rᵀ), 2 cos θ = tr R − 1
+    let v = [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]];
+    let s2 = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt(); // 2 sin θ
+    let c2 = r[0][0] + r[1][1] + r[2][2] - 1.0; // 2 cos θ
+    let theta = s2.atan2(c2);
+    if c2 > -1.6 {
+        // θ < 2.5: θ / (2 sin θ) is well conditioned; series below θ = 1e-4
+        let f = if theta < 1e-4 {
+            0.5 * (1.0 + theta * theta / 6.0)
+        } else {
+            0.5 * theta / theta.sin()
+        };
+        return [f * v[0], f * v[1], f * v[2]];
+    }
+    // Near π: u uᵀ = (R + Rᵀ − 2 cos θ I) / (2 (1 − cos θ)); take the column of
+    // the largest diagonal entry (≥ 1/3), normalise, and sign it by the skew part.
+    let cos = 0.5 * c2;
+    let d = 2.0 * (1.0 - cos);
+    let mut uu = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            uu[i][j] = (r[i][j] + r[j][i] - if i == j { 2.0 * cos } else { 0.0 }) / d;
+        }
+    }
+    let k = if uu[0][0] >= uu[1][1] && uu[0][0] >= uu[2][2] {
+        0
+    } else if uu[1][1] >= uu[2][2] {
+        1
+    } else {
+        2
+    };
+    let norm = (uu[k][0] * uu[k][0] + uu[k][1] * uu[k][1] + uu[k][2] * uu[k][2]).sqrt();
+    let mut u = [uu[k][0] / norm, uu[k][1] / norm, uu[k][2] / norm];
+    if u[0] * v[0] + u[1] * v[1] + u[2] * v[2] < 0.0 {
+        u = [-u[0], -u[1], -u[2]];
+    }
+    [theta * u[0], theta * u[1], theta * u[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: &[f64; 3], b: &[f64; 3], tol: f64) -> bool {
+        (0..3).all(|i| (a[i] - b[i]).abs() <= tol)
+    }
+
+    #[test]
+    fn log_inverts_exp_from_zero_to_a_half_turn() {
+        let dirs = [[1.0, 0.0, 0.0], [0.3, -0.5, 0.8], [-0.2, 0.1, -0.9]];
+        for d in dirs {
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            for t in [
+                0.0,
+                1e-12,
+                1e-6,
+                1e-4,
+                0.3,
+                2.0,
+                2.5,
+                3.0,
+                std::f64::consts::PI - 1e-6,
+                std::f64::consts::PI - 1e-10,
+            ] {
+                let w = [t * d[0] / n, t * d[1] / n, t * d[2] / n];
+                let back = log_so3(&exp_so3(&w));
+                assert!(close(&back, &w, 1e-9), "θ = {t}: {back:?} vs {w:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_half_turn_has_norm_pi_and_the_right_axis() {
+        let w = [0.0, std::f64::consts::PI, 0.0];
+        let back = log_so3(&exp_so3(&w));
+        assert!((back[1].abs() - std::f64::consts::PI).abs() < 1e-12);
+        assert!(back[0].abs() < 1e-12 && back[2].abs() < 1e-12);
+    }
+
+    #[test]
+    fn exp_is_orthonormal() {
+        let r = exp_so3(&[0.4, -1.1, 2.0]);
+        for i in 0..3 {
+            for j in 0..3 {
+                let d: f64 = (0..3).map(|k| r[i][k] * r[j][k]).sum();
+                assert!((d - if i == j { 1.0 } else { 0.0 }).abs() < 1e-15);
+            }
+        }
+    }
+}

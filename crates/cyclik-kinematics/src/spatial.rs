@@ -1,0 +1,497 @@
+//! A spatial serial chain: revolute and prismatic joints in 3-D, as read from
+//! a URDF (SPEC §7).
+//!
+//! Joint j (0-based) sits at a fixed placement from the frame of body j − 1
+//! (the base for j = 0); its motion is a rotation about, or a translation
+//! along, a unit axis given in its own frame; the frame after that motion is
+//! the frame of body j. A fixed tip placement from the last body gives the
+//! tip frame, whose origin is the task point. This is URDF's convention:
+//! child = parent · origin · motion(q).
+
+use crate::frames::{Frames, JointKind};
+use crate::so3::log_so3;
+use crate::vec3::{self, M3, V3};
+use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
+use thiserror::Error;
+
+/// A rigid placement: x_parent = rotation · x_child + translation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    /// child → parent rotation, by rows
+    pub rotation: M3<f64>,
+    /// the child origin in the parent frame
+    pub translation: V3<f64>,
+}
+
+impl Default for Placement {
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl Placement {
+    /// The identity placement.
+    pub fn identity() -> Self {
+        Self {
+            rotation: vec3::identity(),
+            translation: [0.0; 3],
+        }
+    }
+
+    /// URDF's `<origin xyz rpy>`: R = Rz(yaw) Ry(pitch) Rx(roll).
+    pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        let (sr, cr) = rpy[0].sin_cos();
+        let (sp, cp) = rpy[1].sin_cos();
+        let (sy, cy) = rpy[2].sin_cos();
+        let rotation = [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ];
+        Self {
+            rotation,
+            translation: xyz,
+        }
+    }
+
+    /// self ∘ other: first `other`, then `self` (parent ← mid ← child).
+    pub fn then(&self, other: &Placement) -> Placement {
+        let t = vec3::mul_mv(&self.rotation, &other.translation);
+        Placement {
+            rotation: vec3::mul_mm(&self.rotation, &other.rotation),
+            translation: vec3::add(&self.translation, &t),
+        }
+    }
+
+    /// A point of the child frame in the parent frame.
+    pub fn apply(&self, p: &V3<f64>) -> V3<f64> {
+        vec3::add(&self.translation, &vec3::mul_mv(&self.rotation, p))
+    }
+
+    fn finite(&self) -> bool {
+        self.rotation.iter().flatten().all(|v| v.is_finite())
+            && self.translation.iter().all(|v| v.is_finite())
+    }
+
+    /// Largest entry of |RᵀR − I|.
+    fn orthonormality_defect(&self) -> f64 {
+        let r = &self.rotation;
+        let mut worst: f64 = 0.0;
+        for i in 0..3 {
+            for j in 0..3 {
+                let d: f64 = (0..3).map(|k| r[k][i] * r[k][j]).sum();
+                worst = worst.max((d - if i == j { 1.0 } else { 0.0 }).abs());
+            }
+        }
+        worst
+    }
+}
+
+/// One moving joint of a [`SpatialChain`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointSpec {
+    /// revolute or prismatic
+    pub kind: JointKind,
+    /// the joint frame at q = 0 in the previous body's frame (or the base's)
+    pub placement: Placement,
+    /// the unit axis in the joint frame
+    pub axis: V3<f64>,
+}
+
+/// What the task controls: the tip's full pose (m = 6: position, then
+/// orientation) or only its position (m = 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TaskSpace {
+    /// position and orientation, m = 6
+    #[default]
+    Pose,
+    /// position only, m = 3
+    Position,
+}
+
+impl TaskSpace {
+    /// m.
+    pub fn dim(self) -> usize {
+        match self {
+            TaskSpace::Pose => 6,
+            TaskSpace::Position => 3,
+        }
+    }
+}
+
+/// Tolerance on |‖axis‖ − 1| and on |RᵀR − I| of a placement.
+pub const UNIT_TOL: f64 = 1e-9;
+
+/// Errors of [`SpatialChain::new`]. Joints are named 1-based.
+#[derive(Error, Debug, Clone, PartialEq)]
+pub enum SpatialError {
+    /// A chain needs at least one moving joint.
+    #[error(
+        "the chain has no moving joints: give a base and a tip with at least one joint between"
+    )]
+    NoJoints,
+    /// More joints than the fixed-size path holds.
+    #[error("the chain has {joints} moving joints, at most {max} are supported")]
+    TooManyJoints {
+        /// joints given
+        joints: usize,
+        /// [`MAX_DOF`]
+        max: usize,
+    },
+    /// An axis is not a unit vector.
+    #[error("the axis of joint {joint} is {axis:?}, it must be a unit vector (normalise it)")]
+    BadAxis {
+        /// 1-based joint
+        joint: usize,
+        /// the axis given
+        axis: V3<f64>,
+    },
+    /// A placement rotation is not orthonormal.
+    #[error(
+        "the placement of {what} is not a rotation: |RᵀR − I| reaches {defect:e} (limit {UNIT_TOL:e})"
+    )]
+    NotRotation {
+        /// "joint 3" or "the tip"
+        what: String,
+        /// the largest entry of |RᵀR − I|
+        defect: f64,
+    },
+    /// A number is NaN or infinite.
+    #[error("the placement or axis of {what} is not finite")]
+    NonFinite {
+        /// "joint 3" or "the tip"
+        what: String,
+    },
+}
+
+/// Axes along a coordinate direction get a cheaper rotation (most URDFs
+/// have only those).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum AxisCode {
+    /// ±e_k: (k, sign)
+    Aligned(usize, f64),
+    General,
+}
+
+/// A spatial serial chain of n ≤ [`MAX_DOF`] revolute and prismatic joints.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialChain {
+    n: usize,
+    kind: [JointKind; MAX_DOF],
+    place: [Placement; MAX_DOF],
+    axis: [V3<f64>; MAX_DOF],
+    code: [AxisCode; MAX_DOF],
+    tip: Placement,
+    task: TaskSpace,
+    reach: f64,
+}
+
+/// Tip kinematics: position, rotation (tip → base), the Jacobian (m×n, rows
+/// 0–2 linear velocity of the tip point, 3–5 angular velocity, base frame)
+/// and J̇q̇ (classical acceleration of the tip point, then the angular
+/// acceleration, at q̈ = 0).
+pub type Tip<T> = (V3<T>, M3<T>, Jacobian<T>, [T; MAX_TASK]);
+
+impl SpatialChain {
+    /// A checked chain: 1 to [`MAX_DOF`] joints with unit axes and finite,
+    /// orthonormal placements.
+    pub fn new(
+        joints: &[JointSpec],
+        tip: Placement,
+        task: TaskSpace,
+    ) -> Result<Self, SpatialError> {
+        if joints.is_empty() {
+            return Err(SpatialError::NoJoints);
+        }
+        if joints.len() > MAX_DOF {
+            return Err(SpatialError::TooManyJoints {
+                joints: joints.len(),
+                max: MAX_DOF,
+            });
+        }
+        let check = |p: &Placement, what: String| {
+            if !p.finite() {
+                return Err(SpatialError::NonFinite { what });
+            }
+            let defect = p.orthonormality_defect();
+            if !(defect <= UNIT_TOL) {
+                return Err(SpatialError::NotRotation { what, defect });
+            }
+            Ok(())
+        };
+        let mut chain = SpatialChain {
+            n: joints.len(),
+            kind: [JointKind::Revolute; MAX_DOF],
+            place: [Placement::identity(); MAX_DOF],
+            axis: [[0.0; 3]; MAX_DOF],
+            code: [AxisCode::General; MAX_DOF],
+            tip,
+            task,
+            reach: 0.0,
+        };
+        let norm = |v: &V3<f64>| vec3::dot(v, v).sqrt();
+        for (j, s) in joints.iter().enumerate() {
+            check(&s.placement, format!("joint {}", j + 1))?;
+            if !s.axis.iter().all(|v| v.is_finite()) {
+                return Err(SpatialError::NonFinite {
+                    what: format!("joint {}", j + 1),
+                });
+            }
+            if !((norm(&s.axis) - 1.0).abs() <= UNIT_TOL) {
+                return Err(SpatialError::BadAxis {
+                    joint: j + 1,
+                    axis: s.axis,
+                });
+            }
+            chain.kind[j] = s.kind;
+            chain.place[j] = s.placement;
+            chain.axis[j] = s.axis;
+            chain.code[j] = match s.axis {
+                [x, 0.0, 0.0] if x.abs() == 1.0 => AxisCode::Aligned(0, x),
+                [0.0, y, 0.0] if y.abs() == 1.0 => AxisCode::Aligned(1, y),
+                [0.0, 0.0, z] if z.abs() == 1.0 => AxisCode::Aligned(2, z),
+                _ => AxisCode::General,
+            };
+            chain.reach += norm(&s.placement.translation);
+        }
+        check(&tip, "the tip".to_string())?;
+        chain.reach += norm(&tip.translation);
+        Ok(chain)
+    }
+
+    /// n.
+    pub fn dof(&self) -> usize {
+        self.n
+    }
+
+    /// m: 6 for a pose task, 3 for a position task.
+    pub fn task_dim(&self) -> usize {
+        self.task.dim()
+    }
+
+    /// The task space.
+    pub fn task_space(&self) -> TaskSpace {
+        self.task
+    }
+
+    /// The same chain with another task space.
+    pub fn with_task(mut self, task: TaskSpace) -> Self {
+        self.task = task;
+        self
+    }
+
+    /// A length scale: the sum of the lengths of the joint and tip offsets.
+    pub fn reach(&self) -> f64 {
+        self.reach
+    }
+
+    /// The joint kinds.
+    pub fn kinds(&self) -> &[JointKind] {
+        &self.kind[..self.n]
+    }
+
+    /// The joint placements (q = 0).
+    pub fn placements(&self) -> &[Placement] {
+        &self.place[..self.n]
+    }
+
+    /// The joint axes, each in its joint frame.
+    pub fn axes(&self) -> &[V3<f64>] {
+        &self.axis[..self.n]
+    }
+
+    /// The tip placement in the last body's frame.
+    pub fn tip_placement(&self) -> &Placement {
+        &self.tip
+    }
+
+    /// Axes and body frames in the base frame (no allocation).
+    #[inline(always)]
+    pub fn frames_in<T: Real>(&self, q: &[T]) -> Frames<T> {
+        let mut f = Frames::empty(self.n);
+        let mut r_prev: M3<T> = vec3::identity();
+        let mut p_prev: V3<T> = vec3::zero();
+        for j in 0..self.n {
+            let pl = &self.place[j];
+            let r0 = vec3::mul_mm_c(&r_prev, &pl.rotation);
+            let p0 = vec3::add(&p_prev, &vec3::mul_mv_c(&r_prev, &pl.translation));
+            let a = match self.code[j] {
+                AxisCode::Aligned(k, s) => {
+                    let s = T::from_f64(s);
+                    [s * r0[0][k], s * r0[1][k], s * r0[2][k]]
+                }
+                AxisCode::General => vec3::mul_mv_c(&r0, &self.axis[j]),
+            };
+            let (r, p) = match self.kind[j] {
+                JointKind::Revolute => (self.rotate(j, &r0, &a, q[j]), p0),
+                JointKind::Prismatic => (r0, vec3::add(&p0, &vec3::scale(q[j], &a))),
+            };
+            f.kind[j] = self.kind[j];
+            f.axis[j] = a;
+            f.origin[j] = p;
+            f.rot[j] = r;
+            r_prev = r;
+            p_prev = p;
+        }
+        f
+    }
+
+    /// R0 · Rot(u, q), with a = R0 u the axis in the base frame.
+    #[inline(always)]
+    fn rotate<T: Real>(&self, j: usize, r0: &M3<T>, a: &V3<T>, q: T) -> M3<T> {
+        let (s, c) = q.sin_cos();
+        match self.code[j] {
+            AxisCode::Aligned(k, sign) => {
+                // about ±e_k: columns (i, l) with (i, l, k) cyclic mix
+                let (i, l) = ((k + 1) % 3, (k + 2) % 3);
+                let s = T::from_f64(sign) * s;
+                let mut r = *r0;
+                for row in 0..3 {
+                    let (ci, cl) = (r0[row][i], r0[row][l]);
+                    r[row][i] = c * ci + s * cl;
+                    r[row][l] = c * cl - s * ci;
+                }
+                r
+            }
+            AxisCode::General => {
+                // R0 (c I + s [u]× + (1 − c) u uᵀ) = c R0 + s [a]× R0 + (1 − c) a uᵀ
+                let u = &self.axis[j];
+                let omc = T::from_f64(1.0) - c;
+                let mut r = [[T::zero(); 3]; 3];
+                for col in 0..3 {
+                    let rc = [r0[0][col], r0[1][col], r0[2][col]];
+                    let x = vec3::cross(a, &rc);
+                    let w = omc * T::from_f64(u[col]);
+                    for row in 0..3 {
+                        r[row][col] = c * rc[row] + s * x[row] + w * a[row];
+                    }
+                }
+                r
+            }
+        }
+    }
+
+    /// x, R, J and J̇q̇ of the tip (see [`Tip`]); Position tasks fill only
+    /// the first 3 rows of J and J̇q̇.
+    #[inline(always)]
+    pub fn tip_in<T: Real>(&self, q: &[T], qd: &[T]) -> Tip<T> {
+        let f = self.frames_in(q);
+        self.tip_of(&f, qd)
+    }
+
+    /// [`SpatialChain::tip_in`] from frames already computed (shared with the
+    /// dynamics).
+    #[inline(always)]
+    pub fn tip_of<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> Tip<T> {
+        let n = self.n;
+        let m = self.task_dim();
+        let (rn, on) = (&f.rot[n - 1], &f.origin[n - 1]);
+        let d_tip = vec3::mul_mv_c(rn, &self.tip.translation);
+        let pt = vec3::add(on, &d_tip);
+        let rt = vec3::mul_mm_c(rn, &self.tip.rotation);
+        let mut jac = Jacobian::zeros(m, n);
+        // classical accelerations at q̈ = 0, from the base outwards
+        let (mut w, mut alpha, mut acc): (V3<T>, V3<T>, V3<T>) =
+            (vec3::zero(), vec3::zero(), vec3::zero());
+        let mut o_prev: V3<T> = vec3::zero();
+        for j in 0..n {
+            let (a, o) = (&f.axis[j], &f.origin[j]);
+            let d = vec3::sub(o, &o_prev);
+            let wd = vec3::cross(&w, &d);
+            let mut da = vec3::add(&vec3::cross(&alpha, &d), &vec3::cross(&w, &wd));
+            match f.kind[j] {
+                JointKind::Revolute => {
+                    let col = vec3::cross(a, &vec3::sub(&pt, o));
+                    for k in 0..3 {
+                        jac.a[k][j] = col[k];
+                    }
+                    if m == 6 {
+                        for k in 0..3 {
+                            jac.a[3 + k][j] = a[k];
+                        }
+                    }
+                    acc = vec3::add(&acc, &da);
+                    let aq = vec3::scale(qd[j], a);
+                    alpha = vec3::add(&alpha, &vec3::cross(&w, &aq));
+                    w = vec3::add(&w, &aq);
+                }
+                JointKind::Prismatic => {
+                    for k in 0..3 {
+                        jac.a[k][j] = a[k];
+                    }
+                    let aq = vec3::scale(qd[j], a);
+                    let cor = vec3::cross(&w, &aq);
+                    da = vec3::add(&da, &vec3::add(&cor, &cor));
+                    acc = vec3::add(&acc, &da);
+                }
+            }
+            o_prev = *o;
+        }
+        let wd = vec3::cross(&w, &d_tip);
+        let at = vec3::add(
+            &acc,
+            &vec3::add(&vec3::cross(&alpha, &d_tip), &vec3::cross(&w, &wd)),
+        );
+        let mut jdqd = [T::zero(); MAX_TASK];
+        jdqd[..3].copy_from_slice(&at);
+        if m == 6 {
+            jdqd[3..6].copy_from_slice(&alpha);
+        }
+        (pt, rt, jac, jdqd)
+    }
+
+    /// Frames in f64.
+    pub fn frames(&self, q: &[f64]) -> Frames {
+        self.frames_in(q)
+    }
+
+    /// Tip kinematics in f64.
+    pub fn tip(&self, q: &[f64], qd: &[f64]) -> Tip<f64> {
+        self.tip_in(q, qd)
+    }
+
+    /// The tip position.
+    pub fn position(&self, q: &[f64]) -> V3<f64> {
+        let zero = [0.0; MAX_DOF];
+        self.tip(q, &zero[..self.n]).0
+    }
+
+    /// The tip rotation (tip → base).
+    pub fn rotation(&self, q: &[f64]) -> M3<f64> {
+        let zero = [0.0; MAX_DOF];
+        self.tip(q, &zero[..self.n]).1
+    }
+
+    /// The tip Jacobian (m×n).
+    pub fn jacobian(&self, q: &[f64]) -> Jacobian {
+        let zero = [0.0; MAX_DOF];
+        self.tip(q, &zero[..self.n]).2
+    }
+
+    /// J̇q̇ of the tip (length m).
+    pub fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
+        self.tip(q, qd).3
+    }
+
+    /// The orientation error log(R_target R(q)ᵀ), base frame: the rotation
+    /// vector that turns the tip's orientation into the target's.
+    pub fn orientation_error(&self, target: &M3<f64>, q: &[f64]) -> V3<f64> {
+        let r = self.rotation(q);
+        log_so3(&vec3::mul_mm(target, &vec3::transpose(&r)))
+    }
+
+    /// The task error of a target pose: (p_target − p(q), log(R_target R(q)ᵀ))
+    /// for a pose task, the first 3 entries for a position task.
+    pub fn task_error(&self, p_target: &V3<f64>, r_target: &M3<f64>, q: &[f64]) -> TaskVector {
+        let (p, r, _, _) = self.tip(q, &[0.0; MAX_DOF][..self.n]);
+        let mut e = [0.0; MAX_TASK];
+        for k in 0..3 {
+            e[k] = p_target[k] - p[k];
+        }
+        if self.task == TaskSpace::Pose {
+            let w = log_so3(&vec3::mul_mm(r_target, &vec3::transpose(&r)));
+            e[3..6].copy_from_slice(&w);
+        }
+        e
+    }
+}
