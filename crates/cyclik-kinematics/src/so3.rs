@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn log_inverts_exp_from_zero_to_a_half_turn() {
-        let dirs = [[1.0, 0.0, 0.0], [0.3, -0.5, 0.8], [-0.2, 0.1, -0.9]];
+        let dirs: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.3, -0.5, 0.8], [-0.2, 0.1, -0.9]];
         for d in dirs {
             let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             for t in [
