@@ -30,6 +30,11 @@
 //! [`Chain`] trait; it knows nothing of time, tasks or costs.
 #![deny(missing_docs)]
 
+mod rigid;
+pub use rigid::{
+    BodySpec, INERTIA_TOL, InertiaDefect, RigidBodies, RigidBodyError, check_body, check_inertia,
+};
+
 use cyclik_kinematics::{
     Chain, MAX_DOF, MAX_TASK, Real, Square, Vector, cholesky_in_place, cholesky_solve_in_place,
 };
