@@ -1,0 +1,262 @@
+//! The one error type of the crate: which input, and what is wrong with it.
+
+use cyclik_dynamics::RigidBodyError;
+use cyclik_kinematics::SpatialError;
+use std::fmt;
+use thiserror::Error;
+
+/// An error about one URDF input: `path` names it (the file as given, or
+/// `<string>`), `kind` says what is wrong, with the values involved.
+#[derive(Error, Debug, Clone, PartialEq)]
+#[error("{path}: {kind}")]
+pub struct UrdfError {
+    /// the input: a file path as given, or `<string>`
+    pub path: String,
+    /// what is wrong
+    pub kind: UrdfErrorKind,
+}
+
+/// Which end of the chain a link name was given for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinkRole {
+    /// `--base`
+    Base,
+    /// `--tip`
+    Tip,
+}
+
+impl fmt::Display for LinkRole {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            LinkRole::Base => "base",
+            LinkRole::Tip => "tip",
+        })
+    }
+}
+
+/// A list of names, quoted and comma-separated, for messages.
+fn list(names: &[String]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("'{n}'")).collect();
+    quoted.join(", ")
+}
+
+/// What is wrong with a URDF input.
+#[derive(Error, Debug, Clone, PartialEq)]
+pub enum UrdfErrorKind {
+    /// The file could not be read.
+    #[error("cannot read the file: {message}")]
+    Io {
+        /// the operating system's message
+        message: String,
+    },
+    /// The text is not well-formed URDF.
+    #[error("{}{message}", match (line, column) {
+        (Some(l), Some(c)) => format!("not valid URDF at line {l}, column {c}: "),
+        _ => "not valid URDF: ".to_string(),
+    })]
+    Parse {
+        /// the parser's message
+        message: String,
+        /// 1-based line, when the XML parser gives it
+        line: Option<u32>,
+        /// column, when the XML parser gives it
+        column: Option<u32>,
+    },
+    /// The robot has no links.
+    #[error("the robot has no <link> elements")]
+    NoLinks,
+    /// Two links have the same name.
+    #[error("link name '{link}' is used twice: rename one")]
+    DuplicateLink {
+        /// the name
+        link: String,
+    },
+    /// Two joints have the same name.
+    #[error("joint name '{joint}' is used twice: rename one")]
+    DuplicateJoint {
+        /// the name
+        joint: String,
+    },
+    /// A joint names a link that does not exist.
+    #[error("joint '{joint}' has {role} link '{link}', which is not a <link> of the robot")]
+    UnknownJointLink {
+        /// the joint
+        joint: String,
+        /// "parent" or "child"
+        role: &'static str,
+        /// the missing link
+        link: String,
+    },
+    /// A link is the child of two joints.
+    #[error("link '{link}' is the child of two joints, '{first}' and '{second}': a URDF is a tree")]
+    SecondParent {
+        /// the link
+        link: String,
+        /// the first joint
+        first: String,
+        /// the second joint
+        second: String,
+    },
+    /// Not exactly one root link.
+    #[error("the robot has {} root links ({}): a URDF is a tree with one root", .roots.len(), list(.roots))]
+    Roots {
+        /// the links without a parent joint
+        roots: Vec<String>,
+    },
+    /// The joints form a cycle.
+    #[error("the joints form a cycle through link '{link}': a URDF is a tree")]
+    Cycle {
+        /// a link on the cycle
+        link: String,
+    },
+    /// A base or tip link that does not exist.
+    #[error("{role} link '{link}' is not in the robot; links: {}", list(.links))]
+    UnknownLink {
+        /// base or tip
+        role: LinkRole,
+        /// the name given
+        link: String,
+        /// every link of the robot
+        links: Vec<String>,
+    },
+    /// The tip does not hang below the base.
+    #[error("tip link '{tip}' is not below base link '{base}': choose a base among its ancestors ({})", list(.ancestors))]
+    TipNotBelowBase {
+        /// the tip
+        tip: String,
+        /// the base
+        base: String,
+        /// the tip's ancestors, nearest first
+        ancestors: Vec<String>,
+    },
+    /// No leaf below the base is reached through a moving joint.
+    #[error(
+        "no leaf link below base link '{base}' is reached through a moving joint: the arm has no joints to move"
+    )]
+    NoLeaf {
+        /// the base
+        base: String,
+    },
+    /// Several leaves could be the tip.
+    #[error("the tip is ambiguous: leaves {} are reached through moving joints; choose one with --tip", list(.leaves))]
+    AmbiguousTip {
+        /// the candidate leaves
+        leaves: Vec<String>,
+    },
+    /// A joint type that cannot be part of the chain.
+    #[error(
+        "joint '{joint}' on the chain from base to tip is {joint_type}: only revolute, continuous, prismatic and fixed joints can be on it (choose another base or tip)"
+    )]
+    UnsupportedJoint {
+        /// the joint
+        joint: String,
+        /// "floating", "planar" or "spherical"
+        joint_type: &'static str,
+    },
+    /// No moving joint between base and tip.
+    #[error("there is no moving joint between base link '{base}' and tip link '{tip}'")]
+    NoMovingJoints {
+        /// the base
+        base: String,
+        /// the tip
+        tip: String,
+    },
+    /// More moving joints than the chain supports.
+    #[error("the chain has {} moving joints ({}), at most {max} are supported: choose a nearer tip or a farther base", .joints.len(), list(.joints))]
+    TooManyJoints {
+        /// the moving joints on the chain
+        joints: Vec<String>,
+        /// the limit
+        max: usize,
+    },
+    /// A moving joint with a zero or non-finite axis.
+    #[error("joint '{joint}' has axis {axis:?}: it must be a finite non-zero vector")]
+    BadAxis {
+        /// the joint
+        joint: String,
+        /// the axis given
+        axis: [f64; 3],
+    },
+    /// A revolute or prismatic joint without `<limit>`.
+    #[error(
+        "joint '{joint}' is {joint_type} but has no <limit lower upper velocity>: add one, or make it continuous"
+    )]
+    MissingLimits {
+        /// the joint
+        joint: String,
+        /// "revolute" or "prismatic"
+        joint_type: &'static str,
+    },
+    /// Limits with lower > upper, NaN, or a negative velocity.
+    #[error(
+        "joint '{joint}' has limits lower {lower}, upper {upper}, velocity {velocity}: they must satisfy lower ≤ upper and velocity ≥ 0"
+    )]
+    BadLimits {
+        /// the joint
+        joint: String,
+        /// lower limit
+        lower: f64,
+        /// upper limit
+        upper: f64,
+        /// velocity limit
+        velocity: f64,
+    },
+    /// A number that must be finite is not.
+    #[error("{element} is not finite: {values:?}")]
+    NonFinite {
+        /// which element, e.g. "the <origin> of joint 'j1'"
+        element: String,
+        /// the values given
+        values: Vec<f64>,
+    },
+    /// A negative mass.
+    #[error(
+        "link '{link}' has mass {value}: a mass must be finite and ≥ 0 (leave out <inertial> for a massless link)"
+    )]
+    BadMass {
+        /// the link
+        link: String,
+        /// the mass given
+        value: f64,
+    },
+    /// An inertia that is not positive semidefinite.
+    #[error("link '{link}' has inertia ixx {} ixy {} ixz {} iyy {} iyz {} izz {}: it is not positive semidefinite (a principal minor is {minor:e})", .inertia[0], .inertia[1], .inertia[2], .inertia[3], .inertia[4], .inertia[5])]
+    BadInertia {
+        /// the link
+        link: String,
+        /// ixx, ixy, ixz, iyy, iyz, izz as given
+        inertia: [f64; 6],
+        /// the most negative principal minor
+        minor: f64,
+    },
+    /// The kinematic chain was rejected.
+    #[error("{0}")]
+    Chain(SpatialError),
+    /// The bodies were rejected.
+    #[error("{0}")]
+    Bodies(RigidBodyError),
+}
+
+impl UrdfErrorKind {
+    /// This error about the input `path`.
+    pub fn at(self, path: &str) -> UrdfError {
+        UrdfError {
+            path: path.to_string(),
+            kind: self,
+        }
+    }
+}
+
+/// Reads "Line: N, Column: M" out of a parser message (RustyXML's format).
+pub(crate) fn line_column(message: &str) -> (Option<u32>, Option<u32>) {
+    let grab = |key: &str| {
+        let at = message.find(key)? + key.len();
+        let digits: String = message[at..]
+            .trim_start()
+            .chars()
+            .take_while(|c| c.is_ascii_digit())
+            .collect();
+        digits.parse().ok()
+    };
+    (grab("Line:"), grab("Column:"))
+}

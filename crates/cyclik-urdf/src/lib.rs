@@ -1,0 +1,204 @@
+//! Real arms for cyclik: a URDF robot as a spatial serial chain with rigid-body
+//! inertias (SPEC §7).
+//!
+//! A URDF describes a tree of links joined by joints. cyclik plans for a
+//! serial chain, so this crate cuts the chain out of the tree: the joints on
+//! the path from a base link (default: the root) to a tip link (default: the
+//! only leaf reached through moving joints), in that order. Revolute,
+//! continuous and prismatic joints on the path move; fixed joints fold into
+//! the placement of the next moving joint (or into the tip placement).
+//! Everything off the path — a gripper's fingers, a camera bracket, the links
+//! beyond the tip — is locked at q = 0 and its inertia merged into the chain
+//! body it hangs from; links fixed to the base carry no dynamics and are
+//! dropped. Floating, planar and spherical joints on the path are refused.
+//!
+//! The result, a [`Robot`], holds the [`SpatialChain`] (kinematics: tip frame,
+//! Jacobian, J̇q̇) and the [`RigidBodies`] (mass matrix, bias, gravity) built
+//! from the same frames, plus what a planner reports: joint names, limits,
+//! the neutral posture. The tip point is the origin of the tip link's frame.
+//!
+//! Every failure is one [`UrdfError`]: the input's path and a typed
+//! [`UrdfErrorKind`] whose message names the value and the way out.
+//!
+//! ```
+//! use cyclik_urdf::{ChainOptions, Robot};
+//! let text = r#"<robot name="two">
+//!   <link name="base"/>
+//!   <link name="arm"><inertial><mass value="1"/>
+//!     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+//!   <link name="hand"/>
+//!   <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
+//!     <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/></joint>
+//!   <joint name="wrist" type="fixed"><parent link="arm"/><child link="hand"/>
+//!     <origin xyz="0.5 0 0"/></joint>
+//! </robot>"#;
+//! let robot = Robot::from_str(text, &ChainOptions::default()).unwrap();
+//! assert_eq!(robot.tip(), "hand");
+//! assert_eq!(robot.joint_names(), ["shoulder"]);
+//! let f = robot.chain().frames(&[0.0]);
+//! let m = robot.bodies().mass_matrix_in(&f);
+//! assert!((m[0][0] - 0.1).abs() < 1e-15);
+//! ```
+#![deny(missing_docs)]
+
+mod error;
+mod extract;
+
+pub use error::{LinkRole, UrdfError, UrdfErrorKind};
+
+use cyclik_dynamics::RigidBodies;
+use cyclik_kinematics::{SpatialChain, TaskSpace};
+use std::path::Path;
+
+/// How to cut the chain out of the URDF tree.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ChainOptions {
+    /// the base link (`--base`); default the root link
+    pub base: Option<String>,
+    /// the tip link (`--tip`); default the only leaf reached through moving joints
+    pub tip: Option<String>,
+    /// pose (m = 6, default) or position (m = 3)
+    pub task: TaskSpace,
+}
+
+impl ChainOptions {
+    /// Options with a given tip link.
+    pub fn tip(tip: &str) -> Self {
+        Self {
+            tip: Some(tip.to_string()),
+            ..Self::default()
+        }
+    }
+}
+
+/// Position and velocity limits of a revolute or prismatic joint (radians or
+/// metres, and per second).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// lower position limit
+    pub lower: f64,
+    /// upper position limit
+    pub upper: f64,
+    /// velocity limit
+    pub velocity: f64,
+}
+
+/// A robot read from a URDF: the chain from base to tip and its bodies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    name: String,
+    chain: SpatialChain,
+    bodies: RigidBodies,
+    joint_names: Vec<String>,
+    limits: Vec<Option<JointLimits>>,
+    base: String,
+    tip: String,
+    neutral: Vec<f64>,
+    locked: Vec<String>,
+}
+
+impl Robot {
+    /// Reads a URDF file.
+    pub fn from_file(path: impl AsRef<Path>, options: &ChainOptions) -> Result<Self, UrdfError> {
+        let path = path.as_ref();
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            UrdfErrorKind::Io {
+                message: e.to_string(),
+            }
+            .at(&shown)
+        })?;
+        Self::from_str_named(&text, &shown, options)
+    }
+
+    /// Reads URDF text (errors name it `<string>`).
+    #[allow(clippy::should_implement_trait)]
+    pub fn from_str(text: &str, options: &ChainOptions) -> Result<Self, UrdfError> {
+        Self::from_str_named(text, "<string>", options)
+    }
+
+    /// Reads URDF text; errors name it `name`.
+    pub fn from_str_named(
+        text: &str,
+        name: &str,
+        options: &ChainOptions,
+    ) -> Result<Self, UrdfError> {
+        let urdf = urdf_rs::read_from_string(text).map_err(|e| {
+            let message = e.to_string();
+            let (line, column) = error::line_column(&message);
+            UrdfErrorKind::Parse {
+                message,
+                line,
+                column,
+            }
+            .at(name)
+        })?;
+        extract::extract(&urdf, options).map_err(|k| k.at(name))
+    }
+
+    /// The robot's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The kinematic chain from base to tip.
+    pub fn chain(&self) -> &SpatialChain {
+        &self.chain
+    }
+
+    /// The chain's bodies (body i moves with joint i).
+    pub fn bodies(&self) -> &RigidBodies {
+        &self.bodies
+    }
+
+    /// n.
+    pub fn dof(&self) -> usize {
+        self.chain.dof()
+    }
+
+    /// The moving joints, base to tip.
+    pub fn joint_names(&self) -> &[String] {
+        &self.joint_names
+    }
+
+    /// Their limits (`None` for continuous joints).
+    pub fn limits(&self) -> &[Option<JointLimits>] {
+        &self.limits
+    }
+
+    /// The base link.
+    pub fn base(&self) -> &str {
+        &self.base
+    }
+
+    /// The tip link (its frame's origin is the task point).
+    pub fn tip(&self) -> &str {
+        &self.tip
+    }
+
+    /// q = 0 clamped into the limits.
+    pub fn neutral(&self) -> &[f64] {
+        &self.neutral
+    }
+
+    /// Movable joints off the chain, locked at 0 (e.g. gripper fingers).
+    pub fn locked_joints(&self) -> &[String] {
+        &self.locked
+    }
+
+    /// The same robot with another task space.
+    pub fn with_task(mut self, task: TaskSpace) -> Self {
+        self.chain = self.chain.with_task(task);
+        self
+    }
+
+    /// The most any joint of q leaves its limits (0 inside; continuous
+    /// joints have none).
+    pub fn limit_violation(&self, q: &[f64]) -> f64 {
+        self.limits
+            .iter()
+            .zip(q)
+            .map(|(l, &v)| l.map_or(0.0, |l| (l.lower - v).max(v - l.upper).max(0.0)))
+            .fold(0.0, f64::max)
+    }
+}
