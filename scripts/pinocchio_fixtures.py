@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Reference values from Pinocchio for the committed robots (data/robots).
+
+Needs Pinocchio and NumPy; this script installs nothing:
+
+    pip install pin example-robot-data      # pin 4.1.0 was used
+    python3 scripts/pinocchio_fixtures.py    # from the repository root
+
+For each robot it loads the URDF with Pinocchio, locks every joint that is not
+on the base-to-tip chain at q = 0 (buildReducedModel: the Panda's fingers), and
+writes, at 20 seeded random states (q uniform within the joint limits, q̇
+uniform in [-2, 2] rad/s), to crates/cyclik-urdf/tests/fixtures/pinocchio.json:
+
+- position, rotation: oMf of the tip frame (rotation tip -> base, by rows);
+- jacobian: getFrameJacobian, LOCAL_WORLD_ALIGNED (6 x n: linear, angular);
+- jdot_qd: getFrameClassicalAcceleration at q̈ = 0, LOCAL_WORLD_ALIGNED
+  (linear, angular);
+- mass_matrix: crba, symmetrised from its upper triangle;
+- coriolis: rnea(q, q̇, 0) with gravity set to zero, i.e. C(q, q̇) q̇;
+- gravity: computeGeneralizedGravity for gravity (0, 0, -9.81).
+
+The tip frames: panda_hand_tcp (the Panda's tool centre point, 0.1034 m past
+the hand flange) and tool0 (the UR5's tool flange).
+"""
+import json
+import os
+
+import numpy as np
+import pinocchio as pin
+
+ROBOTS = [
+    ("data/robots/panda.urdf", "panda_hand_tcp"),
+    ("data/robots/ur5.urdf", "tool0"),
+]
+STATES = 20
+SEED = 20261214
+OUT = "crates/cyclik-urdf/tests/fixtures/pinocchio.json"
+
+
+def chain_joints(model, tip_frame):
+    """Joint ids on the path from the universe to the tip frame's joint."""
+    j = model.frames[model.getFrameId(tip_frame)].parentJoint
+    ids = []
+    while j != 0:
+        ids.append(j)
+        j = model.parents[j]
+    return set(ids)
+
+
+def rows(a):
+    return [list(map(float, r)) for r in np.asarray(a)]
+
+
+def main():
+    rng = np.random.default_rng(SEED)
+    out = {
+        "generator": "scripts/pinocchio_fixtures.py, pinocchio " + pin.__version__,
+        "gravity": [0.0, 0.0, -9.81],
+        "robots": [],
+    }
+    for path, tip in ROBOTS:
+        full = pin.buildModelFromUrdf(path)
+        keep = chain_joints(full, tip)
+        lock = [j for j in range(1, full.njoints) if j not in keep]
+        model = pin.buildReducedModel(full, lock, pin.neutral(full)) if lock else full
+        data = model.createData()
+        flat = model.copy()
+        flat.gravity.linear[:] = 0.0
+        flat_data = flat.createData()
+        fid = model.getFrameId(tip)
+        lower, upper = model.lowerPositionLimit, model.upperPositionLimit
+        states = []
+        for _ in range(STATES):
+            q = lower + (upper - lower) * rng.random(model.nq)
+            v = rng.uniform(-2.0, 2.0, model.nv)
+            zero = np.zeros(model.nv)
+            pin.forwardKinematics(model, data, q, v, zero)
+            pin.updateFramePlacements(model, data)
+            pin.computeJointJacobians(model, data, q)
+            jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            placement = data.oMf[fid]
+            m = pin.crba(model, data, q)
+            m = np.triu(m) + np.triu(m, 1).T
+            cq = pin.rnea(flat, flat_data, q, v, zero)
+            g = pin.computeGeneralizedGravity(model, data, q)
+            states.append(
+                {
+                    "q": list(map(float, q)),
+                    "qd": list(map(float, v)),
+                    "position": list(map(float, placement.translation)),
+                    "rotation": rows(placement.rotation),
+                    "jacobian": rows(jac),
+                    "jdot_qd": list(map(float, acc.linear)) + list(map(float, acc.angular)),
+                    "mass_matrix": rows(m),
+                    "coriolis": list(map(float, cq)),
+                    "gravity": list(map(float, g)),
+                }
+            )
+        out["robots"].append(
+            {
+                "urdf": path,
+                "tip": tip,
+                "joints": [model.names[j] for j in range(1, model.njoints)],
+                "locked": [full.names[j] for j in lock],
+                "states": states,
+            }
+        )
+    os.makedirs(os.path.dirname(OUT), exist_ok=True)
+    with open(OUT, "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print("wrote", OUT)
+
+
+if __name__ == "__main__":
+    main()
