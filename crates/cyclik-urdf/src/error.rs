@@ -260,3 +260,22 @@ pub(crate) fn line_column(message: &str) -> (Option<u32>, Option<u32>) {
     };
     (grab("Line:"), grab("Column:"))
 }
+
+/// Where a well-formedness error sits, by quick-xml (the parser urdf-rs uses
+/// does not say for mismatched tags): (1-based line, 1-based column, message).
+pub(crate) fn locate_xml_error(text: &str) -> Option<(u32, u32, String)> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Eof) => return None,
+            Ok(_) => {}
+            Err(e) => {
+                let at = (reader.error_position() as usize).min(text.len());
+                let before = text.get(..at)?;
+                let line = before.matches('\n').count() + 1;
+                let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+                return Some((line as u32, column as u32, e.to_string()));
+            }
+        }
+    }
+}

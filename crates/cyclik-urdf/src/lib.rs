@@ -124,8 +124,14 @@ impl Robot {
         options: &ChainOptions,
     ) -> Result<Self, UrdfError> {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| {
-            let message = e.to_string();
-            let (line, column) = error::line_column(&message);
+            let mut message = e.to_string();
+            let (mut line, mut column) = error::line_column(&message);
+            if line.is_none() {
+                if let Some((l, c, what)) = error::locate_xml_error(text) {
+                    (line, column) = (Some(l), Some(c));
+                    message = format!("{message} ({what})");
+                }
+            }
             UrdfErrorKind::Parse {
                 message,
                 line,

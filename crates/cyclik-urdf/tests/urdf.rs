@@ -1,0 +1,307 @@
+//! Chain extraction (SPEC §7) and the errors of bad input.
+
+use cyclik_kinematics::{JointKind, TaskSpace};
+use cyclik_urdf::{ChainOptions, LinkRole, Robot, UrdfErrorKind};
+use proptest::prelude::*;
+
+const PANDA: &str = include_str!("../../../data/robots/panda.urdf");
+const UR5: &str = include_str!("../../../data/robots/ur5.urdf");
+
+fn panda(opts: &ChainOptions) -> Result<Robot, cyclik_urdf::UrdfError> {
+    Robot::from_str_named(PANDA, "panda.urdf", opts)
+}
+
+/// A small robot: base -j1(revolute z)- l1 -fix- l2 -j2(prismatic x)- l3 -j3(continuous y)- l4,
+/// with a side link on l1 (a revolute "finger") and `extra` spliced in.
+fn toy(extra: &str, j3_type: &str) -> String {
+    format!(
+        r#"<robot name="toy">
+  <link name="base"/>
+  <link name="l1"><inertial><origin xyz="0.1 0 0"/><mass value="2"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.3"/></inertial></link>
+  <link name="l2"><inertial><origin xyz="0 0.1 0" rpy="0.3 0 0"/><mass value="1"/>
+    <inertia ixx="0.05" ixy="0.01" ixz="0" iyy="0.05" iyz="0" izz="0.05"/></inertial></link>
+  <link name="l3"/>
+  <link name="l4"><inertial><mass value="0.5"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="side"><inertial><mass value="0.25"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 0 2"/><limit lower="0.5" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="fix" type="fixed"><parent link="l1"/><child link="l2"/><origin xyz="0.4 0 0" rpy="0 0.5 0"/></joint>
+  <joint name="j2" type="prismatic"><parent link="l2"/><child link="l3"/>
+    <axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" velocity="1" effort="1"/></joint>
+  <joint name="j3" type="{j3_type}"><parent link="l3"/><child link="l4"/>
+    <origin xyz="0 0.2 0"/><axis xyz="0 1 0"/></joint>
+  <joint name="finger" type="revolute"><parent link="l1"/><child link="side"/>
+    <origin xyz="0 0.1 0"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  {extra}
+</robot>"#
+    )
+}
+
+#[test]
+fn the_toy_chain_folds_fixed_joints_and_locks_the_side_joint() {
+    let r = Robot::from_str(&toy("", "continuous"), &ChainOptions::tip("l4")).unwrap();
+    assert_eq!(r.joint_names(), ["j1", "j2", "j3"]);
+    assert_eq!(r.locked_joints(), ["finger"]);
+    assert_eq!(
+        r.chain().kinds(),
+        [
+            JointKind::Revolute,
+            JointKind::Prismatic,
+            JointKind::Revolute
+        ]
+    );
+    assert_eq!(r.base(), "base");
+    // the axis (0 0 2) is normalised; continuous joints have no limits
+    assert_eq!(r.chain().axes()[0], [0.0, 0.0, 1.0]);
+    assert!(r.limits()[2].is_none());
+    assert_eq!(r.neutral(), [0.5, 0.0, 0.0]);
+    assert_eq!(r.limit_violation(&[0.0, 0.3, 7.0]), 0.5);
+    // the fixed joint's origin is part of j2's placement
+    let p = r.chain().placements()[1].translation;
+    assert!((p[0] - 0.4).abs() < 1e-15 && p[1].abs() < 1e-15);
+    // body 1 carries l1, l2 and the side link: 3.25 kg; body 2 (l3) is massless
+    let masses: Vec<f64> = r.bodies().bodies().iter().map(|b| b.mass).collect();
+    assert_eq!(masses, [3.25, 0.0, 0.5]);
+    // the tip is l4's origin: at q = 0, base → (0 0 .3) → (.4 0 0) → Ry(.5)(0 .2 0)
+    let x = r.chain().position(&[0.0, 0.0, 0.0]);
+    assert!((x[0] - 0.4).abs() < 1e-15 && (x[1] - 0.2).abs() < 1e-15 && (x[2] - 0.3).abs() < 1e-15);
+}
+
+#[test]
+fn the_default_tip_is_the_only_leaf_behind_moving_joints() {
+    // with the side link hanging off a fixed joint and the arm's end a leaf,
+    // only l4 is reached through moving joints once 'finger' is fixed to the base
+    let text = toy("", "continuous").replace(
+        r#"<joint name="finger" type="revolute"><parent link="l1"/>"#,
+        r#"<joint name="finger" type="fixed"><parent link="base"/>"#,
+    );
+    let r = Robot::from_str(&text, &ChainOptions::default()).unwrap();
+    assert_eq!(r.tip(), "l4");
+    // with the finger moving, two leaves qualify
+    let e = Robot::from_str(&toy("", "continuous"), &ChainOptions::default()).unwrap_err();
+    assert_eq!(
+        e.kind,
+        UrdfErrorKind::AmbiguousTip {
+            leaves: vec!["l4".into(), "side".into()]
+        }
+    );
+}
+
+#[test]
+fn panda_default_tip_is_ambiguous_and_lists_the_leaves() {
+    let e = panda(&ChainOptions::default()).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.starts_with("panda.urdf: the tip is ambiguous"), "{msg}");
+    assert!(msg.contains("'panda_hand_tcp', 'panda_leftfinger', 'panda_rightfinger'"));
+    assert!(msg.contains("--tip"));
+}
+
+#[test]
+fn unknown_links_are_named_with_the_links_there_are() {
+    let e = panda(&ChainOptions::tip("foo")).unwrap_err();
+    match &e.kind {
+        UrdfErrorKind::UnknownLink { role, link, links } => {
+            assert_eq!(*role, LinkRole::Tip);
+            assert_eq!(link, "foo");
+            assert_eq!(links.len(), 13);
+        }
+        k => panic!("{k:?}"),
+    }
+    assert!(
+        e.to_string()
+            .starts_with("panda.urdf: tip link 'foo' is not in the robot; links: 'panda_link0'")
+    );
+    let opts = ChainOptions {
+        base: Some("nope".into()),
+        ..ChainOptions::tip("panda_hand")
+    };
+    assert!(
+        panda(&opts)
+            .unwrap_err()
+            .to_string()
+            .contains("base link 'nope'")
+    );
+}
+
+#[test]
+fn a_base_above_the_root_or_beside_the_tip_is_refused() {
+    let opts = ChainOptions {
+        base: Some("panda_leftfinger".into()),
+        ..ChainOptions::tip("panda_hand")
+    };
+    let e = panda(&opts).unwrap_err();
+    assert!(
+        matches!(e.kind, UrdfErrorKind::TipNotBelowBase { .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("'panda_link8'"));
+}
+
+#[test]
+fn a_base_inside_the_arm_shortens_the_chain() {
+    let opts = ChainOptions {
+        base: Some("shoulder_link".into()),
+        ..ChainOptions::tip("tool0")
+    };
+    let r = Robot::from_str(UR5, &opts).unwrap();
+    assert_eq!(r.dof(), 5);
+    assert_eq!(r.joint_names()[0], "shoulder_lift_joint");
+    let r = Robot::from_str(UR5, &ChainOptions::tip("tool0"))
+        .unwrap()
+        .with_task(TaskSpace::Position);
+    assert_eq!(r.chain().task_dim(), 3);
+}
+
+#[test]
+fn floating_and_planar_joints_on_the_chain_are_refused() {
+    for t in ["floating", "planar"] {
+        let e = Robot::from_str(&toy("", t), &ChainOptions::tip("l4")).unwrap_err();
+        assert!(
+            matches!(&e.kind, UrdfErrorKind::UnsupportedJoint { joint, .. } if joint == "j3"),
+            "{e}"
+        );
+        assert!(e.to_string().contains(t));
+    }
+    // off the chain they are locked like any other joint
+    let r = Robot::from_str(&toy("", "floating"), &ChainOptions::tip("l3")).unwrap();
+    assert_eq!(r.dof(), 2);
+}
+
+#[test]
+fn bad_inertials_are_named() {
+    let neg = toy("", "continuous").replace(r#"<mass value="0.5"/>"#, r#"<mass value="-0.5"/>"#);
+    let e = Robot::from_str(&neg, &ChainOptions::tip("l4")).unwrap_err();
+    assert_eq!(
+        e.kind,
+        UrdfErrorKind::BadMass {
+            link: "l4".into(),
+            value: -0.5
+        }
+    );
+    assert!(e.to_string().contains("link 'l4' has mass -0.5"));
+    let indefinite = toy("", "continuous").replace(r#"ixy="0.01""#, r#"ixy="0.2""#);
+    let e = Robot::from_str(&indefinite, &ChainOptions::tip("l4")).unwrap_err();
+    assert!(
+        matches!(&e.kind, UrdfErrorKind::BadInertia { link, .. } if link == "l2"),
+        "{e}"
+    );
+    let nan =
+        toy("", "continuous").replace(r#"<origin xyz="0 0.2 0"/>"#, r#"<origin xyz="0 NaN 0"/>"#);
+    assert!(Robot::from_str(&nan, &ChainOptions::tip("l4")).is_err());
+}
+
+#[test]
+fn structural_errors() {
+    let dup = toy(r#"<link name="l3"/>"#, "continuous");
+    let e = Robot::from_str(&dup, &ChainOptions::tip("l4")).unwrap_err();
+    assert_eq!(e.kind, UrdfErrorKind::DuplicateLink { link: "l3".into() });
+    let orphan = toy(r#"<link name="loose"/>"#, "continuous");
+    let e = Robot::from_str(&orphan, &ChainOptions::tip("l4")).unwrap_err();
+    assert!(
+        matches!(&e.kind, UrdfErrorKind::Roots { roots } if roots.len() == 2),
+        "{e}"
+    );
+    let missing = toy(
+        r#"<joint name="bad" type="fixed"><parent link="l4"/><child link="ghost"/></joint>"#,
+        "continuous",
+    );
+    let e = Robot::from_str(&missing, &ChainOptions::tip("l4")).unwrap_err();
+    assert!(e.to_string().contains("child link 'ghost'"), "{e}");
+    let nolimit = toy("", "continuous").replace(
+        r#"<limit lower="-0.2" upper="0.2" velocity="1" effort="1"/>"#,
+        "",
+    );
+    let e = Robot::from_str(&nolimit, &ChainOptions::tip("l4")).unwrap_err();
+    assert!(matches!(e.kind, UrdfErrorKind::MissingLimits { .. }), "{e}");
+    let fixed_only = ChainOptions {
+        base: Some("l1".into()),
+        ..ChainOptions::tip("l2")
+    };
+    let e = Robot::from_str(&toy("", "continuous"), &fixed_only).unwrap_err();
+    assert!(
+        matches!(e.kind, UrdfErrorKind::NoMovingJoints { .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn xml_errors_carry_line_and_column() {
+    let text = "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n";
+    let e = Robot::from_str(text, &ChainOptions::default()).unwrap_err();
+    match &e.kind {
+        UrdfErrorKind::Parse { line, column, .. } => {
+            assert_eq!(*line, Some(3), "{e}");
+            assert!(column.is_some());
+        }
+        k => panic!("{k:?}"),
+    }
+    assert!(
+        e.to_string()
+            .starts_with("<string>: not valid URDF at line 3"),
+        "{e}"
+    );
+    let e = Robot::from_file("/nonexistent/arm.urdf", &ChainOptions::default()).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("/nonexistent/arm.urdf: cannot read the file"),
+        "{e}"
+    );
+}
+
+/// Mangles the Panda's text: cut a span, duplicate one, or overwrite one
+/// with a nasty token.
+fn mangle(text: &str, op: u8, at: usize, len: usize, token: usize) -> String {
+    const TOKENS: [&str; 10] = [
+        "",
+        "nan",
+        "-1",
+        "1e400",
+        "<",
+        ">",
+        "\"",
+        "<link name=\"x\"/>",
+        "type=\"floating\"",
+        "&amp;",
+    ];
+    let b = text.as_bytes();
+    let at = at % b.len();
+    let end = (at + len).min(b.len());
+    let mut out = Vec::with_capacity(b.len() + 64);
+    out.extend_from_slice(&b[..at]);
+    match op % 3 {
+        0 => {}
+        1 => {
+            out.extend_from_slice(&b[at..end]);
+            out.extend_from_slice(&b[at..end]);
+        }
+        _ => out.extend_from_slice(TOKENS[token % TOKENS.len()].as_bytes()),
+    }
+    out.extend_from_slice(&b[end..]);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn mangled_urdf_never_panics(
+        edits in prop::collection::vec((0u8..3, 0usize..100_000, 0usize..40, 0usize..10), 1..4),
+        tip in prop::sample::select(vec![None, Some("panda_hand_tcp"), Some("panda_link3")]),
+    ) {
+        let mut text = PANDA.to_string();
+        for (op, at, len, token) in edits {
+            text = mangle(&text, op, at, len, token);
+        }
+        let opts = ChainOptions { tip: tip.map(String::from), ..ChainOptions::default() };
+        if let Ok(r) = Robot::from_str(&text, &opts) {
+            // whatever was accepted must evaluate to finite numbers
+            let q = r.neutral().to_vec();
+            let f = r.chain().frames(&q);
+            let (m, _) = r.bodies().mass_and_bias_in(&f, &q);
+            prop_assert!(m.iter().flatten().all(|v| v.is_finite()));
+        }
+    }
+}
