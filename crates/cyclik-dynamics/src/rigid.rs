@@ -111,6 +111,10 @@ struct World<T> {
     c: [V3<T>; MAX_DOF],
     /// rotational inertias about the centres of mass
     ic: [M3<T>; MAX_DOF],
+    /// motion subspaces S = (angular, linear at the base origin): (a, o × a)
+    /// for a revolute joint, (0, a) for a prismatic one
+    s_ang: [V3<T>; MAX_DOF],
+    s_lin: [V3<T>; MAX_DOF],
 }
 
 impl RigidBodies {
@@ -196,8 +200,18 @@ impl RigidBodies {
         let mut w = World {
             c: [vec3::zero(); MAX_DOF],
             ic: [[[T::zero(); 3]; 3]; MAX_DOF],
+            s_ang: [vec3::zero(); MAX_DOF],
+            s_lin: [vec3::zero(); MAX_DOF],
         };
         for i in 0..self.n {
+            let a = &f.axis[i];
+            match f.kind[i] {
+                JointKind::Revolute => {
+                    w.s_ang[i] = *a;
+                    w.s_lin[i] = vec3::cross(&f.origin[i], a);
+                }
+                JointKind::Prismatic => w.s_lin[i] = *a,
+            }
             let b = &self.body[i];
             w.c[i] = vec3::add(&f.origin[i], &vec3::mul_mv_c(&f.rot[i], &b.com));
             if self.rotational[i] {
@@ -211,11 +225,11 @@ impl RigidBodies {
     #[inline(always)]
     pub fn mass_matrix_in<T: Real>(&self, f: &Frames<T>) -> [[T; MAX_DOF]; MAX_DOF] {
         let w = self.world(f);
-        self.crba(f, &w)
+        self.crba(&w)
     }
 
     #[inline(always)]
-    fn crba<T: Real>(&self, f: &Frames<T>, w: &World<T>) -> [[T; MAX_DOF]; MAX_DOF] {
+    fn crba<T: Real>(&self, w: &World<T>) -> [[T; MAX_DOF]; MAX_DOF] {
         let n = self.n;
         let mut out = [[T::zero(); MAX_DOF]; MAX_DOF];
         // composite of bodies j..n−1: mass, first moment, inertia about the base origin
@@ -237,23 +251,11 @@ impl RigidBodies {
             mc += m;
             hc = vec3::add(&hc, &h);
             // (n_j, f_j) = I_jᶜ S_j: angular momentum about the origin, linear momentum
-            let a = &f.axis[j];
-            let (nj, fj) = match f.kind[j] {
-                JointKind::Revolute => {
-                    let v = vec3::cross(&f.origin[j], a);
-                    let nj = vec3::add(&vec3::mul_mv(&ic, a), &vec3::cross(&hc, &v));
-                    let fj = vec3::add(&vec3::scale(mc, &v), &vec3::cross(a, &hc));
-                    (nj, fj)
-                }
-                JointKind::Prismatic => (vec3::cross(&hc, a), vec3::scale(mc, a)),
-            };
+            let (ang, lin) = (&w.s_ang[j], &w.s_lin[j]);
+            let nj = vec3::add(&vec3::mul_mv(&ic, ang), &vec3::cross(&hc, lin));
+            let fj = vec3::sub(&vec3::scale(mc, lin), &vec3::cross(&hc, ang));
             for i in 0..=j {
-                let v = match f.kind[i] {
-                    JointKind::Revolute => {
-                        vec3::dot(&f.axis[i], &vec3::sub(&nj, &vec3::cross(&f.origin[i], &fj)))
-                    }
-                    JointKind::Prismatic => vec3::dot(&f.axis[i], &fj),
-                };
+                let v = vec3::dot(&w.s_ang[i], &nj) + vec3::dot(&w.s_lin[i], &fj);
                 out[i][j] = v;
                 out[j][i] = v;
             }
@@ -337,7 +339,7 @@ impl RigidBodies {
         qd: &[T],
     ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
         let w = self.world(f);
-        (self.crba(f, &w), self.rnea(f, &w, qd))
+        (self.crba(&w), self.rnea(f, &w, qd))
     }
 
     /// The generalized gravity g(q) = ∂U/∂q, U = −Σ mᵢ g·cᵢ, for the

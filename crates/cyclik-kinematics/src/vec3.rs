@@ -109,13 +109,9 @@ pub fn mul_mm_c<T: Real>(a: &M3<T>, b: &M3<f64>) -> M3<T> {
     let mut out = [[T::zero(); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
-            let mut s = T::zero();
-            for k in 0..3 {
-                if b[k][j] != 0.0 {
-                    s += a[i][k] * T::from_f64(b[k][j]);
-                }
-            }
-            out[i][j] = s;
+            out[i][j] = a[i][0] * T::from_f64(b[0][j])
+                + a[i][1] * T::from_f64(b[1][j])
+                + a[i][2] * T::from_f64(b[2][j]);
         }
     }
     out

@@ -126,11 +126,11 @@ impl Robot {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| {
             let mut message = e.to_string();
             let (mut line, mut column) = error::line_column(&message);
-            if line.is_none() {
-                if let Some((l, c, what)) = error::locate_xml_error(text) {
-                    (line, column) = (Some(l), Some(c));
-                    message = format!("{message} ({what})");
-                }
+            if line.is_none()
+                && let Some((l, c, what)) = error::locate_xml_error(text)
+            {
+                (line, column) = (Some(l), Some(c));
+                message = format!("{message} ({what})");
             }
             UrdfErrorKind::Parse {
                 message,
