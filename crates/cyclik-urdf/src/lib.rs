@@ -43,8 +43,10 @@
 
 mod error;
 mod extract;
+mod inspect;
 
 pub use error::{LinkRole, UrdfError, UrdfErrorKind};
+pub use inspect::{GRAVITY, Inspection};
 
 use cyclik_dynamics::RigidBodies;
 use cyclik_kinematics::{SpatialChain, TaskSpace};

@@ -124,6 +124,20 @@ fn mass_matrix_bias_and_gravity_match_pinocchio() {
             assert!(*e <= TOL, "{name} q = {:?}: quantity {k} off by {e:e}", s.q);
             max[k] = max[k].max(*e);
         }
+        // Robot::inspect reports the same numbers
+        let ins = robot.inspect(&s.q, &s.qd).unwrap();
+        assert_eq!(ins.coriolis, c[..n].to_vec());
+        assert_eq!(ins.gravity, grav[..n].to_vec());
+        assert_eq!((ins.jacobian.len(), ins.jacobian[0].len()), (6, n));
+        let e: f64 = (0..n)
+            .map(|r| {
+                (0..n)
+                    .map(|k| s.qd[r] * s.mass_matrix[r][k] * s.qd[k])
+                    .sum::<f64>()
+            })
+            .sum::<f64>()
+            * 0.5;
+        assert!((ins.kinetic_energy - e).abs() <= TOL * e.max(1.0));
         // the separate entry points agree with the fused one
         let m2 = robot.bodies().mass_matrix_in(&f);
         let c2 = robot.bodies().bias_in(&f, &s.qd);
