@@ -97,7 +97,8 @@ impl BodySpec {
     }
 }
 
-/// The inertial parameters of the n bodies of a serial chain.
+/// The inertial parameters of the n bodies of a serial chain. Every method
+/// taking a [`Frames`] expects one with as many joints as there are bodies.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RigidBodies {
     n: usize,
@@ -197,6 +198,7 @@ impl RigidBodies {
 
     #[inline(always)]
     fn world<T: Real>(&self, f: &Frames<T>) -> World<T> {
+        debug_assert_eq!(f.joints, self.n, "one body per joint of the frames");
         let mut w = World {
             c: [vec3::zero(); MAX_DOF],
             ic: [[[T::zero(); 3]; 3]; MAX_DOF],
@@ -345,6 +347,7 @@ impl RigidBodies {
     /// The generalized gravity g(q) = ∂U/∂q, U = −Σ mᵢ g·cᵢ, for the
     /// gravitational acceleration `g` in the base frame (SPEC: (0, 0, −9.81)).
     pub fn gravity_in<T: Real>(&self, f: &Frames<T>, g: [f64; 3]) -> [T; MAX_DOF] {
+        debug_assert_eq!(f.joints, self.n, "one body per joint of the frames");
         let g = vec3::lift::<T>(&g);
         let mut out = [T::zero(); MAX_DOF];
         let (mut mc, mut hc) = (T::zero(), vec3::zero::<T>());
