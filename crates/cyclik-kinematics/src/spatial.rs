@@ -164,6 +164,19 @@ pub enum SpatialError {
     },
 }
 
+/// R · Rot(e_k, θ) for (I, L, k) cyclic: column I becomes c·R_I + s·R_L,
+/// column L becomes c·R_L − s·R_I.
+#[inline(always)]
+fn mix_columns<T: Real, const I: usize, const L: usize>(r0: &M3<T>, c: T, s: T) -> M3<T> {
+    let mut r = *r0;
+    for row in 0..3 {
+        let (ci, cl) = (r0[row][I], r0[row][L]);
+        r[row][I] = c * ci + s * cl;
+        r[row][L] = c * cl - s * ci;
+    }
+    r
+}
+
 /// Axes along a coordinate direction get a cheaper rotation (most URDFs
 /// have only those).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -318,7 +331,11 @@ impl SpatialChain {
             let a = match self.code[j] {
                 AxisCode::Aligned(k, s) => {
                     let s = T::from_f64(s);
-                    [s * r0[0][k], s * r0[1][k], s * r0[2][k]]
+                    match k {
+                        0 => [s * r0[0][0], s * r0[1][0], s * r0[2][0]],
+                        1 => [s * r0[0][1], s * r0[1][1], s * r0[2][1]],
+                        _ => [s * r0[0][2], s * r0[1][2], s * r0[2][2]],
+                    }
                 }
                 AxisCode::General => vec3::mul_mv_c(&r0, &self.axis[j]),
             };
@@ -342,16 +359,14 @@ impl SpatialChain {
         let (s, c) = q.sin_cos();
         match self.code[j] {
             AxisCode::Aligned(k, sign) => {
-                // about ±e_k: columns (i, l) with (i, l, k) cyclic mix
-                let (i, l) = ((k + 1) % 3, (k + 2) % 3);
+                // about ±e_k: columns (i, l) with (i, l, k) cyclic mix; the
+                // indices are constants in each arm, so R stays in registers
                 let s = T::from_f64(sign) * s;
-                let mut r = *r0;
-                for row in 0..3 {
-                    let (ci, cl) = (r0[row][i], r0[row][l]);
-                    r[row][i] = c * ci + s * cl;
-                    r[row][l] = c * cl - s * ci;
+                match k {
+                    0 => mix_columns::<T, 1, 2>(r0, c, s),
+                    1 => mix_columns::<T, 2, 0>(r0, c, s),
+                    _ => mix_columns::<T, 0, 1>(r0, c, s),
                 }
-                r
             }
             AxisCode::General => {
                 // R0 (c I + s [u]× + (1 − c) u uᵀ) = c R0 + s [a]× R0 + (1 − c) a uᵀ
