@@ -313,6 +313,26 @@ proptest! {
     }
 
     #[test]
+    fn dual_numbers_carry_the_jacobian((chain, _b, q, dq) in arb_system()) {
+        // tip_in at q + ε dq: ṗ = J_v dq and Ṙ = [J_ω dq]× R, exactly
+        let n = chain.dof();
+        let qe: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dq[i])).collect();
+        let zero = vec![Dual::new(0.0, 0.0); n];
+        let (p, r, _, _) = chain.tip_in(&qe, &zero);
+        let jdq = chain.jacobian(&q).mul(&dq);
+        let rot: M3<f64> = r.map(|row| row.map(|x| x.re));
+        let w = [jdq[3], jdq[4], jdq[5]];
+        for k in 0..3 {
+            prop_assert!((p[k].eps - jdq[k]).abs() <= 1e-12 * (1.0 + jdq[k].abs()));
+            let col = [rot[0][k], rot[1][k], rot[2][k]];
+            let expect = vec3::cross(&w, &col);
+            for row in 0..3 {
+                prop_assert!((r[row][k].eps - expect[row]).abs() <= 1e-12 * (1.0 + expect[row].abs()));
+            }
+        }
+    }
+
+    #[test]
     fn position_task_is_the_top_of_the_pose_task((chain, _b, q, qd) in arb_system()) {
         let pos = chain.with_task(TaskSpace::Position);
         let (j6, j3) = (chain.jacobian(&q), pos.jacobian(&q));
