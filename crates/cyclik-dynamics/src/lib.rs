@@ -35,9 +35,13 @@
 
 mod cholesky;
 mod point;
+mod rigid;
 
 pub use cholesky::Cholesky;
 pub use point::PointMasses;
+pub use rigid::{
+    BodySpec, INERTIA_TOL, InertiaDefect, RigidBodies, RigidBodyError, check_body, check_inertia,
+};
 
 use cyclik_kinematics::{Chain, LinkFrames, MAX_DOF, Real, Square};
 use thiserror::Error;

@@ -33,6 +33,7 @@
 
 mod chain;
 mod error;
+mod frames;
 mod jacobian;
 pub mod linalg;
 mod null;
@@ -40,9 +41,13 @@ mod pinv;
 mod planar;
 mod project;
 mod real;
+mod so3;
+mod spatial;
+pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
 pub use error::{KinematicsError, check_len};
+pub use frames::{Frames, JointKind};
 pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};
 pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
@@ -53,6 +58,8 @@ pub use pinv::{
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real, sin_cos};
+pub use so3::{exp_so3, log_so3};
+pub use spatial::{JointSpec, Placement, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL};
 
 /// Largest number of joints the fixed-size path supports.
 pub const MAX_DOF: usize = 8;
