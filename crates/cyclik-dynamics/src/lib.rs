@@ -43,7 +43,7 @@ pub use rigid::{
     BodySpec, INERTIA_TOL, InertiaDefect, RigidBodies, RigidBodyError, check_body, check_inertia,
 };
 
-use cyclik_kinematics::{Chain, LinkFrames, MAX_DOF, Real, Square};
+use cyclik_kinematics::{Chain, MAX_DOF, Real, Square, TaskKinematics};
 use thiserror::Error;
 
 /// Errors of the dynamics crate. Indices are 1-based.
@@ -66,6 +66,14 @@ pub enum DynamicsError {
         /// the offending value
         value: f64,
     },
+    /// A rigid-body model that is not valid.
+    #[error(transparent)]
+    Rigid(#[from] RigidBodyError),
+    /// The mass model needs body frames the chain does not give.
+    #[error(
+        "this mass model needs the chain's body frames (joint axes and body rotations), which this chain does not give: use point masses"
+    )]
+    NoBodyFrames,
     /// The matrix to factor is not positive definite.
     #[error("the inertia matrix is not positive definite (pivot {pivot} is {value:e})")]
     NotPositiveDefinite {
@@ -76,14 +84,54 @@ pub enum DynamicsError {
     },
 }
 
-/// A mass model of a chain: M(q) and V(q, q̇) from its link frames.
+/// A mass model of a chain: M(q) and V(q, q̇), with the task kinematics
+/// from the same pass over the chain.
 ///
 /// Implement it for a mass model of your own; the periodic crate's kinetic
 /// cost takes any `Inertia`.
 pub trait Inertia: Send + Sync + std::fmt::Debug {
-    /// Checks that the model fits the chain (one body per link point).
+    /// Checks that the model fits the chain (one body per joint, and what
+    /// the model needs from the chain).
     fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError>;
-    /// M(q) (symmetric, n×n) and V(q, q̇) = C(q, q̇)q̇ from the frames of the
-    /// chain at (q, q̇).
-    fn inertia_in<T: Real>(&self, frames: &LinkFrames<T>, qd: &[T]) -> (Square<T>, [T; MAX_DOF]);
+    /// The task kinematics (x, J, J̇q̇), M(q) (symmetric, n×n) and
+    /// V(q, q̇) = C(q, q̇)q̇ at (q, q̇).
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]);
+}
+
+/// Rigid bodies take the chain's body frames: CRBA for M, RNEA for V, and
+/// the task kinematics from the same frames.
+impl Inertia for RigidBodies {
+    fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError> {
+        if self.len() != chain.dof() {
+            return Err(DynamicsError::WrongCount {
+                expected: chain.dof(),
+                got: self.len(),
+            });
+        }
+        let zero = [0.0; MAX_DOF];
+        if chain.body_frames_in(&zero[..chain.dof()]).is_none() {
+            return Err(DynamicsError::NoBodyFrames);
+        }
+        Ok(())
+    }
+    #[inline(always)]
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]) {
+        // `check` made sure the chain has frames; an empty carrier otherwise
+        let f = chain
+            .body_frames_in(q)
+            .unwrap_or_else(|| cyclik_kinematics::Frames::empty(chain.dof()));
+        let k = chain.kinematics_with_frames_in(&f, q, qd);
+        let (m, v) = self.mass_and_bias_in(&f, qd);
+        (k, m, v)
+    }
 }

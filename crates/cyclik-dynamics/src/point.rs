@@ -1,7 +1,7 @@
 //! Point masses at the link ends: the paper's mass model.
 
 use crate::{DynamicsError, Inertia};
-use cyclik_kinematics::{Chain, Dual, LinkFrames, MAX_DOF, Real, Square, Vector};
+use cyclik_kinematics::{Chain, Dual, LinkFrames, MAX_DOF, Real, Square, TaskKinematics, Vector};
 
 /// Point masses at the link points of a chain (one per link).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +67,7 @@ impl PointMasses {
         q: &[f64],
         qd: &[f64],
     ) -> (Square, Vector) {
-        self.inertia_in(&chain.link_frames_in(q, qd), qd)
+        self.sums_in(&chain.link_frames_in(q, qd))
     }
 
     /// The Coriolis matrix C(q, q̇) = Σ mᵢ JᵢᵀJ̇ᵢ: V = Cq̇ and Ṁ − 2C is skew.
@@ -138,9 +138,26 @@ impl Inertia for PointMasses {
         Ok(())
     }
 
-    /// M = Σ mᵢ JᵢᵀJᵢ and V = Σ mᵢ Jᵢᵀ(J̇ᵢq̇), lower triangle then mirrored.
+    /// The link frames and the tip kinematics in one pass over the chain,
+    /// then [`PointMasses::sums_in`].
     #[inline(always)]
-    fn inertia_in<T: Real>(&self, f: &LinkFrames<T>, _qd: &[T]) -> (Square<T>, [T; MAX_DOF]) {
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]) {
+        let (k, f) = chain.kinematics_and_frames_in(q, qd);
+        let (m, v) = self.sums_in(&f);
+        (k, m, v)
+    }
+}
+
+impl PointMasses {
+    /// M = Σ mᵢ JᵢᵀJᵢ and V = Σ mᵢ Jᵢᵀ(J̇ᵢq̇) from the link frames, lower
+    /// triangle then mirrored.
+    #[inline(always)]
+    pub fn sums_in<T: Real>(&self, f: &LinkFrames<T>) -> (Square<T>, [T; MAX_DOF]) {
         let n = f.jac[0].cols;
         let d = f.dim;
         let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];

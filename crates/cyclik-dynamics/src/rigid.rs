@@ -345,7 +345,7 @@ impl RigidBodies {
     }
 
     /// The generalized gravity g(q) = ∂U/∂q, U = −Σ mᵢ g·cᵢ, for the
-    /// gravitational acceleration `g` in the base frame (SPEC: (0, 0, −9.81)).
+    /// gravitational acceleration `g` in the base frame ((0, 0, −9.81) for cyclik inspect, docs/SPATIAL.md).
     pub fn gravity_in<T: Real>(&self, f: &Frames<T>, g: [f64; 3]) -> [T; MAX_DOF] {
         debug_assert_eq!(f.joints, self.n, "one body per joint of the frames");
         let g = vec3::lift::<T>(&g);

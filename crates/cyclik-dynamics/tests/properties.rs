@@ -200,7 +200,7 @@ proptest! {
         let n = arm.dof();
         prop_assert!(pm.check(&arm).is_ok());
         let (mm, v) = pm.inertia_and_coriolis(&arm, &q, &qd);
-        let (mt, vt) = pm.inertia_in(&arm.link_frames_in(&q, &qd), &qd);
+        let (mt, vt) = pm.sums_in(&arm.link_frames_in(&q, &qd));
         prop_assert_eq!(mm, mt);
         prop_assert_eq!(v, vt);
         prop_assert_eq!(mm, pm.inertia(&arm, &q));

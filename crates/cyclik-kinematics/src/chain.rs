@@ -1,6 +1,6 @@
 //! The `Chain` trait: what cyclik needs to know about an arm's geometry.
 
-use crate::{Dual, Jacobian, MAX_DOF, MAX_TASK, POINT_ROWS, Real, TaskVector};
+use crate::{Dual, Frames, Jacobian, MAX_DOF, MAX_TASK, POINT_ROWS, Real, TaskVector};
 
 /// The task point of a chain at (q, q̇): x = f(q), J = ∂f/∂q and J̇q̇, in one
 /// scalar type.
@@ -75,6 +75,29 @@ pub trait Chain: Send + Sync {
         qd: &[T],
     ) -> (TaskKinematics<T>, LinkFrames<T>) {
         (self.kinematics_in(q, qd), self.link_frames_in(q, qd))
+    }
+    /// The joint axes and body frames of the chain (what rigid-body dynamics
+    /// needs), when the chain has them; `None` by default.
+    fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<Frames<T>> {
+        let _ = q;
+        None
+    }
+    /// [`Chain::kinematics_in`] from body frames already computed at q (a
+    /// chain may reuse them; the default ignores them).
+    fn kinematics_with_frames_in<T: Real>(
+        &self,
+        frames: &Frames<T>,
+        q: &[T],
+        qd: &[T],
+    ) -> TaskKinematics<T> {
+        let _ = frames;
+        self.kinematics_in(q, qd)
+    }
+    /// The pair of joints whose angles wind about (0, 0) in the paper's
+    /// Figures 2 and 4 (joints 2 and 3 of a 3-link planar arm), when the
+    /// question makes sense for this chain; `None` by default.
+    fn winding_joints(&self) -> Option<(usize, usize)> {
+        None
     }
     /// Whether the task point x can be reached at all, when the chain knows
     /// (`None`: it cannot tell). A planar chain answers from its annulus.

@@ -43,6 +43,7 @@ mod project;
 mod real;
 mod so3;
 mod spatial;
+mod spatial_chain;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};

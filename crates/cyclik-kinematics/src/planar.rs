@@ -239,6 +239,15 @@ impl<const N: usize> Chain for Planar<N> {
         (k, f)
     }
 
+    fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<crate::Frames<T>> {
+        Some(self.frames_in(q))
+    }
+
+    /// (θ2, θ3) for the paper's 3-link arm.
+    fn winding_joints(&self) -> Option<(usize, usize)> {
+        (self.nl() == 3).then_some((1, 2))
+    }
+
     /// Inside the annulus [max(0, 2·longest − reach), reach] about the base,
     /// by a margin of 1e-6·reach (closer to its rims the arm is all but
     /// stretched or folded: singular).

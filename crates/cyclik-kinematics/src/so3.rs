@@ -1,7 +1,7 @@
 //! Rotation vectors ↔ rotation matrices: the exponential and logarithm of SO(3).
 //!
 //! The orientation error of a pose task is the rotation vector
-//! log(R_target R(q)ᵀ) in the base frame (SPEC §7). Both maps here are
+//! log(R_target R(q)ᵀ) in the base frame (docs/SPATIAL.md). Both maps here are
 //! robust where the textbook formulas are not: near the identity (θ → 0,
 //! where θ/sin θ is 0/0) they use Taylor series, and near a half turn
 //! (θ → π, where sin θ → 0 and the skew part of R carries no direction)

@@ -1,5 +1,5 @@
 //! A spatial serial chain: revolute and prismatic joints in 3-D, as read from
-//! a URDF (SPEC §7).
+//! a URDF (docs/SPATIAL.md).
 //!
 //! Joint j (0-based) sits at a fixed placement from the frame of body j − 1
 //! (the base for j = 0); its motion is a rotation about, or a translation

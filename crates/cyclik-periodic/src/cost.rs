@@ -62,10 +62,10 @@ impl<I: Inertia> Metric for Kinetic<I> {
     }
     #[inline(always)]
     fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
-        let (kinematics, frames) = chain.kinematics_and_frames_in(q, qd);
+        let (kinematics, m, v) = self.0.evaluate_in(chain, q, qd);
         MetricEval {
             kinematics,
-            inertia: Some(self.0.inertia_in(&frames, qd)),
+            inertia: Some((m, v)),
         }
     }
 }

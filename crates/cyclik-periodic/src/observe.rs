@@ -7,17 +7,28 @@ use cyclik_kinematics::{Chain, MAX_DOF};
 use cyclik_ode::{Observer, StepView};
 use std::f64::consts::TAU;
 
-/// Counts the turns of (θ2, θ3) about (0, 0) from the dense output: the angle
-/// is unwrapped over sub-samples of each step, fine enough that no sample
-/// pair spans half a turn unless the path passes within round-off of (0, 0).
-#[derive(Default)]
+/// Counts the turns of (q_a, q_b) about (0, 0) from the dense output (the
+/// paper's (θ2, θ3): [`cyclik_kinematics::Chain::winding_joints`]): the
+/// angle is unwrapped over sub-samples of each step, fine enough that no
+/// sample pair spans half a turn unless the path passes within round-off of
+/// (0, 0).
 pub struct WindingCounter {
+    joints: (usize, usize),
     last: Option<f64>,
     total: f64,
 }
 
 impl WindingCounter {
     const SUB: usize = 8;
+
+    /// A counter for the angles of joints `a` and `b` (0-based).
+    pub fn new(a: usize, b: usize) -> Self {
+        Self {
+            joints: (a, b),
+            last: None,
+            total: 0.0,
+        }
+    }
 
     fn push(&mut self, th2: f64, th3: f64) {
         let a = th3.atan2(th2);
@@ -45,16 +56,16 @@ impl Observer for WindingCounter {
     }
     fn step(&mut self, s: &StepView<'_>) {
         if self.last.is_none() {
-            self.push(s.y_old[1], s.y_old[2]);
+            self.push(s.y_old[self.joints.0], s.y_old[self.joints.1]);
         }
         let mut buf = [0.0; 2 * MAX_DOF + 1];
         let dim = s.y.len().min(buf.len());
         for k in 1..=Self::SUB {
             let t = s.t_old + (s.t - s.t_old) * k as f64 / Self::SUB as f64;
             if s.interpolate(t, &mut buf[..dim]) {
-                self.push(buf[1], buf[2]);
+                self.push(buf[self.joints.0], buf[self.joints.1]);
             } else {
-                self.push(s.y[1], s.y[2]);
+                self.push(s.y[self.joints.0], s.y[self.joints.1]);
             }
         }
     }

@@ -66,8 +66,9 @@ pub fn shoot_from<C: Chain, T: Task, K: Metric>(
     let mut y = vec![0.0; 2 * n + 1];
     y[..n].copy_from_slice(start.q0());
     y[n..2 * n].copy_from_slice(&qd0[..n]);
-    let (stats, winding) = if opts.winding && n == 3 {
-        let mut w = WindingCounter::default();
+    let pair = problem.chain().winding_joints().filter(|_| opts.winding);
+    let (stats, winding) = if let Some((a, b)) = pair {
+        let mut w = WindingCounter::new(a, b);
         let s = integrate_state(problem, &mut y, 0, &mut w)?;
         (s, Some(w.turns()))
     } else {

@@ -1,4 +1,4 @@
-//! From a parsed URDF tree to the serial chain between base and tip (SPEC §7).
+//! From a parsed URDF tree to the serial chain between base and tip (docs/SPATIAL.md).
 
 use crate::error::{LinkRole, UrdfErrorKind as K};
 use crate::{ChainOptions, JointLimits, Robot};

@@ -1,9 +1,9 @@
-//! Everything `cyclik inspect` prints for a spatial arm at one state (SPEC §7).
+//! Everything `cyclik inspect` prints for a spatial arm at one state (docs/SPATIAL.md).
 
 use crate::Robot;
 use cyclik_kinematics::{MAX_DOF, check_len};
 
-/// Gravity of SPEC §7: (0, 0, −9.81) m/s² in the base frame.
+/// Gravity of docs/SPATIAL.md: (0, 0, −9.81) m/s² in the base frame.
 pub const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
 /// Kinematics and dynamics of a [`Robot`] at (q, q̇), in plain vectors.

@@ -1,5 +1,5 @@
 //! Real arms for cyclik: a URDF robot as a spatial serial chain with rigid-body
-//! inertias (SPEC §7).
+//! inertias (docs/SPATIAL.md).
 //!
 //! A URDF describes a tree of links joined by joints. cyclik plans for a
 //! serial chain, so this crate cuts the chain out of the tree: the joints on

@@ -1,4 +1,4 @@
-//! Chain extraction (SPEC §7) and the errors of bad input.
+//! Chain extraction (docs/SPATIAL.md) and the errors of bad input.
 
 use cyclik_kinematics::{JointKind, TaskSpace};
 use cyclik_urdf::{ChainOptions, LinkRole, Robot, UrdfErrorKind};

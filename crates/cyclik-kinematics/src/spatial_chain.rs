@@ -1,0 +1,138 @@
+//! [`SpatialChain`] as a [`Chain`]: the tip's pose (or position) as the task
+//! point, the far end of every link as the link points.
+
+use crate::spatial::SpatialChain;
+use crate::vec3::{self, V3};
+use crate::{
+    Chain, Frames, Jacobian, JointKind, LinkFrames, MAX_DOF, MAX_TASK, Real, TaskKinematics,
+    TaskSpace, TaskVector, exp_so3, log_so3,
+};
+
+impl Chain for SpatialChain {
+    fn dof(&self) -> usize {
+        SpatialChain::dof(self)
+    }
+    fn task_dim(&self) -> usize {
+        SpatialChain::task_dim(self)
+    }
+    fn reach(&self) -> f64 {
+        SpatialChain::reach(self)
+    }
+
+    #[inline(always)]
+    fn kinematics_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
+        let f = self.frames_in(q);
+        self.kinematics_with_frames_in(&f, q, qd)
+    }
+
+    /// x = (p, log R) for a pose task, p for a position task. The rotation
+    /// vector carries the value only (no derivative part): J's angular rows,
+    /// not x, carry the orientation's rates.
+    #[inline(always)]
+    fn kinematics_with_frames_in<T: Real>(
+        &self,
+        f: &Frames<T>,
+        _q: &[T],
+        qd: &[T],
+    ) -> TaskKinematics<T> {
+        let (p, r, jac, jdot_qdot) = self.tip_of(f, qd);
+        let mut x = [T::zero(); MAX_TASK];
+        x[..3].copy_from_slice(&p);
+        if self.task_space() == TaskSpace::Pose {
+            let mut re = [[0.0; 3]; 3];
+            for (a, b) in re.iter_mut().zip(&r) {
+                for k in 0..3 {
+                    a[k] = b[k].re();
+                }
+            }
+            let w = log_so3(&re);
+            for k in 0..3 {
+                x[3 + k] = T::from_f64(w[k]);
+            }
+        }
+        TaskKinematics { x, jac, jdot_qdot }
+    }
+
+    fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<Frames<T>> {
+        Some(self.frames_in(q))
+    }
+
+    /// (p_target − p(q), log(R_target R(q)ᵀ)), R_target = exp of the target's
+    /// rotation vector; the first 3 entries for a position task.
+    fn residual(&self, target: &[f64], q: &[f64]) -> TaskVector {
+        let p = [target[0], target[1], target[2]];
+        let r = if self.task_space() == TaskSpace::Pose {
+            exp_so3(&[target[3], target[4], target[5]])
+        } else {
+            vec3::identity()
+        };
+        self.task_error(&p, &r, q)
+    }
+
+    /// The far end of link i: the origin of joint i + 1's frame, the tip for
+    /// the last link. Columns: z_j × (p − o_j) (revolute) or z_j
+    /// (prismatic) for j ≤ i; J̇ᵢq̇ = Σ_j q̇_j d/dt(column j) with
+    /// ż_j = ω_{j−1} × z_j and the velocity of o_j (fixed in body j − 1).
+    fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
+        let n = SpatialChain::dof(self);
+        let f = self.frames_in(q);
+        let tip = self.tip_of(&f, qd).0;
+        let point = |i: usize| if i + 1 < n { f.origin[i + 1] } else { tip };
+        // ω of each body, and the velocity of each joint origin
+        let mut omega = [vec3::zero::<T>(); MAX_DOF];
+        let mut w = vec3::zero::<T>();
+        for j in 0..n {
+            if f.kind[j] == JointKind::Revolute {
+                w = vec3::add(&w, &vec3::scale(qd[j], &f.axis[j]));
+            }
+            omega[j] = w;
+        }
+        let column = |j: usize, p: &V3<T>| -> V3<T> {
+            match f.kind[j] {
+                JointKind::Revolute => vec3::cross(&f.axis[j], &vec3::sub(p, &f.origin[j])),
+                JointKind::Prismatic => f.axis[j],
+            }
+        };
+        let velocity = |p: &V3<T>, upto: usize| -> V3<T> {
+            let mut v = vec3::zero::<T>();
+            for j in 0..upto {
+                v = vec3::add(&v, &vec3::scale(qd[j], &column(j, p)));
+            }
+            v
+        };
+        let mut out = LinkFrames {
+            links: n,
+            dim: 3,
+            pos: [[T::zero(); 3]; MAX_DOF],
+            jac: [Jacobian::zeros(3, n); MAX_DOF],
+            jdot_qdot: [[T::zero(); MAX_TASK]; MAX_DOF],
+        };
+        for i in 0..n {
+            let p = point(i);
+            let vp = velocity(&p, i + 1);
+            let mut a = vec3::zero::<T>();
+            for j in 0..=i {
+                let c = column(j, &p);
+                for k in 0..3 {
+                    out.jac[i].a[k][j] = c[k];
+                }
+                let w_parent = if j > 0 { omega[j - 1] } else { vec3::zero() };
+                let zdot = vec3::cross(&w_parent, &f.axis[j]);
+                let dcol = match f.kind[j] {
+                    JointKind::Revolute => {
+                        let vo = velocity(&f.origin[j], j);
+                        vec3::add(
+                            &vec3::cross(&zdot, &vec3::sub(&p, &f.origin[j])),
+                            &vec3::cross(&f.axis[j], &vec3::sub(&vp, &vo)),
+                        )
+                    }
+                    JointKind::Prismatic => zdot,
+                };
+                a = vec3::add(&a, &vec3::scale(qd[j], &dcol));
+            }
+            out.pos[i] = p;
+            out.jdot_qdot[i][..3].copy_from_slice(&a);
+        }
+        out
+    }
+}
