@@ -84,6 +84,16 @@ pub enum KinematicsError {
         /// iterations made
         iterations: usize,
     },
+    /// The search for a posture on a task point from a seed stalled.
+    #[error(
+        "no posture found on the task point from the seed: the residual stalled at {residual:e} after {iterations} steps; give another seed"
+    )]
+    SeekStalled {
+        /// ‖x ⊖ f(q)‖ reached
+        residual: f64,
+        /// steps accepted
+        iterations: usize,
+    },
     /// The SVD of faer failed to converge.
     #[error("the SVD of the Jacobian did not converge")]
     Svd,

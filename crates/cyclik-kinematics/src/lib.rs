@@ -40,6 +40,7 @@ mod pinv;
 mod planar;
 mod project;
 mod real;
+mod seek;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
 pub use error::{KinematicsError, check_len};
@@ -53,6 +54,7 @@ pub use pinv::{
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real, sin_cos};
+pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
 
 /// Largest number of joints the fixed-size path supports.
 pub const MAX_DOF: usize = 8;
