@@ -67,22 +67,7 @@ where
                 }
                 _ => {}
             }
-            // clap's first line, and its "did you mean" / possible values tip
-            let text = e.to_string();
-            let mut line = text
-                .lines()
-                .next()
-                .unwrap_or("bad arguments")
-                .trim_start_matches("error: ")
-                .to_string();
-            if let Some(tip) = text
-                .lines()
-                .map(str::trim)
-                .find(|l| l.starts_with("tip:") || l.starts_with("[possible values:"))
-            {
-                line = format!("{line} ({})", tip.trim_start_matches("tip: "));
-            }
-            eprintln!("cyclik: error: {line}");
+            eprintln!("cyclik: error: {}", clap_line(&e));
             return ExitCode::from(2);
         }
     };
@@ -93,10 +78,38 @@ where
             ExitCode::from(1)
         }
         Err(Failure::Input(e)) => {
-            eprintln!("cyclik: error: {}", one_line(&e.to_string()));
+            eprintln!("cyclik: error: {}", input_line(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// clap's first line, and its "did you mean" / possible values tip.
+pub(crate) fn clap_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let mut line = text
+        .lines()
+        .next()
+        .unwrap_or("bad arguments")
+        .trim_start_matches("error: ")
+        .to_string();
+    if let Some(tip) = text
+        .lines()
+        .map(str::trim)
+        .find(|l| l.starts_with("tip:") || l.starts_with("[possible values:"))
+    {
+        line = format!("{line} ({})", tip.trim_start_matches("tip: "));
+    }
+    line
+}
+
+/// The one line of a bad input, with the way out where there is one.
+pub(crate) fn input_line(e: &Error) -> String {
+    let mut line = one_line(&e.to_string());
+    if let Error::Periodic(PeriodicError::OffPath { .. }) = e {
+        line.push_str("; omit --q0 to let cyclik find one, or give --seed");
+    }
+    line
 }
 
 impl Cmd {
@@ -108,7 +121,7 @@ impl Cmd {
             Cmd::Extremals(a) => Some(&a.problem),
             Cmd::Periodic(a) => Some(&a.problem),
             Cmd::Drift(a) => Some(&a.problem),
-            Cmd::Reproduce(_) => None,
+            Cmd::Reproduce(_) | Cmd::Batch(_) => None,
         }
     }
 }

@@ -2,7 +2,7 @@
 //! shares, and each command's own.
 
 use clap::{Args, Parser, Subcommand};
-use cyclik::{CostKind, Error, ProblemSpec};
+use cyclik::{CostKind, Error, ProblemSpec, StartSource};
 use std::path::PathBuf;
 
 /// A positive whole number, or a one-line reason.
@@ -39,6 +39,8 @@ pub(crate) enum Cmd {
     Periodic(PeriodicArgs),
     /// Run the local pseudo-inverse method q̇ = J⁺ẋ for K cycles and report the drift.
     Drift(DriftArgs),
+    /// Run one problem per JSON line (stdin, or --in) and write one result per line.
+    Batch(BatchArgs),
     /// Write the paper's figures and table.
     Reproduce(ReproduceArgs),
 }
@@ -85,6 +87,12 @@ pub(crate) struct PeriodicArgs {
     /// most shots of the search
     #[arg(long, default_value_t = 400)]
     pub(crate) max_shots: usize,
+    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) trajectory: Option<PathBuf>,
+    /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,
@@ -143,7 +151,7 @@ pub(crate) struct ProblemArgs {
     /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) waypoints: Option<PathBuf>,
-    /// start posture (projected onto the path)
+    /// start posture in rad, projected onto the path [default: posture A on the paper's task, else found from --seed]
     #[arg(
         long,
         value_delimiter = ',',
@@ -151,6 +159,17 @@ pub(crate) struct ProblemArgs {
         value_name = "Q1,Q2,..."
     )]
     pub(crate) q0: Option<Vec<f64>>,
+    /// where the search for a start posture on x(t0) begins when --q0 is not given, in rad [default: 0,...,0]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    pub(crate) seed: Option<Vec<f64>>,
+    /// how the start posture is chosen: given (--q0), seed (found from --seed), best (least-cost periodic start on x(t0)'s self-motion loop, redundancy 1) [default: given if --q0, else seed]
+    #[arg(long, value_enum)]
+    pub(crate) start: Option<StartArg>,
     /// the cost
     #[arg(long, value_enum)]
     pub(crate) cost: Option<CostArg>,
@@ -173,15 +192,9 @@ impl ProblemArgs {
         };
         if let Some(v) = &self.links {
             s.links = v.clone();
-            if self.q0.is_none() && v.len() != s.q0.len() {
-                return Err(Error::BadInput {
-                    what: "q0",
-                    message: format!(
-                        "{} links need a start posture of {} angles (--q0)",
-                        v.len(),
-                        v.len()
-                    ),
-                });
+            // a file's posture does not fit another number of links: find one
+            if self.q0.is_none() && s.q0.as_ref().is_some_and(|q| q.len() != v.len()) {
+                s.q0 = None;
             }
         }
         if let Some(v) = &self.masses {
@@ -194,7 +207,20 @@ impl ProblemArgs {
             s.waypoints = self.waypoints.clone();
         }
         if let Some(v) = &self.q0 {
-            s.q0 = v.clone();
+            s.q0 = Some(v.clone());
+        }
+        if let Some(v) = &self.seed {
+            s.seed = Some(v.clone());
+            if self.q0.is_none() {
+                s.q0 = None;
+            }
+        }
+        if let Some(v) = self.start {
+            s.start = Some(match v {
+                StartArg::Given => StartSource::Given,
+                StartArg::Seed => StartSource::Seed,
+                StartArg::Best => StartSource::Best,
+            });
         }
         if let Some(v) = self.cost {
             s.cost = match v {
@@ -222,6 +248,17 @@ pub(crate) enum CostArg {
     Velocity,
     /// ½q̇ᵀM(q)q̇ with point masses at the link ends
     Kinetic,
+}
+
+/// How the start posture is chosen, as the command line names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum StartArg {
+    /// --q0 as given
+    Given,
+    /// found on x(t0) from --seed
+    Seed,
+    /// the start of the least-cost fully periodic optimum (redundancy 1)
+    Best,
 }
 
 /// The search method, as the command line names it.
@@ -258,6 +295,15 @@ pub(crate) struct SolveArgs {
     /// most shots of the search
     #[arg(long, default_value_t = 2000)]
     pub(crate) max_shots: usize,
+    /// keep the gradient search's result when it stops short, without finishing by Newton
+    #[arg(long)]
+    pub(crate) no_fallback: bool,
+    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) trajectory: Option<PathBuf>,
+    /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,
@@ -276,8 +322,21 @@ pub(crate) struct SweepArgs {
     /// number of samples
     #[arg(long, default_value_t = 2001)]
     pub(crate) samples: usize,
-    /// write the CSV here (atomically) instead of to standard output
+    /// write the CSV here (atomically) [default: standard output]
     #[arg(long, value_name = "FILE.csv")]
+    pub(crate) out: Option<PathBuf>,
+    /// print one JSON object instead of CSV
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Args)]
+pub(crate) struct BatchArgs {
+    /// read the problems (JSON lines) from this file [default: standard input]
+    #[arg(long = "in", value_name = "FILE.jsonl")]
+    pub(crate) input: Option<PathBuf>,
+    /// write the results (JSON lines) here, atomically [default: standard output]
+    #[arg(long, value_name = "FILE.jsonl")]
     pub(crate) out: Option<PathBuf>,
 }
 

@@ -117,6 +117,16 @@ pub struct SolveJson {
     pub stop: Option<String>,
     /// the last shot that failed on the way
     pub failure: Option<FailureJson>,
+    /// "given", "seed" or "best": where q0 came from
+    pub start_source: &'static str,
+    /// "newton" when the gradient search stopped short and Newton finished it
+    pub fallback: Option<&'static str>,
+    /// what jumps from the end of the cycle back to its start
+    pub seam: Option<SeamJson>,
+    /// the names of the trajectory's columns (`--trajectory -`)
+    pub trajectory_columns: Option<Vec<String>>,
+    /// one period sampled uniformly, one row a time (`--trajectory -`)
+    pub trajectory: Option<Vec<Vec<f64>>>,
 }
 
 impl SolveJson {
@@ -143,6 +153,11 @@ impl SolveJson {
             evaluations: shot.stats.evaluations,
             stop: (!s.converged).then(|| s.stop.to_string()),
             failure: s.last_failure.as_ref().map(FailureJson::of),
+            start_source: "given",
+            fallback: None,
+            seam: None,
+            trajectory_columns: None,
+            trajectory: None,
         }
     }
 }
@@ -210,6 +225,58 @@ pub struct PeriodicJson {
     pub global_search: bool,
     /// why the search stopped, when it did not converge
     pub stop: Option<String>,
+    /// "given", "seed" or "best": where the posture the search started from came from
+    pub start_source: &'static str,
+    /// what jumps from the end of the cycle back to its start
+    pub seam: Option<SeamJson>,
+    /// the names of the trajectory's columns (`--trajectory -`)
+    pub trajectory_columns: Option<Vec<String>>,
+    /// one period sampled uniformly, one row a time (`--trajectory -`)
+    pub trajectory: Option<Vec<Vec<f64>>>,
+}
+
+/// The seam of a cycle: values at its end minus values at its start.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SeamJson {
+    /// q(t1) − q(t0)
+    pub q: Vec<f64>,
+    /// q̇(t1) − q̇(t0)
+    pub qd: Vec<f64>,
+    /// q̈(t1) − q̈(t0)
+    pub qdd: Vec<f64>,
+}
+
+/// One sample of `sweep --json`.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SweepSampleJson {
+    /// μ
+    pub mu: f64,
+    /// H = ½‖e‖², null when the shot failed
+    pub h: Option<f64>,
+    /// the cost r, null when the shot failed
+    pub cost: Option<f64>,
+    /// "ok", or why the shot failed
+    pub status: String,
+}
+
+/// `sweep --json` (and a sweep in a batch).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SweepJson {
+    /// the samples, in the order of μ
+    pub samples: Vec<SweepSampleJson>,
+    /// shots that failed
+    pub failed: usize,
+}
+
+/// A batch line that could not run.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct BatchErrorJson {
+    /// the 1-based line number of the input
+    pub line: usize,
+    /// the error, in one line
+    pub error: String,
+    /// "bad_input" (the line, or the problem it describes) or "search_failed"
+    pub kind: &'static str,
 }
 
 /// `drift --json`.
@@ -221,6 +288,8 @@ pub struct DriftJson {
     pub cycles: usize,
     /// the projected start posture
     pub q0: Vec<f64>,
+    /// "given", "seed" or "best": where q0 came from
+    pub start_source: &'static str,
 }
 
 /// `drift --json` when a shot fails.

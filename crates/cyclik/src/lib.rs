@@ -29,13 +29,13 @@ mod spec;
 pub use files::{read_waypoints, write_atomic};
 pub use metric::AnyMetric;
 pub use path::Path;
-pub use spec::{CostKind, ProblemSpec};
+pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource};
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
 pub use cyclik_kinematics::{
     ArmView, Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK,
-    PlanarChain, Real, TaskKinematics, TaskVector, Vector, manipulability, null_basis, pinv_apply,
-    project_onto,
+    PlanarChain, Real, Sought, TaskKinematics, TaskVector, Vector, manipulability, null_basis,
+    pinv_apply, project_onto, seek,
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
 pub use cyclik_periodic::{

@@ -3,8 +3,9 @@
 use crate::files::{line_col, read_waypoints};
 use crate::{AnyMetric, Error, Path, PlanarProblem};
 use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::PlanarChain;
+use cyclik_kinematics::{Chain, PROJECTION_TOL, PlanarChain, seek};
 use cyclik_periodic::{Circle, Cost, Ellipse, Kinetic, Problem, Spline, VelocityNorm};
+use cyclik_periodic::{PeriodicOptions, solve_periodic_global};
 use serde::{Deserialize, Serialize};
 use std::path::{Path as FsPath, PathBuf};
 
@@ -17,6 +18,45 @@ pub enum CostKind {
     /// ½q̇ᵀM(q)q̇ with point masses at the link ends
     Kinetic,
 }
+
+/// Where the start posture of a problem came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StartSource {
+    /// q0 as given (or, for the paper's arm and path, its posture A by default)
+    Given,
+    /// found on x(t0) from the seed by damped least squares ([`seek`])
+    Seed,
+    /// the start posture of the least-cost fully periodic optimum on the
+    /// self-motion manifold of x(t0) ([`solve_periodic_global`], redundancy 1)
+    Best,
+}
+
+impl StartSource {
+    /// "given", "seed" or "best".
+    pub fn name(self) -> &'static str {
+        match self {
+            StartSource::Given => "given",
+            StartSource::Seed => "seed",
+            StartSource::Best => "best",
+        }
+    }
+}
+
+/// Where a built problem's start posture came from
+/// ([`ProblemSpec::build_with_start`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartInfo {
+    /// given, from the seed, or the best
+    pub source: StartSource,
+    /// the seed the search began from, when there was one
+    pub seed: Option<Vec<f64>>,
+}
+
+/// The paper's posture A: the default start of the paper's arm on its path.
+pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
+const PAPER_LINKS: [f64; 3] = [3.0, 2.5, 2.0];
+const PAPER_CIRCLE: [f64; 3] = [6.0, 0.0, 1.0];
 
 /// A problem as the command line and problem files give it (README, "The
 /// command line"). Every
@@ -35,8 +75,15 @@ pub struct ProblemSpec {
     /// CSV file of closed-path waypoints `x,y` (instead of the circle), relative
     /// to the problem file's folder when read from one
     pub waypoints: Option<PathBuf>,
-    /// start posture (projected onto the path before use)
-    pub q0: Vec<f64>,
+    /// start posture (projected onto the path before use); `None`: found
+    /// from the seed (the paper's posture A for the paper's arm and path)
+    pub q0: Option<Vec<f64>>,
+    /// where the search for a start posture begins when q0 is not given
+    /// (`None`: the zero posture)
+    pub seed: Option<Vec<f64>>,
+    /// how the start posture is chosen (`None`: given when q0 is, else from
+    /// the seed)
+    pub start: Option<StartSource>,
     /// the cost
     pub cost: CostKind,
     /// integrator tolerance (rtol = atol)
@@ -55,7 +102,9 @@ impl Default for ProblemSpec {
             circle: None,
             ellipse: None,
             waypoints: None,
-            q0: vec![0.7854, -0.8488, -1.3143],
+            q0: None,
+            seed: None,
+            start: None,
             cost: CostKind::Velocity,
             tol: 1e-10,
             period: 1.0,
@@ -107,7 +156,17 @@ impl ProblemSpec {
     }
     /// The start posture.
     pub fn q0(mut self, q: &[f64]) -> Self {
-        self.q0 = q.to_vec();
+        self.q0 = Some(q.to_vec());
+        self
+    }
+    /// The seed of the search for a start posture (when q0 is not given).
+    pub fn seed(mut self, q: &[f64]) -> Self {
+        self.seed = Some(q.to_vec());
+        self
+    }
+    /// How the start posture is chosen.
+    pub fn start(mut self, s: StartSource) -> Self {
+        self.start = Some(s);
         self
     }
     /// The cost.
@@ -215,6 +274,80 @@ impl ProblemSpec {
 
     /// Checks the spec and builds the problem (the start posture projected).
     pub fn build(&self) -> Result<PlanarProblem, Error> {
+        Ok(self.build_with_start()?.0)
+    }
+
+    /// Whether the spec is the paper's arm on the paper's path (then q0
+    /// defaults to posture A).
+    fn is_paper_task(&self) -> bool {
+        self.links == PAPER_LINKS
+            && self.ellipse.is_none()
+            && self.waypoints.is_none()
+            && self.circle.as_deref().is_none_or(|c| c == PAPER_CIRCLE)
+    }
+
+    /// [`ProblemSpec::build`], and where the start posture came from: q0
+    /// given (posture A by default on the paper's task), found from the seed
+    /// (the zero posture by default) by [`seek`], or, with `start = best`,
+    /// the start of the least-cost fully periodic optimum on the self-motion
+    /// manifold of x(t0) (redundancy 1 only).
+    pub fn build_with_start(&self) -> Result<(PlanarProblem, StartInfo), Error> {
+        let n = self.links.len();
+        let q0 = match (&self.q0, self.start) {
+            (Some(q), None | Some(StartSource::Given) | Some(StartSource::Best)) => Some(q.clone()),
+            (None, None | Some(StartSource::Best))
+                if self.seed.is_none() && self.is_paper_task() =>
+            {
+                Some(POSTURE_A.to_vec())
+            }
+            (None, Some(StartSource::Given)) => {
+                return Err(Error::BadInput {
+                    what: "start",
+                    message: "is 'given' but no q0 is given: give q0, or omit start".into(),
+                });
+            }
+            _ => None,
+        };
+        let (problem, source, seed) = match q0 {
+            Some(q) => (self.build_from(&q)?, StartSource::Given, None),
+            None => {
+                let seed = self.seed.clone().unwrap_or_else(|| vec![0.0; n]);
+                let chain = PlanarChain::new(&self.links)?;
+                let path = self.path()?;
+                let (x0, _, _) = cyclik_periodic::Task::eval(&path, 0.0);
+                let m = chain.task_dim();
+                let found = seek(&chain, &x0[..m], &seed, PROJECTION_TOL)?;
+                (
+                    self.build_from(&found.q[..n])?,
+                    StartSource::Seed,
+                    Some(seed),
+                )
+            }
+        };
+        if self.start != Some(StartSource::Best) {
+            return Ok((problem, StartInfo { source, seed }));
+        }
+        let k = problem.redundancy();
+        if k != 1 {
+            return Err(Error::BadInput {
+                what: "start",
+                message: format!(
+                    "'best' needs redundancy 1 (one self-motion loop to search); this arm has redundancy {k}: give q0 or a seed instead"
+                ),
+            });
+        }
+        let best = solve_periodic_global(&problem, PeriodicOptions::default())?;
+        let problem = problem.with_start(best.start.q0())?;
+        Ok((
+            problem,
+            StartInfo {
+                source: StartSource::Best,
+                seed,
+            },
+        ))
+    }
+
+    fn build_from(&self, q0: &[f64]) -> Result<PlanarProblem, Error> {
         let chain = PlanarChain::new(&self.links)?;
         let path = self.path()?;
         let metric = match self.cost {
@@ -232,7 +365,7 @@ impl ProblemSpec {
         };
         let mut b = Problem::builder(chain, path)
             .cost(Cost::new(metric))
-            .start(&self.q0)
+            .start(q0)
             .tol(self.tol);
         if let Some(m) = self.max_steps {
             b = b.max_steps(m);

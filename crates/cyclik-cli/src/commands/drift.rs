@@ -1,49 +1,60 @@
 //! `cyclik drift`: the local pseudo-inverse method over K cycles.
 
+use super::{Ran, build};
 use crate::app::Failure;
 use crate::args::DriftArgs;
 use crate::format::{human, one_line};
-use crate::json::{DriftFailedJson, DriftJson, FailureJson, line};
+use crate::json::{DriftFailedJson, DriftJson, FailureJson};
+use serde::Serialize;
+use std::fmt::Write;
 
-pub(super) fn run(a: DriftArgs) -> Result<(), Failure> {
-    let spec = a.problem.spec()?;
-    let p = spec.build()?;
+/// The JSON of `drift`.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub(crate) enum DriftOut {
+    /// the cycles ran
+    Ran(DriftJson),
+    /// the motion failed
+    Failed(DriftFailedJson),
+}
+
+pub(crate) fn compute(a: &DriftArgs) -> Result<Ran<DriftOut>, Failure> {
+    let (p, info) = build(&a.problem)?;
     let d = match cyclik::drift(&p, a.cycles) {
         Ok(d) => d,
         Err(e) if e.is_search_failure() => {
-            if a.json {
-                println!(
-                    "{}",
-                    line(&DriftFailedJson {
-                        drift: vec![],
-                        error: one_line(&e.to_string()),
-                        failure: FailureJson::of(&e),
-                    })
-                );
-            } else {
-                println!("drift failed: {}", one_line(&e.to_string()));
-            }
-            return Err(Failure::Search(format!(
-                "resolved-rate control failed: {}",
-                one_line(&e.to_string())
-            )));
+            return Ok(Ran {
+                json: DriftOut::Failed(DriftFailedJson {
+                    drift: vec![],
+                    error: one_line(&e.to_string()),
+                    failure: FailureJson::of(&e),
+                }),
+                human: format!("drift failed: {}\n", one_line(&e.to_string())),
+                failed: Some(format!(
+                    "resolved-rate control failed: {}",
+                    one_line(&e.to_string())
+                )),
+            });
         }
         Err(e) => return Err(e.into()),
     };
-    if a.json {
-        println!(
-            "{}",
-            line(&DriftJson {
-                drift: d,
-                cycles: a.cycles,
-                q0: p.start().q0().to_vec(),
-            })
-        );
-    } else {
-        println!("cyclik drift: resolved-rate control qd = J+ xd, |q(kT) - q0| after each cycle");
-        for (k, v) in d.iter().enumerate() {
-            println!("  cycle {:>4}  {} rad", k + 1, human(*v));
-        }
+    let mut o = String::new();
+    // writing into a String cannot fail
+    let _ = writeln!(
+        o,
+        "cyclik drift: resolved-rate control qd = J+ xd, |q(kT) - q0| after each cycle"
+    );
+    for (k, v) in d.iter().enumerate() {
+        let _ = writeln!(o, "  cycle {:>4}  {} rad", k + 1, human(*v));
     }
-    Ok(())
+    Ok(Ran {
+        json: DriftOut::Ran(DriftJson {
+            drift: d,
+            cycles: a.cycles,
+            q0: p.start().q0().to_vec(),
+            start_source: info.source.name(),
+        }),
+        human: o,
+        failed: None,
+    })
 }

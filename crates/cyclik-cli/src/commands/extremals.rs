@@ -1,15 +1,15 @@
 //! `cyclik extremals`: every periodic extremal in a μ range.
 
-use super::mu_range;
+use super::{Ran, build, mu_range};
 use crate::app::Failure;
 use crate::args::ExtremalsArgs;
-use crate::format::human;
-use crate::json::{ExtremalJson, ExtremalsJson, line};
-use cyclik::{Error, ExtremalOptions, extremals};
+use crate::format::{human, one_line};
+use crate::json::{ExtremalJson, ExtremalsJson};
+use cyclik::{Error, ExtremalOptions, extremals, linspace, sweep};
+use std::fmt::Write;
 
-pub(super) fn run(a: ExtremalsArgs) -> Result<(), Failure> {
-    let spec = a.problem.spec()?;
-    let p = spec.build()?;
+pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
+    let (p, _) = build(&a.problem)?;
     p.require_scalar("extremals")?;
     let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
     if a.samples < 3 {
@@ -22,58 +22,80 @@ pub(super) fn run(a: ExtremalsArgs) -> Result<(), Failure> {
     let mut opts = ExtremalOptions::default().range(lo, hi).samples(a.samples);
     opts.h_tol = a.h_tol;
     let found = extremals(&p, opts)?;
-    if a.json {
-        let list = found
-            .iter()
-            .map(|e| ExtremalJson {
-                mu: e.shot.mu.clone(),
-                cost: e.shot.cost,
-                winding: e.shot.winding,
-                h: e.shot.h,
-                global: e.global,
-                qd0: e.shot.qd0.clone(),
-                qd_mismatch: e.shot.qd_mismatch.clone(),
-            })
-            .collect();
-        println!(
-            "{}",
-            line(&ExtremalsJson {
-                extremals: list,
-                mu_range: [lo, hi],
-                samples: a.samples,
-            })
+    let list = found
+        .iter()
+        .map(|e| ExtremalJson {
+            mu: e.shot.mu.clone(),
+            cost: e.shot.cost,
+            winding: e.shot.winding,
+            h: e.shot.h,
+            global: e.global,
+            qd0: e.shot.qd0.clone(),
+            qd_mismatch: e.shot.qd_mismatch.clone(),
+        })
+        .collect();
+    let mut o = String::new();
+    // writing into a String cannot fail
+    let _ = writeln!(
+        o,
+        "cyclik extremals: {} periodic extremals for mu in [{}, {}] rad/s",
+        found.len(),
+        human(lo),
+        human(hi)
+    );
+    let _ = writeln!(
+        o,
+        "  {:>12}  {:>14}  {:>8}  {:>10}  global",
+        "mu (rad/s)", "cost", "winding", "H (rad^2)"
+    );
+    for e in &found {
+        let w = e.shot.winding.map_or("-".to_string(), |w| w.to_string());
+        let _ = writeln!(
+            o,
+            "  {:>12}  {:>14}  {:>8}  {:>10}  {}",
+            human(e.shot.mu[0]),
+            human(e.shot.cost),
+            w,
+            human(e.shot.h),
+            if e.global { "yes" } else { "" }
         );
-    } else {
-        println!(
-            "cyclik extremals: {} periodic extremals for mu in [{}, {}]",
-            found.len(),
-            human(lo),
-            human(hi)
-        );
-        println!(
-            "  {:>12}  {:>14}  {:>8}  {:>10}  global",
-            "mu", "cost", "winding", "H"
-        );
-        for e in &found {
-            let w = e.shot.winding.map_or("-".to_string(), |w| w.to_string());
-            println!(
-                "  {:>12}  {:>14}  {:>8}  {:>10}  {}",
-                human(e.shot.mu[0]),
-                human(e.shot.cost),
-                w,
-                human(e.shot.h),
-                if e.global { "yes" } else { "" }
-            );
-        }
     }
-    // none found is a search that failed: exit 1, the output still printed
-    if found.is_empty() {
-        return Err(Failure::Search(format!(
-            "no periodic extremal found in [{}, {}] with {} samples: Nᵀe changes sign nowhere, or every refinement failed",
+    // none found is a search that failed: exit 1, and why
+    let failed = found.is_empty().then(|| {
+        let samples = sweep(&p, &linspace(lo, hi, a.samples)).unwrap_or_default();
+        let bad: Vec<_> = samples.iter().filter(|s| s.result.is_err()).collect();
+        let why = match bad.first() {
+            None => "Nᵀe changes sign nowhere, or every refinement stopped above the H tolerance"
+                .to_string(),
+            Some(first) => format!(
+                "{} of the {} samples failed, the first at mu = {}: {}",
+                bad.len(),
+                a.samples,
+                human(first.mu),
+                one_line(
+                    &first
+                        .result
+                        .as_ref()
+                        .err()
+                        .map(|e| e.to_string())
+                        .unwrap_or_default()
+                )
+            ),
+        };
+        format!(
+            "no periodic extremal found in [{}, {}] with {} samples: {why}",
             human(lo),
             human(hi),
             a.samples
-        )));
-    }
-    Ok(())
+        )
+    });
+    Ok(Ran {
+        json: ExtremalsJson {
+            extremals: list,
+            mu_range: [lo, hi],
+            samples: a.samples,
+        },
+        human: o,
+        failed,
+    })
 }

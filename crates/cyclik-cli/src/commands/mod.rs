@@ -1,24 +1,85 @@
 //! One file per command.
 
-mod drift;
-mod extremals;
-mod periodic;
+pub(crate) mod batch;
+pub(crate) mod drift;
+pub(crate) mod extremals;
+pub(crate) mod periodic;
 mod reproduce;
-mod solve;
-mod sweep;
+pub(crate) mod solve;
+pub(crate) mod sweep;
+mod trajectory;
 
 use crate::app::Failure;
-use crate::args::Cmd;
-use cyclik::{Error, PlanarProblem};
+use crate::args::{Cmd, ProblemArgs};
+use cyclik::{Error, PlanarProblem, StartInfo};
+use serde::Serialize;
+
+/// What a command computed: its JSON object, its human summary, and, when a
+/// search failed, why (exit 1). Nothing is printed: the command line prints
+/// one or the other, a batch collects the JSON.
+pub(crate) struct Ran<J> {
+    /// the `--json` object
+    pub(crate) json: J,
+    /// the human summary, lines ending in newlines
+    pub(crate) human: String,
+    /// why a search failed, in one line
+    pub(crate) failed: Option<String>,
+}
+
+impl<J: Serialize> Ran<J> {
+    /// Prints the JSON or the summary; a failed search becomes its failure.
+    pub(crate) fn print(self, json: bool) -> Result<(), Failure> {
+        if json {
+            println!("{}", crate::json::line(&self.json));
+        } else {
+            print!("{}", self.human);
+        }
+        match self.failed {
+            Some(why) => Err(Failure::Search(why)),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The problem and where its start posture came from.
+pub(crate) fn build(a: &ProblemArgs) -> Result<(PlanarProblem, StartInfo), Failure> {
+    let spec = a.spec()?;
+    spec.build_with_start().map_err(|e| match e {
+        Error::Periodic(pe) if pe.is_search_failure() => Failure::Search(format!(
+            "no best start posture: {}",
+            crate::format::one_line(&pe.to_string())
+        )),
+        e => e.into(),
+    })
+}
+
+/// How the human output names where the start posture came from.
+pub(crate) fn start_note(p: &PlanarProblem, info: &StartInfo) -> String {
+    use cyclik::StartSource;
+    match (info.source, &info.seed) {
+        (StartSource::Seed, Some(seed)) => {
+            format!("  [found from the seed {}]", cyclik::human_vec(seed))
+        }
+        (StartSource::Best, _) => {
+            "  [best: the start of the least-cost fully periodic optimum]".to_string()
+        }
+        _ if p.start().first_residual() > 0.0 => format!(
+            "  [projected, was {} off the path]",
+            cyclik::human(p.start().first_residual())
+        ),
+        _ => String::new(),
+    }
+}
 
 /// Runs one command.
 pub(crate) fn dispatch(cmd: Cmd) -> Result<(), Failure> {
     match cmd {
-        Cmd::Solve(a) => solve::run(a),
+        Cmd::Solve(a) => solve::compute(&a)?.print(a.json),
         Cmd::Sweep(a) => sweep::run(a),
-        Cmd::Extremals(a) => extremals::run(a),
-        Cmd::Periodic(a) => periodic::run(a),
-        Cmd::Drift(a) => drift::run(a),
+        Cmd::Extremals(a) => extremals::compute(&a)?.print(a.json),
+        Cmd::Periodic(a) => periodic::compute(&a)?.print(a.json),
+        Cmd::Drift(a) => drift::compute(&a)?.print(a.json),
+        Cmd::Batch(a) => batch::run(a),
         Cmd::Reproduce(a) => reproduce::run(a),
     }
 }

@@ -1,15 +1,26 @@
 //! `cyclik periodic`: the fully periodic optimum.
 
-use super::mu0_of;
+use super::{Ran, build, mu0_of, start_note, trajectory};
 use crate::app::Failure;
 use crate::args::PeriodicArgs;
 use crate::format::{human, human_vec, one_line};
-use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, line, norm};
-use cyclik::{PeriodicError, PeriodicOptions, solve_periodic, solve_periodic_global};
+use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
+use cyclik::{PeriodicOptions, solve_periodic, solve_periodic_global};
+use serde::Serialize;
+use std::fmt::Write;
 
-pub(super) fn run(a: PeriodicArgs) -> Result<(), Failure> {
-    let spec = a.problem.spec()?;
-    let p = spec.build()?;
+/// The JSON of `periodic`: a solution, or a search that failed at once.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub(crate) enum PeriodicOut {
+    /// the search ran
+    Solved(Box<PeriodicJson>),
+    /// it failed outright
+    Failed(SearchFailedJson),
+}
+
+pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
+    let (p, info) = build(&a.problem)?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     if a.global {
         // a one-dimensional manifold only: bad input otherwise
@@ -25,84 +36,102 @@ pub(super) fn run(a: PeriodicArgs) -> Result<(), Failure> {
     let s = match result {
         Ok(s) => s,
         Err(e) if e.is_search_failure() => {
-            if a.json {
-                println!(
-                    "{}",
-                    line(&SearchFailedJson {
-                        converged: false,
-                        mu: mu0.clone(),
-                        iterations: 0,
-                        shots: 0,
-                        error: one_line(&e.to_string()),
-                        failure: FailureJson::of(&e),
-                    })
-                );
-            } else {
-                println!("periodic search failed: {}", one_line(&e.to_string()));
-            }
-            return Err(Failure::Search(failed_why(&e)));
+            let why = format!("the periodic search failed: {}", one_line(&e.to_string()));
+            return Ok(Ran {
+                json: PeriodicOut::Failed(SearchFailedJson {
+                    converged: false,
+                    mu: mu0.clone(),
+                    iterations: 0,
+                    shots: 0,
+                    error: one_line(&e.to_string()),
+                    failure: FailureJson::of(&e),
+                }),
+                human: format!("periodic search failed: {}\n", one_line(&e.to_string())),
+                failed: Some(why),
+            });
         }
         Err(e) => return Err(e.into()),
     };
+    // the motion again from the periodic start, μ in that start's own basis
+    // (q̇0 = J⁺ẋ − Nμ with J⁺ẋ ⟂ N, so μ = −Nᵀq̇0)
+    let from = p.with_start(&s.shot.q0)?;
+    let mu = from.start().null().mul_t(&s.shot.qd0);
+    let mu: Vec<f64> = mu[..p.redundancy()].iter().map(|v| -v).collect();
+    let (seam, tr) = trajectory::run(&from, &mu, trajectory::Wanted::of(&a.trajectory), a.rate)?;
     let mism = norm(&s.shot.qd_mismatch);
-    if a.json {
-        println!(
-            "{}",
-            line(&PeriodicJson {
-                converged: s.converged,
-                q0: s.shot.q0.clone(),
-                alpha: s.alpha.clone(),
-                mu: s.shot.mu.clone(),
-                qd0: s.shot.qd0.clone(),
-                cost: s.shot.cost,
-                h: s.shot.h,
-                residual: s.residual,
-                qd_mismatch: s.shot.qd_mismatch.clone(),
-                qd_mismatch_norm: mism,
-                winding: s.shot.winding,
-                iterations: s.iterations,
-                shots: s.shots,
-                global_search: a.global,
-                stop: (!s.converged).then(|| s.stop.to_string()),
-            })
-        );
-    } else {
-        println!(
-            "cyclik periodic: fully periodic optimum ({} cost{})",
-            p.cost().name(),
-            if a.global { ", whole manifold" } else { "" }
-        );
-        println!("  converged          {}", s.converged);
-        if !s.converged {
-            println!("  stopped because    {}", s.stop);
-        }
-        println!("  start posture q0   {} rad", human_vec(&s.shot.q0));
-        println!("  mu                 {} rad/s", human_vec(&s.shot.mu));
-        println!("  qd(t0)             {} rad/s", human_vec(&s.shot.qd0));
-        println!("  cost r             {}", human(s.shot.cost));
-        println!(
-            "  |q(t1) - q(t0)|    {} rad",
-            human((2.0 * s.shot.h).sqrt())
-        );
-        let remark = if mism <= 1e3 * p.tol() {
-            "  (no velocity jump at the cycle boundary)"
-        } else {
-            ""
-        };
-        println!("  |qd(t1) - qd(t0)|  {} rad/s{remark}", human(mism));
-        println!("  iterations         {}  ({} shots)", s.iterations, s.shots);
+    let (columns, rows) = match tr {
+        Some(t) => (Some(t.columns), Some(t.rows)),
+        None => (None, None),
+    };
+    let json = PeriodicJson {
+        converged: s.converged,
+        q0: s.shot.q0.clone(),
+        alpha: s.alpha.clone(),
+        mu: s.shot.mu.clone(),
+        qd0: s.shot.qd0.clone(),
+        cost: s.shot.cost,
+        h: s.shot.h,
+        residual: s.residual,
+        qd_mismatch: s.shot.qd_mismatch.clone(),
+        qd_mismatch_norm: mism,
+        winding: s.shot.winding,
+        iterations: s.iterations,
+        shots: s.shots,
+        global_search: a.global,
+        stop: (!s.converged).then(|| s.stop.to_string()),
+        start_source: info.source.name(),
+        seam: Some(seam),
+        trajectory_columns: columns,
+        trajectory: rows,
+    };
+    let mut o = String::new();
+    // writing into a String cannot fail
+    let _ = writeln!(
+        o,
+        "cyclik periodic: fully periodic optimum ({} cost{})",
+        p.cost().name(),
+        if a.global { ", whole manifold" } else { "" }
+    );
+    let _ = writeln!(o, "  converged          {}", s.converged);
+    if !s.converged {
+        let _ = writeln!(o, "  stopped because    {}", s.stop);
     }
-    if s.converged {
-        Ok(())
+    let _ = writeln!(
+        o,
+        "  searched from      {} rad{}",
+        human_vec(p.start().q0()),
+        start_note(&p, &info)
+    );
+    let _ = writeln!(o, "  start posture q0   {} rad", human_vec(&s.shot.q0));
+    let _ = writeln!(o, "  mu                 {} rad/s", human_vec(&s.shot.mu));
+    let _ = writeln!(o, "  qd(t0)             {} rad/s", human_vec(&s.shot.qd0));
+    let _ = writeln!(o, "  cost r             {}", human(s.shot.cost));
+    let _ = writeln!(
+        o,
+        "  |q(t1) - q(t0)|    {} rad",
+        human((2.0 * s.shot.h).sqrt())
+    );
+    let remark = if mism <= 1e3 * p.tol() {
+        "  (no velocity jump at the cycle boundary)"
     } else {
-        Err(Failure::Search(format!(
+        "  (the velocity jumps at the cycle boundary)"
+    };
+    let _ = writeln!(o, "  |qd(t1) - qd(t0)|  {} rad/s{remark}", human(mism));
+    let _ = writeln!(
+        o,
+        "  iterations         {}  ({} shots)",
+        s.iterations, s.shots
+    );
+    let failed = (!s.converged).then(|| {
+        format!(
             "the periodic search did not converge: {} (residual {})",
             s.stop,
             human(s.residual)
-        )))
-    }
-}
-
-fn failed_why(e: &PeriodicError) -> String {
-    format!("the periodic search failed: {}", one_line(&e.to_string()))
+        )
+    });
+    Ok(Ran {
+        json: PeriodicOut::Solved(Box::new(json)),
+        human: o,
+        failed,
+    })
 }

@@ -1,15 +1,26 @@
 //! `cyclik solve`: the periodic extremal from μ0.
 
-use super::mu0_of;
+use super::{Ran, build, mu0_of, start_note, trajectory};
 use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
-use crate::json::{FailureJson, SearchFailedJson, SolveJson, line, norm};
+use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
 use cyclik::{PlanarProblem, SearchOptions, Solution, Stop, solve_gradient, solve_newton};
+use serde::Serialize;
+use std::fmt::Write;
 
-pub(super) fn run(a: SolveArgs) -> Result<(), Failure> {
-    let spec = a.problem.spec()?;
-    let p = spec.build()?;
+/// The JSON of `solve`: a solution, or a search that failed at once.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub(crate) enum SolveOut {
+    /// the search ran
+    Solved(Box<SolveJson>),
+    /// its first shot failed
+    Failed(SearchFailedJson),
+}
+
+pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
+    let (p, info) = build(&a.problem)?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     let mut opts = SearchOptions::default()
         .sigma(a.sigma)
@@ -20,77 +31,106 @@ pub(super) fn run(a: SolveArgs) -> Result<(), Failure> {
         MethodArg::Gradient => solve_gradient(&p, &mu0, opts),
         MethodArg::Newton => solve_newton(&p, &mu0, opts),
     };
-    let sol = match result {
+    let mut sol = match result {
         Ok(s) => s,
         Err(e) if e.is_search_failure() => {
             let why = format!(
-                "the first shot from mu0 = {mu0:?} failed: {}",
+                "the first shot from mu0 = {} failed: {}",
+                human_vec(&mu0),
                 one_line(&e.to_string())
             );
-            if a.json {
-                println!(
-                    "{}",
-                    line(&SearchFailedJson {
-                        converged: false,
-                        mu: mu0.clone(),
-                        iterations: 0,
-                        shots: 1,
-                        error: one_line(&e.to_string()),
-                        failure: FailureJson::of(&e),
-                    })
-                );
-            } else {
-                println!("search failed: {why}");
-            }
-            return Err(Failure::Search(why));
+            return Ok(Ran {
+                json: SolveOut::Failed(SearchFailedJson {
+                    converged: false,
+                    mu: mu0.clone(),
+                    iterations: 0,
+                    shots: 1,
+                    error: one_line(&e.to_string()),
+                    failure: FailureJson::of(&e),
+                }),
+                human: format!("search failed: {why}\n"),
+                failed: Some(why),
+            });
         }
         Err(e) => return Err(e.into()),
     };
-    if a.json {
-        println!("{}", line(&SolveJson::of(&p, &sol)));
-    } else {
-        print_solution(&p, &sol);
+    // the gradient search stopped short: Newton from where it stopped
+    let mut fallback = None;
+    if a.method == MethodArg::Gradient && !sol.converged && !a.no_fallback {
+        if let Ok(n) = solve_newton(&p, &sol.shot.mu, opts)
+            && n.converged
+        {
+            fallback = Some(format!(
+                "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
+                sol.stop,
+                human(sol.shot.h)
+            ));
+            let (it, shots) = (sol.iterations, sol.shots);
+            sol = n;
+            sol.iterations += it;
+            sol.shots += shots;
+        }
     }
-    if sol.converged {
-        Ok(())
-    } else {
-        Err(Failure::Search(format!(
+    let (seam, tr) = trajectory::run(
+        &p,
+        &sol.shot.mu,
+        trajectory::Wanted::of(&a.trajectory),
+        a.rate,
+    )?;
+    let mut json = SolveJson::of(&p, &sol);
+    json.start_source = info.source.name();
+    json.fallback = fallback.as_ref().map(|_| "newton");
+    json.seam = Some(seam);
+    if let Some(tr) = tr {
+        json.trajectory_columns = Some(tr.columns);
+        json.trajectory = Some(tr.rows);
+    }
+    let text = summary(&p, &sol, &start_note(&p, &info), fallback.as_deref());
+    let failed = (!sol.converged).then(|| {
+        format!(
             "the {} search did not converge: {} (H = {}, mu = {})",
             sol.method.name(),
             sol.stop,
             human(sol.shot.h),
             human_vec(&sol.shot.mu)
-        )))
-    }
+        )
+    });
+    Ok(Ran {
+        json: SolveOut::Solved(Box::new(json)),
+        human: text,
+        failed,
+    })
 }
 
-fn print_solution(p: &PlanarProblem, s: &Solution) {
+fn summary(p: &PlanarProblem, s: &Solution, note: &str, fallback: Option<&str>) -> String {
     let shot = &s.shot;
-    println!(
+    let mut o = String::new();
+    // writing into a String cannot fail
+    let _ = writeln!(
+        o,
         "cyclik solve: {} cost, {} search",
         p.cost().name(),
         s.method.name()
     );
-    println!("  converged         {}", s.converged);
+    let _ = writeln!(o, "  converged         {}", s.converged);
     if s.stop != Stop::Converged {
-        println!("  stopped because   {}", s.stop);
+        let _ = writeln!(o, "  stopped because   {}", s.stop);
+    }
+    if let Some(f) = fallback {
+        let _ = writeln!(o, "  fallback          {f}");
     }
     let start = p.start();
-    if start.first_residual() > 0.0 {
-        println!(
-            "  start posture q0  {} rad  [projected, was {} off the path]",
-            human_vec(&shot.q0),
-            human(start.first_residual())
-        );
-    } else {
-        println!("  start posture q0  {} rad", human_vec(&shot.q0));
-    }
-    println!("  manipulability w  {}", human(start.manipulability()));
-    println!("  mu                {} rad/s", human_vec(&shot.mu));
-    println!("  qd(t0)            {} rad/s", human_vec(&shot.qd0));
-    println!("  H = |e|^2/2       {} rad^2", human(shot.h));
-    println!("  cost r            {}", human(shot.cost));
-    println!("  iterations        {}  ({} shots)", s.iterations, s.shots);
+    let _ = writeln!(o, "  start posture q0  {} rad{note}", human_vec(&shot.q0));
+    let _ = writeln!(o, "  manipulability w  {}", human(start.manipulability()));
+    let _ = writeln!(o, "  mu                {} rad/s", human_vec(&shot.mu));
+    let _ = writeln!(o, "  qd(t0)            {} rad/s", human_vec(&shot.qd0));
+    let _ = writeln!(o, "  H = |e|^2/2       {} rad^2", human(shot.h));
+    let _ = writeln!(o, "  cost r            {}", human(shot.cost));
+    let _ = writeln!(
+        o,
+        "  iterations        {}  ({} shots)",
+        s.iterations, s.shots
+    );
     let mism = norm(&shot.qd_mismatch);
     // a jump is there when it is well above what the integrator can resolve
     let remark = if mism > 1e3 * p.tol() {
@@ -98,9 +138,10 @@ fn print_solution(p: &PlanarProblem, s: &Solution) {
     } else {
         "no velocity jump at the cycle boundary"
     };
-    println!("  |qd(t1) - qd(t0)| {} rad/s  ({remark})", human(mism));
-    match shot.winding {
-        Some(w) => println!("  winding (θ2, θ3)  {w}"),
-        None => println!("  winding (θ2, θ3)  n/a (not a 3-link arm)"),
-    }
+    let _ = writeln!(o, "  |qd(t1) - qd(t0)| {} rad/s  ({remark})", human(mism));
+    let _ = match shot.winding {
+        Some(w) => writeln!(o, "  winding (θ2, θ3)  {w}"),
+        None => writeln!(o, "  winding (θ2, θ3)  n/a (not a 3-link arm)"),
+    };
+    o
 }

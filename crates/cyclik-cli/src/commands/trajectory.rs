@@ -1,0 +1,161 @@
+//! Samples of one period of a motion (`--trajectory`, `--rate`) and the seam
+//! of the cycle: what jumps from its end back to its start.
+
+use crate::app::Failure;
+use crate::format::fmt_num;
+use crate::json::SeamJson;
+use cyclik::{Chain, Error, PlanarProblem, Task, trajectory, write_atomic};
+use cyclik_periodic::EulerLagrange;
+use std::path::Path;
+
+/// Most samples of one trajectory.
+const MAX_SAMPLES: f64 = 1e7;
+
+/// One period sampled uniformly: its column names and rows.
+pub(crate) struct Trajectory {
+    /// t, q1…qn, qd1…qdn, qdd1…qddn, x1…xm
+    pub(crate) columns: Vec<String>,
+    /// one row per time, t = 0 and t = T included
+    pub(crate) rows: Vec<Vec<f64>>,
+}
+
+/// The sample times for a rate in Hz (`None`: 100 samples a period).
+pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure> {
+    let intervals = match rate {
+        None => 100.0,
+        Some(r) => {
+            let k = (r * period).round();
+            if !(r > 0.0 && r.is_finite() && k <= MAX_SAMPLES) {
+                return Err(Error::BadInput {
+                    what: "rate",
+                    message: format!(
+                        "{r} Hz is not a positive rate giving at most {MAX_SAMPLES:e} samples over the period {period}: give a smaller positive --rate"
+                    ),
+                }
+                .into());
+            }
+            k.max(1.0)
+        }
+    };
+    let k = intervals as usize;
+    Ok((0..=k)
+        .map(|i| {
+            if i == k {
+                period
+            } else {
+                period * i as f64 / k as f64
+            }
+        })
+        .collect())
+}
+
+/// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
+pub(crate) fn sample(p: &PlanarProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
+    let (n, m) = (p.chain().dof(), p.chain().task_dim());
+    let states = trajectory(p, mu, ts).map_err(search)?;
+    let rhs = EulerLagrange::new(p.chain(), p.task(), p.cost());
+    let mut rows = Vec::with_capacity(ts.len());
+    for (&t, y) in ts.iter().zip(&states) {
+        let (q, qd) = (&y[..n], &y[n..2 * n]);
+        let (qdd, _) = rhs.accel(t, q, qd).ok_or_else(|| {
+            Failure::Search(format!(
+                "the motion is singular at t = {} of the trajectory",
+                cyclik::human(t)
+            ))
+        })?;
+        let x = p.chain().forward(q);
+        let mut row = Vec::with_capacity(1 + 3 * n + m);
+        row.push(t);
+        row.extend_from_slice(q);
+        row.extend_from_slice(qd);
+        row.extend_from_slice(&qdd[..n]);
+        row.extend_from_slice(&x[..m]);
+        rows.push(row);
+    }
+    let mut columns = vec!["t".to_string()];
+    for prefix in ["q", "qd", "qdd"] {
+        columns.extend((1..=n).map(|i| format!("{prefix}{i}")));
+    }
+    columns.extend((1..=m).map(|i| format!("x{i}")));
+    Ok(Trajectory { columns, rows })
+}
+
+/// The seam: q, q̇ and q̈ at the end of the cycle minus at its start.
+pub(crate) fn seam(p: &PlanarProblem, tr: &Trajectory) -> SeamJson {
+    let n = p.chain().dof();
+    let (first, last) = (&tr.rows[0], &tr.rows[tr.rows.len() - 1]);
+    let jump = |from: usize| (from..from + n).map(|i| last[i] - first[i]).collect();
+    SeamJson {
+        q: jump(1),
+        qd: jump(1 + n),
+        qdd: jump(1 + 2 * n),
+    }
+}
+
+/// Writes the trajectory as CSV, atomically.
+pub(crate) fn write_csv(path: &Path, tr: &Trajectory) -> Result<(), Failure> {
+    let mut w = csv::Writer::from_writer(vec![]);
+    // writing into a Vec cannot fail
+    let _ = w.write_record(&tr.columns);
+    for row in &tr.rows {
+        let _ = w.write_record(row.iter().map(|v| fmt_num(*v)));
+    }
+    let bytes = w.into_inner().unwrap_or_default();
+    write_atomic(path, &bytes)?;
+    Ok(())
+}
+
+fn search(e: cyclik::PeriodicError) -> Failure {
+    if e.is_search_failure() {
+        Failure::Search(format!(
+            "the trajectory could not be sampled: {}",
+            crate::format::one_line(&e.to_string())
+        ))
+    } else {
+        e.into()
+    }
+}
+
+/// What `--trajectory` asks for.
+pub(crate) enum Wanted<'a> {
+    /// the seam only
+    Seam,
+    /// a CSV file
+    File(&'a Path),
+    /// rows in the JSON (`--trajectory -`)
+    Json,
+}
+
+impl<'a> Wanted<'a> {
+    pub(crate) fn of(arg: &'a Option<std::path::PathBuf>) -> Self {
+        match arg {
+            None => Wanted::Seam,
+            Some(p) if p.as_os_str() == "-" => Wanted::Json,
+            Some(p) => Wanted::File(p),
+        }
+    }
+}
+
+/// Samples the motion, writes or returns what was asked, and the seam.
+pub(crate) fn run(
+    p: &PlanarProblem,
+    mu: &[f64],
+    wanted: Wanted<'_>,
+    rate: Option<f64>,
+) -> Result<(SeamJson, Option<Trajectory>), Failure> {
+    let period = p.task().period();
+    let ts = match wanted {
+        Wanted::Seam => vec![0.0, period],
+        _ => times(period, rate)?,
+    };
+    let tr = sample(p, mu, &ts)?;
+    let s = seam(p, &tr);
+    match wanted {
+        Wanted::Seam => Ok((s, None)),
+        Wanted::File(path) => {
+            write_csv(path, &tr)?;
+            Ok((s, None))
+        }
+        Wanted::Json => Ok((s, Some(tr))),
+    }
+}
