@@ -52,13 +52,13 @@ pub(crate) struct ExtremalsArgs {
     /// samples of H over [−w, w]
     #[arg(long, default_value_t = 401)]
     pub(crate) samples: usize,
-    /// lower end of the μ range (default −w)
+    /// lower end of the μ range [default: −w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_min: Option<f64>,
-    /// upper end of the μ range (default +w)
+    /// upper end of the μ range [default: +w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_max: Option<f64>,
-    /// an extremal is a zero with H at most this (default 1e6·tol²)
+    /// an extremal is a zero with H at most this [default: 1e6·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) h_tol: Option<f64>,
     /// print one JSON object
@@ -70,7 +70,7 @@ pub(crate) struct ExtremalsArgs {
 pub(crate) struct PeriodicArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// initial μ (n − m values)
+    /// initial μ in rad/s (n − m values) [default: 0,...]
     #[arg(
         long,
         value_delimiter = ',',
@@ -81,7 +81,7 @@ pub(crate) struct PeriodicArgs {
     /// search the whole self-motion manifold of x(t0) and return the least cost
     #[arg(long)]
     pub(crate) global: bool,
-    /// stop when ½‖G‖² is at most this (default 50·tol²)
+    /// stop when ½‖G‖² is at most this [default: 50·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) g_tol: Option<f64>,
     /// most shots of the search
@@ -116,7 +116,7 @@ pub(crate) struct ProblemArgs {
     /// TOML file with the same keys as these options (flags override it)
     #[arg(long, value_name = "FILE.toml")]
     pub(crate) problem: Option<PathBuf>,
-    /// link lengths
+    /// link lengths [default: 3,2.5,2]
     #[arg(
         long,
         value_delimiter = ',',
@@ -124,7 +124,7 @@ pub(crate) struct ProblemArgs {
         value_name = "L1,L2,..."
     )]
     pub(crate) links: Option<Vec<f64>>,
-    /// point masses at the link ends (kinetic cost)
+    /// point masses at the link ends (kinetic cost) [default: 1 each]
     #[arg(
         long,
         value_delimiter = ',',
@@ -132,7 +132,7 @@ pub(crate) struct ProblemArgs {
         value_name = "M1,M2,..."
     )]
     pub(crate) masses: Option<Vec<f64>>,
-    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T)
+    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T) [default: 6,0,1]
     #[arg(
         long,
         value_delimiter = ',',
@@ -151,7 +151,7 @@ pub(crate) struct ProblemArgs {
     /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) waypoints: Option<PathBuf>,
-    /// start posture in rad, projected onto the path [default: posture A on the paper's task, else found from --seed]
+    /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from --seed]
     #[arg(
         long,
         value_delimiter = ',',
@@ -170,16 +170,16 @@ pub(crate) struct ProblemArgs {
     /// how the start posture is chosen: given (--q0), seed (found from --seed), best (least-cost periodic start on x(t0)'s self-motion loop, redundancy 1) [default: given if --q0, else seed]
     #[arg(long, value_enum)]
     pub(crate) start: Option<StartArg>,
-    /// the cost
+    /// the cost [default: velocity]
     #[arg(long, value_enum)]
     pub(crate) cost: Option<CostArg>,
-    /// integrator tolerance
+    /// integrator tolerance [default: 1e-10]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) tol: Option<f64>,
-    /// period T
+    /// period T [default: 1]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) period: Option<f64>,
-    /// most integrator steps per shot (default 100000)
+    /// most integrator steps per shot [default: 100000]
     #[arg(long)]
     pub(crate) max_steps: Option<usize>,
 }
@@ -272,7 +272,7 @@ pub(crate) enum MethodArg {
 pub(crate) struct SolveArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// initial μ (n − m values)
+    /// initial μ in rad/s (n − m values) [default: 0,...]
     #[arg(
         long,
         value_delimiter = ',',
@@ -286,7 +286,7 @@ pub(crate) struct SolveArgs {
     /// search method
     #[arg(long, value_enum, default_value_t = MethodArg::Gradient)]
     pub(crate) method: MethodArg,
-    /// stop when H = ½‖e‖² is at most this (default 1e6·tol²)
+    /// stop when H = ½‖e‖² is at most this [default: 1e6·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) h_tol: Option<f64>,
     /// most iterations of the search
@@ -313,10 +313,10 @@ pub(crate) struct SolveArgs {
 pub(crate) struct SweepArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// lower end of the μ range (default −w, the manipulability at the start)
+    /// lower end of the μ range [default: −w, the manipulability at the start]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_min: Option<f64>,
-    /// upper end of the μ range (default +w)
+    /// upper end of the μ range [default: +w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_max: Option<f64>,
     /// number of samples

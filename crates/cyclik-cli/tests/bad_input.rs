@@ -76,7 +76,10 @@ fn wrong_lengths_and_unknown_names() {
     );
     refused(&["solve", "--circle", "6,0"], "circle");
     refused(&["solve", "--ellipse", "6,0,1"], "ellipse");
-    refused(&["solve", "--links", "3,2.5,2,1"], "q0");
+    refused(
+        &["solve", "--links", "3,2.5,2,1", "--seed", "0,0"],
+        "seed has 2 entries, expected 4",
+    );
     refused(&["solve", "--cost", "speed"], "speed");
     refused(&["solve", "--method", "bisection"], "bisection");
     refused(&["solve", "--links", "3,x,2"], "x");
@@ -166,8 +169,17 @@ fn a_failing_search_is_exit_1_with_what_it_reached() {
     assert_eq!(v["failure"]["kind"], "step_budget");
     let t = v["failure"]["t"].as_f64().unwrap();
     assert!(t > 0.0 && t < 1.0);
-    // too few iterations: not converged, the JSON says how far it got
-    let out = cyclik(&["solve", "--mu0", "5", "--max-iterations", "2", "--json"]);
+    // too few iterations, and no Newton to finish: not converged, the JSON
+    // says how far it got
+    let out = cyclik(&[
+        "solve",
+        "--mu0",
+        "5",
+        "--max-iterations",
+        "2",
+        "--no-fallback",
+        "--json",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["converged"], Value::Bool(false));
@@ -175,7 +187,14 @@ fn a_failing_search_is_exit_1_with_what_it_reached() {
     assert!(v["h"].as_f64().unwrap() > 0.0 && v["mu"][0].as_f64().is_some());
     assert!(v["stop"].as_str().unwrap().contains("iterations"));
     // without --json: a readable table, still exit 1
-    let out = cyclik(&["solve", "--mu0", "5", "--max-iterations", "2"]);
+    let out = cyclik(&[
+        "solve",
+        "--mu0",
+        "5",
+        "--max-iterations",
+        "2",
+        "--no-fallback",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stdout).contains("converged         false"));
 }

@@ -129,7 +129,6 @@ fn mismatched_lengths_are_exit_2() {
         &["solve", "--q0", "0.1,0.2"][..],
         &["solve", "--mu0", "0,1"][..],
         &["solve", "--cost", "kinetic", "--masses", "1,1"][..],
-        &["solve", "--links", "3,2.5,2,1"][..],
         &["solve", "--circle", "6,0"][..],
     ] {
         let out = cyclik(args);

@@ -18,6 +18,33 @@ fn run(args: &[&str]) -> Value {
     })
 }
 
+/// The result lines of a batch.
+fn batch(input: &str) -> Vec<Value> {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .arg("batch")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("run cyclik batch");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+fn drift_keys() -> Value {
+    run(&["drift", "--json", "--cycles", "1"])
+}
+
 /// Section name → the fields its table lists.
 fn documented() -> BTreeMap<String, BTreeSet<String>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/json.md");
@@ -60,7 +87,25 @@ fn every_field_is_documented_and_every_documented_field_is_there() {
     let solve = run(&["solve", "--json"]);
     same(&doc, "solve", &solve);
     // a search that fails on the way carries a failure object
-    let stuck = run(&["solve", "--json", "--max-iterations", "2"]);
+    let stuck = run(&["solve", "--json", "--max-iterations", "2", "--no-fallback"]);
+    same(&doc, "solve", &stuck);
+    same(&doc, "seam", &stuck["seam"]);
+    let traj = run(&["solve", "--json", "--trajectory", "-", "--rate", "10"]);
+    same(&doc, "solve", &traj);
+    let fellback = run(&["solve", "--json", "--max-iterations", "3"]);
+    same(&doc, "solve", &fellback);
+    let sweep = run(&["sweep", "--json", "--samples", "3"]);
+    same(&doc, "sweep", &sweep);
+    same(&doc, "sweep sample", &sweep["samples"][0]);
+    let batch = batch("{\"command\":\"drift\",\"cycles\":1}\n{\"command\":\"solve\",\"tol\":-1}\n");
+    let mut with_line = keys(&drift_keys());
+    with_line.insert("line".into());
+    assert_eq!(
+        keys(&batch[0]),
+        with_line,
+        "a batch result is the command's object plus line"
+    );
+    same(&doc, "batch error", &batch[1]);
     same(&doc, "solve", &stuck);
     let failed = run(&["solve", "--json", "--max-steps", "20"]);
     same(&doc, "search failed", &failed);
@@ -86,7 +131,12 @@ fn every_field_is_documented_and_every_documented_field_is_there() {
             "extremal",
             "periodic",
             "drift",
-            "drift failed"
+            "drift failed",
+            "seam",
+            "sweep",
+            "sweep sample",
+            "batch error",
+            "batch"
         ]
         .into_iter()
         .map(String::from)

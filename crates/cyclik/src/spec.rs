@@ -56,7 +56,6 @@ pub struct StartInfo {
 /// The paper's posture A: the default start of the paper's arm on its path.
 pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
 const PAPER_LINKS: [f64; 3] = [3.0, 2.5, 2.0];
-const PAPER_CIRCLE: [f64; 3] = [6.0, 0.0, 1.0];
 
 /// A problem as the command line and problem files give it (README, "The
 /// command line"). Every
@@ -76,7 +75,8 @@ pub struct ProblemSpec {
     /// to the problem file's folder when read from one
     pub waypoints: Option<PathBuf>,
     /// start posture (projected onto the path before use); `None`: found
-    /// from the seed (the paper's posture A for the paper's arm and path)
+    /// from the seed (the paper's posture A for the paper's arm on a path
+    /// that starts at its tip)
     pub q0: Option<Vec<f64>>,
     /// where the search for a start posture begins when q0 is not given
     /// (`None`: the zero posture)
@@ -277,17 +277,22 @@ impl ProblemSpec {
         Ok(self.build_with_start()?.0)
     }
 
-    /// Whether the spec is the paper's arm on the paper's path (then q0
-    /// defaults to posture A).
-    fn is_paper_task(&self) -> bool {
-        self.links == PAPER_LINKS
-            && self.ellipse.is_none()
-            && self.waypoints.is_none()
-            && self.circle.as_deref().is_none_or(|c| c == PAPER_CIRCLE)
+    /// Whether the spec is the paper's arm and its posture A lies on the
+    /// path's start (then q0 defaults to posture A, as it always has).
+    fn posture_a_fits(&self) -> bool {
+        if self.links != PAPER_LINKS {
+            return false;
+        }
+        let (Ok(chain), Ok(path)) = (PlanarChain::new(&self.links), self.path()) else {
+            return false;
+        };
+        let (x0, _, _) = cyclik_periodic::Task::eval(&path, 0.0);
+        let r = chain.residual(&x0[..2], &POSTURE_A);
+        r[0].hypot(r[1]) <= cyclik_periodic::OFF_PATH_LIMIT * chain.reach()
     }
 
     /// [`ProblemSpec::build`], and where the start posture came from: q0
-    /// given (posture A by default on the paper's task), found from the seed
+    /// given (posture A by default for the paper's arm on a path through posture A's tip), found from the seed
     /// (the zero posture by default) by [`seek`], or, with `start = best`,
     /// the start of the least-cost fully periodic optimum on the self-motion
     /// manifold of x(t0) (redundancy 1 only).
@@ -296,7 +301,7 @@ impl ProblemSpec {
         let q0 = match (&self.q0, self.start) {
             (Some(q), None | Some(StartSource::Given) | Some(StartSource::Best)) => Some(q.clone()),
             (None, None | Some(StartSource::Best))
-                if self.seed.is_none() && self.is_paper_task() =>
+                if self.seed.is_none() && self.posture_a_fits() =>
             {
                 Some(POSTURE_A.to_vec())
             }
