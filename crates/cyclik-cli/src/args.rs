@@ -338,6 +338,9 @@ pub(crate) struct BatchArgs {
     /// write the results (JSON lines) here, atomically [default: standard output]
     #[arg(long, value_name = "FILE.jsonl")]
     pub(crate) out: Option<PathBuf>,
+    /// the number of the first input line, for a part of a split study
+    #[arg(long, default_value_t = 1, value_parser = positive_count)]
+    pub(crate) first_line: usize,
 }
 
 #[derive(Args)]

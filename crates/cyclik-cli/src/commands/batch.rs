@@ -179,7 +179,7 @@ pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
         Some((t, _)) => Box::new(BufWriter::new(std::fs::File::create(t).map_err(out_err)?)),
         None => Box::new(BufWriter::new(std::io::stdout())),
     };
-    let (mut next, mut failed) = (0, 0);
+    let (mut next, mut failed) = (a.first_line - 1, 0);
     let result = (|| -> Result<(), Failure> {
         loop {
             let chunk = read_chunk(&mut reader, &mut next).map_err(in_err)?;
