@@ -56,20 +56,21 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     };
     // the gradient search stopped short: Newton from where it stopped
     let mut fallback = None;
-    if a.method == MethodArg::Gradient && !sol.converged && !a.no_fallback {
-        if let Ok(n) = solve_newton(&p, &sol.shot.mu, opts)
-            && n.converged
-        {
-            fallback = Some(format!(
-                "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
-                sol.stop,
-                human(sol.shot.h)
-            ));
-            let (it, shots) = (sol.iterations, sol.shots);
-            sol = n;
-            sol.iterations += it;
-            sol.shots += shots;
-        }
+    if a.method == MethodArg::Gradient
+        && !sol.converged
+        && !a.no_fallback
+        && let Ok(n) = solve_newton(&p, &sol.shot.mu, opts)
+        && n.converged
+    {
+        fallback = Some(format!(
+            "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
+            sol.stop,
+            human(sol.shot.h)
+        ));
+        let (it, shots) = (sol.iterations, sol.shots);
+        sol = n;
+        sol.iterations += it;
+        sol.shots += shots;
     }
     let (seam, tr) = trajectory::run(
         &p,
