@@ -107,6 +107,17 @@ fn the_best_start_costs_least() {
     // the start of the periodic optimum: no velocity jump to the search's tolerance
     assert!(best["qd_mismatch_norm"].as_f64().unwrap() < 1e-6, "{best}");
     assert!(best["cost"].as_f64().unwrap() < a["cost"].as_f64().unwrap());
+    // the same from a problem file
+    let file = tmp("best.toml");
+    std::fs::write(&file, "start = \"best\"\n").unwrap();
+    let v = json(&cyclik(&[
+        "solve",
+        "--problem",
+        file.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(v["start_source"], "best");
+    assert_eq!(v["cost"], best["cost"]);
     let out = cyclik(&["solve", "--links", "3,2.5,2,1", "--start", "best"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
