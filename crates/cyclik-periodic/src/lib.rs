@@ -13,7 +13,7 @@
 //! method's drift. See docs/method.md for the equations.
 //!
 //! The extension points are traits a user implements outside the crates: an
-//! arm ([`Chain`]), a task ([`Task`]), a metric ([`Metric`]) or a posture term
+//! arm ([`Chain`](cyclik_kinematics::Chain)), a task ([`Task`]), a metric ([`Metric`]) or a posture term
 //! ([`PostureCost`]). A [`Problem`] is built once by its builder, which checks
 //! every part against every other.
 //!

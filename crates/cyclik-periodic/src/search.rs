@@ -153,10 +153,16 @@ impl std::fmt::Display for Stop {
             Stop::Converged => write!(f, "converged"),
             Stop::IterationLimit { iterations } => write!(f, "{iterations} iterations made"),
             Stop::ShotLimit { shots } => write!(f, "{shots} shots made"),
-            Stop::StepVanished { sigma } => write!(f, "step sigma fell to {}", crate::human(*sigma)),
+            Stop::StepVanished { sigma } => {
+                write!(f, "step sigma fell to {}", crate::human(*sigma))
+            }
             Stop::SingularNewtonMatrix => write!(f, "the Newton matrix is singular"),
             Stop::LineSearchFailed { residual } => {
-                write!(f, "the line search failed at residual {}", crate::human(*residual))
+                write!(
+                    f,
+                    "the line search failed at residual {}",
+                    crate::human(*residual)
+                )
             }
         }
     }
