@@ -2,7 +2,7 @@
 //! shares, and each command's own.
 
 use clap::{Args, Parser, Subcommand};
-use cyclik::{CostKind, Error, ProblemSpec};
+use cyclik::{CostKind, Error, ProblemSpec, StartSource};
 use std::path::PathBuf;
 
 /// A positive whole number, or a one-line reason.
@@ -39,6 +39,8 @@ pub(crate) enum Cmd {
     Periodic(PeriodicArgs),
     /// Run the local pseudo-inverse method q̇ = J⁺ẋ for K cycles and report the drift.
     Drift(DriftArgs),
+    /// Run one problem per JSON line (stdin, or --in) and write one result per line.
+    Batch(BatchArgs),
     /// Write the paper's figures and table.
     Reproduce(ReproduceArgs),
     /// Write an animated SVG of the solution (optionally beside the local method).
@@ -52,13 +54,13 @@ pub(crate) struct ExtremalsArgs {
     /// samples of H over [−w, w]
     #[arg(long, default_value_t = 401)]
     pub(crate) samples: usize,
-    /// lower end of the μ range (default −w)
+    /// lower end of the μ range [default: −w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_min: Option<f64>,
-    /// upper end of the μ range (default +w)
+    /// upper end of the μ range [default: +w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_max: Option<f64>,
-    /// an extremal is a zero with H at most this (default 1e6·tol²)
+    /// an extremal is a zero with H at most this [default: 1e6·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) h_tol: Option<f64>,
     /// print one JSON object
@@ -70,7 +72,7 @@ pub(crate) struct ExtremalsArgs {
 pub(crate) struct PeriodicArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// initial μ (n − m values)
+    /// initial μ in rad/s (n − m values) [default: 0,...]
     #[arg(
         long,
         value_delimiter = ',',
@@ -81,12 +83,18 @@ pub(crate) struct PeriodicArgs {
     /// search the whole self-motion manifold of x(t0) and return the least cost
     #[arg(long)]
     pub(crate) global: bool,
-    /// stop when ½‖G‖² is at most this (default 50·tol²)
+    /// stop when ½‖G‖² is at most this [default: 50·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) g_tol: Option<f64>,
     /// most shots of the search
     #[arg(long, default_value_t = 400)]
     pub(crate) max_shots: usize,
+    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) trajectory: Option<PathBuf>,
+    /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,
@@ -110,7 +118,7 @@ pub(crate) struct ProblemArgs {
     /// TOML file with the same keys as these options (flags override it)
     #[arg(long, value_name = "FILE.toml")]
     pub(crate) problem: Option<PathBuf>,
-    /// link lengths
+    /// link lengths [default: 3,2.5,2]
     #[arg(
         long,
         value_delimiter = ',',
@@ -118,7 +126,7 @@ pub(crate) struct ProblemArgs {
         value_name = "L1,L2,..."
     )]
     pub(crate) links: Option<Vec<f64>>,
-    /// point masses at the link ends (kinetic cost)
+    /// point masses at the link ends (kinetic cost) [default: 1 each]
     #[arg(
         long,
         value_delimiter = ',',
@@ -126,7 +134,7 @@ pub(crate) struct ProblemArgs {
         value_name = "M1,M2,..."
     )]
     pub(crate) masses: Option<Vec<f64>>,
-    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T)
+    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T) [default: 6,0,1]
     #[arg(
         long,
         value_delimiter = ',',
@@ -145,7 +153,7 @@ pub(crate) struct ProblemArgs {
     /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) waypoints: Option<PathBuf>,
-    /// start posture (projected onto the path)
+    /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from --seed]
     #[arg(
         long,
         value_delimiter = ',',
@@ -153,16 +161,27 @@ pub(crate) struct ProblemArgs {
         value_name = "Q1,Q2,..."
     )]
     pub(crate) q0: Option<Vec<f64>>,
-    /// the cost
+    /// where the search for a start posture on x(t0) begins when --q0 is not given, in rad [default: 0,...,0]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    pub(crate) seed: Option<Vec<f64>>,
+    /// how the start posture is chosen: given (--q0), seed (found from --seed), best (least-cost periodic start on x(t0)'s self-motion loop, redundancy 1) [default: given if --q0, else seed]
+    #[arg(long, value_enum)]
+    pub(crate) start: Option<StartArg>,
+    /// the cost [default: velocity]
     #[arg(long, value_enum)]
     pub(crate) cost: Option<CostArg>,
-    /// integrator tolerance
+    /// integrator tolerance [default: 1e-10]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) tol: Option<f64>,
-    /// period T
+    /// period T [default: 1]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) period: Option<f64>,
-    /// most integrator steps per shot (default 100000)
+    /// most integrator steps per shot [default: 100000]
     #[arg(long)]
     pub(crate) max_steps: Option<usize>,
 }
@@ -175,15 +194,9 @@ impl ProblemArgs {
         };
         if let Some(v) = &self.links {
             s.links = v.clone();
-            if self.q0.is_none() && v.len() != s.q0.len() {
-                return Err(Error::BadInput {
-                    what: "q0",
-                    message: format!(
-                        "{} links need a start posture of {} angles (--q0)",
-                        v.len(),
-                        v.len()
-                    ),
-                });
+            // a file's posture does not fit another number of links: find one
+            if self.q0.is_none() && s.q0.as_ref().is_some_and(|q| q.len() != v.len()) {
+                s.q0 = None;
             }
         }
         if let Some(v) = &self.masses {
@@ -196,7 +209,20 @@ impl ProblemArgs {
             s.waypoints = self.waypoints.clone();
         }
         if let Some(v) = &self.q0 {
-            s.q0 = v.clone();
+            s.q0 = Some(v.clone());
+        }
+        if let Some(v) = &self.seed {
+            s.seed = Some(v.clone());
+            if self.q0.is_none() {
+                s.q0 = None;
+            }
+        }
+        if let Some(v) = self.start {
+            s.start = Some(match v {
+                StartArg::Given => StartSource::Given,
+                StartArg::Seed => StartSource::Seed,
+                StartArg::Best => StartSource::Best,
+            });
         }
         if let Some(v) = self.cost {
             s.cost = match v {
@@ -226,6 +252,17 @@ pub(crate) enum CostArg {
     Kinetic,
 }
 
+/// How the start posture is chosen, as the command line names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum StartArg {
+    /// --q0 as given
+    Given,
+    /// found on x(t0) from --seed
+    Seed,
+    /// the start of the least-cost fully periodic optimum (redundancy 1)
+    Best,
+}
+
 /// The search method, as the command line names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub(crate) enum MethodArg {
@@ -237,7 +274,7 @@ pub(crate) enum MethodArg {
 pub(crate) struct SolveArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// initial μ (n − m values)
+    /// initial μ in rad/s (n − m values) [default: 0,...]
     #[arg(
         long,
         value_delimiter = ',',
@@ -251,7 +288,7 @@ pub(crate) struct SolveArgs {
     /// search method
     #[arg(long, value_enum, default_value_t = MethodArg::Gradient)]
     pub(crate) method: MethodArg,
-    /// stop when H = ½‖e‖² is at most this (default 1e6·tol²)
+    /// stop when H = ½‖e‖² is at most this [default: 1e6·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) h_tol: Option<f64>,
     /// most iterations of the search
@@ -260,6 +297,15 @@ pub(crate) struct SolveArgs {
     /// most shots of the search
     #[arg(long, default_value_t = 2000)]
     pub(crate) max_shots: usize,
+    /// keep the gradient search's result when it stops short, without finishing by Newton
+    #[arg(long)]
+    pub(crate) no_fallback: bool,
+    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    #[arg(long, value_name = "FILE.csv")]
+    pub(crate) trajectory: Option<PathBuf>,
+    /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,
@@ -269,18 +315,34 @@ pub(crate) struct SolveArgs {
 pub(crate) struct SweepArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// lower end of the μ range (default −w, the manipulability at the start)
+    /// lower end of the μ range [default: −w, the manipulability at the start]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_min: Option<f64>,
-    /// upper end of the μ range (default +w)
+    /// upper end of the μ range [default: +w]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) mu_max: Option<f64>,
     /// number of samples
     #[arg(long, default_value_t = 2001)]
     pub(crate) samples: usize,
-    /// write the CSV here (atomically) instead of to standard output
+    /// write the CSV here (atomically) [default: standard output]
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) out: Option<PathBuf>,
+    /// print one JSON object instead of CSV
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Args)]
+pub(crate) struct BatchArgs {
+    /// read the problems (JSON lines) from this file [default: standard input]
+    #[arg(long = "in", value_name = "FILE.jsonl")]
+    pub(crate) input: Option<PathBuf>,
+    /// write the results (JSON lines) here, atomically [default: standard output]
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub(crate) out: Option<PathBuf>,
+    /// the number of the first input line, for a part of a split study
+    #[arg(long, default_value_t = 1, value_parser = positive_count)]
+    pub(crate) first_line: usize,
 }
 
 #[derive(Args)]

@@ -41,6 +41,7 @@ mod pinv;
 mod planar;
 mod project;
 mod real;
+mod seek;
 mod so3;
 mod spatial;
 mod spatial_chain;
@@ -59,6 +60,7 @@ pub use pinv::{
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real, sin_cos};
+pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
 pub use so3::{exp_so3, log_so3};
 pub use spatial::{JointSpec, Placement, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL};
 
