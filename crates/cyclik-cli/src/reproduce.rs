@@ -358,7 +358,7 @@ impl Report {
         let mut t = String::new();
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let chain = arm();
-        let wc = cyclik_kinematics::manipulability(&chain.jacobian(&self.problem_c.start().q0()));
+        let wc = cyclik_kinematics::manipulability(&chain.jacobian(self.problem_c.start().q0()));
         let _ = writeln!(
             t,
             "# Section IV of Choi, Won and Chung (1991), reproduced\n"

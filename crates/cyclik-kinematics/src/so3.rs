@@ -9,7 +9,7 @@
 
 use crate::vec3::M3;
 
-/// R = exp([w]×): the rotation by the angle ‖w‖ about w/‖w‖ (Rodrigues).
+/// R = exp(\[w\]×): the rotation by the angle ‖w‖ about w/‖w‖ (Rodrigues).
 pub fn exp_so3(w: &[f64; 3]) -> M3<f64> {
     let t2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
     let t = t2.sqrt();

@@ -204,7 +204,7 @@ pub enum UrdfErrorKind {
     /// A number that must be finite is not.
     #[error("{element} is not finite: {values:?}")]
     NonFinite {
-        /// which element, e.g. "the <origin> of joint 'j1'"
+        /// which element, e.g. "the `<origin>` of joint 'j1'"
         element: String,
         /// the values given
         values: Vec<f64>,

@@ -84,6 +84,6 @@ fn the_trait_gives_the_inherent_kinematics_and_dynamics() {
     let zero = [0.0; MAX_DOF];
     assert!(chain.body_frames_in(&zero[..7]).is_some());
     // a position task is 3-D, its residual the position part
-    let pos = chain.clone().with_task(TaskSpace::Position);
+    let pos = (*chain).with_task(TaskSpace::Position);
     assert_eq!(Chain::task_dim(&pos), 3);
 }
