@@ -38,7 +38,7 @@ where
     match cli.cmd.problem() {
         Some(problem) => problem
             .spec()
-            .and_then(|s| s.build())
+            .and_then(|s| s.build_any())
             .map(|_| ())
             .map_err(|e| e.to_string()),
         None => Ok(()),
@@ -122,6 +122,7 @@ impl Cmd {
             Cmd::Periodic(a) => Some(&a.problem),
             Cmd::Drift(a) => Some(&a.problem),
             Cmd::Animate(a) => Some(&a.problem),
+            Cmd::Inspect(_) => None,
             Cmd::Reproduce(_) | Cmd::Batch(_) => None,
         }
     }

@@ -45,6 +45,8 @@ pub(crate) enum Cmd {
     Reproduce(ReproduceArgs),
     /// Write an animated SVG of the solution (optionally beside the local method).
     Animate(AnimateArgs),
+    /// Print the arm's kinematics and dynamics at one state (J, J̇q̇, M, Cq̇, gravity).
+    Inspect(InspectArgs),
 }
 
 #[derive(Args)]
@@ -184,6 +186,43 @@ pub(crate) struct ProblemArgs {
     /// most integrator steps per shot [default: 100000]
     #[arg(long)]
     pub(crate) max_steps: Option<usize>,
+    /// a URDF file: the arm is its serial chain from --base to --tip (instead of --links)
+    #[arg(long, value_name = "FILE.urdf")]
+    pub(crate) robot: Option<PathBuf>,
+    /// the chain's base link [default: the URDF's root link]
+    #[arg(long, value_name = "LINK")]
+    pub(crate) base: Option<String>,
+    /// the chain's tip link [default: the only leaf reached through moving joints]
+    #[arg(long, value_name = "LINK")]
+    pub(crate) tip: Option<String>,
+    /// pose (position and held orientation, m = 6) or position (m = 3) [default: pose]
+    #[arg(long, value_enum)]
+    pub(crate) task_space: Option<TaskSpaceArg>,
+    /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of --normal (metres)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,CZ,R"
+    )]
+    pub(crate) circle3: Option<Vec<f64>>,
+    /// the normal of the --circle3 plane [default: 0,0,1]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "NX,NY,NZ"
+    )]
+    pub(crate) normal: Option<Vec<f64>>,
+}
+
+/// The task space of a spatial arm, as the command line names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum TaskSpaceArg {
+    /// position and orientation (m = 6): the orientation is held
+    Pose,
+    /// position only (m = 3)
+    Position,
 }
 
 impl ProblemArgs {
@@ -235,6 +274,27 @@ impl ProblemArgs {
         }
         if let Some(v) = self.period {
             s.period = v;
+        }
+        if let Some(v) = &self.robot {
+            s.robot = Some(v.clone());
+        }
+        if self.base.is_some() {
+            s.base = self.base.clone();
+        }
+        if self.tip.is_some() {
+            s.tip = self.tip.clone();
+        }
+        if let Some(v) = self.task_space {
+            s.task_space = Some(match v {
+                TaskSpaceArg::Pose => cyclik::TaskSpaceKind::Pose,
+                TaskSpaceArg::Position => cyclik::TaskSpaceKind::Position,
+            });
+        }
+        if self.circle3.is_some() {
+            s.circle3 = self.circle3.clone();
+        }
+        if self.normal.is_some() {
+            s.normal = self.normal.clone();
         }
         if let Some(v) = self.max_steps {
             s.max_steps = Some(v);
@@ -381,4 +441,30 @@ pub(crate) struct AnimateArgs {
     /// play another method beside the solution
     #[arg(long, value_enum)]
     pub(crate) compare: Option<CompareWith>,
+}
+
+/// `cyclik inspect`: the kinematics and dynamics at one state.
+#[derive(Args)]
+pub(crate) struct InspectArgs {
+    #[command(flatten)]
+    pub(crate) problem: ProblemArgs,
+    /// the joint positions, rad (m for prismatic joints)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    pub(crate) q: Vec<f64>,
+    /// the joint velocities, rad/s [default: 0,...,0]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "V1,V2,..."
+    )]
+    pub(crate) qd: Option<Vec<f64>>,
+    /// print one JSON object (the human output is the same object, indented)
+    #[arg(long)]
+    pub(crate) json: bool,
 }

@@ -121,6 +121,9 @@ pub struct SolveJson {
     pub start_source: &'static str,
     /// "newton" when the gradient search stopped short and Newton finished it
     pub fallback: Option<&'static str>,
+    /// the most any joint leaves its [lower, upper] limits along the motion
+    /// (0 inside; null for an arm without limits)
+    pub max_limit_violation: Option<f64>,
     /// what jumps from the end of the cycle back to its start
     pub seam: Option<SeamJson>,
     /// the names of the trajectory's columns (`--trajectory -`)
@@ -155,6 +158,7 @@ impl SolveJson {
             failure: s.last_failure.as_ref().map(FailureJson::of),
             start_source: "given",
             fallback: None,
+            max_limit_violation: None,
             seam: None,
             trajectory_columns: None,
             trajectory: None,
@@ -179,6 +183,8 @@ pub struct ExtremalJson {
     pub qd0: Vec<f64>,
     /// q̇(t1) − q̇(t0)
     pub qd_mismatch: Vec<f64>,
+    /// the most any joint leaves its limits along the motion (null: no limits)
+    pub max_limit_violation: Option<f64>,
 }
 
 /// `extremals --json`.
@@ -225,6 +231,8 @@ pub struct PeriodicJson {
     pub global_search: bool,
     /// why the search stopped, when it did not converge
     pub stop: Option<String>,
+    /// the most any joint leaves its limits along the motion (null: no limits)
+    pub max_limit_violation: Option<f64>,
     /// "given", "seed" or "best": where the posture the search started from came from
     pub start_source: &'static str,
     /// what jumps from the end of the cycle back to its start
@@ -312,4 +320,27 @@ pub fn norm(v: &[f64]) -> f64 {
 pub fn line<T: Serialize>(v: &T) -> String {
     // the structs above hold nothing serde_json cannot write
     serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}
+
+/// `inspect --json`: the arm at one state (q, q̇).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct InspectJson {
+    /// the moving joints' names
+    pub joints: Vec<String>,
+    /// the tip position (3 for a robot, 2 for a planar arm)
+    pub position: Vec<f64>,
+    /// the tip rotation, 3 rows of 3 (null for a planar arm)
+    pub rotation: Option<Vec<Vec<f64>>>,
+    /// J, m rows of n (linear, then angular velocity rows, base frame)
+    pub jacobian: Vec<Vec<f64>>,
+    /// J̇q̇ (m)
+    pub jdot_qd: Vec<f64>,
+    /// M(q), n rows of n
+    pub mass_matrix: Vec<Vec<f64>>,
+    /// C(q, q̇)q̇ (n)
+    pub coriolis: Vec<f64>,
+    /// the gravity torque g(q) (n)
+    pub gravity: Vec<f64>,
+    /// ½q̇ᵀM(q)q̇
+    pub kinetic_energy: f64,
 }

@@ -56,6 +56,7 @@ mod spline;
 mod start;
 mod sweep;
 mod task;
+mod task3;
 
 pub use cost::{Cost, Kinetic, Metric, MetricEval, VelocityNorm};
 pub use display::{human, human_vec};
@@ -76,3 +77,4 @@ pub use spline::{MAX_WAYPOINTS, Spline, solve_cyclic_tridiagonal};
 pub use start::{Basis, Start};
 pub use sweep::{SweepSample, linspace, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
+pub use task3::{Circle3, HoldOrientation};

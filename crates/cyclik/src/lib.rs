@@ -21,15 +21,23 @@
 //! numerics of its own beyond assembling the crates below it.
 #![deny(missing_docs)]
 
+mod chain;
 mod files;
 mod metric;
 mod path;
+mod robot;
 mod spec;
 
+pub use chain::AnyChain;
+pub use cyclik_dynamics::RigidBodies;
+pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of};
+pub use cyclik_periodic::{Circle3, HoldOrientation};
+pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
 pub use files::{read_waypoints, write_atomic};
 pub use metric::AnyMetric;
 pub use path::Path;
-pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource};
+pub use robot::SpecProblem;
+pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
 pub use cyclik_kinematics::{

@@ -1,18 +1,22 @@
 //! The costs a problem file can name, as one type.
 
-use cyclik_dynamics::PointMasses;
+use cyclik_dynamics::{PointMasses, RigidBodies};
 use cyclik_kinematics::{Chain, Real};
 use cyclik_periodic::{Kinetic, Metric, MetricEval, PeriodicError, VelocityNorm};
 
 /// The metrics a problem file or the command line can name. A library user
 /// passes any [`Metric`] of their own to `Cost::new` instead.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
+// unboxed on purpose: built once per problem, read on every step
+#[allow(clippy::large_enum_variant)]
 pub enum AnyMetric {
     /// the joint-velocity norm
     Velocity(VelocityNorm),
     /// the kinetic energy of point masses at the link ends
     Kinetic(Kinetic<PointMasses>),
+    /// the kinetic energy of a URDF's rigid bodies
+    Rigid(Kinetic<RigidBodies>),
 }
 
 impl Metric for AnyMetric {
@@ -20,12 +24,14 @@ impl Metric for AnyMetric {
         match self {
             AnyMetric::Velocity(m) => m.name(),
             AnyMetric::Kinetic(m) => m.name(),
+            AnyMetric::Rigid(m) => m.name(),
         }
     }
     fn check<C: Chain>(&self, chain: &C) -> Result<(), PeriodicError> {
         match self {
             AnyMetric::Velocity(m) => m.check(chain),
             AnyMetric::Kinetic(m) => m.check(chain),
+            AnyMetric::Rigid(m) => m.check(chain),
         }
     }
     #[inline(always)]
@@ -33,6 +39,7 @@ impl Metric for AnyMetric {
         match self {
             AnyMetric::Velocity(m) => m.evaluate_in(chain, q, qd),
             AnyMetric::Kinetic(m) => m.evaluate_in(chain, q, qd),
+            AnyMetric::Rigid(m) => m.evaluate_in(chain, q, qd),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The tasks a problem file can name, as one type.
 
 use cyclik_kinematics::TaskVector;
-use cyclik_periodic::{Circle, Ellipse, Spline, Task};
+use cyclik_periodic::{Circle, Circle3, Ellipse, HoldOrientation, Spline, Task};
 
 /// The task paths a problem file or the command line can name: the circle,
 /// an ellipse, a closed spline through waypoints. A library user passes any
@@ -15,6 +15,10 @@ pub enum Path {
     Ellipse(Ellipse),
     /// a closed periodic cubic spline through waypoints
     Spline(Spline),
+    /// a circle in space (a position task)
+    Circle3(Circle3),
+    /// a circle in space with the orientation held (a pose task)
+    Pose(HoldOrientation<Circle3>),
 }
 
 impl Task for Path {
@@ -23,6 +27,8 @@ impl Task for Path {
             Path::Circle(c) => c.dim(),
             Path::Ellipse(e) => e.dim(),
             Path::Spline(s) => s.dim(),
+            Path::Circle3(c) => c.dim(),
+            Path::Pose(p) => p.dim(),
         }
     }
     fn period(&self) -> f64 {
@@ -30,6 +36,8 @@ impl Task for Path {
             Path::Circle(c) => c.period(),
             Path::Ellipse(e) => e.period(),
             Path::Spline(s) => s.period(),
+            Path::Circle3(c) => c.period(),
+            Path::Pose(p) => p.period(),
         }
     }
     #[inline(always)]
@@ -38,6 +46,8 @@ impl Task for Path {
             Path::Circle(c) => c.eval(t),
             Path::Ellipse(e) => e.eval(t),
             Path::Spline(s) => s.eval(t),
+            Path::Circle3(c) => c.eval(t),
+            Path::Pose(p) => p.eval(t),
         }
     }
 }

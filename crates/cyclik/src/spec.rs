@@ -51,6 +51,25 @@ pub struct StartInfo {
     pub source: StartSource,
     /// the seed the search began from, when there was one
     pub seed: Option<Vec<f64>>,
+    /// position limits (lower, upper) of each joint, `None` where it has
+    /// none (continuous joints, planar arms)
+    pub limits: Vec<Option<(f64, f64)>>,
+}
+
+impl StartInfo {
+    /// The most any joint leaves [lower, upper] at the postures `qs` (0
+    /// inside; 0 when no joint has limits).
+    pub fn limit_violation<'a>(&self, qs: impl IntoIterator<Item = &'a [f64]>) -> f64 {
+        let mut worst: f64 = 0.0;
+        for q in qs {
+            for (v, l) in q.iter().zip(&self.limits) {
+                if let Some((lo, hi)) = l {
+                    worst = worst.max(lo - v).max(v - hi);
+                }
+            }
+        }
+        worst
+    }
 }
 
 /// The paper's posture A: the default start of the paper's arm on its path.
@@ -92,6 +111,30 @@ pub struct ProblemSpec {
     pub period: f64,
     /// most integrator steps per shot (default 100000)
     pub max_steps: Option<usize>,
+    /// a URDF file (instead of `links`), relative to the problem file's
+    /// folder when read from one
+    pub robot: Option<PathBuf>,
+    /// the base link of the chain (default: the URDF's root link)
+    pub base: Option<String>,
+    /// the tip link of the chain (default: the only leaf reached through
+    /// moving joints)
+    pub tip: Option<String>,
+    /// `pose` (position and orientation, m = 6; the default) or `position` (m = 3)
+    pub task_space: Option<TaskSpaceKind>,
+    /// a circle in space: centre x, y, z, radius
+    pub circle3: Option<Vec<f64>>,
+    /// the normal of the circle3's plane (default 0, 0, 1)
+    pub normal: Option<Vec<f64>>,
+}
+
+/// The task space of a spatial arm, as a problem file names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TaskSpaceKind {
+    /// position and orientation (m = 6): the orientation is held
+    Pose,
+    /// position only (m = 3)
+    Position,
 }
 
 impl Default for ProblemSpec {
@@ -109,6 +152,12 @@ impl Default for ProblemSpec {
             tol: 1e-10,
             period: 1.0,
             max_steps: None,
+            robot: None,
+            base: None,
+            tip: None,
+            task_space: None,
+            circle3: None,
+            normal: None,
         }
     }
 }
@@ -208,6 +257,12 @@ impl ProblemSpec {
             && let Some(dir) = path.parent()
         {
             spec.waypoints = Some(dir.join(w));
+        }
+        if let Some(r) = &spec.robot
+            && r.is_relative()
+            && let Some(dir) = path.parent()
+        {
+            spec.robot = Some(dir.join(r));
         }
         Ok(spec)
     }
@@ -330,7 +385,14 @@ impl ProblemSpec {
             }
         };
         if self.start != Some(StartSource::Best) {
-            return Ok((problem, StartInfo { source, seed }));
+            return Ok((
+                problem,
+                StartInfo {
+                    source,
+                    seed,
+                    limits: vec![],
+                },
+            ));
         }
         let k = problem.redundancy();
         if k != 1 {
@@ -348,6 +410,7 @@ impl ProblemSpec {
             StartInfo {
                 source: StartSource::Best,
                 seed,
+                limits: vec![],
             },
         ))
     }

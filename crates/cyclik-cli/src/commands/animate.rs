@@ -10,6 +10,15 @@ use cyclik::{Error, SearchOptions, solve_gradient, write_atomic};
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
     use crate::reproduce::motion;
     let spec = a.problem.spec()?;
+    if spec.robot.is_some() {
+        return Err(Error::BadInput {
+            what: "animate",
+            message:
+                "draws planar arms: give --links (a robot's motion is in `solve --trajectory`)"
+                    .into(),
+        }
+        .into());
+    }
     let p = spec.build()?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     let cycles = a.cycles.unwrap_or(if a.compare.is_some() { 10 } else { 1 });

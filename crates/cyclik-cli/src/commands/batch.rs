@@ -105,7 +105,7 @@ fn one(n: usize, text: &str) -> Outcome {
             super::periodic::compute(&a).map(|r| (json_with_line(n, &r.json), r.failed))
         }
         Cmd::Drift(a) => super::drift::compute(&a).map(|r| (json_with_line(n, &r.json), r.failed)),
-        Cmd::Batch(_) | Cmd::Reproduce(_) | Cmd::Animate(_) => {
+        Cmd::Batch(_) | Cmd::Reproduce(_) | Cmd::Animate(_) | Cmd::Inspect(_) => {
             return error(n, "this command cannot run in a batch".into(), "bad_input");
         }
     };

@@ -9,7 +9,7 @@ use cyclik::{Error, ExtremalOptions, extremals, linspace, sweep};
 use std::fmt::Write;
 
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
-    let (p, _) = build(&a.problem)?;
+    let (p, info) = build(&a.problem)?;
     p.require_scalar("extremals")?;
     let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
     if a.samples < 3 {
@@ -25,6 +25,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     let list = found
         .iter()
         .map(|e| ExtremalJson {
+            max_limit_violation: super::limit_violation(&p, &info, &e.shot.mu).ok().flatten(),
             mu: e.shot.mu.clone(),
             cost: e.shot.cost,
             winding: e.shot.winding,

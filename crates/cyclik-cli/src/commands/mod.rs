@@ -4,6 +4,7 @@ mod animate;
 pub(crate) mod batch;
 pub(crate) mod drift;
 pub(crate) mod extremals;
+mod inspect;
 pub(crate) mod periodic;
 mod reproduce;
 pub(crate) mod solve;
@@ -12,7 +13,7 @@ mod trajectory;
 
 use crate::app::Failure;
 use crate::args::{Cmd, ProblemArgs};
-use cyclik::{Error, PlanarProblem, StartInfo};
+use cyclik::{Error, SpecProblem, StartInfo};
 use serde::Serialize;
 
 /// What a command computed: its JSON object, its human summary, and, when a
@@ -43,9 +44,9 @@ impl<J: Serialize> Ran<J> {
 }
 
 /// The problem and where its start posture came from.
-pub(crate) fn build(a: &ProblemArgs) -> Result<(PlanarProblem, StartInfo), Failure> {
+pub(crate) fn build(a: &ProblemArgs) -> Result<(SpecProblem, StartInfo), Failure> {
     let spec = a.spec()?;
-    spec.build_with_start().map_err(|e| match e {
+    spec.build_any().map_err(|e| match e {
         Error::Periodic(pe) if pe.is_search_failure() => Failure::Search(format!(
             "no best start posture: {}",
             crate::format::one_line(&pe.to_string())
@@ -55,7 +56,7 @@ pub(crate) fn build(a: &ProblemArgs) -> Result<(PlanarProblem, StartInfo), Failu
 }
 
 /// How the human output names where the start posture came from.
-pub(crate) fn start_note(p: &PlanarProblem, info: &StartInfo) -> String {
+pub(crate) fn start_note(p: &SpecProblem, info: &StartInfo) -> String {
     use cyclik::StartSource;
     match (info.source, &info.seed) {
         (StartSource::Seed, Some(seed)) => {
@@ -83,11 +84,15 @@ pub(crate) fn dispatch(cmd: Cmd) -> Result<(), Failure> {
         Cmd::Batch(a) => batch::run(a),
         Cmd::Reproduce(a) => reproduce::run(a),
         Cmd::Animate(a) => animate::run(a),
+        Cmd::Inspect(a) => inspect::run(a),
     }
 }
 
 /// μ0 given or zeros, checked against the redundancy.
-fn mu0_of(p: &PlanarProblem, given: &Option<Vec<f64>>) -> Result<Vec<f64>, Failure> {
+fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::Metric>(
+    p: &cyclik::Problem<C, T, K>,
+    given: &Option<Vec<f64>>,
+) -> Result<Vec<f64>, Failure> {
     let k = p.redundancy();
     let mu0 = given.clone().unwrap_or_else(|| vec![0.0; k]);
     if mu0.len() != k {
@@ -104,7 +109,7 @@ fn mu0_of(p: &PlanarProblem, given: &Option<Vec<f64>>) -> Result<Vec<f64>, Failu
 }
 
 /// The μ range [lo, hi], by default [−w, w] with w the manipulability at q0.
-fn mu_range(p: &PlanarProblem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64, f64), Failure> {
+fn mu_range(p: &SpecProblem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64, f64), Failure> {
     let w = p.start().manipulability();
     let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
     if !(lo.is_finite() && hi.is_finite() && lo < hi) {
@@ -115,4 +120,16 @@ fn mu_range(p: &PlanarProblem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64,
         .into());
     }
     Ok((lo, hi))
+}
+
+/// The most any joint leaves its limits along the motion from μ (201
+/// samples of the period), or `None` when no joint has limits.
+fn limit_violation(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {
+    if info.limits.iter().all(|l| l.is_none()) {
+        return Ok(None);
+    }
+    let times = cyclik::linspace(0.0, cyclik::Task::period(p.task()), 201);
+    let n = cyclik::Chain::dof(p.chain());
+    let states = cyclik::trajectory(p, mu, &times)?;
+    Ok(Some(info.limit_violation(states.iter().map(|y| &y[..n]))))
 }

@@ -63,7 +63,9 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         Some(t) => (Some(t.columns), Some(t.rows)),
         None => (None, None),
     };
+    let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
     let json = PeriodicJson {
+        max_limit_violation,
         converged: s.converged,
         q0: s.shot.q0.clone(),
         alpha: s.alpha.clone(),

@@ -5,7 +5,7 @@ use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
-use cyclik::{PlanarProblem, SearchOptions, Solution, Stop, solve_gradient, solve_newton};
+use cyclik::{SearchOptions, Solution, SpecProblem, Stop, solve_gradient, solve_newton};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -81,6 +81,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     let mut json = SolveJson::of(&p, &sol);
     json.start_source = info.source.name();
     json.fallback = fallback.as_ref().map(|_| "newton");
+    json.max_limit_violation = super::limit_violation(&p, &info, &sol.shot.mu)?;
     json.seam = Some(seam);
     if let Some(tr) = tr {
         json.trajectory_columns = Some(tr.columns);
@@ -103,7 +104,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     })
 }
 
-fn summary(p: &PlanarProblem, s: &Solution, note: &str, fallback: Option<&str>) -> String {
+fn summary(p: &SpecProblem, s: &Solution, note: &str, fallback: Option<&str>) -> String {
     let shot = &s.shot;
     let mut o = String::new();
     // writing into a String cannot fail

@@ -6,14 +6,14 @@ use crate::app::Failure;
 use crate::args::SweepArgs;
 use crate::format::{fmt_num, one_line};
 use crate::json::{SweepJson, SweepSampleJson};
-use cyclik::{Error, PlanarProblem, SweepSample, sweep};
+use cyclik::{Error, SpecProblem, SweepSample, sweep};
 use std::io::{BufRead, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 /// μ values computed in parallel before their rows are written.
 const CHUNK: usize = 256;
 
-fn checked(a: &SweepArgs) -> Result<(PlanarProblem, f64, f64), Failure> {
+fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64), Failure> {
     let (p, _) = build(&a.problem)?;
     p.require_scalar("a sweep")?;
     let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
@@ -34,7 +34,7 @@ fn mu_at(lo: f64, hi: f64, count: usize, k: usize) -> f64 {
 
 /// The samples, chunk by chunk, each handed to `each` before the next is computed.
 fn chunks(
-    p: &PlanarProblem,
+    p: &SpecProblem,
     lo: f64,
     hi: f64,
     count: usize,

@@ -4,7 +4,7 @@
 use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, PlanarProblem, Task, trajectory, write_atomic};
+use cyclik::{Chain, Error, SpecProblem, Task, trajectory, write_atomic};
 use cyclik_periodic::EulerLagrange;
 use std::path::Path;
 
@@ -50,7 +50,7 @@ pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure>
 }
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
-pub(crate) fn sample(p: &PlanarProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
+pub(crate) fn sample(p: &SpecProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
     let (n, m) = (p.chain().dof(), p.chain().task_dim());
     let states = trajectory(p, mu, ts).map_err(search)?;
     let rhs = EulerLagrange::new(p.chain(), p.task(), p.cost());
@@ -81,7 +81,7 @@ pub(crate) fn sample(p: &PlanarProblem, mu: &[f64], ts: &[f64]) -> Result<Trajec
 }
 
 /// The seam: q, q̇ and q̈ at the end of the cycle minus at its start.
-pub(crate) fn seam(p: &PlanarProblem, tr: &Trajectory) -> SeamJson {
+pub(crate) fn seam(p: &SpecProblem, tr: &Trajectory) -> SeamJson {
     let n = p.chain().dof();
     let (first, last) = (&tr.rows[0], &tr.rows[tr.rows.len() - 1]);
     let jump = |from: usize| (from..from + n).map(|i| last[i] - first[i]).collect();
@@ -138,7 +138,7 @@ impl<'a> Wanted<'a> {
 
 /// Samples the motion, writes or returns what was asked, and the seam.
 pub(crate) fn run(
-    p: &PlanarProblem,
+    p: &SpecProblem,
     mu: &[f64],
     wanted: Wanted<'_>,
     rate: Option<f64>,

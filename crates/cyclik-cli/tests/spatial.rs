@@ -1,0 +1,285 @@
+//! Spatial arms from the command line: the Franka Panda of data/robots
+//! drawing a circle with its orientation held (data/panda-circle.toml).
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn root(rel: &str) -> String {
+    format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn cyclik(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(args)
+        .output()
+        .expect("run cyclik")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = cyclik(args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn refused(args: &[&str], needle: &str) {
+    let out = cyclik(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
+}
+
+#[test]
+fn the_panda_draws_its_circle_and_comes_back() {
+    let file = root("data/panda-circle.toml");
+    let v = json(&[
+        "solve",
+        "--problem",
+        &file,
+        "--method",
+        "newton",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "50",
+    ]);
+    assert_eq!(v["converged"], Value::Bool(true));
+    assert!(v["h"].as_f64().unwrap() < 1e-20, "{}", v["h"]);
+    assert_eq!(v["winding"], Value::Null);
+    assert_eq!(v["max_limit_violation"].as_f64(), Some(0.0));
+    assert_eq!(
+        nums(&v["mu"]).len(),
+        1,
+        "7 joints, a 6-D pose: redundancy 1"
+    );
+    // the tip on the circle, the orientation held, at every sample
+    let cols: Vec<String> = v["trajectory_columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap().to_string())
+        .collect();
+    let x = cols.iter().position(|c| c == "x1").unwrap();
+    let rows = v["trajectory"].as_array().unwrap();
+    let first = nums(&rows[0]);
+    for r in rows {
+        let r = nums(r);
+        let t = r[0];
+        let (s, c) = (std::f64::consts::TAU * t).sin_cos();
+        let want = [0.40 - 0.05 * c, -0.05 * s, 0.45];
+        for k in 0..3 {
+            assert!(
+                (r[x + k] - want[k]).abs() < 1e-8,
+                "t {t}: x{} {} vs {}",
+                k + 1,
+                r[x + k],
+                want[k]
+            );
+        }
+        // the same rotation: the rotation vector, or (at an angle of π, the
+        // tool pointing down) its negative
+        let d = |sign: f64| -> f64 {
+            (3..6)
+                .map(|k| (r[x + k] - sign * first[x + k]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let angle = (3..6).map(|k| first[x + k].powi(2)).sum::<f64>().sqrt();
+        let off = if (angle - std::f64::consts::PI).abs() < 1e-6 {
+            d(1.0).min(d(-1.0))
+        } else {
+            d(1.0)
+        };
+        assert!(off < 1e-8, "t {t}: the orientation moved by {off:e}");
+    }
+    // the gradient search finds the same extremal
+    let g = json(&["solve", "--problem", &file, "--json"]);
+    assert!((nums(&g["mu"])[0] - nums(&v["mu"])[0]).abs() < 1e-6);
+}
+
+#[test]
+fn position_and_kinetic_variants_converge() {
+    let file = root("data/panda-circle.toml");
+    let p = json(&[
+        "solve",
+        "--problem",
+        &file,
+        "--task-space",
+        "position",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(p["converged"], Value::Bool(true));
+    assert_eq!(
+        nums(&p["mu"]).len(),
+        4,
+        "a 3-D position task leaves 4 redundant joints"
+    );
+    let k = json(&[
+        "solve",
+        "--problem",
+        &file,
+        "--cost",
+        "kinetic",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(k["converged"], Value::Bool(true));
+    assert_eq!(k["cost_kind"], "kinetic");
+    assert!(
+        k["h"].as_f64().unwrap() <= 1e-14,
+        "the default H tolerance 1e6·tol²"
+    );
+}
+
+#[test]
+fn resolved_rate_drifts_where_the_periodic_motion_closes() {
+    let file = root("data/panda-circle.toml");
+    let d = nums(&json(&["drift", "--problem", &file, "--cycles", "10", "--json"])["drift"]);
+    assert!(
+        d[0] > 1e-3,
+        "one cycle of resolved-rate control drifts: {}",
+        d[0]
+    );
+    assert!(d[9] > 5.0 * d[0], "and it keeps drifting: {d:?}");
+    let p = json(&["periodic", "--problem", &file, "--json"]);
+    assert_eq!(p["converged"], Value::Bool(true));
+    assert!(p["qd_mismatch_norm"].as_f64().unwrap() < 1e-8);
+}
+
+#[test]
+fn inspect_gives_pinocchios_numbers() {
+    let text =
+        std::fs::read_to_string(root("crates/cyclik-urdf/tests/fixtures/pinocchio.json")).unwrap();
+    let fx: Value = serde_json::from_str(&text).unwrap();
+    let panda = fx["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["urdf"].as_str().unwrap().contains("panda"))
+        .unwrap();
+    let s = &panda["states"][0];
+    let join = |v: &Value| {
+        nums(v)
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let q = join(&s["q"]);
+    let qd = join(&s["qd"]);
+    let urdf = root("data/robots/panda.urdf");
+    let tip = panda["tip"].as_str().unwrap();
+    let v = json(&[
+        "inspect", "--robot", &urdf, "--tip", tip, "--q", &q, "--qd", &qd, "--json",
+    ]);
+    for key in ["jacobian", "mass_matrix"] {
+        let (a, b) = (v[key].as_array().unwrap(), s[key].as_array().unwrap());
+        assert_eq!(a.len(), b.len(), "{key}");
+        for (ra, rb) in a.iter().zip(b) {
+            for (x, y) in nums(ra).iter().zip(nums(rb)) {
+                assert!(
+                    (x - y).abs() < 1e-12 * y.abs().max(1.0),
+                    "{key}: {x} vs {y}"
+                );
+            }
+        }
+    }
+    for key in ["position", "jdot_qd", "coriolis", "gravity"] {
+        for (x, y) in nums(&v[key]).iter().zip(nums(&s[key])) {
+            assert!(
+                (x - y).abs() < 1e-12 * y.abs().max(1.0),
+                "{key}: {x} vs {y}"
+            );
+        }
+    }
+    // planar arms: position [2], rotation null, m = 2
+    let p = json(&["inspect", "--q", "0.3,-0.5,0.2", "--json"]);
+    assert_eq!(p["rotation"], Value::Null);
+    assert_eq!(nums(&p["position"]).len(), 2);
+    assert_eq!(p["jacobian"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn bad_spatial_input_is_one_line_and_exit_2() {
+    let urdf = root("data/robots/panda.urdf");
+    refused(
+        &["solve", "--robot", &urdf, "--circle3", "0.4,0,0.45,0.05"],
+        "panda_hand_tcp",
+    );
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "nowhere",
+            "--circle3",
+            "0.4,0,0.45,0.05",
+        ],
+        "nowhere",
+    );
+    refused(
+        &[
+            "solve",
+            "--robot",
+            "/nonexistent/arm.urdf",
+            "--circle3",
+            "0.4,0,0.45,0.05",
+        ],
+        "arm.urdf",
+    );
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "panda_hand_tcp",
+            "--circle",
+            "6,0,1",
+        ],
+        "circle3",
+    );
+    refused(&["solve", "--circle3", "0.4,0,0.45,0.05"], "need a robot");
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "panda_hand_tcp",
+            "--circle3",
+            "0.4,0,0.45",
+        ],
+        "CX,CY,CZ,R",
+    );
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "panda_hand_tcp",
+            "--circle3",
+            "3,0,0.45,0.05",
+        ],
+        "",
+    );
+}
