@@ -1,0 +1,94 @@
+//! Arguments from Python: numbers, vectors (any array-like) and names.
+
+use crate::errors::bad_input;
+use ::cyclik::{CostKind, PlanarProblem};
+use numpy::{AllowTypeChange, PyArrayLike1};
+use pyo3::prelude::*;
+
+/// A float or a one-dimensional array-like of floats.
+#[derive(FromPyObject)]
+pub(crate) enum Floats<'py> {
+    /// one number
+    One(f64),
+    /// an array-like (list, tuple, numpy array)
+    Many(PyArrayLike1<'py, f64, AllowTypeChange>),
+}
+
+impl Floats<'_> {
+    /// The values.
+    pub fn to_vec(&self) -> Vec<f64> {
+        match self {
+            Floats::One(v) => vec![*v],
+            Floats::Many(a) => a.as_array().to_vec(),
+        }
+    }
+}
+
+/// An array-like of floats as a vector.
+pub(crate) fn vec_of(a: &PyArrayLike1<'_, f64, AllowTypeChange>) -> Vec<f64> {
+    a.as_array().to_vec()
+}
+
+/// μ0 given or zeros, checked against the redundancy (as the command line).
+pub(crate) fn mu0_of(p: &PlanarProblem, given: Option<Floats<'_>>) -> PyResult<Vec<f64>> {
+    let k = p.redundancy();
+    let mu0 = given.map_or_else(|| vec![0.0; k], |g| g.to_vec());
+    if mu0.len() != k {
+        return Err(bad_input(
+            "mu0",
+            format!(
+                "has {} values, the arm's redundancy is {k}: give {k}",
+                mu0.len()
+            ),
+        ));
+    }
+    Ok(mu0)
+}
+
+/// The μ range [lo, hi], by default [−w, w] with w the manipulability at q0.
+pub(crate) fn mu_range(
+    p: &PlanarProblem,
+    lo: Option<f64>,
+    hi: Option<f64>,
+) -> PyResult<(f64, f64)> {
+    let w = p.start().manipulability();
+    let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(bad_input(
+            "mu range",
+            format!("[{lo}, {hi}] must be finite with mu-min < mu-max"),
+        ));
+    }
+    Ok((lo, hi))
+}
+
+/// At least `min` samples.
+pub(crate) fn check_samples(samples: usize, min: usize) -> PyResult<()> {
+    if samples < min {
+        return Err(bad_input(
+            "samples",
+            format!("{samples} is too few, at least {min}"),
+        ));
+    }
+    Ok(())
+}
+
+/// "velocity" or "kinetic".
+pub(crate) fn cost_kind(name: &str) -> PyResult<CostKind> {
+    match name {
+        "velocity" => Ok(CostKind::Velocity),
+        "kinetic" => Ok(CostKind::Kinetic),
+        _ => Err(bad_input(
+            "cost",
+            format!("'{name}' is not a cost: choose velocity or kinetic"),
+        )),
+    }
+}
+
+/// The name of a cost kind.
+pub(crate) fn cost_name(c: CostKind) -> &'static str {
+    match c {
+        CostKind::Velocity => "velocity",
+        CostKind::Kinetic => "kinetic",
+    }
+}

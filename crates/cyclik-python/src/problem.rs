@@ -1,0 +1,476 @@
+//! `cyclik.Problem`: a checked problem, with the commands as methods.
+
+use crate::args::{Floats, check_samples, cost_kind, cost_name, mu_range, mu0_of, vec_of};
+use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
+use crate::results::{Extremal, PeriodicSolution, Solution};
+use ::cyclik::{
+    Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PlanarProblem, PointMasses,
+    ProblemSpec, SearchOptions, Task, drift, extremals, human, human_vec, linspace, manipulability,
+    solve_gradient, solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
+};
+use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+
+/// A cyclic-task problem: the keys of a problem file, checked once.
+#[pyclass(frozen, module = "cyclik")]
+pub struct Problem {
+    spec: ProblemSpec,
+    inner: PlanarProblem,
+}
+
+impl Problem {
+    fn of_spec(spec: ProblemSpec) -> PyResult<Self> {
+        let inner = spec.build().map_err(value_error)?;
+        Ok(Self { spec, inner })
+    }
+
+    /// The point masses of `inspect`: the given ones, else unit masses.
+    fn masses(&self) -> PyResult<PointMasses> {
+        let chain = self.inner.chain();
+        match &self.spec.masses {
+            Some(m) => PointMasses::new(chain, m).map_err(value_error),
+            None => Ok(PointMasses::unit(chain)),
+        }
+    }
+}
+
+fn matrix<'py>(
+    py: Python<'py>,
+    rows: usize,
+    cols: usize,
+    at: impl Fn(usize, usize) -> f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let flat: Vec<f64> = (0..rows)
+        .flat_map(|r| (0..cols).map(move |c| (r, c)))
+        .map(|(r, c)| at(r, c))
+        .collect();
+    PyArray1::from_vec(py, flat).reshape([rows, cols])
+}
+
+#[pymethods]
+impl Problem {
+    /// A problem with the keys of a problem file; the defaults are the
+    /// paper's Task 1 (circle (6, 0, 1), period 1) from posture A with the
+    /// joint-velocity cost.
+    #[new]
+    #[pyo3(signature = (links = vec![3.0, 2.5, 2.0], masses = None, circle = None, ellipse = None,
+        waypoints = None, q0 = vec![0.7854, -0.8488, -1.3143], cost = "velocity", tol = 1e-10,
+        period = 1.0, max_steps = None))]
+    fn new(
+        links: Vec<f64>,
+        masses: Option<Vec<f64>>,
+        circle: Option<Vec<f64>>,
+        ellipse: Option<Vec<f64>>,
+        waypoints: Option<PathBuf>,
+        q0: Vec<f64>,
+        cost: &str,
+        tol: f64,
+        period: f64,
+        max_steps: Option<usize>,
+    ) -> PyResult<Self> {
+        Self::of_spec(ProblemSpec {
+            links,
+            masses,
+            circle,
+            ellipse,
+            waypoints,
+            q0,
+            cost: cost_kind(cost)?,
+            tol,
+            period,
+            max_steps,
+        })
+    }
+
+    /// Reads a TOML problem file (the command line's `--problem`); unknown
+    /// keys are refused, errors name the line and column.
+    #[staticmethod]
+    fn from_file(path: PathBuf) -> PyResult<Self> {
+        Self::of_spec(ProblemSpec::from_file(&path).map_err(value_error)?)
+    }
+
+    /// The problem as a TOML problem file.
+    fn to_toml(&self) -> String {
+        self.spec.to_toml()
+    }
+
+    /// The periodic extremal from μ0 (zeros by default) by the paper's
+    /// gradient search or by Newton's; raises SearchFailed when it does not
+    /// converge.
+    #[pyo3(signature = (mu0 = None, method = "gradient", sigma = 0.5, h_tol = None,
+        max_iterations = 200, max_shots = 2000))]
+    fn solve(
+        &self,
+        py: Python<'_>,
+        mu0: Option<Floats<'_>>,
+        method: &str,
+        sigma: f64,
+        h_tol: Option<f64>,
+        max_iterations: usize,
+        max_shots: usize,
+    ) -> PyResult<Solution> {
+        let mu0 = mu0_of(&self.inner, mu0)?;
+        let newton = match method {
+            "gradient" => false,
+            "newton" => true,
+            _ => {
+                return Err(bad_input(
+                    "method",
+                    format!("'{method}' is not a search: choose gradient or newton"),
+                ));
+            }
+        };
+        let mut opts = SearchOptions::default()
+            .sigma(sigma)
+            .max_iterations(max_iterations)
+            .max_shots(max_shots);
+        opts.h_tol = h_tol;
+        let p = &self.inner;
+        let result = py.detach(|| {
+            if newton {
+                solve_newton(p, &mu0, opts)
+            } else {
+                solve_gradient(p, &mu0, opts)
+            }
+        });
+        let sol = result.map_err(|e| {
+            shot_error(
+                py,
+                e,
+                format!("the first shot from mu0 = {mu0:?} failed"),
+                &mu0,
+                "the first shot failed",
+            )
+        })?;
+        if sol.converged {
+            return Ok(Solution::from(&sol));
+        }
+        let partial = Py::new(py, Solution::from(&sol))?.into_any();
+        Err(search_failed(
+            py,
+            Reached {
+                message: format!(
+                    "the {} search did not converge: {} (H = {}, mu = {})",
+                    sol.method.name(),
+                    sol.stop,
+                    human(sol.shot.h),
+                    human_vec(&sol.shot.mu)
+                ),
+                mu: &sol.shot.mu,
+                h: sol.shot.h,
+                stop: sol.stop.to_string(),
+                solution: Some(partial),
+                failure: sol.last_failure.as_ref(),
+            },
+        ))
+    }
+
+    /// H(μ) and r(μ) at `samples` equally spaced μ in [mu_min, mu_max]
+    /// (default ±manipulability at q0), redundancy 1. Returns a dict: `mu`,
+    /// `h`, `cost` (numpy arrays, NaN where the shot failed) and `status`
+    /// (list of str: "ok" or the failure in one line).
+    #[pyo3(signature = (mu_min = None, mu_max = None, samples = 2001))]
+    fn sweep<'py>(
+        &self,
+        py: Python<'py>,
+        mu_min: Option<f64>,
+        mu_max: Option<f64>,
+        samples: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.inner.require_scalar("a sweep").map_err(value_error)?;
+        let (lo, hi) = mu_range(&self.inner, mu_min, mu_max)?;
+        check_samples(samples, 2)?;
+        let p = &self.inner;
+        let out = py
+            .detach(|| sweep(p, &linspace(lo, hi, samples)))
+            .map_err(value_error)?;
+        let mut mu = Vec::with_capacity(out.len());
+        let mut h = Vec::with_capacity(out.len());
+        let mut cost = Vec::with_capacity(out.len());
+        let mut status = Vec::with_capacity(out.len());
+        for s in &out {
+            mu.push(s.mu);
+            match &s.result {
+                Ok((hh, c)) => {
+                    h.push(*hh);
+                    cost.push(*c);
+                    status.push("ok".to_string());
+                }
+                Err(e) => {
+                    h.push(f64::NAN);
+                    cost.push(f64::NAN);
+                    status.push(one_line(&e.to_string()));
+                }
+            }
+        }
+        let d = PyDict::new(py);
+        d.set_item("mu", PyArray1::from_vec(py, mu))?;
+        d.set_item("h", PyArray1::from_vec(py, h))?;
+        d.set_item("cost", PyArray1::from_vec(py, cost))?;
+        d.set_item("status", status)?;
+        Ok(d)
+    }
+
+    /// Every periodic extremal (root of Nᵀe) for μ in [mu_min, mu_max]
+    /// (default ±manipulability at q0), sorted by μ, redundancy 1; an empty
+    /// list when there is none.
+    #[pyo3(signature = (samples = 401, mu_min = None, mu_max = None, h_tol = None))]
+    fn extremals(
+        &self,
+        py: Python<'_>,
+        samples: usize,
+        mu_min: Option<f64>,
+        mu_max: Option<f64>,
+        h_tol: Option<f64>,
+    ) -> PyResult<Vec<Extremal>> {
+        self.inner
+            .require_scalar("extremals")
+            .map_err(value_error)?;
+        let (lo, hi) = mu_range(&self.inner, mu_min, mu_max)?;
+        check_samples(samples, 3)?;
+        let mut opts = ExtremalOptions::default().range(lo, hi).samples(samples);
+        opts.h_tol = h_tol;
+        let p = &self.inner;
+        let found = py.detach(|| extremals(p, opts)).map_err(value_error)?;
+        Ok(found.iter().map(Extremal::from).collect())
+    }
+
+    /// The fully periodic optimum (no velocity jump), from μ0 at the given
+    /// posture, or over the whole self-motion manifold (`global_search`,
+    /// redundancy 1); raises SearchFailed when it does not converge.
+    #[pyo3(signature = (mu0 = None, global_search = false, g_tol = None, max_shots = 200))]
+    fn periodic(
+        &self,
+        py: Python<'_>,
+        mu0: Option<Floats<'_>>,
+        global_search: bool,
+        g_tol: Option<f64>,
+        max_shots: usize,
+    ) -> PyResult<PeriodicSolution> {
+        let mu0 = mu0_of(&self.inner, mu0)?;
+        if global_search {
+            self.inner
+                .require_scalar("the global periodic search (global_search=True)")
+                .map_err(value_error)?;
+        }
+        let mut opts = PeriodicOptions::default().max_shots(max_shots);
+        opts.g_tol = g_tol;
+        let p = &self.inner;
+        let result = py.detach(|| {
+            if global_search {
+                solve_periodic_global(p, opts)
+            } else {
+                solve_periodic(p, &mu0, opts)
+            }
+        });
+        let s = result.map_err(|e| {
+            shot_error(
+                py,
+                e,
+                "the periodic search failed".to_string(),
+                &mu0,
+                "the periodic search failed",
+            )
+        })?;
+        if s.converged {
+            return Ok(PeriodicSolution::new(&s, global_search));
+        }
+        let partial = Py::new(py, PeriodicSolution::new(&s, global_search))?.into_any();
+        Err(search_failed(
+            py,
+            Reached {
+                message: format!(
+                    "the periodic search did not converge: {} (residual {})",
+                    s.stop,
+                    human(s.residual)
+                ),
+                mu: &s.shot.mu,
+                h: s.shot.h,
+                stop: s.stop.to_string(),
+                solution: Some(partial),
+                failure: None,
+            },
+        ))
+    }
+
+    /// ‖q(kT) − q0‖ after each of `cycles` cycles of resolved-rate control
+    /// q̇ = J⁺ẋ (numpy array of length `cycles`).
+    #[pyo3(signature = (cycles = 10))]
+    fn drift<'py>(&self, py: Python<'py>, cycles: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let p = &self.inner;
+        let d = py.detach(|| drift(p, cycles)).map_err(|e| {
+            shot_error(
+                py,
+                e,
+                "resolved-rate control failed".to_string(),
+                &[],
+                "resolved-rate control failed",
+            )
+        })?;
+        Ok(PyArray1::from_vec(py, d))
+    }
+
+    /// The state (q, q̇, r) at `times` (ascending, within [0, period]) of the
+    /// motion from μ: a numpy array of shape (len(times), 2n + 1).
+    fn trajectory<'py>(
+        &self,
+        py: Python<'py>,
+        mu: Floats<'py>,
+        times: PyArrayLike1<'py, f64, AllowTypeChange>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let mu = mu.to_vec();
+        let times = vec_of(&times);
+        let period = self.inner.task().period();
+        let ok = times
+            .iter()
+            .all(|t| t.is_finite() && (0.0..=period).contains(t))
+            && times.windows(2).all(|w| w[0] <= w[1]);
+        if !ok {
+            return Err(bad_input(
+                "times",
+                format!("must be finite, ascending and within [0, {period}]"),
+            ));
+        }
+        self.inner.check_mu(&mu).map_err(value_error)?;
+        let p = &self.inner;
+        let rows = py.detach(|| trajectory(p, &mu, &times)).map_err(|e| {
+            shot_error(
+                py,
+                e,
+                "the trajectory failed".to_string(),
+                &mu,
+                "the shot failed",
+            )
+        })?;
+        let width = 2 * p.chain().dof() + 1;
+        matrix(py, rows.len(), width, |r, c| rows[r][c])
+    }
+
+    /// The kinematics and point-mass dynamics at posture `q` (and velocity
+    /// `qd`, zeros by default): a dict of `position` (x = f(q)), `jacobian`
+    /// (m×n), `jdot_qd` (J̇q̇), `manipulability`, `mass_matrix` M(q) (n×n),
+    /// `coriolis` V(q, q̇), `gravity` G(q) for g = (0, −9.81), and
+    /// `kinetic_energy` ½q̇ᵀMq̇; masses as given, else unit.
+    #[pyo3(signature = (q, qd = None))]
+    fn inspect<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyArrayLike1<'py, f64, AllowTypeChange>,
+        qd: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let chain = self.inner.chain();
+        let (n, m) = (chain.dof(), chain.task_dim());
+        let q = vec_of(&q);
+        let qd = qd.map_or_else(|| vec![0.0; n], |v| vec_of(&v));
+        for (what, v) in [("q", &q), ("qd", &qd)] {
+            if v.len() != n {
+                return Err(value_error(PeriodicError::Mismatch {
+                    what,
+                    expected: n,
+                    got: v.len(),
+                }));
+            }
+            if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
+                return Err(bad_input(what, format!("{bad} is not a finite number")));
+            }
+        }
+        let masses = self.masses()?;
+        let x = chain.forward(&q);
+        let j = chain.jacobian(&q);
+        let jdot = chain.jdot_qdot(&q, &qd);
+        let mm = masses.inertia(chain, &q);
+        let d = PyDict::new(py);
+        d.set_item("position", PyArray1::from_slice(py, &x[..m]))?;
+        d.set_item("jacobian", matrix(py, m, n, |r, c| j.a[r][c])?)?;
+        d.set_item("jdot_qd", PyArray1::from_slice(py, &jdot[..m]))?;
+        d.set_item("manipulability", manipulability(&j))?;
+        d.set_item("mass_matrix", matrix(py, n, n, |r, c| mm[r][c])?)?;
+        let v = masses.coriolis(chain, &q, &qd);
+        d.set_item("coriolis", PyArray1::from_slice(py, &v[..n]))?;
+        let g = masses.gravity(chain, &q, &[0.0, -9.81]);
+        d.set_item("gravity", PyArray1::from_slice(py, &g[..n]))?;
+        d.set_item("kinetic_energy", masses.kinetic_energy(chain, &q, &qd))?;
+        Ok(d)
+    }
+
+    /// The start posture q0, projected onto the path start (numpy array).
+    #[getter]
+    fn start_posture<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.start().q0())
+    }
+
+    /// The start posture as given (numpy array).
+    #[getter]
+    fn q0_given<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.start().q_given())
+    }
+
+    /// ‖x(t0) − f(q0 as given)‖, before the projection (float).
+    #[getter]
+    fn start_residual(&self) -> f64 {
+        self.inner.start().first_residual()
+    }
+
+    /// The orthonormal null-space basis N of J(q0): a numpy array of shape
+    /// (n, n − m), one basis vector a column.
+    #[getter]
+    fn null_basis<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let null = self.inner.start().null();
+        matrix(py, null.dof, null.dim, |r, c| null.cols[c][r])
+    }
+
+    /// The manipulability w = √det(JJᵀ) at q0 (float).
+    #[getter]
+    fn manipulability(&self) -> f64 {
+        self.inner.start().manipulability()
+    }
+
+    /// The redundancy n − m, the length of μ (int).
+    #[getter]
+    fn redundancy(&self) -> usize {
+        self.inner.redundancy()
+    }
+
+    /// The number of joints n (int).
+    #[getter]
+    fn dof(&self) -> usize {
+        self.inner.chain().dof()
+    }
+
+    /// The link lengths (numpy array).
+    #[getter]
+    fn links<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.spec.links)
+    }
+
+    /// "velocity" or "kinetic".
+    #[getter]
+    fn cost(&self) -> &'static str {
+        cost_name(self.spec.cost)
+    }
+
+    /// The integrator tolerance (float).
+    #[getter]
+    fn tol(&self) -> f64 {
+        self.inner.tol()
+    }
+
+    /// The period T (float).
+    #[getter]
+    fn period(&self) -> f64 {
+        self.inner.task().period()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Problem(links={:?}, cost='{}', q0={:?}, tol={:e}, period={})",
+            self.spec.links,
+            cost_name(self.spec.cost),
+            self.inner.start().q0(),
+            self.inner.tol(),
+            self.inner.task().period()
+        )
+    }
+}
