@@ -1,0 +1,238 @@
+"""Type stubs of the extension module cyclik._cyclik (re-exported by cyclik)."""
+
+from os import PathLike
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+FloatArray = npt.NDArray[np.float64]
+ArrayLike = Union[Sequence[float], npt.NDArray[Any]]
+Mu = Union[float, ArrayLike]
+
+def default_h_tol(tol: float) -> float:
+    """The default H tolerance of the searches: 1e6·tol² (1e-14 at tol 1e-10)."""
+
+class SearchFailed(RuntimeError):
+    """A search (or a shot) that failed, with what it reached."""
+
+    mu: FloatArray
+    """the μ reached (or started from; empty for drift)"""
+    h: float
+    """H there; NaN when no shot succeeded"""
+    stop: str
+    """why it stopped"""
+    solution: Optional[Union["Solution", "PeriodicSolution"]]
+    """the partial result, when the search got that far"""
+    failure: Optional[Dict[str, Any]]
+    """the failed shot: kind ("singular", "step_budget", "integration",
+    "other"), t, q, manipulability, max_steps, message"""
+
+class _Shot:
+    @property
+    def mu(self) -> FloatArray:
+        """μ, the null-space parameter (length n − m)."""
+    @property
+    def q0(self) -> FloatArray:
+        """q(t0), the projected start posture."""
+    @property
+    def qd0(self) -> FloatArray:
+        """q̇(t0) = J⁺ẋ(t0) − Nμ."""
+    @property
+    def q1(self) -> FloatArray:
+        """q(t1)."""
+    @property
+    def qd1(self) -> FloatArray:
+        """q̇(t1)."""
+    @property
+    def e(self) -> FloatArray:
+        """e = q(t1) − q(t0)."""
+    @property
+    def nte(self) -> FloatArray:
+        """Nᵀe, the reduced gradient of H."""
+    @property
+    def h(self) -> float:
+        """H = ½‖e‖²."""
+    @property
+    def cost(self) -> float:
+        """The cost r over the period."""
+    @property
+    def qd_mismatch(self) -> FloatArray:
+        """q̇(t1) − q̇(t0)."""
+    @property
+    def qd_mismatch_norm(self) -> float:
+        """‖q̇(t1) − q̇(t0)‖."""
+    @property
+    def winding(self) -> Optional[int]:
+        """Turns of (θ2, θ3) about (0, 0); None unless a 3-link arm."""
+    @property
+    def evaluations(self) -> int:
+        """Right-hand-side evaluations of the shot."""
+
+class Solution(_Shot):
+    """How a search on μ ended (Problem.solve)."""
+
+    @property
+    def converged(self) -> bool:
+        """H ≤ the H tolerance reached."""
+    @property
+    def iterations(self) -> int:
+        """Accepted iterations."""
+    @property
+    def shots(self) -> int:
+        """Shots made, rejected steps included."""
+    @property
+    def method(self) -> str:
+        """"gradient" or "newton"."""
+    @property
+    def stop(self) -> str:
+        """Why the search stopped ("converged" when it did)."""
+    @property
+    def history(self) -> FloatArray:
+        """H after each accepted iteration, H(μ0) first."""
+    @property
+    def failure(self) -> Optional[str]:
+        """The last shot that failed on the way, in one line."""
+
+class PeriodicSolution(_Shot):
+    """The fully periodic optimum (Problem.periodic)."""
+
+    @property
+    def converged(self) -> bool:
+        """½‖G‖² ≤ the tolerance reached."""
+    @property
+    def alpha(self) -> FloatArray:
+        """Coordinates of q0 along the self-motion manifold."""
+    @property
+    def residual(self) -> float:
+        """½‖G‖², G = (Nᵀ(q(t1) − q0), Nᵀ(q̇(t1) − q̇0))."""
+    @property
+    def iterations(self) -> int:
+        """Accepted Newton iterations."""
+    @property
+    def shots(self) -> int:
+        """Shots made."""
+    @property
+    def method(self) -> str:
+        """"periodic" or "periodic-global"."""
+    @property
+    def global_search(self) -> bool:
+        """Whether the whole manifold was searched."""
+    @property
+    def stop(self) -> str:
+        """Why the search stopped ("converged" when it did)."""
+
+class Extremal(_Shot):
+    """One periodic extremal (Problem.extremals), a root of Nᵀe(μ)."""
+
+    @property
+    def is_global(self) -> bool:
+        """The least cost of all found."""
+
+class Problem:
+    """A cyclic-task problem with the keys of a problem file, checked once.
+
+    The defaults are the paper's Task 1 (circle (6, 0, 1), period 1) from
+    posture A with the joint-velocity cost. Bad input raises ValueError.
+    """
+
+    def __init__(
+        self,
+        links: ArrayLike = (3.0, 2.5, 2.0),
+        masses: Optional[ArrayLike] = None,
+        circle: Optional[ArrayLike] = None,
+        ellipse: Optional[ArrayLike] = None,
+        waypoints: Optional[Union[str, "PathLike[str]"]] = None,
+        q0: ArrayLike = (0.7854, -0.8488, -1.3143),
+        cost: str = "velocity",
+        tol: float = 1e-10,
+        period: float = 1.0,
+        max_steps: Optional[int] = None,
+    ) -> None: ...
+    @staticmethod
+    def from_file(path: Union[str, "PathLike[str]"]) -> "Problem":
+        """Reads a TOML problem file; unknown keys are refused."""
+    def to_toml(self) -> str:
+        """The problem as a TOML problem file."""
+    def solve(
+        self,
+        mu0: Optional[Mu] = None,
+        method: str = "gradient",
+        sigma: float = 0.5,
+        h_tol: Optional[float] = None,
+        max_iterations: int = 200,
+        max_shots: int = 2000,
+    ) -> Solution:
+        """The periodic extremal from μ0 (zeros by default), by the paper's
+        gradient search or Newton's; raises SearchFailed when it does not
+        converge."""
+    def sweep(
+        self,
+        mu_min: Optional[float] = None,
+        mu_max: Optional[float] = None,
+        samples: int = 2001,
+    ) -> Dict[str, Any]:
+        """H(μ) and r(μ) over [mu_min, mu_max] (default ±manipulability):
+        {"mu", "h", "cost": arrays (NaN for a failed shot), "status": list of
+        "ok" or the failure}."""
+    def extremals(
+        self,
+        samples: int = 401,
+        mu_min: Optional[float] = None,
+        mu_max: Optional[float] = None,
+        h_tol: Optional[float] = None,
+    ) -> List[Extremal]:
+        """Every periodic extremal in the μ range, sorted by μ (empty when
+        there is none)."""
+    def periodic(
+        self,
+        mu0: Optional[Mu] = None,
+        global_search: bool = False,
+        g_tol: Optional[float] = None,
+        max_shots: int = 200,
+    ) -> PeriodicSolution:
+        """The fully periodic optimum; raises SearchFailed when it does not
+        converge."""
+    def drift(self, cycles: int = 10) -> FloatArray:
+        """‖q(kT) − q0‖ after each cycle of resolved-rate control."""
+    def trajectory(self, mu: Mu, times: ArrayLike) -> FloatArray:
+        """The state (q, q̇, r) at the times (ascending, in [0, period]):
+        shape (len(times), 2n + 1)."""
+    def inspect(self, q: ArrayLike, qd: Optional[ArrayLike] = None) -> Dict[str, Any]:
+        """position, jacobian (m×n), jdot_qd, manipulability, mass_matrix
+        (n×n), coriolis, gravity (g = (0, −9.81)), kinetic_energy."""
+    @property
+    def start_posture(self) -> FloatArray:
+        """q0 projected onto the path start."""
+    @property
+    def q0_given(self) -> FloatArray:
+        """q0 as given."""
+    @property
+    def start_residual(self) -> float:
+        """‖x(t0) − f(q0 as given)‖."""
+    @property
+    def null_basis(self) -> FloatArray:
+        """The orthonormal null-space basis N at q0, shape (n, n − m)."""
+    @property
+    def manipulability(self) -> float:
+        """w = √det(JJᵀ) at q0."""
+    @property
+    def redundancy(self) -> int:
+        """n − m, the length of μ."""
+    @property
+    def dof(self) -> int:
+        """The number of joints n."""
+    @property
+    def links(self) -> FloatArray:
+        """The link lengths."""
+    @property
+    def cost(self) -> str:
+        """"velocity" or "kinetic"."""
+    @property
+    def tol(self) -> float:
+        """The integrator tolerance."""
+    @property
+    def period(self) -> float:
+        """The period T."""
