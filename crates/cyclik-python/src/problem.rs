@@ -14,6 +14,15 @@ use pyo3::types::PyDict;
 use std::path::PathBuf;
 
 /// A cyclic-task problem: the keys of a problem file, checked once.
+///
+/// `Problem(links, masses, circle, ellipse, waypoints, q0, cost, tol, period,
+/// max_steps)`: link lengths; point masses at the link ends (default unit);
+/// the task, one of `circle` (cx, cy, r), `ellipse` (cx, cy, a, b) or
+/// `waypoints` (a CSV file of x,y); the start posture `q0` (projected onto
+/// the path start); `cost` "velocity" or "kinetic"; the integrator tolerance;
+/// the period; the step budget of one shot. The defaults are the paper's
+/// Task 1 (circle (6, 0, 1), period 1) from posture A with the joint-velocity
+/// cost. Bad input raises ValueError with the command line's one line.
 #[pyclass(frozen, module = "cyclik")]
 pub struct Problem {
     spec: ProblemSpec,
@@ -57,7 +66,8 @@ impl Problem {
     #[new]
     #[pyo3(signature = (links = vec![3.0, 2.5, 2.0], masses = None, circle = None, ellipse = None,
         waypoints = None, q0 = vec![0.7854, -0.8488, -1.3143], cost = "velocity", tol = 1e-10,
-        period = 1.0, max_steps = None))]
+        period = 1.0, max_steps = None),
+        text_signature = "(links=(3.0, 2.5, 2.0), masses=None, circle=None, ellipse=None, waypoints=None, q0=(0.7854, -0.8488, -1.3143), cost='velocity', tol=1e-10, period=1.0, max_steps=None)")]
     fn new(
         links: Vec<f64>,
         masses: Option<Vec<f64>>,
