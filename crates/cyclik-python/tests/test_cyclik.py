@@ -314,3 +314,29 @@ def test_the_gil_is_released_during_a_sweep(task1):
     # the GIL held for the whole sweep)
     during = [x for x in ticks if t0 < x < t1]
     assert len(during) >= min(5, int((t1 - t0) / 0.004)), (len(during), t1 - t0)
+
+
+def test_the_type_stubs_name_what_the_module_has():
+    import ast
+
+    stub = Path(cyclik.__file__).with_name("_cyclik.pyi")
+    assert stub.exists() and stub.with_name("py.typed").exists()
+    tree = ast.parse(stub.read_text())
+    classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
+    objects = {
+        "Problem": cyclik.Problem(),
+        "Solution": cyclik.Problem().solve(),
+        "Extremal": cyclik.Problem().extremals(samples=101)[0],
+        "PeriodicSolution": cyclik.Problem().periodic(),
+    }
+    shot = {f.name for f in classes["_Shot"].body if isinstance(f, ast.FunctionDef)}
+    for name, obj in objects.items():
+        members = {f.name for f in classes[name].body if isinstance(f, ast.FunctionDef)}
+        if name != "Problem":
+            members |= shot
+        for m in members - {"__init__"}:
+            assert hasattr(obj, m), f"{name}.{m} is in the stubs, not in the module"
+        public = {m for m in dir(obj) if not m.startswith("_")}
+        assert public <= members, f"{name}: {public - members} missing from the stubs"
+    for f in [n for n in tree.body if isinstance(n, ast.FunctionDef)]:
+        assert callable(getattr(cyclik, f.name))

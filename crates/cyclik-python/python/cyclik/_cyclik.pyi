@@ -31,6 +31,9 @@ class SearchFailed(RuntimeError):
     "other"), t, q, manipulability, max_steps, message"""
 
 class _Shot:
+    """What one shot measured. A stub-only base: at run time Solution,
+    PeriodicSolution and Extremal each have these attributes themselves."""
+
     @property
     def mu(self) -> FloatArray:
         """μ, the null-space parameter (length n − m)."""
