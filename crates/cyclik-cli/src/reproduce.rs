@@ -151,9 +151,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
 pub fn self_motion_set(chain: &PlanarChain, x: [f64; 2], samples: usize) -> Vec<Vec<(f64, f64)>> {
     let l = chain.lengths();
     let (l1, l2, l3) = (l[0], l[1], l[2]);
-    let wrap = |a: f64| {
-        (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
-    };
+    let wrap = cyclik::wrap_angle;
     // cos θ2 of the elbow for the wrist of orientation φ; |c2| ≤ 1 where reachable
     let c2_of = |phi: f64| {
         let (wx, wy) = (x[0] - l3 * phi.cos(), x[1] - l3 * phi.sin());
@@ -243,10 +241,6 @@ fn csv_of(header: &str, rows: impl IntoIterator<Item = Vec<String>>) -> String {
     out
 }
 
-fn wrap_angle(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
-}
-
 impl Report {
     fn traj(&self, label: &str) -> &(String, Vec<f64>, Vec<Vec<f64>>) {
         self.trajectories
@@ -289,7 +283,7 @@ impl Report {
             curves.push((
                 format!("path {l}"),
                 ys.iter()
-                    .map(|y| (wrap_angle(y[1]), wrap_angle(y[2])))
+                    .map(|y| (cyclik::wrap_angle(y[1]), cyclik::wrap_angle(y[2])))
                     .collect(),
             ));
         }

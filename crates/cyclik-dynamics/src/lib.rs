@@ -119,7 +119,9 @@ impl Inertia for RigidBodies {
         }
         Ok(())
     }
-    #[inline(always)]
+    // a call, not inlined: CRBA and RNEA are long, and inlined into every
+    // right-hand side that might take them they slow the velocity-norm path
+    #[inline(never)]
     fn evaluate_in<C: Chain, T: Real>(
         &self,
         chain: &C,

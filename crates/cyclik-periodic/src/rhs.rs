@@ -146,7 +146,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
 
 impl<C: Chain, T: Task + ?Sized, K: Metric> System for EulerLagrange<'_, C, T, K> {
     type Stop = RhsFailure;
-    #[inline]
+    #[inline(always)]
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.chain.dof();
         let (q, qd) = (&y[..n], &y[n..2 * n]);
