@@ -1,7 +1,7 @@
 //! Arguments from Python: numbers, vectors (any array-like) and names.
 
 use crate::errors::bad_input;
-use ::cyclik::{CostKind, PlanarProblem};
+use ::cyclik::{CostKind, SpecProblem as PlanarProblem};
 use numpy::{AllowTypeChange, PyArrayLike1};
 use pyo3::prelude::*;
 

@@ -4,9 +4,10 @@ use crate::args::{Floats, check_samples, cost_kind, cost_name, mu_range, mu0_of,
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::{
-    Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PlanarProblem, PointMasses,
-    ProblemSpec, SearchOptions, Task, drift, extremals, human, human_vec, linspace, manipulability,
-    solve_gradient, solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
+    Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
+    SearchOptions, SpecProblem as PlanarProblem, Task, drift, extremals, human, human_vec,
+    linspace, manipulability, solve_gradient, solve_newton, solve_periodic, solve_periodic_global,
+    sweep, trajectory,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -31,7 +32,7 @@ pub struct Problem {
 
 impl Problem {
     fn of_spec(spec: ProblemSpec) -> PyResult<Self> {
-        let inner = spec.build().map_err(value_error)?;
+        let inner = spec.build_any().map_err(value_error)?.0;
         Ok(Self { spec, inner })
     }
 
@@ -87,6 +88,59 @@ impl Problem {
             ellipse,
             waypoints,
             q0: Some(q0),
+            cost: cost_kind(cost)?,
+            tol,
+            period,
+            max_steps,
+            ..ProblemSpec::default()
+        })
+    }
+
+    /// A problem for a URDF arm: the serial chain from `base` (default: the
+    /// root link) to `tip` (default: the only leaf reached through moving
+    /// joints), following the circle in space `circle3` (cx, cy, cz, r) in
+    /// the plane of `normal`, as a pose (`task_space="pose"`: the
+    /// orientation of the start posture held) or a position task. Without
+    /// `q0` the start posture is found on the circle's start from `seed`
+    /// (default: the URDF's neutral posture). The kinetic cost uses the
+    /// URDF's inertials.
+    #[staticmethod]
+    #[pyo3(signature = (robot, circle3, tip = None, base = None, task_space = "pose",
+        normal = None, q0 = None, seed = None, cost = "velocity", tol = 1e-10, period = 1.0,
+        max_steps = None))]
+    fn from_urdf(
+        robot: PathBuf,
+        circle3: Vec<f64>,
+        tip: Option<String>,
+        base: Option<String>,
+        task_space: &str,
+        normal: Option<Vec<f64>>,
+        q0: Option<Vec<f64>>,
+        seed: Option<Vec<f64>>,
+        cost: &str,
+        tol: f64,
+        period: f64,
+        max_steps: Option<usize>,
+    ) -> PyResult<Self> {
+        let task_space = match task_space {
+            "pose" => ::cyclik::TaskSpaceKind::Pose,
+            "position" => ::cyclik::TaskSpaceKind::Position,
+            other => {
+                return Err(bad_input(
+                    "task_space",
+                    format!("'{other}' is neither 'pose' nor 'position'"),
+                ));
+            }
+        };
+        Self::of_spec(ProblemSpec {
+            robot: Some(robot),
+            circle3: Some(circle3),
+            tip,
+            base,
+            task_space: Some(task_space),
+            normal,
+            q0,
+            seed,
             cost: cost_kind(cost)?,
             tol,
             period,
@@ -371,6 +425,32 @@ impl Problem {
         q: PyArrayLike1<'py, f64, AllowTypeChange>,
         qd: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        if let Some(robot) = self.spec.robot().map_err(value_error)? {
+            let n = robot.dof();
+            let q = vec_of(&q);
+            let qd = qd.map_or_else(|| vec![0.0; n], |v| vec_of(&v));
+            let i = robot.inspect(&q, &qd).map_err(value_error)?;
+            let (m, rows) = (i.jacobian.len(), |v: &Vec<Vec<f64>>, r: usize, c: usize| {
+                v[r][c]
+            });
+            let d = PyDict::new(py);
+            d.set_item("joints", i.joints.clone())?;
+            d.set_item("position", PyArray1::from_slice(py, &i.position))?;
+            d.set_item("rotation", matrix(py, 3, 3, |r, c| i.rotation[r][c])?)?;
+            d.set_item(
+                "jacobian",
+                matrix(py, m, n, |r, c| rows(&i.jacobian, r, c))?,
+            )?;
+            d.set_item("jdot_qd", PyArray1::from_slice(py, &i.jdot_qd))?;
+            d.set_item(
+                "mass_matrix",
+                matrix(py, n, n, |r, c| rows(&i.mass_matrix, r, c))?,
+            )?;
+            d.set_item("coriolis", PyArray1::from_slice(py, &i.coriolis))?;
+            d.set_item("gravity", PyArray1::from_slice(py, &i.gravity))?;
+            d.set_item("kinetic_energy", i.kinetic_energy)?;
+            return Ok(d);
+        }
         let chain = self.inner.chain();
         let (n, m) = (chain.dof(), chain.task_dim());
         let q = vec_of(&q);

@@ -340,3 +340,48 @@ def test_the_type_stubs_name_what_the_module_has():
         assert public <= members, f"{name}: {public - members} missing from the stubs"
     for f in [n for n in tree.body if isinstance(n, ast.FunctionDef)]:
         assert callable(getattr(cyclik, f.name))
+
+
+# --- a URDF arm: the Franka Panda of data/robots, as data/panda-circle.toml ---
+
+PANDA = str(Path(__file__).resolve().parents[3] / "data" / "robots" / "panda.urdf")
+READY = [0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398]
+
+
+def panda(**kw):
+    return cyclik.Problem.from_urdf(
+        PANDA, [0.40, 0.0, 0.45, 0.05], tip="panda_hand_tcp", seed=READY, **kw
+    )
+
+
+def test_the_panda_closes_its_cycle_with_newton():
+    p = panda()
+    assert p.redundancy == 1
+    s = p.solve(method="newton", h_tol=1e-20)
+    assert s.converged and s.h < 1e-20
+    assert s.winding is None
+    # the same extremal as the gradient search, and a periodic optimum
+    g = p.solve()
+    assert abs(g.mu[0] - s.mu[0]) < 1e-6
+    assert p.periodic().converged
+
+
+def test_the_panda_position_task_has_redundancy_four():
+    p = panda(task_space="position")
+    assert p.redundancy == 4
+    assert p.solve(method="newton").converged
+
+
+def test_panda_inspect_has_the_spatial_fields():
+    d = panda().inspect(READY)
+    assert d["jacobian"].shape == (6, 7)
+    assert d["rotation"].shape == (3, 3)
+    assert d["mass_matrix"].shape == (7, 7)
+    m = d["mass_matrix"]
+    assert abs(m - m.T).max() < 1e-12
+    assert len(d["joints"]) == 7
+
+
+def test_a_urdf_error_is_a_value_error():
+    with pytest.raises(ValueError, match="nowhere"):
+        cyclik.Problem.from_urdf(PANDA, [0.4, 0.0, 0.45, 0.05], tip="nowhere")

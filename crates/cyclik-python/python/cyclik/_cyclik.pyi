@@ -155,6 +155,22 @@ class Problem:
         max_steps: Optional[int] = None,
     ) -> None: ...
     @staticmethod
+    def from_urdf(
+        robot: Union[str, "PathLike[str]"],
+        circle3: ArrayLike,
+        tip: Optional[str] = None,
+        base: Optional[str] = None,
+        task_space: str = "pose",
+        normal: Optional[ArrayLike] = None,
+        q0: Optional[ArrayLike] = None,
+        seed: Optional[ArrayLike] = None,
+        cost: str = "velocity",
+        tol: float = 1e-10,
+        period: float = 1.0,
+        max_steps: Optional[int] = None,
+    ) -> "Problem":
+        """A problem for a URDF arm following a circle in space (pose or position task)."""
+    @staticmethod
     def from_file(path: Union[str, "PathLike[str]"]) -> "Problem":
         """Reads a TOML problem file; unknown keys are refused."""
     def to_toml(self) -> str:
