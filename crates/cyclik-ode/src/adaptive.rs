@@ -59,6 +59,41 @@ pub(crate) trait Pair {
     fn advance(&self, w: &mut Work, last: bool);
 }
 
+/// The stages of an FSAL pair: stage s = 1 … `last` at y + h Σ_j a_sj k_j
+/// (component by component, no copy), the last one being the new point,
+/// written into `w.y_new`, with its derivative in stage `last`. `row(s)`
+/// gives c_s and the first s entries of row s of A. Returns `last`.
+#[inline(always)]
+pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
+    w: &mut Work,
+    sys: &mut S,
+    t: f64,
+    y: &[f64],
+    h: f64,
+    last: usize,
+    row: impl Fn(usize) -> (f64, &'r [f64]),
+) -> Result<usize, OdeError<S::Stop>> {
+    let n = w.dim;
+    for s in 1..=last {
+        let (cs, arow) = row(s);
+        let (done, rest) = w.k.split_at_mut(s * n);
+        let target: &mut [f64] = if s == last {
+            &mut w.y_new[..n]
+        } else {
+            &mut w.y_tmp[..n]
+        };
+        for i in 0..n {
+            let mut acc = 0.0;
+            for (j, &a) in arow.iter().enumerate() {
+                acc += a * done[j * n + i];
+            }
+            target[i] = y[i] + h * acc;
+        }
+        eval(sys, t + cs * h, target, &mut rest[..n])?;
+    }
+    Ok(last)
+}
+
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
 /// stage 1 is scratch.
 fn initial_step<S: System + ?Sized>(

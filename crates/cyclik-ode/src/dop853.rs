@@ -2,7 +2,7 @@
 //! and Wanner): Hairer's combined 5th/3rd-order error estimate and the
 //! 7th-order continuous extension (three extra stages); FSAL.
 
-use crate::adaptive::Pair;
+use crate::adaptive::{Pair, fsal_stages};
 use crate::dop853_tableau::{A, C, D, E3, E5};
 use crate::integrator::Work;
 use crate::observer::DenseRef;
@@ -32,27 +32,7 @@ impl Pair for Dop853 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        let n = w.dim;
-        // stages 1..STAGES, then the new point and its derivative (FSAL)
-        for s in 1..=STAGES {
-            let (cs, arow): (f64, &[f64]) = (C[s], &A[s][..s]);
-            // y + h Σ_j a_sj k_j, component by component (no copy)
-            let (done, rest) = w.k.split_at_mut(s * n);
-            let target: &mut [f64] = if s == STAGES {
-                &mut w.y_new[..n]
-            } else {
-                &mut w.y_tmp[..n]
-            };
-            for i in 0..n {
-                let mut acc = 0.0;
-                for (j, &a) in arow.iter().enumerate() {
-                    acc += a * done[j * n + i];
-                }
-                target[i] = y[i] + h * acc;
-            }
-            eval(sys, t + cs * h, target, &mut rest[..n])?;
-        }
-        Ok(STAGES)
+        fsal_stages(w, sys, t, y, h, STAGES, |s| (C[s], &A[s][..s]))
     }
 
     /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.

@@ -2,10 +2,9 @@
 //! Shampine's 4th-order continuous extension; FSAL.
 
 use crate::Stats;
-use crate::adaptive::Pair;
+use crate::adaptive::{Pair, fsal_stages};
 use crate::integrator::Work;
 use crate::observer::DenseRef;
-use crate::system::eval;
 use crate::{OdeError, System};
 
 const DOPRI5_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -115,27 +114,9 @@ impl Pair for Dopri5 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        let n = w.dim;
-        // stages 1..STAGES, then the new point and its derivative (FSAL)
-        for s in 1..=STAGES {
-            let (cs, arow): (f64, &[f64]) = (DOPRI5_C[s], &DOPRI5_A[s][..s]);
-            // y + h Σ_j a_sj k_j, component by component (no copy)
-            let (done, rest) = w.k.split_at_mut(s * n);
-            let target: &mut [f64] = if s == STAGES {
-                &mut w.y_new[..n]
-            } else {
-                &mut w.y_tmp[..n]
-            };
-            for i in 0..n {
-                let mut acc = 0.0;
-                for (j, &a) in arow.iter().enumerate() {
-                    acc += a * done[j * n + i];
-                }
-                target[i] = y[i] + h * acc;
-            }
-            eval(sys, t + cs * h, target, &mut rest[..n])?;
-        }
-        Ok(STAGES)
+        fsal_stages(w, sys, t, y, h, STAGES, |s| {
+            (DOPRI5_C[s], &DOPRI5_A[s][..s])
+        })
     }
 
     fn error(&self, w: &Work, h: f64) -> f64 {
