@@ -25,7 +25,7 @@ pub(crate) trait Pair {
     fn factor_bounds(&self) -> (f64, f64);
     /// Computes the stages of a step of size `h` from (t, y) and the candidate
     /// state into `w.y_new`; returns the number of evaluations.
-    fn stages<S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -34,15 +34,15 @@ pub(crate) trait Pair {
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>>;
     /// The scaled error norm of the step just computed (`w.scale` is set).
-    fn error(&self, w: &Work, h: f64) -> f64;
+    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64;
     /// Whether what [`Pair::stages`] computed at the new point besides
     /// `y_new` (the FSAL stage) is finite.
-    fn new_point_finite(&self, w: &Work) -> bool;
+    fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool;
     /// The step passed the error test: evaluate what the next step needs
     /// at the new point (not after the `last` step, unless for dense output),
     /// and the continuous extension if `dense`. Returns false if the derivative
     /// at the new point is not finite: the driver then refuses the step.
-    fn accept<S: System + ?Sized>(
+    fn accept<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -56,7 +56,7 @@ pub(crate) trait Pair {
     /// The continuous extension [`Pair::accept`] built.
     fn dense<'a>(&self, w: &'a Work, h: f64) -> DenseRef<'a>;
     /// Makes f(t_new, y_new) stage 0 for the next step (not after the last).
-    fn advance(&self, w: &mut Work, last: bool);
+    fn advance<const DIM: usize>(&self, w: &mut Work, last: bool);
 }
 
 /// The stages of an FSAL pair: stage s = 1 … `last` at y + h Σ_j a_sj k_j
@@ -64,7 +64,7 @@ pub(crate) trait Pair {
 /// written into `w.y_new`, with its derivative in stage `last`. `row(s)`
 /// gives c_s and the first s entries of row s of A. Returns `last`.
 #[inline(always)]
-pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
+pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
     w: &mut Work,
     sys: &mut S,
     t: f64,
@@ -73,7 +73,7 @@ pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
     last: usize,
     row: impl Fn(usize) -> (f64, &'r [f64]),
 ) -> Result<usize, OdeError<S::Stop>> {
-    let n = w.dim;
+    let n = w.n::<DIM>();
     for s in 1..=last {
         let (cs, arow) = row(s);
         let (done, rest) = w.k.split_at_mut(s * n);
@@ -82,12 +82,23 @@ pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
         } else {
             &mut w.y_tmp[..n]
         };
-        for i in 0..n {
-            let mut acc = 0.0;
-            for (j, &a) in arow.iter().enumerate() {
-                acc += a * done[j * n + i];
+        // stage by stage over contiguous rows, so the inner loops run over
+        // the n components (unrolled when n is a compile-time DIM); the sums
+        // are in the order j = 0, 1, …, and a zero coefficient adds nothing
+        let out = &mut target[..n];
+        let stage = |j: usize| &done[j * n..(j + 1) * n];
+        for (o, &kv) in out.iter_mut().zip(stage(0)) {
+            *o = arow[0] * kv;
+        }
+        for (j, &a) in arow.iter().enumerate().skip(1) {
+            if a != 0.0 {
+                for (o, &kv) in out.iter_mut().zip(stage(j)) {
+                    *o += a * kv;
+                }
             }
-            target[i] = y[i] + h * acc;
+        }
+        for (o, &yv) in out.iter_mut().zip(&y[..n]) {
+            *o = yv + h * *o;
         }
         eval(sys, t + cs * h, target, &mut rest[..n])?;
     }
@@ -96,7 +107,7 @@ pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
 /// stage 1 is scratch.
-fn initial_step<S: System + ?Sized>(
+fn initial_step<const DIM: usize, S: System + ?Sized>(
     w: &mut Work,
     sys: &mut S,
     t0: f64,
@@ -106,7 +117,7 @@ fn initial_step<S: System + ?Sized>(
     order: f64,
     stats: &mut Stats,
 ) -> Result<f64, OdeError<S::Stop>> {
-    let n = w.dim;
+    let n = w.n::<DIM>();
     let span = t1 - t0;
     let (f0, rest) = w.k.split_at_mut(n);
     let f1 = &mut rest[..n];
@@ -143,7 +154,7 @@ fn initial_step<S: System + ?Sized>(
 }
 
 /// Integrates from (t0, y) to t1 with `pair` under `opts` (already validated).
-pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
+pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     pair: &P,
     w: &mut Work,
     sys: &mut S,
@@ -153,7 +164,7 @@ pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     opts: &Options,
     obs: &mut O,
 ) -> Result<Stats, OdeError<S::Stop>> {
-    let n = w.dim;
+    let n = w.n::<DIM>();
     let err_order = pair.err_order();
     let exponent = -1.0 / (err_order + 1.0);
     let (min_factor, max_factor) = pair.factor_bounds();
@@ -169,7 +180,7 @@ pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     }
     let mut h = match opts.first_step {
         Some(h) => h.min(t1 - t0),
-        None => initial_step(w, sys, t0, y, t1, opts, err_order, &mut stats)?,
+        None => initial_step::<DIM, S>(w, sys, t0, y, t1, opts, err_order, &mut stats)?,
     };
     let mut t = t0;
     let mut attempts = 0usize;
@@ -197,17 +208,18 @@ pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
                 t_new = t1;
             }
             let hh = t_new - t;
-            stats.evaluations += pair.stages(w, sys, t, y, hh)?;
+            stats.evaluations += pair.stages::<DIM, S>(w, sys, t, y, hh)?;
             for i in 0..n {
                 w.scale[i] = opts.atol.get(i) + y[i].abs().max(w.y_new[i].abs()) * opts.rtol;
             }
-            let err = pair.error(w, hh);
-            last_nan =
-                err.is_nan() || w.y_new.iter().any(|v| !v.is_finite()) || !pair.new_point_finite(w);
+            let err = pair.error::<DIM>(w, hh);
+            last_nan = err.is_nan()
+                || w.y_new.iter().any(|v| !v.is_finite())
+                || !pair.new_point_finite::<DIM>(w);
             let last = t_new >= t1;
             if !last_nan
                 && err < 1.0
-                && pair.accept(w, sys, t, y, hh, want_dense, last, &mut stats)?
+                && pair.accept::<DIM, S>(w, sys, t, y, hh, want_dense, last, &mut stats)?
             {
                 let mut factor = if err == 0.0 {
                     max_factor
@@ -226,7 +238,7 @@ pub(crate) fn integrate<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
                     dense: want_dense.then(|| pair.dense(w, hh)),
                 });
                 y.copy_from_slice(&w.y_new);
-                pair.advance(w, last);
+                pair.advance::<DIM>(w, last);
                 t = t_new;
                 h = (hh * factor).min(opts.max_step);
                 break;

@@ -24,7 +24,7 @@ impl Pair for Dop853 {
         (1.0 / 3.0, 6.0)
     }
 
-    fn stages<S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -32,12 +32,12 @@ impl Pair for Dop853 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        fsal_stages(w, sys, t, y, h, STAGES, |s| (C[s], &A[s][..s]))
+        fsal_stages::<DIM, _>(w, sys, t, y, h, STAGES, |s| (C[s], &A[s][..s]))
     }
 
     /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.
-    fn error(&self, w: &Work, h: f64) -> f64 {
-        let n = w.dim;
+    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+        let n = w.n::<DIM>();
         let (mut e5, mut e3) = (0.0, 0.0);
         for i in 0..n {
             let (mut a, mut b) = (0.0, 0.0);
@@ -56,8 +56,8 @@ impl Pair for Dop853 {
         h.abs() * e5 / ((e5 + 0.01 * e3) * n as f64).sqrt()
     }
 
-    fn new_point_finite(&self, w: &Work) -> bool {
-        let n = w.dim;
+    fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {
+        let n = w.n::<DIM>();
         w.k[STAGES * n..(STAGES + 1) * n]
             .iter()
             .all(|v| v.is_finite())
@@ -65,7 +65,7 @@ impl Pair for Dop853 {
 
     /// The continuous extension of the step from (t, y) of size h (the new
     /// state is in y_new, its derivative in stage 12): three extra stages.
-    fn accept<S: System + ?Sized>(
+    fn accept<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -79,7 +79,7 @@ impl Pair for Dop853 {
         if !dense {
             return Ok(true);
         }
-        let n = w.dim;
+        let n = w.n::<DIM>();
         for s in 13..16 {
             w.y_tmp.copy_from_slice(y);
             for j in 0..s {
@@ -116,9 +116,9 @@ impl Pair for Dop853 {
         DenseRef::Dop853 { f: &w.dense }
     }
 
-    fn advance(&self, w: &mut Work, _last: bool) {
+    fn advance<const DIM: usize>(&self, w: &mut Work, _last: bool) {
         // FSAL: the last stage is the first of the next step
-        let n = w.dim;
+        let n = w.n::<DIM>();
         w.k.copy_within(STAGES * n..(STAGES + 1) * n, 0);
     }
 }

@@ -106,7 +106,7 @@ impl Pair for Dopri5 {
         (0.2, 10.0)
     }
 
-    fn stages<S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -114,13 +114,13 @@ impl Pair for Dopri5 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        fsal_stages(w, sys, t, y, h, STAGES, |s| {
+        fsal_stages::<DIM, _>(w, sys, t, y, h, STAGES, |s| {
             (DOPRI5_C[s], &DOPRI5_A[s][..s])
         })
     }
 
-    fn error(&self, w: &Work, h: f64) -> f64 {
-        let n = w.dim;
+    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+        let n = w.n::<DIM>();
         let mut sum = 0.0;
         for i in 0..n {
             let mut e = 0.0;
@@ -133,14 +133,14 @@ impl Pair for Dopri5 {
         (sum / n as f64).sqrt()
     }
 
-    fn new_point_finite(&self, w: &Work) -> bool {
-        let n = w.dim;
+    fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {
+        let n = w.n::<DIM>();
         w.k[STAGES * n..(STAGES + 1) * n]
             .iter()
             .all(|v| v.is_finite())
     }
 
-    fn accept<S: System + ?Sized>(
+    fn accept<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         _sys: &mut S,
@@ -152,7 +152,7 @@ impl Pair for Dopri5 {
         _stats: &mut Stats,
     ) -> Result<bool, OdeError<S::Stop>> {
         if dense {
-            let n = w.dim;
+            let n = w.n::<DIM>();
             for p in 0..4 {
                 for i in 0..n {
                     let mut acc = 0.0;
@@ -170,9 +170,9 @@ impl Pair for Dopri5 {
         DenseRef::Poly4 { q: &w.dense, h }
     }
 
-    fn advance(&self, w: &mut Work, _last: bool) {
+    fn advance<const DIM: usize>(&self, w: &mut Work, _last: bool) {
         // FSAL: the last stage is the first of the next step
-        let n = w.dim;
+        let n = w.n::<DIM>();
         w.k.copy_within(STAGES * n..(STAGES + 1) * n, 0);
     }
 }

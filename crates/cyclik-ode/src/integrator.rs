@@ -21,6 +21,16 @@ pub(crate) struct Work {
     pub(crate) dense: Vec<f64>,
 }
 
+impl Work {
+    /// The dimension: `DIM` when the driver was instantiated for it (then every
+    /// component loop has a trip count known at compile time and unrolls),
+    /// the runtime `dim` for `DIM = 0`.
+    #[inline(always)]
+    pub(crate) fn n<const DIM: usize>(&self) -> usize {
+        if DIM > 0 { DIM } else { self.dim }
+    }
+}
+
 /// Stage storage of one method for one dimension, reusable across solves.
 pub struct Integrator {
     method: Method,
@@ -111,5 +121,15 @@ fn run<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     obs: &mut O,
 ) -> Result<Stats, OdeError<S::Stop>> {
     opts.validate(w.dim)?;
-    adaptive::integrate(pair, w, sys, t0, y, t1, opts, obs)
+    // the dimensions of the shots cyclik runs most (a 3-link planar arm
+    // plain and with one or two sensitivity columns; a 7-joint arm plain and
+    // with one), each with its own compile-time-sized copy of the driver
+    match w.dim {
+        7 => adaptive::integrate::<7, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+        13 => adaptive::integrate::<13, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+        15 => adaptive::integrate::<15, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+        19 => adaptive::integrate::<19, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+        29 => adaptive::integrate::<29, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+        _ => adaptive::integrate::<0, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+    }
 }

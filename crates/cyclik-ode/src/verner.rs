@@ -110,7 +110,7 @@ impl<const P: usize> Pair for Verner<P> {
         (1.0 / 3.0, 6.0)
     }
 
-    fn stages<S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -118,7 +118,7 @@ impl<const P: usize> Pair for Verner<P> {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        let n = w.dim;
+        let n = w.n::<DIM>();
         let s = self.s();
         for st in 1..s {
             let (done, rest) = w.k.split_at_mut(st * n);
@@ -129,8 +129,8 @@ impl<const P: usize> Pair for Verner<P> {
         Ok(s - 1)
     }
 
-    fn error(&self, w: &Work, h: f64) -> f64 {
-        let n = w.dim;
+    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+        let n = w.n::<DIM>();
         let mut sum = 0.0;
         for i in 0..n {
             let mut e = 0.0;
@@ -143,11 +143,11 @@ impl<const P: usize> Pair for Verner<P> {
         (sum / n as f64).sqrt()
     }
 
-    fn new_point_finite(&self, _w: &Work) -> bool {
+    fn new_point_finite<const DIM: usize>(&self, _w: &Work) -> bool {
         true // not evaluated yet: see `accept`
     }
 
-    fn accept<S: System + ?Sized>(
+    fn accept<const DIM: usize, S: System + ?Sized>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -161,7 +161,7 @@ impl<const P: usize> Pair for Verner<P> {
         if !dense && last {
             return Ok(true);
         }
-        let n = w.dim;
+        let n = w.n::<DIM>();
         let s = self.s();
         {
             let f_new = &mut w.k[s * n..(s + 1) * n];
@@ -200,9 +200,9 @@ impl<const P: usize> Pair for Verner<P> {
         }
     }
 
-    fn advance(&self, w: &mut Work, last: bool) {
+    fn advance<const DIM: usize>(&self, w: &mut Work, last: bool) {
         if !last {
-            let (n, s) = (w.dim, self.s());
+            let (n, s) = (w.n::<DIM>(), self.s());
             w.k.copy_within(s * n..(s + 1) * n, 0);
         }
     }
