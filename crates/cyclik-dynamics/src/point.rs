@@ -148,7 +148,9 @@ impl Inertia for PointMasses {
         qd: &[T],
     ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]) {
         let (k, f) = chain.kinematics_and_frames_in(q, qd);
-        let (m, v) = self.sums_in(&f);
+        // n from the chain: a compile-time constant for a fixed-size chain,
+        // so the loops of the sums unroll
+        let (m, v) = self.sums_sized(&f, chain.dof());
         (k, m, v)
     }
 }
@@ -158,7 +160,12 @@ impl PointMasses {
     /// triangle then mirrored.
     #[inline(always)]
     pub fn sums_in<T: Real>(&self, f: &LinkFrames<T>) -> (Square<T>, [T; MAX_DOF]) {
-        let n = f.jac[0].cols;
+        self.sums_sized(f, f.jac[0].cols)
+    }
+
+    /// [`PointMasses::sums_in`] for a chain of `n` joints.
+    #[inline(always)]
+    fn sums_sized<T: Real>(&self, f: &LinkFrames<T>, n: usize) -> (Square<T>, [T; MAX_DOF]) {
         let d = f.dim;
         let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
         let mut v = [T::zero(); MAX_DOF];

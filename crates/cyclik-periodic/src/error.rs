@@ -13,6 +13,14 @@ pub enum PeriodicError {
     /// From the kinematics.
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),
+    /// [`crate::Problem::map_chain`] was given a chain that is not the same arm.
+    #[error(
+        "the wrapped chain differs from the problem's in its {what}: map_chain must wrap the same arm"
+    )]
+    ChainChanged {
+        /// what differs: "degrees of freedom", "task dimension", "reach" or "forward kinematics"
+        what: &'static str,
+    },
     /// From the dynamics.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),

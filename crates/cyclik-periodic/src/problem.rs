@@ -216,6 +216,48 @@ impl<C: Chain, T: Task, K: Metric> Problem<C, T, K> {
         )?))
     }
 
+    /// The same problem on another type of the same arm (a facade's enum of
+    /// chains wrapping this one, say), without checking everything again:
+    /// the wrapped chain must agree with this one in its dimensions, its reach
+    /// and its forward kinematics at the start posture (exactly), or
+    /// [`PeriodicError::ChainChanged`] says which differs.
+    pub fn map_chain<C2: Chain>(
+        self,
+        wrap: impl FnOnce(C) -> C2,
+    ) -> Result<Problem<C2, T, K>, PeriodicError> {
+        let q0 = self.start.q0().to_vec();
+        let (dof, dim, reach, x) = (
+            self.chain.dof(),
+            self.chain.task_dim(),
+            self.chain.reach(),
+            self.chain.forward(&q0),
+        );
+        let chain = wrap(self.chain);
+        let what = if chain.dof() != dof {
+            Some("degrees of freedom")
+        } else if chain.task_dim() != dim {
+            Some("task dimension")
+        } else if chain.reach() != reach {
+            Some("reach")
+        } else if chain.forward(&q0) != x {
+            Some("forward kinematics")
+        } else {
+            None
+        };
+        if let Some(what) = what {
+            return Err(PeriodicError::ChainChanged { what });
+        }
+        Ok(Problem {
+            chain,
+            task: self.task,
+            cost: self.cost,
+            tol: self.tol,
+            max_steps: self.max_steps,
+            method: self.method,
+            start: self.start,
+        })
+    }
+
     /// The same problem from a start prepared elsewhere (the fully periodic
     /// search moves its start along the self-motion manifold).
     pub(crate) fn with_prepared_start(&self, start: Start) -> Self

@@ -71,7 +71,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
         // one pass over the chain for x, J, J̇q̇ and (for a kinetic cost) M, V
-        let eval = self.metric.evaluate_in(self.chain, q, qd);
+        let mut eval = self.metric.evaluate_in(self.chain, q, qd);
         let (j, jdqd) = (&eval.kinematics.jac, &eval.kinematics.jdot_qdot);
         let (_, _, xdd) = self.task.eval(t);
         let mut b = [R::zero(); MAX_TASK];
@@ -96,7 +96,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
             }
             None => ([R::zero(); MAX_DOF], R::zero()),
         };
-        match eval.inertia {
+        match &mut eval.inertia {
             None => {
                 let mut qdd = f;
                 let jf = j.mul(&f);
@@ -114,6 +114,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
                 Some((qdd, R::from_f64(0.5) * ke + g))
             }
             Some((mm, v)) => {
+                let (mm, v) = (&mut *mm, &*v);
                 // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
                 let mut ke = R::zero();
                 for r in 0..n {
@@ -205,7 +206,7 @@ fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; 
 /// taken once: the sweeps multiply.
 #[inline(always)]
 fn kinetic_accel<R: Real>(
-    mut l: [[R; MAX_DOF]; MAX_DOF],
+    l: &mut [[R; MAX_DOF]; MAX_DOF],
     f: &[R; MAX_DOF],
     j: &cyclik_kinematics::Jacobian<R>,
     b: &[R; MAX_TASK],
@@ -235,7 +236,13 @@ fn kinetic_accel<R: Real>(
         }
     }
     let mut ff = *f;
-    let mut y = j.a;
+    // Y = Jᵀ's rows, copied element by element (only the m×n that are used)
+    let mut y = [[R::zero(); MAX_DOF]; MAX_TASK];
+    for (yr, jr) in y.iter_mut().zip(&j.a).take(m) {
+        for i in 0..n {
+            yr[i] = jr[i];
+        }
+    }
     for i in 0..n {
         let mut a = ff[i];
         for k in 0..i {

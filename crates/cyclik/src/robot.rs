@@ -50,14 +50,7 @@ impl ProblemSpec {
                 });
             }
             let (p, info) = self.build_with_start()?;
-            let chain = AnyChain::Planar(*p.chain());
-            let problem = self.finish(
-                chain,
-                p.task().clone(),
-                p.cost().metric().clone(),
-                p.start().q_given(),
-            )?;
-            return Ok((problem, info));
+            return Ok((p.map_chain(AnyChain::Planar)?, info));
         };
         if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
             return Err(Error::BadInput {

@@ -57,7 +57,13 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let from = p.with_start(&s.shot.q0)?;
     let mu = from.start().null().mul_t(&s.shot.qd0);
     let mu: Vec<f64> = mu[..p.redundancy()].iter().map(|v| -v).collect();
-    let (seam, tr) = trajectory::run(&from, &mu, trajectory::Wanted::of(&a.trajectory), a.rate)?;
+    let (seam, tr) = trajectory::run(
+        &from,
+        &mu,
+        None,
+        trajectory::Wanted::of(&a.trajectory),
+        a.rate,
+    )?;
     let mism = norm(&s.shot.qd_mismatch);
     let (columns, rows) = match tr {
         Some(t) => (Some(t.columns), Some(t.rows)),

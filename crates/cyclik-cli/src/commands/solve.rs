@@ -75,6 +75,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     let (seam, tr) = trajectory::run(
         &p,
         &sol.shot.mu,
+        Some(&sol.shot),
         trajectory::Wanted::of(&a.trajectory),
         a.rate,
     )?;

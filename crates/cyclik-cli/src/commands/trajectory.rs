@@ -5,7 +5,7 @@ use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
 use cyclik::{Chain, Error, SpecProblem, Task, trajectory, write_atomic};
-use cyclik_periodic::EulerLagrange;
+use cyclik_periodic::{EulerLagrange, Shot};
 use std::path::Path;
 
 /// Most samples of one trajectory.
@@ -51,12 +51,39 @@ pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure>
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
 pub(crate) fn sample(p: &SpecProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
-    let (n, m) = (p.chain().dof(), p.chain().task_dim());
+    let n = p.chain().dof();
     let states = trajectory(p, mu, ts).map_err(search)?;
+    rows_of(
+        p,
+        ts.iter()
+            .zip(&states)
+            .map(|(&t, y)| (t, &y[..n], &y[n..2 * n])),
+    )
+}
+
+/// The two rows at t = 0 and t = T from a shot's ends, without integrating
+/// again: the same states `sample` reaches (the same start, μ and integrator).
+pub(crate) fn ends(p: &SpecProblem, shot: &Shot) -> Result<Trajectory, Failure> {
+    let period = p.task().period();
+    rows_of(
+        p,
+        [
+            (0.0, &shot.q0[..], &shot.qd0[..]),
+            (period, &shot.q1[..], &shot.qd1[..]),
+        ]
+        .into_iter(),
+    )
+}
+
+/// One row per state (t, q, q̇): t, q, q̇, q̈ and the tip x.
+fn rows_of<'s>(
+    p: &SpecProblem,
+    states: impl Iterator<Item = (f64, &'s [f64], &'s [f64])>,
+) -> Result<Trajectory, Failure> {
+    let (n, m) = (p.chain().dof(), p.chain().task_dim());
     let rhs = EulerLagrange::new(p.chain(), p.task(), p.cost());
-    let mut rows = Vec::with_capacity(ts.len());
-    for (&t, y) in ts.iter().zip(&states) {
-        let (q, qd) = (&y[..n], &y[n..2 * n]);
+    let mut rows = Vec::with_capacity(states.size_hint().0);
+    for (t, q, qd) in states {
         let (qdd, _) = rhs.accel(t, q, qd).ok_or_else(|| {
             Failure::Search(format!(
                 "the motion is singular at t = {} of the trajectory",
@@ -137,18 +164,22 @@ impl<'a> Wanted<'a> {
 }
 
 /// Samples the motion, writes or returns what was asked, and the seam.
+///
+/// `shot`, when given, is a shot of `p` at `mu` from `p`'s own start: for the
+/// seam alone its two ends are used, with no second integration.
 pub(crate) fn run(
     p: &SpecProblem,
     mu: &[f64],
+    shot: Option<&Shot>,
     wanted: Wanted<'_>,
     rate: Option<f64>,
 ) -> Result<(SeamJson, Option<Trajectory>), Failure> {
     let period = p.task().period();
-    let ts = match wanted {
-        Wanted::Seam => vec![0.0, period],
-        _ => times(period, rate)?,
+    let tr = match (&wanted, shot) {
+        (Wanted::Seam, Some(shot)) => ends(p, shot)?,
+        (Wanted::Seam, None) => sample(p, mu, &[0.0, period])?,
+        _ => sample(p, mu, &times(period, rate)?)?,
     };
-    let tr = sample(p, mu, &ts)?;
     let s = seam(p, &tr);
     match wanted {
         Wanted::Seam => Ok((s, None)),
