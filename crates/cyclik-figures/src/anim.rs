@@ -2,8 +2,11 @@
 //! `<animate>` and `<animateTransform>`, no script, no external files.
 
 use crate::chart::Rgb;
-use crate::geom::{Rect, text_width};
-use crate::render::{FONT, FigureError, TICK_FONT};
+use crate::geom::Rect;
+use crate::render::{FONT, FigureError};
+use crate::smil::{
+    Clock, GHOST, Layers, PATH, TIP, arm_layers, counter_room, esc, footer, legend, pts,
+};
 use std::fmt::Write as _;
 
 /// One arm's motion: the joint positions (base to tip) of every frame.
@@ -63,7 +66,7 @@ pub struct AnimatedSvg {
     pub panels: Vec<Rect>,
     /// display pixels per unit of length
     pub scale: f64,
-    origin: Vec<(f64, f64)>,
+    pub(crate) origin: Vec<(f64, f64)>,
 }
 
 impl AnimatedSvg {
@@ -72,37 +75,6 @@ impl AnimatedSvg {
         let o = self.origin[i];
         (o.0 + p.0 * self.scale, o.1 - p.1 * self.scale)
     }
-}
-
-/// The colour of the tip and its trace.
-pub const TIP: Rgb = Rgb(214, 39, 40);
-const PATH: Rgb = Rgb(170, 170, 170);
-const GHOST: Rgb = Rgb(205, 205, 205);
-
-fn pts(v: &[(f64, f64)]) -> String {
-    let mut s = String::new();
-    for (i, p) in v.iter().enumerate() {
-        if i > 0 {
-            s.push(' ');
-        }
-        let _ = write!(s, "{:.2},{:.2}", p.0, p.1);
-    }
-    s
-}
-
-fn length(v: &[(f64, f64)]) -> Vec<f64> {
-    let mut cum = vec![0.0];
-    for w in v.windows(2) {
-        let d = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
-        cum.push(cum.last().copied().unwrap_or(0.0) + d);
-    }
-    cum
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 /// Writes the animation. Fails on frames that do not match the times or each
@@ -141,51 +113,23 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
     let ph = scale * (y1 - y0);
     let top = FONT * 1.9 + FONT * 1.5;
     let width = (w * a.arms.len() as f64).ceil();
-    let cycles = (a.times[n - 1] - a.times[0]).round() as usize;
+    let clock = Clock::new(&a.times, a.seconds_per_period, a.start_at);
+    let cycles = clock.cycles;
     // the legend line, wrapped to the width, right of the cycle counter
     // (name, swatch colours, opacity): the faint marks take each arm's colour
     let arm_colors: Vec<Rgb> = a.arms.iter().map(|arm| arm.color).collect();
     let mut entries = vec![
-        ("task path", vec![PATH], 1.0),
-        ("tip trace", vec![TIP], 1.0),
-        ("joint traces", arm_colors.clone(), 0.45),
-        ("start posture", vec![GHOST], 1.0),
+        ("task path".to_string(), vec![PATH], 1.0),
+        ("tip trace".to_string(), vec![TIP], 1.0),
+        ("joint traces".to_string(), arm_colors.clone(), 0.45),
+        ("start posture".to_string(), vec![GHOST], 1.0),
     ];
     if cycles > 1 {
-        entries.push(("posture after each cycle", arm_colors, 0.4));
+        entries.push(("posture after each cycle".to_string(), arm_colors, 0.4));
     }
-    let x_start = if cycles > 1 {
-        10.0 + text_width("cycle 10 of 10", FONT) + 24.0
-    } else {
-        10.0
-    };
-    let mut legend = vec![];
-    let (mut x, mut row) = (x_start, 0usize);
-    for (name, colors, opacity) in entries {
-        let item = 32.0 + text_width(name, TICK_FONT) + 22.0;
-        if x + item > width - 6.0 && x > x_start {
-            (x, row) = (x_start, row + 1);
-        }
-        legend.push((name, colors, opacity, x, row));
-        x += item;
-    }
-    let foot = FONT * 0.9 + (row + 1) as f64 * 1.4 * FONT;
+    let legend = legend(entries, counter_room(cycles), width);
+    let foot = FONT * 0.9 + legend.rows as f64 * 1.4 * FONT;
     let height = (top + ph + foot).ceil();
-    let t0 = a.times[0];
-    let span = a.times[n - 1] - t0;
-    let dur = span * a.seconds_per_period;
-    let begin = if a.start_at == 0.0 {
-        0.0
-    } else {
-        -a.start_at * a.seconds_per_period
-    };
-    let key_times = a
-        .times
-        .iter()
-        .map(|t| format!("{:.6}", (t - t0) / span))
-        .collect::<Vec<_>>()
-        .join(";");
-    let timing = format!("dur=\"{dur}s\" begin=\"{begin}s\" repeatCount=\"indefinite\"");
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -230,109 +174,16 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
             .iter()
             .map(|f| f.iter().map(map).collect())
             .collect();
-        let joints = frames[0].len();
-        let _ = writeln!(
-            s,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>",
-            pts(&frames[0]),
-            GHOST.hex()
-        );
-        // traces: the elbows faint, the tip strong, each growing with time
-        for j in 1..joints {
-            let trace: Vec<(f64, f64)> = frames.iter().map(|f| f[j]).collect();
-            let cum = length(&trace);
-            let total = cum[n - 1].max(1e-6);
-            let offsets = cum
-                .iter()
-                .map(|c| format!("{:.2}", total - c))
-                .collect::<Vec<_>>()
-                .join(";");
-            let (color, width, opacity) = if j + 1 == joints {
-                (TIP, 2.5, 1.0)
-            } else {
-                (arm.color, 1.3, 0.45)
-            };
-            let _ = writeln!(
-                s,
-                "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{width}\" stroke-opacity=\"{opacity}\" stroke-dasharray=\"{total:.2} {:.2}\" stroke-dashoffset=\"{total:.2}\"><animate attributeName=\"stroke-dashoffset\" values=\"{offsets}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
-                pts(&trace),
-                color.hex(),
-                total + 10.0
-            );
-        }
-        // over many cycles: the posture at the end of each cycle stays on
-        // screen from then on, so that a wandering posture fans out
-        for (k, f) in frames.iter().enumerate() {
-            let t = a.times[k];
-            if k == 0 || (t - t.round()).abs() > 1e-9 || span < 1.5 {
-                continue;
-            }
-            let at = (t - t0) / span;
-            let _ = writeln!(
-                s,
-                "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" stroke-opacity=\"0.4\" visibility=\"hidden\"><animate attributeName=\"visibility\" values=\"hidden;visible\" keyTimes=\"0;{at:.6}\" calcMode=\"discrete\" {timing}/></polyline>",
-                pts(f),
-                arm.color.hex()
-            );
-        }
-        let values = frames.iter().map(|f| pts(f)).collect::<Vec<_>>().join(";");
-        let _ = writeln!(
-            s,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"><animate attributeName=\"points\" values=\"{values}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
-            pts(&frames[0]),
-            arm.color.hex()
-        );
-        let base = frames[0][0];
-        let _ = writeln!(
-            s,
-            "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"14\" height=\"14\" fill=\"#333333\"/>",
-            base.0 - 7.0,
-            base.1 - 7.0
-        );
-        let tips = frames
-            .iter()
-            .map(|f| format!("{:.2} {:.2}", f[joints - 1].0, f[joints - 1].1))
-            .collect::<Vec<_>>()
-            .join(";");
-        let t = frames[0][joints - 1];
-        let _ = writeln!(
-            s,
-            "<circle r=\"6\" fill=\"{}\" transform=\"translate({:.2} {:.2})\"><animateTransform attributeName=\"transform\" type=\"translate\" values=\"{tips}\" keyTimes=\"{key_times}\" {timing}/></circle>",
-            TIP.hex(),
-            t.0,
-            t.1
-        );
+        let layers = Layers {
+            color: arm.color,
+            joint_traces: true,
+            ghost: true,
+        };
+        arm_layers(&mut s, &frames, &layers, &clock);
     }
     // the cycle counter and a legend line
     let fy = top + ph + 1.4 * FONT;
-    if cycles > 1 {
-        for k in 1..=cycles {
-            let (a0, a1) = ((k - 1) as f64 / cycles as f64, k as f64 / cycles as f64);
-            let _ = writeln!(
-                s,
-                "<text x=\"10\" y=\"{fy:.1}\" font-size=\"{FONT}\" visibility=\"hidden\">cycle {k} of {cycles}<animate attributeName=\"visibility\" values=\"hidden;visible;hidden\" keyTimes=\"0;{a0:.6};{a1:.6}\" calcMode=\"discrete\" {timing}/></text>"
-            );
-        }
-    }
-    for (name, colors, opacity, x, row) in &legend {
-        let y = fy + *row as f64 * 1.4 * FONT - 0.35 * TICK_FONT;
-        let part = 26.0 / colors.len() as f64;
-        for (i, c) in colors.iter().enumerate() {
-            let x0 = x + i as f64 * part;
-            let _ = writeln!(
-                s,
-                "<line x1=\"{x0:.1}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"{}\" stroke-opacity=\"{opacity}\" stroke-width=\"4\"/>",
-                x0 + part,
-                c.hex()
-            );
-        }
-        let _ = writeln!(
-            s,
-            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{TICK_FONT}\">{name}</text>",
-            x + 32.0,
-            y + 0.35 * TICK_FONT
-        );
-    }
+    footer(&mut s, fy, &clock, &legend);
     s.push_str("</svg>\n");
     Ok(AnimatedSvg {
         svg: s,

@@ -26,7 +26,10 @@
 //!
 //! [`animate`] writes an animated SVG (SMIL, no script, no external files) of
 //! one or more arms side by side: links as a polyline whose points move, the
-//! task path, the tip's trace growing, a cycle counter.
+//! task path, the tip's trace growing, a cycle counter. [`animate_views`]
+//! does the same for arms in space, in three orthographic views side by side
+//! ([`View`]: front x–z, side y–z, top x–y), at one common scale, with the
+//! arms overlaid in each view.
 //!
 //! ```
 //! use cyclik_figures::{Axis, Figure, Panel, Series, render};
@@ -54,8 +57,12 @@ mod chart;
 mod draw;
 mod geom;
 mod render;
+mod smil;
+mod views;
 
-pub use anim::{AnimatedSvg, Animation, ArmTrack, TIP, animate};
+pub use anim::{AnimatedSvg, Animation, ArmTrack, animate};
 pub use chart::{Axis, Figure, PALETTE, Panel, Rgb, Scale, Series, strobe};
 pub use geom::{Rect, format_tick, nice_ticks, power_of_ten, text_width};
 pub use render::{FONT, FigureError, PanelLayout, Rendered, SCALE, TICK_FONT, render};
+pub use smil::TIP;
+pub use views::{SpatialTrack, View, ViewsAnimation, animate_views};

@@ -3,7 +3,7 @@
 use crate::RhsFailure;
 use crate::{Metric, PeriodicError, Problem, SearchOptions, Task};
 use cyclik_kinematics::{Chain, MAX_DOF, manipulability, pinv_apply};
-use cyclik_ode::{Flow, Integrator, NoObserver, System};
+use cyclik_ode::{Flow, Integrator, NoObserver, Sampler, System};
 
 /// q̇ = J⁺(q)ẋ(t): the minimal-norm velocity at every instant. It is not
 /// conservative: after a cycle the arm is not where it started.
@@ -72,6 +72,45 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
         }
         out.push(d[..n].iter().map(|v| v * v).sum::<f64>().sqrt());
     }
+    Ok(out)
+}
+
+/// The postures of resolved-rate control from the problem's (projected)
+/// start posture at `times` (ascending, from 0, possibly over many periods):
+/// one DOP853 run at the problem's tolerance over all of them, sampled from
+/// its dense output. What an animation of the local method plays.
+pub fn local_motion<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    times: &[f64],
+) -> Result<Vec<Vec<f64>>, PeriodicError> {
+    let t1 = times.last().copied().unwrap_or(f64::NAN);
+    let ascending = times.windows(2).all(|w| w[1] > w[0]);
+    if !(times.first().is_some_and(|t| *t >= 0.0) && ascending && t1 > 0.0 && t1.is_finite()) {
+        return Err(PeriodicError::BadValue {
+            what: "the last time of the local motion",
+            value: t1,
+            want: "finite and positive, the times ascending from 0",
+        });
+    }
+    let n = problem.chain().dof();
+    let mut y = problem.start().q0().to_vec();
+    let mut sys = ResolvedRate {
+        chain: problem.chain(),
+        task: problem.task(),
+    };
+    let mut sampler = Sampler::new(times.to_vec());
+    let mut int = Integrator::new(problem.method(), n);
+    int.integrate(
+        &mut sys,
+        0.0,
+        &mut y,
+        t1,
+        &problem.ode_options(),
+        &mut sampler,
+    )
+    .map_err(|e| crate::integrate::ode_error(e, n))?;
+    let mut out = sampler.values;
+    out.resize(times.len(), y);
     Ok(out)
 }
 

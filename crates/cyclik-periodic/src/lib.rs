@@ -60,7 +60,7 @@ mod task3;
 
 pub use cost::{Cost, Kinetic, Metric, MetricEval, VelocityNorm};
 pub use display::{human, human_vec};
-pub use drift::{drift, repeat_solution};
+pub use drift::{drift, local_motion, repeat_solution};
 pub use error::PeriodicError;
 pub use extremals::{Extremal, ExtremalOptions, extremals};
 pub use gradient::solve_gradient;

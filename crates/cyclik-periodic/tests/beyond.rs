@@ -155,6 +155,39 @@ fn resolved_rate_drifts_and_the_global_solution_does_not() {
     assert!(r.iter().all(|v| *v < 1e-8), "{r:?}");
 }
 
+#[test]
+fn the_local_motion_sampled_in_one_run_is_the_drift_and_stays_on_the_path() {
+    let p = problem(&A, Cost::velocity());
+    let d = drift(&p, 3).unwrap();
+    let times = linspace(0.0, 3.0, 31);
+    let qs = local_motion(&p, &times).unwrap();
+    assert_eq!(qs.len(), times.len());
+    assert_eq!(qs[0], p.start().q0().to_vec());
+    // one run against three: both at tol 1e-10, drift ~1e-1, so 1e-7 is wide
+    for k in 1..=3 {
+        let q = &qs[10 * k];
+        let e: f64 = (0..3)
+            .map(|i| (q[i] - p.start().q0()[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            (e - d[k - 1]).abs() < 1e-7,
+            "cycle {k}: {e} vs {}",
+            d[k - 1]
+        );
+    }
+    // resolved-rate control follows the task: the tip on the circle
+    for (t, q) in times.iter().zip(&qs) {
+        let (x, _, _) = p.task().eval(*t);
+        let f = p.chain().forward(q);
+        let r = ((f[0] - x[0]).powi(2) + (f[1] - x[1]).powi(2)).sqrt();
+        assert!(r < 1e-7, "t = {t}: the tip is {r} off the path");
+    }
+    assert!(local_motion(&p, &[]).is_err());
+    assert!(local_motion(&p, &[0.0, 2.0, 1.0]).is_err());
+    assert!(local_motion(&p, &[0.0, f64::NAN]).is_err());
+}
+
 fn four_link() -> P {
     let arm = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
     // a posture near x(0) = (5, 0), projected by the problem

@@ -31,7 +31,7 @@ mod spec;
 pub use chain::AnyChain;
 pub use cyclik_dynamics::RigidBodies;
 pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};
-pub use cyclik_periodic::{Circle3, HoldOrientation};
+pub use cyclik_periodic::{Circle3, HoldOrientation, local_motion};
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
 pub use files::{read_waypoints, write_atomic};
 pub use metric::AnyMetric;
