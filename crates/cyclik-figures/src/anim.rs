@@ -178,6 +178,7 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
             color: arm.color,
             joint_traces: true,
             ghost: true,
+            width: 5.0,
         };
         arm_layers(&mut s, &frames, &layers, &clock);
     }

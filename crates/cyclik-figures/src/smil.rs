@@ -91,6 +91,8 @@ pub(crate) struct Layers {
     pub(crate) joint_traces: bool,
     /// the grey start posture under the arm
     pub(crate) ghost: bool,
+    /// the moving links' stroke width, display pixels
+    pub(crate) width: f64,
 }
 
 /// One arm's layers, bottom to top: its start posture, the traces of its
@@ -150,9 +152,10 @@ pub(crate) fn arm_layers(s: &mut String, frames: &[Vec<(f64, f64)>], l: &Layers,
     let values = frames.iter().map(|f| pts(f)).collect::<Vec<_>>().join(";");
     let _ = writeln!(
         s,
-        "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"><animate attributeName=\"points\" values=\"{values}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
+        "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"><animate attributeName=\"points\" values=\"{values}\" keyTimes=\"{key_times}\" {timing}/></polyline>",
         pts(&frames[0]),
-        l.color.hex()
+        l.color.hex(),
+        l.width
     );
     let base = frames[0][0];
     let _ = writeln!(

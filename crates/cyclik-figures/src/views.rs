@@ -65,6 +65,21 @@ pub struct SpatialTrack {
     pub frames: Vec<Vec<[f64; 3]>>,
     /// the links' colour
     pub color: Rgb,
+    /// the links' stroke width in display pixels (an arm drawn over another
+    /// one thinner lets both show where they coincide)
+    pub width: f64,
+}
+
+impl SpatialTrack {
+    /// An arm drawn 5 pixels wide.
+    pub fn new(label: &str, frames: Vec<Vec<[f64; 3]>>, color: Rgb) -> Self {
+        Self {
+            label: label.to_string(),
+            frames,
+            color,
+            width: 5.0,
+        }
+    }
 }
 
 /// What [`animate_views`] draws: arms overlaid in each of three views, over
@@ -189,6 +204,9 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
                 "every arm needs one frame per time, each of the same joints (two at least)",
             );
         }
+        if !(arm.width > 0.0 && arm.width.is_finite()) {
+            return bad("an arm's stroke width must be positive");
+        }
         for p in arm.frames.iter().flatten().chain(&a.path) {
             if !p.iter().all(|c| c.is_finite()) {
                 return bad("a point is not finite");
@@ -301,6 +319,7 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
                 color: arm.color,
                 joint_traces: false,
                 ghost: true,
+                width: arm.width,
             };
             arm_layers(&mut s, &frames, &layers, &clock);
         }
@@ -336,11 +355,7 @@ mod tests {
             "views & <b>",
             times,
             path,
-            vec![SpatialTrack {
-                label: "arm <1>".into(),
-                frames,
-                color: Rgb(0, 0, 255),
-            }],
+            vec![SpatialTrack::new("arm <1>", frames, Rgb(0, 0, 255))],
         )
     }
 

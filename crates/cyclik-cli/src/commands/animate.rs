@@ -1,48 +1,26 @@
 //! `cyclik animate`: the solution as an animated SVG, alone or beside the
-//! local method.
+//! local method; a planar arm in one panel, a robot in three orthographic
+//! views.
 
 use super::mu0_of;
 use crate::app::Failure;
 use crate::args::{AnimateArgs, CompareWith};
-use crate::format::one_line;
-use cyclik::{Error, SearchOptions, solve_gradient, write_atomic};
+use crate::format::{human, one_line};
+use cyclik::{
+    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, solve_gradient, solve_newton,
+    write_atomic,
+};
 
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
     use crate::reproduce::motion;
     let spec = a.problem.spec()?;
     if spec.robot.is_some() {
-        return Err(Error::BadInput {
-            what: "animate",
-            message:
-                "draws planar arms: give --links (a robot's motion is in `solve --trajectory`)"
-                    .into(),
-        }
-        .into());
+        return run_spatial(a);
     }
     let p = spec.build()?;
     let mu0 = mu0_of(&p, &a.mu0)?;
-    let cycles = a.cycles.unwrap_or(if a.compare.is_some() { 10 } else { 1 });
-    if !(1..=100).contains(&cycles) {
-        return Err(Error::BadInput {
-            what: "cycles",
-            message: format!("{cycles} must be between 1 and 100"),
-        }
-        .into());
-    }
-    let sol = match solve_gradient(&p, &mu0, SearchOptions::default()) {
-        Ok(s) if s.converged => s,
-        Ok(s) => {
-            let why = format!("the search did not converge ({}): nothing written", s.stop);
-            println!("{why}");
-            return Err(Failure::Search(why));
-        }
-        Err(e) if e.is_search_failure() => {
-            let why = format!("the search failed: {}", one_line(&e.to_string()));
-            println!("{why}");
-            return Err(Failure::Search(why));
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let cycles = cycles_of(&a)?;
+    let sol = search(&p, &mu0, false)?;
     let doc = match a.compare {
         Some(CompareWith::Local) => motion::compare_svg(&p, &sol.shot.mu, cycles)?,
         None => motion::motion_svg(&p, &sol.shot.mu, cycles, "periodic optimum")?,
@@ -55,4 +33,75 @@ pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
         crate::format::human_vec(&sol.shot.mu)
     );
     Ok(())
+}
+
+/// A robot: three orthographic views (front, side, top), the local method
+/// overlaid with `--compare local`. The search is `solve`'s default: the
+/// gradient search, finished by Newton where it stops short.
+fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
+    let (p, _) = super::build(&a.problem)?;
+    let mu0 = mu0_of(&p, &a.mu0)?;
+    let cycles = cycles_of(&a)?;
+    let sol = search(&p, &mu0, true)?;
+    let doc = match a.compare {
+        Some(CompareWith::Local) => crate::views::compare_views(&p, &sol.shot.mu, cycles)?,
+        None => crate::views::motion_views(&p, &sol.shot.mu, cycles, "periodic optimum")?,
+    };
+    write_atomic(&a.out, doc.svg.as_bytes())?;
+    println!(
+        "wrote {} (three views, {} cycle{}, {} search, H = {}, mu = {} rad/s)",
+        a.out.display(),
+        cycles,
+        if cycles == 1 { "" } else { "s" },
+        sol.method.name(),
+        human(sol.shot.h),
+        crate::format::human_vec(&sol.shot.mu)
+    );
+    Ok(())
+}
+
+/// `--cycles`, by default 1 (10 with `--compare`), at most 100.
+fn cycles_of(a: &AnimateArgs) -> Result<usize, Failure> {
+    let cycles = a.cycles.unwrap_or(if a.compare.is_some() { 10 } else { 1 });
+    if !(1..=100).contains(&cycles) {
+        return Err(Error::BadInput {
+            what: "cycles",
+            message: format!("{cycles} must be between 1 and 100"),
+        }
+        .into());
+    }
+    Ok(cycles)
+}
+
+/// The gradient search from μ0, finished by Newton when it stops short and
+/// `fallback` says so; a search that does not converge writes nothing.
+fn search<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu0: &[f64],
+    fallback: bool,
+) -> Result<Solution, Failure> {
+    let opts = SearchOptions::default();
+    let mut result = solve_gradient(p, mu0, opts);
+    if fallback
+        && let Ok(s) = &result
+        && !s.converged
+        && let Ok(n) = solve_newton(p, &s.shot.mu, opts)
+        && n.converged
+    {
+        result = Ok(n);
+    }
+    match result {
+        Ok(s) if s.converged => Ok(s),
+        Ok(s) => {
+            let why = format!("the search did not converge ({}): nothing written", s.stop);
+            println!("{why}");
+            Err(Failure::Search(why))
+        }
+        Err(e) if e.is_search_failure() => {
+            let why = format!("the search failed: {}", one_line(&e.to_string()));
+            println!("{why}");
+            Err(Failure::Search(why))
+        }
+        Err(e) => Err(e.into()),
+    }
 }

@@ -1,0 +1,175 @@
+//! A spatial arm in motion (`cyclik animate` of a robot): the points of its
+//! chain frame by frame (the base, the origin of every joint's frame, the tip
+//! point), a periodic solution replayed over K cycles, the local method
+//! q̇ = J⁺ẋ over the same cycles, and both as three orthographic views.
+
+use cyclik::{Chain, Error, Metric, Problem, Task, linspace, local_motion, trajectory};
+use cyclik_figures::{AnimatedSvg, PALETTE, SpatialTrack, ViewsAnimation, animate_views};
+
+/// Frames per period of a one-arm animation.
+pub const FRAMES_PER_PERIOD: usize = 96;
+/// Frames per period of a comparison (many cycles: a smaller file).
+pub const COMPARE_FRAMES_PER_PERIOD: usize = 48;
+
+fn figure_err(e: cyclik_figures::FigureError) -> Error {
+    Error::BadInput {
+        what: "figure",
+        message: e.to_string(),
+    }
+}
+
+/// The base-frame origin, the origin of every joint's frame and the tip
+/// point of `chain` at posture `q`: the polyline drawn as the arm. `None`
+/// for a chain without body frames (a planar one).
+pub fn chain_points<C: Chain>(chain: &C, q: &[f64]) -> Option<Vec<[f64; 3]>> {
+    let frames = chain.body_frames_in(q)?;
+    let tip = chain.forward(q);
+    let mut out = Vec::with_capacity(frames.joints + 2);
+    out.push([0.0; 3]);
+    out.extend_from_slice(&frames.origin[..frames.joints]);
+    out.push([tip[0], tip[1], tip[2]]);
+    Some(out)
+}
+
+fn points_of<C: Chain>(chain: &C, qs: &[Vec<f64>]) -> Result<Vec<Vec<[f64; 3]>>, Error> {
+    qs.iter()
+        .map(|q| {
+            chain_points(chain, &q[..chain.dof()]).ok_or_else(|| Error::BadInput {
+                what: "animate",
+                message: "three views need a chain in space (--robot FILE.urdf)".into(),
+            })
+        })
+        .collect()
+}
+
+/// The task path's positions over one period (241 points).
+pub fn task_path<C: Chain, T: Task, K: Metric>(p: &Problem<C, T, K>) -> Vec<[f64; 3]> {
+    linspace(0.0, p.task().period(), 241)
+        .into_iter()
+        .map(|t| {
+            let (x, _, _) = p.task().eval(t);
+            [x[0], x[1], x[2]]
+        })
+        .collect()
+}
+
+/// `cycles` periods of the solution with null-space start `mu`, sampled
+/// `per_period` times a period: one period integrated and replayed (it
+/// closes: q(T) = q(0) to the search's tolerance). Times in periods.
+pub fn periodic_postures<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    cycles: usize,
+    per_period: usize,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error> {
+    let per_period = per_period.max(2);
+    let one = trajectory(p, mu, &linspace(0.0, p.task().period(), per_period + 1))?;
+    let (mut times, mut qs) = (vec![], vec![]);
+    for k in 0..cycles.max(1) {
+        for (i, y) in one.iter().enumerate() {
+            if i == 0 && k > 0 {
+                continue;
+            }
+            times.push(k as f64 + i as f64 / per_period as f64);
+            qs.push(y[..p.chain().dof()].to_vec());
+        }
+    }
+    Ok((times, qs))
+}
+
+/// Three significant digits, no exponent ("0.362", "0.0357").
+fn three_digits(v: f64) -> String {
+    if !(v > 0.0) || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (2 - v.log10().floor() as i32).clamp(0, 12) as usize;
+    format!("{v:.digits$}")
+}
+
+fn mu_text(mu: &[f64]) -> String {
+    let v: Vec<String> = mu.iter().map(|m| format!("{m:.5}")).collect();
+    let s = if v.len() == 1 {
+        v[0].clone()
+    } else {
+        format!("({})", v.join(", "))
+    };
+    s.replace('-', "−")
+}
+
+/// The solution from `mu` over `cycles` periods in three views.
+pub fn motion_views<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    cycles: usize,
+    label: &str,
+) -> Result<AnimatedSvg, Error> {
+    let (times, qs) = periodic_postures(p, mu, cycles, FRAMES_PER_PERIOD)?;
+    let title = if cycles > 1 {
+        format!("cyclik: {label}, {cycles} cycles")
+    } else {
+        format!("cyclik: {label}, one period")
+    };
+    let a = ViewsAnimation::new(
+        &title,
+        times,
+        task_path(p),
+        vec![SpatialTrack::new(
+            &format!("{} cost, μ = {}", p.cost().name(), mu_text(mu)),
+            points_of(p.chain(), &qs)?,
+            PALETTE[0],
+        )],
+    );
+    animate_views(&a).map_err(figure_err)
+}
+
+/// Overlaid in each view over `cycles` periods: the periodic solution from
+/// `mu`, which closes, and over it, thinner, resolved-rate control, whose
+/// posture wanders (its drift after the last cycle in its legend entry).
+pub fn compare_views<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    cycles: usize,
+) -> Result<AnimatedSvg, Error> {
+    let cycles = cycles.max(1);
+    let (times, global) = periodic_postures(p, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
+    let period = p.task().period();
+    let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
+    let local = local_motion(p, &abs)?;
+    let q0 = p.start().q0();
+    let drift = local
+        .last()
+        .map(|q| {
+            q.iter()
+                .zip(q0)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .unwrap_or(0.0);
+    let cycle_word = if cycles == 1 { "cycle" } else { "cycles" };
+    let a = ViewsAnimation::new(
+        &format!("{cycles} {cycle_word} of the same task: local pseudo-inverse vs cyclik"),
+        times,
+        task_path(p),
+        vec![
+            SpatialTrack::new(
+                "cyclik: periodic optimum (closes)",
+                points_of(p.chain(), &global)?,
+                PALETTE[0],
+            ),
+            // over cyclik's arm and thinner: where the two coincide, both show
+            SpatialTrack {
+                width: 2.5,
+                ..SpatialTrack::new(
+                    &format!(
+                        "local: q̇ = J⁺ẋ (drifts {} rad in {cycles} {cycle_word})",
+                        three_digits(drift)
+                    ),
+                    points_of(p.chain(), &local)?,
+                    PALETTE[5],
+                )
+            },
+        ],
+    );
+    animate_views(&a).map_err(figure_err)
+}
