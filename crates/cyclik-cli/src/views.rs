@@ -19,15 +19,18 @@ fn figure_err(e: cyclik_figures::FigureError) -> Error {
 }
 
 /// The base-frame origin, the origin of every joint's frame and the tip
-/// point of `chain` at posture `q`: the polyline drawn as the arm. `None`
-/// for a chain without body frames (a planar one).
+/// point of `chain` at posture `q`: the polyline drawn as the arm (a planar
+/// chain's lies in z = 0). `None` for a chain without body frames.
 pub fn chain_points<C: Chain>(chain: &C, q: &[f64]) -> Option<Vec<[f64; 3]>> {
     let frames = chain.body_frames_in(q)?;
-    let tip = chain.forward(q);
+    let x = chain.forward(q);
+    let mut tip = [0.0; 3];
+    let m = chain.task_dim().min(3);
+    tip[..m].copy_from_slice(&x[..m]);
     let mut out = Vec::with_capacity(frames.joints + 2);
     out.push([0.0; 3]);
     out.extend_from_slice(&frames.origin[..frames.joints]);
-    out.push([tip[0], tip[1], tip[2]]);
+    out.push(tip);
     Some(out)
 }
 
