@@ -43,7 +43,7 @@ pub(crate) enum Cmd {
     Batch(BatchArgs),
     /// Write the paper's figures and table.
     Reproduce(ReproduceArgs),
-    /// Write an animated SVG of the solution (optionally beside the local method).
+    /// Write an animated SVG of the solution (optionally beside the local method); a robot in three orthographic views.
     Animate(AnimateArgs),
     /// Print the arm's kinematics and dynamics at one state (J, J̇q̇, M, Cq̇, gravity).
     Inspect(InspectArgs),
@@ -438,7 +438,7 @@ pub(crate) struct AnimateArgs {
     /// cycles to play [default: 1, or 10 with --compare]
     #[arg(long, allow_negative_numbers = true, value_parser = positive_count)]
     pub(crate) cycles: Option<usize>,
-    /// play another method beside the solution
+    /// play another method beside the solution (for a robot: overlaid in each view)
     #[arg(long, value_enum)]
     pub(crate) compare: Option<CompareWith>,
 }

@@ -1,5 +1,6 @@
-//! Figures for cyclik: line charts and stick figures as static SVG, and a
-//! planar arm's motion as a self-contained animated SVG.
+//! Figures for cyclik: line charts and stick figures as static SVG, and an
+//! arm's motion (planar, or in space in three views) as a self-contained
+//! animated SVG.
 //!
 //! This crate knows nothing of robots, tasks or solvers. Its inputs are plain
 //! data: series of points with a colour and a name, axes with labels, and, for
