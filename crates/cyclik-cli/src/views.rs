@@ -34,15 +34,28 @@ pub fn chain_points<C: Chain>(chain: &C, q: &[f64]) -> Option<Vec<[f64; 3]>> {
     Some(out)
 }
 
+/// The chain's points of every posture, without the points that coincide
+/// with the one before in every frame (the Panda's shoulder and wrist joints
+/// share their origins): the same polyline, fewer numbers.
 fn points_of<C: Chain>(chain: &C, qs: &[Vec<f64>]) -> Result<Vec<Vec<[f64; 3]>>, Error> {
-    qs.iter()
+    let frames = qs
+        .iter()
         .map(|q| {
             chain_points(chain, &q[..chain.dof()]).ok_or_else(|| Error::BadInput {
                 what: "animate",
                 message: "three views need a chain in space (--robot FILE.urdf)".into(),
             })
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    let same = |f: &Vec<[f64; 3]>, i: usize| (0..3).all(|k| (f[i][k] - f[i - 1][k]).abs() < 1e-12);
+    let points = frames.first().map_or(0, |f| f.len());
+    let keep: Vec<usize> = (0..points)
+        .filter(|&i| i == 0 || !frames.iter().all(|f| same(f, i)))
+        .collect();
+    Ok(frames
+        .into_iter()
+        .map(|f| keep.iter().map(|&i| f[i]).collect())
+        .collect())
 }
 
 /// The task path's positions over one period (241 points).

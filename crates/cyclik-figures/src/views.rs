@@ -124,17 +124,21 @@ impl ViewsAnimation {
 }
 
 const GAP: f64 = 18.0;
+/// the narrowest view: room for its caption, and for the axis triad beside an
+/// arm seen end-on
+const MIN_WIDTH: f64 = 200.0;
 const MARGIN: f64 = 10.0;
 const FRAME: Rgb = Rgb(215, 215, 215);
 const INK: Rgb = Rgb(80, 80, 80);
 
-/// The axis triad in the lower-left corner of a view: arrows to the right
-/// and up, named by the base-frame axes they show.
+/// The axis triad in the lower-right corner of a view (an arm standing on
+/// its base and reaching forward leaves it free): arrows to the right and
+/// up, named by the base-frame axes they show.
 fn triad(s: &mut String, r: &Rect, view: View) {
     const NAMES: [&str; 3] = ["x", "y", "z"];
     let (h, v) = view.axes();
-    let o = (r.x0 + 14.0, r.y1 - 14.0);
     let len = 30.0;
+    let o = (r.x1 - 30.0 - len, r.y1 - 14.0);
     let (right, up) = ((o.0 + len, o.1), (o.0, o.1 - len));
     let _ = writeln!(
         s,
@@ -233,7 +237,7 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
     let box_h = (tallest * scale).max(120.0);
     let boxes_w: Vec<f64> = View::ALL
         .iter()
-        .map(|v| (ext(v.axes().0) * scale).max(text_width(v.label(), FONT) + 24.0))
+        .map(|v| (ext(v.axes().0) * scale).max(MIN_WIDTH.max(text_width(v.label(), FONT) + 24.0)))
         .collect();
     let width = (2.0 * MARGIN + 2.0 * GAP + boxes_w.iter().sum::<f64>()).ceil();
     let top = FONT * 1.9 + FONT * 1.5;
