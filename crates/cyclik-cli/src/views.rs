@@ -103,7 +103,12 @@ fn three_digits(v: f64) -> String {
 }
 
 fn mu_text(mu: &[f64]) -> String {
-    let v: Vec<String> = mu.iter().map(|m| format!("{m:.5}")).collect();
+    // no "−0.00000": what rounds to zero is shown as zero
+    let v: Vec<String> = mu
+        .iter()
+        .map(|m| if m.abs() < 5e-6 { 0.0 } else { *m })
+        .map(|m| format!("{m:.5}"))
+        .collect();
     let s = if v.len() == 1 {
         v[0].clone()
     } else {

@@ -285,3 +285,29 @@ fn bad_animate_input_for_a_robot_is_one_line_and_exit_2() {
     }
     assert!(!bad.exists());
 }
+
+#[test]
+fn a_position_task_shows_every_component_of_mu() {
+    // the Panda free to turn its tool: redundancy 4, four values in the legend
+    let file = root("data/panda-circle.toml");
+    let out = temp("position.svg");
+    ok(&[
+        "animate",
+        "--problem",
+        &file,
+        "--task-space",
+        "position",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let views = three_views(&svg, 1);
+    let start = svg.find("μ = (").unwrap() + "μ = (".len();
+    let mu = &svg[start..start + svg[start..].find(')').unwrap()];
+    assert_eq!(mu.split(", ").count(), 4, "{mu}");
+    assert!(!mu.contains("−0.00000"), "{mu}");
+    for (path, tips) in views {
+        assert!(tips[0].iter().all(|p| dist_to_polyline(*p, &path) < 0.05));
+    }
+    std::fs::remove_file(&out).unwrap();
+}
