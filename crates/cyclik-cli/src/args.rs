@@ -152,7 +152,7 @@ pub(crate) struct ProblemArgs {
         value_name = "CX,CY,A,B"
     )]
     pub(crate) ellipse: Option<Vec<f64>>,
-    /// a closed periodic cubic spline through the x,y waypoints of a CSV file instead
+    /// a closed periodic cubic spline through the waypoints of a CSV file instead: x,y columns for a planar arm, x,y,z (metres) for --robot
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) waypoints: Option<PathBuf>,
     /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from --seed]
@@ -206,7 +206,7 @@ pub(crate) struct ProblemArgs {
         value_name = "CX,CY,CZ,R"
     )]
     pub(crate) circle3: Option<Vec<f64>>,
-    /// the normal of the --circle3 plane [default: 0,0,1]
+    /// the normal of the --circle3 or --ellipse3 plane [default: 0,0,1]
     #[arg(
         long,
         value_delimiter = ',',
@@ -214,6 +214,17 @@ pub(crate) struct ProblemArgs {
         value_name = "NX,NY,NZ"
     )]
     pub(crate) normal: Option<Vec<f64>>,
+    /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of --normal (metres)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,CZ,A,B"
+    )]
+    pub(crate) ellipse3: Option<Vec<f64>>,
+    /// run from a start posture outside the URDF's joint limits (a warning on stderr) instead of refusing it
+    #[arg(long)]
+    pub(crate) allow_outside_limits: bool,
 }
 
 /// The task space of a spatial arm, as the command line names it.
@@ -242,10 +253,17 @@ impl ProblemArgs {
             s.masses = Some(v.clone());
         }
         // a task given by flag replaces the file's task
-        if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
+        if self.circle.is_some()
+            || self.ellipse.is_some()
+            || self.waypoints.is_some()
+            || self.circle3.is_some()
+            || self.ellipse3.is_some()
+        {
             s.circle = self.circle.clone();
             s.ellipse = self.ellipse.clone();
             s.waypoints = self.waypoints.clone();
+            s.circle3 = self.circle3.clone();
+            s.ellipse3 = self.ellipse3.clone();
         }
         if let Some(v) = &self.q0 {
             s.q0 = Some(v.clone());
@@ -290,8 +308,8 @@ impl ProblemArgs {
                 TaskSpaceArg::Position => cyclik::TaskSpaceKind::Position,
             });
         }
-        if self.circle3.is_some() {
-            s.circle3 = self.circle3.clone();
+        if self.allow_outside_limits {
+            s.allow_outside_limits = true;
         }
         if self.normal.is_some() {
             s.normal = self.normal.clone();

@@ -73,8 +73,8 @@ pub use problem::{DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, RE
 pub use rhs::{EulerLagrange, RhsFailure};
 pub use search::{SearchMethod, SearchOptions, Solution, Stop, default_h_tol};
 pub use shot::{SensitiveShot, Shot, ShotOptions, shoot, shoot_from, shoot_sensitive};
-pub use spline::{MAX_WAYPOINTS, Spline, solve_cyclic_tridiagonal};
+pub use spline::{MAX_WAYPOINTS, Spline, Spline3, solve_cyclic_tridiagonal};
 pub use start::{Basis, Start};
 pub use sweep::{SweepSample, linspace, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
-pub use task3::{Circle3, HoldOrientation};
+pub use task3::{Circle3, Ellipse3, HoldOrientation};

@@ -1,4 +1,5 @@
-//! The closed periodic cubic spline through waypoints.
+//! The closed periodic cubic spline through waypoints, in the plane or in
+//! space (one implementation, generic over the dimension).
 
 use crate::task::{finite, positive};
 use crate::{PeriodicError, Task};
@@ -7,21 +8,27 @@ use cyclik_kinematics::{MAX_TASK, TaskVector};
 /// Most waypoints a [`Spline`] takes (its set-up solves a dense system).
 pub const MAX_WAYPOINTS: usize = 2000;
 
-/// The closed C² periodic cubic spline through waypoints P₀ … P_{N−1}, passed
-/// at equal time intervals T/N from P₀ (uniform parameter), so that x, ẋ and ẍ
-/// are continuous, also across the period.
+/// The closed C² periodic cubic spline through waypoints P₀ … P_{N−1} in
+/// R^D, passed at equal time intervals T/N from P₀ (uniform parameter), so
+/// that x, ẋ and ẍ are continuous, also across the period. Each coordinate
+/// is its own 1-D spline on the same knots. `Spline` is the planar one
+/// (D = 2), [`Spline3`] the one in space.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Spline {
-    points: Vec<[f64; 2]>,
+pub struct Spline<const D: usize = 2> {
+    points: Vec<[f64; D]>,
     /// second derivatives with respect to the segment parameter at the knots
-    second: Vec<[f64; 2]>,
+    second: Vec<[f64; D]>,
     period: f64,
 }
 
-impl Spline {
+/// The closed periodic cubic spline through waypoints in space (x, y, z).
+pub type Spline3 = Spline<3>;
+
+impl<const D: usize> Spline<D> {
     /// The spline through `points` (at least 3, at most [`MAX_WAYPOINTS`],
-    /// finite, consecutive points distinct).
-    pub fn new(points: &[[f64; 2]], period: f64) -> Result<Self, PeriodicError> {
+    /// finite, consecutive points distinct). D is at most `MAX_TASK`.
+    pub fn new(points: &[[f64; D]], period: f64) -> Result<Self, PeriodicError> {
+        const { assert!(D >= 1 && D <= MAX_TASK, "a spline has 1 to MAX_TASK coordinates") };
         positive("period", period)?;
         let n = points.len();
         if !(3..=MAX_WAYPOINTS).contains(&n) {
@@ -32,12 +39,13 @@ impl Spline {
             });
         }
         for p in points {
-            finite("waypoint", p[0])?;
-            finite("waypoint", p[1])?;
+            for c in p {
+                finite("waypoint", *c)?;
+            }
         }
         for i in 0..n {
-            let (a, b) = (points[i], points[(i + 1) % n]);
-            if (a[0] - b[0]).hypot(a[1] - b[1]) == 0.0 {
+            // finite coordinates: the distance is 0 exactly when they are equal
+            if points[i] == points[(i + 1) % n] {
                 // 1-based: waypoint (i + 1) % n repeats waypoint i
                 return Err(PeriodicError::RepeatedWaypoint {
                     index: (i + 1) % n + 1,
@@ -46,8 +54,8 @@ impl Spline {
         }
         // Cyclic tridiagonal system M_{i−1} + 4 M_i + M_{i+1} = 6 (P_{i+1} − 2 P_i + P_{i−1}),
         // strictly diagonally dominant: always solvable.
-        let mut second = vec![[0.0; 2]; n];
-        for d in 0..2 {
+        let mut second = vec![[0.0; D]; n];
+        for d in 0..D {
             let rhs: Vec<f64> = (0..n)
                 .map(|i| {
                     6.0 * (points[(i + 1) % n][d] - 2.0 * points[i][d] + points[(i + n - 1) % n][d])
@@ -66,14 +74,14 @@ impl Spline {
     }
 
     /// The waypoints.
-    pub fn points(&self) -> &[[f64; 2]] {
+    pub fn points(&self) -> &[[f64; D]] {
         &self.points
     }
 }
 
-impl Task for Spline {
+impl<const D: usize> Task for Spline<D> {
     fn dim(&self) -> usize {
-        2
+        D
     }
     fn period(&self) -> f64 {
         self.period
@@ -95,7 +103,7 @@ impl Task for Spline {
         let mut x = [0.0; MAX_TASK];
         let mut v = [0.0; MAX_TASK];
         let mut a = [0.0; MAX_TASK];
-        for d in 0..2 {
+        for d in 0..D {
             x[d] =
                 r * p0[d] + s * p1[d] + ((r * r * r - r) * m0[d] + (s * s * s - s) * m1[d]) / 6.0;
             v[d] = (p1[d] - p0[d]

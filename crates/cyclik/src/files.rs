@@ -4,8 +4,26 @@ use crate::Error;
 use std::io::Write;
 use std::path::{Path as FsPath, PathBuf};
 
-/// Reads `x,y` waypoints from CSV (a header line `x,y` is allowed).
+/// Reads `x,y` waypoints (a planar arm's) from CSV: see
+/// [`read_waypoints_of`].
 pub fn read_waypoints(file: &FsPath) -> Result<Vec<[f64; 2]>, Error> {
+    read_waypoints_of::<2>(file)
+}
+
+/// Reads `x,y,z` waypoints (a robot's, in metres) from CSV: see
+/// [`read_waypoints_of`].
+pub fn read_waypoints3(file: &FsPath) -> Result<Vec<[f64; 3]>, Error> {
+    read_waypoints_of::<3>(file)
+}
+
+/// Reads waypoints of D coordinates from CSV, one per line: `x,y` for
+/// D = 2, `x,y,z` for D = 3. A first line naming the columns (`x,y` or
+/// `x,y,z`), empty lines and lines starting with `#` are skipped. A file
+/// whose lines have 2 or 3 numbers where D differs (planar waypoints for a
+/// robot, waypoints in space for a planar arm) is refused as
+/// [`Error::BadInput`] naming the file, the line and the way out; any other
+/// malformed line as [`Error::ProblemFile`] with its line.
+pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>, Error> {
     let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
         path: file.to_path_buf(),
         source,
@@ -14,20 +32,45 @@ pub fn read_waypoints(file: &FsPath) -> Result<Vec<[f64; 2]>, Error> {
         path: file.to_path_buf(),
         message: format!("line {line}: {message}"),
     };
+    let want = ["x", "y", "z"][..D.min(3)].join(",");
+    let other_dim = |line: usize, got: usize| Error::BadInput {
+        what: "waypoints",
+        message: match got {
+            2 => format!(
+                "{} line {line} has 2 columns (x,y: waypoints in the plane), a robot needs x,y,z in metres: add the z column",
+                file.display()
+            ),
+            _ => format!(
+                "{} line {line} has 3 columns (x,y,z: waypoints in space, for a robot), a planar arm needs x,y: drop the z column, or give a robot (--robot FILE.urdf)",
+                file.display()
+            ),
+        },
+    };
     let mut points = vec![];
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
-        if line.is_empty() || line.starts_with('#') || (i == 0 && line.replace(' ', "") == "x,y") {
+        if line.is_empty() || line.starts_with('#') {
             continue;
         }
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != 2 {
-            return Err(bad(
-                i + 1,
-                format!("expected x,y, got {} fields", fields.len()),
-            ));
+        let n = fields.len();
+        let dims = (2..=3).contains(&n) && (2..=3).contains(&D) && n != D;
+        if i == 0 {
+            let header = fields.join(",");
+            if header == "x,y" || header == "x,y,z" {
+                if dims {
+                    return Err(other_dim(1, n));
+                }
+                continue;
+            }
         }
-        let mut p = [0.0; 2];
+        if dims {
+            return Err(other_dim(i + 1, n));
+        }
+        if n != D {
+            return Err(bad(i + 1, format!("expected {want}, got {n} fields")));
+        }
+        let mut p = [0.0; D];
         for (k, f) in fields.iter().enumerate() {
             p[k] = f
                 .parse::<f64>()

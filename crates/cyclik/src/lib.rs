@@ -23,17 +23,20 @@
 
 mod chain;
 mod files;
+mod limits;
 mod metric;
 mod path;
 mod robot;
+mod space;
 mod spec;
 
 pub use chain::AnyChain;
 pub use cyclik_dynamics::RigidBodies;
 pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};
-pub use cyclik_periodic::{Circle3, HoldOrientation};
+pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3};
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
-pub use files::{read_waypoints, write_atomic};
+pub use files::{read_waypoints, read_waypoints_of, read_waypoints3, write_atomic};
+pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
 pub use path::Path;
 pub use robot::SpecProblem;
@@ -90,6 +93,10 @@ pub enum Error {
         /// the parser's message, with line and column, on one line
         message: String,
     },
+    /// A robot's start posture outside its joint limits (and
+    /// `allow_outside_limits` not set).
+    #[error(transparent)]
+    OutsideLimits(#[from] OutsideLimits),
     /// An input value out of range, or inputs that do not fit together.
     #[error("{what}: {message}")]
     BadInput {

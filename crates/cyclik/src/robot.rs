@@ -5,8 +5,7 @@ use crate::spec::{CostKind, StartInfo, StartSource, TaskSpaceKind};
 use crate::{AnyChain, AnyMetric, Error, Path, ProblemSpec};
 use cyclik_kinematics::{Chain, PROJECTION_TOL, TaskSpace, log_so3, seek};
 use cyclik_periodic::{
-    Circle3, Cost, HoldOrientation, Kinetic, PeriodicOptions, Problem, Task, VelocityNorm,
-    solve_periodic_global,
+    Cost, Kinetic, PeriodicOptions, Problem, Task, VelocityNorm, solve_periodic_global,
 };
 use cyclik_urdf::{ChainOptions, Robot};
 
@@ -38,15 +37,19 @@ impl ProblemSpec {
     /// Checks the spec and builds the problem of any arm, with where its
     /// start posture came from and the joints' limits. A planar spec builds
     /// as [`ProblemSpec::build_with_start`] does; a spec with a `robot`
-    /// follows `circle3` (orientation held at R of the given posture, or of
-    /// the seed, for a pose task) from q0, from the seed (default: the URDF's
-    /// neutral posture) by damped least squares, or from the best start.
+    /// follows `circle3`, `ellipse3` or the x,y,z `waypoints` (orientation
+    /// held at R of the given posture, or of the seed, for a pose task) from
+    /// q0, from the seed (default: the URDF's neutral posture) by damped
+    /// least squares, or from the best start. The start posture it runs from
+    /// (projected) must lie inside the URDF's joint limits
+    /// ([`crate::Error::OutsideLimits`]) unless `allow_outside_limits`, when
+    /// [`StartInfo::outside_limits`] says where it is not.
     pub fn build_any(&self) -> Result<(SpecProblem, StartInfo), Error> {
         let Some(robot) = self.robot()? else {
-            if self.circle3.is_some() || self.normal.is_some() || self.task_space.is_some() {
+            if self.has_space_task() {
                 return Err(Error::BadInput {
                     what: "task",
-                    message: "circle3, normal and task_space need a robot (--robot FILE.urdf); a planar arm takes circle, ellipse or waypoints".into(),
+                    message: "circle3, ellipse3, normal and task_space need a robot (--robot FILE.urdf); a planar arm takes circle, ellipse or waypoints (x,y)".into(),
                 });
             }
             let (p, info) = self.build_with_start()?;
@@ -59,10 +62,10 @@ impl ProblemSpec {
             )?;
             return Ok((problem, info));
         };
-        if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
+        if self.has_planar_task() {
             return Err(Error::BadInput {
                 what: "task",
-                message: "a robot follows a task in space: give circle3 (and normal), not circle, ellipse or waypoints".into(),
+                message: "a robot follows a task in space: give circle3 or ellipse3 (and normal) or waypoints (x,y,z), not circle or ellipse".into(),
             });
         }
         if self.masses.is_some() {
@@ -83,36 +86,11 @@ impl ProblemSpec {
             .unwrap_or_else(|| robot.neutral().to_vec());
         cyclik_kinematics::check_len("seed", &seed, n)?;
         let reference = given.clone().unwrap_or_else(|| seed.clone());
-        let c = self.circle3.clone().ok_or_else(|| Error::BadInput {
-            what: "task",
-            message: "a robot needs a task in space: give circle3 CX,CY,CZ,R".into(),
-        })?;
-        if c.len() != 4 {
-            return Err(Error::BadInput {
-                what: "circle3",
-                message: format!("needs CX,CY,CZ,R (4 numbers), got {}", c.len()),
-            });
-        }
-        let normal = self.normal.clone().unwrap_or_else(|| vec![0.0, 0.0, 1.0]);
-        if normal.len() != 3 {
-            return Err(Error::BadInput {
-                what: "normal",
-                message: format!("needs NX,NY,NZ (3 numbers), got {}", normal.len()),
-            });
-        }
-        let circle = Circle3::new(
-            [c[0], c[1], c[2]],
-            c[3],
-            [normal[0], normal[1], normal[2]],
-            self.period,
-        )?;
-        let path = match chain.task_space() {
-            TaskSpace::Pose => Path::Pose(HoldOrientation::new(
-                circle,
-                log_so3(&chain.rotation(&reference)),
-            )?),
-            _ => Path::Circle3(circle),
+        let hold = match chain.task_space() {
+            TaskSpace::Pose => Some(log_so3(&chain.rotation(&reference))),
+            _ => None,
         };
+        let path = self.space_path(hold)?;
         let metric = match self.cost {
             CostKind::Velocity => AnyMetric::Velocity(VelocityNorm),
             CostKind::Kinetic => AnyMetric::Rigid(Kinetic(*robot.bodies())),
@@ -145,12 +123,14 @@ impl ProblemSpec {
             problem = problem.with_start(best.start.q0())?;
             source = StartSource::Best;
         }
+        let outside_limits = self.check_limits(&robot, problem.start().q0(), source)?;
         Ok((
             problem,
             StartInfo {
                 source,
                 seed: seed_used,
                 limits,
+                outside_limits,
             },
         ))
     }

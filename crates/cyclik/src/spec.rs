@@ -54,6 +54,9 @@ pub struct StartInfo {
     /// position limits (lower, upper) of each joint, `None` where it has
     /// none (continuous joints, planar arms)
     pub limits: Vec<Option<(f64, f64)>>,
+    /// the start posture's joint furthest outside its limits, when the spec
+    /// allows that (`allow_outside_limits`; without it that is an error)
+    pub outside_limits: Option<crate::OutsideLimits>,
 }
 
 impl StartInfo {
@@ -90,8 +93,8 @@ pub struct ProblemSpec {
     pub circle: Option<Vec<f64>>,
     /// ellipse centre x, centre y, semi-axes a, b (instead of the circle)
     pub ellipse: Option<Vec<f64>>,
-    /// CSV file of closed-path waypoints `x,y` (instead of the circle), relative
-    /// to the problem file's folder when read from one
+    /// CSV file of closed-path waypoints `x,y` (instead of the circle; `x,y,z`
+    /// for a robot), relative to the problem file's folder when read from one
     pub waypoints: Option<PathBuf>,
     /// start posture (projected onto the path before use); `None`: found
     /// from the seed (the paper's posture A for the paper's arm on a path
@@ -123,8 +126,15 @@ pub struct ProblemSpec {
     pub task_space: Option<TaskSpaceKind>,
     /// a circle in space: centre x, y, z, radius
     pub circle3: Option<Vec<f64>>,
-    /// the normal of the circle3's plane (default 0, 0, 1)
+    /// the normal of the circle3's or ellipse3's plane (default 0, 0, 1)
     pub normal: Option<Vec<f64>>,
+    /// an ellipse in space: centre x, y, z, semi-axes a (along u), b (along
+    /// v) in the plane of `normal` (instead of circle3)
+    pub ellipse3: Option<Vec<f64>>,
+    /// run from a start posture outside the URDF's joint limits (a warning)
+    /// instead of refusing it (default false)
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub allow_outside_limits: bool,
 }
 
 /// The task space of a spatial arm, as a problem file names it.
@@ -158,6 +168,8 @@ impl Default for ProblemSpec {
             task_space: None,
             circle3: None,
             normal: None,
+            ellipse3: None,
+            allow_outside_limits: false,
         }
     }
 }
@@ -236,6 +248,11 @@ impl ProblemSpec {
     /// The step budget of one shot.
     pub fn max_steps(mut self, m: usize) -> Self {
         self.max_steps = Some(m);
+        self
+    }
+    /// Whether a robot may start outside its joint limits.
+    pub fn allow_outside_limits(mut self, allow: bool) -> Self {
+        self.allow_outside_limits = allow;
         self
     }
 }
@@ -391,6 +408,7 @@ impl ProblemSpec {
                     source,
                     seed,
                     limits: vec![],
+                    outside_limits: None,
                 },
             ));
         }
@@ -411,6 +429,7 @@ impl ProblemSpec {
                 source: StartSource::Best,
                 seed,
                 limits: vec![],
+                outside_limits: None,
             },
         ))
     }

@@ -46,13 +46,20 @@ impl<J: Serialize> Ran<J> {
 /// The problem and where its start posture came from.
 pub(crate) fn build(a: &ProblemArgs) -> Result<(SpecProblem, StartInfo), Failure> {
     let spec = a.spec()?;
-    spec.build_any().map_err(|e| match e {
+    let built = spec.build_any().map_err(|e| match e {
         Error::Periodic(pe) if pe.is_search_failure() => Failure::Search(format!(
             "no best start posture: {}",
             crate::format::one_line(&pe.to_string())
         )),
         e => e.into(),
-    })
+    })?;
+    if let Some(o) = &built.1.outside_limits {
+        eprintln!(
+            "cyclik: warning: {}; running anyway (allow_outside_limits)",
+            o.summary()
+        );
+    }
+    Ok(built)
 }
 
 /// How the human output names where the start posture came from.
