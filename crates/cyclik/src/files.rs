@@ -17,8 +17,9 @@ pub fn read_waypoints3(file: &FsPath) -> Result<Vec<[f64; 3]>, Error> {
 }
 
 /// Reads waypoints of D coordinates from CSV, one per line: `x,y` for
-/// D = 2, `x,y,z` for D = 3. A first line naming the columns (`x,y` or
-/// `x,y,z`), empty lines and lines starting with `#` are skipped. A file
+/// D = 2, `x,y,z` for D = 3. Empty lines and lines starting with `#` are
+/// skipped, and so is the first other line when it names the columns
+/// (`x,y` or `x,y,z`). A file
 /// whose lines have 2 or 3 numbers where D differs (planar waypoints for a
 /// robot, waypoints in space for a planar arm) is refused as
 /// [`Error::BadInput`] naming the file, the line and the way out; any other
@@ -47,6 +48,7 @@ pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>,
         },
     };
     let mut points = vec![];
+    let mut header_seen = false;
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
@@ -55,11 +57,12 @@ pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>,
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
         let n = fields.len();
         let dims = (2..=3).contains(&n) && (2..=3).contains(&D) && n != D;
-        if i == 0 {
+        if points.is_empty() && !header_seen {
+            header_seen = true;
             let header = fields.join(",");
             if header == "x,y" || header == "x,y,z" {
                 if dims {
-                    return Err(other_dim(1, n));
+                    return Err(other_dim(i + 1, n));
                 }
                 continue;
             }

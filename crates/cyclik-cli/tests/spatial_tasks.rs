@@ -1,0 +1,351 @@
+//! The other tasks in space, on the Franka Panda from the command line: the
+//! 3-D ellipse (`--ellipse3`), the spline through x,y,z waypoints
+//! (data/panda-waypoints.toml), and start postures outside the joint limits
+//! (refused, or run with `--allow-outside-limits` and a warning).
+
+use serde_json::Value;
+use std::f64::consts::{PI, TAU};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The integrator tolerance of data/panda-circle.toml.
+const TOL: f64 = 1e-10;
+/// The integrator tolerance of data/panda-waypoints.toml.
+const SPLINE_TOL: f64 = 1e-12;
+/// DOP853's right-hand-side evaluations per step (12 stages, the first
+/// shared with the step before): evaluations / 12 bounds the steps.
+const EVALS_PER_STEP: f64 = 12.0;
+/// More than the Panda's reach from its base, in metres: ‖J‖ of the
+/// position rows is at most this, in m/rad.
+const REACH: f64 = 1.2;
+
+fn root(rel: &str) -> String {
+    format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cyclik-tasks3-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn cyclik(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(args)
+        .output()
+        .expect("run cyclik")
+}
+
+/// The JSON of a run that must succeed, and its stderr.
+fn json_and_stderr(args: &[&str]) -> (Value, String) {
+    let out = cyclik(args);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+    (serde_json::from_slice(&out.stdout).unwrap(), err)
+}
+
+fn json(args: &[&str]) -> Value {
+    let (v, err) = json_and_stderr(args);
+    assert!(err.is_empty(), "{args:?}: nothing on stderr, got {err}");
+    v
+}
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// Exit 2 and one line on stderr holding every needle.
+fn refused(args: &[&str], needles: &[&str]) {
+    let out = cyclik(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    for needle in needles {
+        assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
+    }
+}
+
+/// How far the task tolerance lets the tip stray in a converged solve: the
+/// integrator keeps each step's local error below tol (states of order 1),
+/// so q is off by at most steps·tol after a shot, and the tip by ‖J‖ times
+/// that.
+fn tip_tolerance(solve: &Value, tol: f64) -> f64 {
+    let steps = solve["evaluations"].as_f64().unwrap() / EVALS_PER_STEP;
+    steps * tol * REACH
+}
+
+/// Checks a solve's trajectory: the tip at `want(t)` and the orientation
+/// (rotation vector x4…x6) that of t = 0 at every sample, to `tol`.
+fn follows(v: &Value, want: impl Fn(f64) -> [f64; 3], tol: f64) {
+    let cols: Vec<&str> = v["trajectory_columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap())
+        .collect();
+    let x = cols.iter().position(|c| *c == "x1").unwrap();
+    assert_eq!(cols.len() - x, 6, "a pose task: x1…x6");
+    let rows = v["trajectory"].as_array().unwrap();
+    let first = nums(&rows[0]);
+    let angle = (3..6).map(|k| first[x + k].powi(2)).sum::<f64>().sqrt();
+    for r in rows {
+        let r = nums(r);
+        let (t, p) = (r[0], want(r[0]));
+        for k in 0..3 {
+            assert!(
+                (r[x + k] - p[k]).abs() < tol,
+                "t {t}: x{} {} vs {} (tolerance {tol:e})",
+                k + 1,
+                r[x + k],
+                p[k]
+            );
+        }
+        // the same rotation: its rotation vector, or at an angle of π (the
+        // tool pointing down) its negative
+        let d = |sign: f64| -> f64 {
+            (3..6)
+                .map(|k| (r[x + k] - sign * first[x + k]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let off = if (angle - PI).abs() < 1e-6 {
+            d(1.0).min(d(-1.0))
+        } else {
+            d(1.0)
+        };
+        assert!(off < tol, "t {t}: the orientation moved by {off:e}");
+    }
+}
+
+#[test]
+fn the_panda_holds_its_tool_on_a_tilted_ellipse() {
+    let file = root("data/panda-circle.toml");
+    let (c, a, b) = ([0.40, 0.0, 0.45], 0.08, 0.03);
+    let v = json(&[
+        "solve",
+        "--problem",
+        &file,
+        "--ellipse3",
+        "0.40,0,0.45,0.08,0.03",
+        "--normal",
+        "1,0,1",
+        "--method",
+        "newton",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "50",
+    ]);
+    assert_eq!(v["converged"], Value::Bool(true));
+    assert!(v["h"].as_f64().unwrap() <= 1e6 * TOL * TOL, "{}", v["h"]);
+    assert_eq!(v["max_limit_violation"].as_f64(), Some(0.0));
+    // SPEC §7 for n̂ = (1, 0, 1)/√2: u = ẑ × n̂/‖ẑ × n̂‖ = ŷ,
+    // v = n̂ × u = (−1, 0, 1)/√2
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let (u, w) = ([0.0, 1.0, 0.0], [-s, 0.0, s]);
+    let on_ellipse = |t: f64| {
+        let (sn, cs) = (TAU * t).sin_cos();
+        [0, 1, 2].map(|k| c[k] - a * cs * u[k] - b * sn * w[k])
+    };
+    follows(&v, on_ellipse, tip_tolerance(&v, TOL));
+}
+
+#[test]
+fn equal_semi_axes_solve_exactly_as_the_circle() {
+    let file = root("data/panda-circle.toml");
+    let run = |task: &[&str]| {
+        let mut args = vec!["solve", "--problem", &file, "--method", "newton", "--json"];
+        args.extend_from_slice(task);
+        json(&args)
+    };
+    let circle = run(&["--circle3", "0.40,0,0.45,0.05", "--normal", "0,1,1"]);
+    let ellipse = run(&["--ellipse3", "0.40,0,0.45,0.05,0.05", "--normal", "0,1,1"]);
+    assert_eq!(circle["converged"], Value::Bool(true));
+    for key in ["mu", "q0", "qd0", "h", "cost", "e", "shots", "evaluations"] {
+        assert_eq!(circle[key], ellipse[key], "{key}");
+    }
+}
+
+#[test]
+fn the_panda_follows_the_spline_through_its_waypoints() {
+    let file = root("data/panda-waypoints.toml");
+    let pts = cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv")))
+        .unwrap();
+    let n = pts.len();
+    assert_eq!(n, 8);
+    // 80 samples a period: every 10th at a knot t = k/8
+    let v = json(&[
+        "solve",
+        "--problem",
+        &file,
+        "--method",
+        "newton",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "80",
+    ]);
+    assert_eq!(v["converged"], Value::Bool(true));
+    let h_tol = 1e6 * SPLINE_TOL * SPLINE_TOL;
+    assert!(v["h"].as_f64().unwrap() <= h_tol, "{}", v["h"]);
+    assert_eq!(v["max_limit_violation"].as_f64(), Some(0.0));
+    let tol = tip_tolerance(&v, SPLINE_TOL);
+    // at the knots: the waypoints themselves
+    let rows = v["trajectory"].as_array().unwrap();
+    assert_eq!(rows.len(), 81);
+    let x = 1 + 3 * 7;
+    for (k, p) in pts.iter().chain(&pts[..1]).enumerate() {
+        let r = nums(&rows[10 * k]);
+        for d in 0..3 {
+            assert!(
+                (r[x + d] - p[d]).abs() < tol,
+                "waypoint {k}: {} vs {}",
+                r[x + d],
+                p[d]
+            );
+        }
+    }
+    // between them: the library's spline through the same points
+    let spline = cyclik::Spline3::new(&pts, 1.0).unwrap();
+    follows(
+        &v,
+        |t| {
+            let (p, _, _) = cyclik::Task::eval(&spline, t);
+            [p[0], p[1], p[2]]
+        },
+        tol,
+    );
+}
+
+#[test]
+fn waypoints_of_the_wrong_dimension_are_refused() {
+    let flat = tmp("flat.csv");
+    std::fs::write(&flat, "x,y\n0.35,0\n0.40,0.05\n0.45,0\n").unwrap();
+    let space = tmp("space.csv");
+    std::fs::write(&space, "# a loop\n5,0,0\n6,1,0.5\n7,0,0\n").unwrap();
+    let urdf = root("data/robots/panda.urdf");
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "panda_hand_tcp",
+            "--waypoints",
+            flat.to_str().unwrap(),
+        ],
+        &["flat.csv", "line 1", "2 columns", "x,y,z"],
+    );
+    refused(
+        &["solve", "--waypoints", space.to_str().unwrap()],
+        &["space.csv", "line 2", "3 columns", "planar arm needs x,y", "--robot"],
+    );
+    // a robot takes one task in space, and the normal is a plane's
+    let file = root("data/panda-waypoints.toml");
+    refused(
+        &["solve", "--problem", &file, "--normal", "0,0,1"],
+        &["normal", "omit normal"],
+    );
+    refused(
+        &["solve", "--ellipse3", "0.4,0,0.45,0.05,0.03"],
+        &["ellipse3", "need a robot"],
+    );
+    refused(
+        &[
+            "solve",
+            "--problem",
+            &root("data/panda-circle.toml"),
+            "--ellipse3",
+            "0.4,0,0.45,0.05",
+        ],
+        &["ellipse3", "CX,CY,CZ,A,B"],
+    );
+}
+
+/// The start posture the Panda finds on the circle's start from the ready
+/// posture, with its last joint (the flange, whose axis runs through the
+/// tool centre point) turned to 3 rad, past its upper limit 2.8973: the tip
+/// does not move, so the posture stays on the path and projection keeps it.
+fn q0_past_joint7() -> String {
+    let v = json(&[
+        "solve",
+        "--problem",
+        &root("data/panda-circle.toml"),
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    let mut q = nums(&v["q0"]);
+    q[6] = 3.0;
+    q.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+#[test]
+fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
+    let file = root("data/panda-circle.toml");
+    let q0 = q0_past_joint7();
+    let limits = ["panda_joint7", "at 3,", "[-2.8973, 2.8973]"];
+    let mut refusal = limits.to_vec();
+    refusal.push("--allow-outside-limits");
+    refused(&["solve", "--problem", &file, "--q0", &q0], &refusal);
+    // from a seed past the limit the found posture is past it too
+    refused(
+        &[
+            "periodic",
+            "--problem",
+            &file,
+            "--seed",
+            "0,-0.785398,0,-2.356194,0,1.570796,3.0",
+        ],
+        &["found from the seed", "panda_joint7", "allow_outside_limits"],
+    );
+    // allowed: one line of warning, and the run goes on from there
+    let (v, err) = json_and_stderr(&[
+        "solve",
+        "--problem",
+        &file,
+        "--q0",
+        &q0,
+        "--allow-outside-limits",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.starts_with("cyclik: warning: "), "{err}");
+    for needle in limits {
+        assert!(err.contains(needle), "'{err}' lacks '{needle}'");
+    }
+    assert_eq!(v["converged"], Value::Bool(true));
+    assert_eq!(nums(&v["q0"])[6], 3.0, "the posture as given");
+    assert!(v["max_limit_violation"].as_f64().unwrap() >= 3.0 - 2.8973);
+    // the problem-file key does the same
+    let allowed = tmp("allowed.toml");
+    let text = std::fs::read_to_string(&file)
+        .unwrap()
+        .replace("robots/panda.urdf", &root("data/robots/panda.urdf"));
+    std::fs::write(
+        &allowed,
+        format!("{text}allow_outside_limits = true\nq0 = [{q0}]\n"),
+    )
+    .unwrap();
+    let (d, err) = json_and_stderr(&[
+        "drift",
+        "--problem",
+        allowed.to_str().unwrap(),
+        "--cycles",
+        "1",
+        "--json",
+    ]);
+    assert!(err.contains("warning") && err.contains("panda_joint7"), "{err}");
+    assert_eq!(nums(&d["drift"]).len(), 1);
+}
