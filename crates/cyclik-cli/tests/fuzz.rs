@@ -1,5 +1,6 @@
-//! The problem-file loader and the command line's value parsers never panic:
-//! any input is a problem or a typed error. Run longer with
+//! The problem-file loader (planar arms and robots), the waypoint reader and
+//! the command line's value parsers never panic: any input is a problem or a
+//! typed error. Run longer with
 //! `PROPTEST_CASES=100000 cargo test --release -p cyclik --test fuzz`.
 
 use cyclik::ProblemSpec;
@@ -41,6 +42,10 @@ fn toml_doc() -> impl Strategy<Value = String> {
         Just("tol"),
         Just("period"),
         Just("max_steps"),
+        Just("circle3"),
+        Just("ellipse3"),
+        Just("normal"),
+        Just("allow_outside_limits"),
         Just("zzz"),
     ];
     prop::collection::vec((key, toml_value()), 0..8).prop_map(|kv| {
@@ -48,6 +53,65 @@ fn toml_doc() -> impl Strategy<Value = String> {
             .map(|(k, v)| format!("{k} = {v}\n"))
             .collect()
     })
+}
+
+/// A line of a waypoint file: 1 to 4 fields, numbers or not, or a header.
+fn waypoint_line() -> impl Strategy<Value = String> {
+    prop_oneof![
+        prop::collection::vec(number(), 1..5).prop_map(|v| v.join(",")),
+        prop::collection::vec((-1.0f64..1.0).prop_map(|v| v.to_string()), 2..4)
+            .prop_map(|v| v.join(",")),
+        Just("x,y".to_string()),
+        Just("x,y,z".to_string()),
+        Just("# note".to_string()),
+        "\\PC{0,20}",
+    ]
+}
+
+/// A problem file for the Panda with random tasks in space and start postures.
+fn robot_doc() -> impl Strategy<Value = String> {
+    let near = prop::collection::vec((-1.0f64..1.0).prop_map(|v| format!("{v}")), 0..8)
+        .prop_map(|v| format!("[{}]", v.join(", ")));
+    let value = prop_oneof![toml_value(), near.clone(), near];
+    let key = prop_oneof![
+        Just("circle3"),
+        Just("ellipse3"),
+        Just("normal"),
+        Just("waypoints"),
+        Just("task_space"),
+        Just("q0"),
+        Just("seed"),
+        Just("allow_outside_limits"),
+        Just("period"),
+        Just("cost"),
+    ];
+    let urdf = format!(
+        "{}/../../data/robots/panda.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    prop::collection::vec((key, value), 0..6).prop_map(move |kv| {
+        let mut doc = format!("robot = {urdf:?}\ntip = \"panda_hand_tcp\"\n");
+        for (k, v) in kv {
+            doc.push_str(&format!("{k} = {v}\n"));
+        }
+        doc
+    })
+}
+
+proptest! {
+    // each case reads the URDF and may search a start posture: fewer cases
+    #![proptest_config(ProptestConfig::with_cases(128))]
+    #[test]
+    fn robot_problem_files_never_panic(doc in robot_doc()) {
+        match ProblemSpec::from_toml(&doc) {
+            Ok(spec) => {
+                if let Err(e) = spec.build_any() {
+                    prop_assert!(!e.to_string().contains('\n'), "errors are one line: {e}");
+                }
+            }
+            Err(msg) => prop_assert!(!msg.contains('\n'), "errors are one line: {msg}"),
+        }
+    }
 }
 
 proptest! {
@@ -61,8 +125,19 @@ proptest! {
     #[test]
     fn problem_shaped_files_never_panic(doc in toml_doc()) {
         match ProblemSpec::from_toml(&doc) {
-            Ok(spec) => { let _ = spec.build(); }
+            Ok(spec) => { let _ = spec.build(); let _ = spec.build_any(); }
             Err(msg) => prop_assert!(!msg.contains('\n'), "errors are one line: {msg}"),
+        }
+    }
+
+    #[test]
+    fn waypoint_files_never_panic(lines in prop::collection::vec(waypoint_line(), 0..8)) {
+        let file = std::env::temp_dir().join(format!("cyclik-fuzz-{}.csv", std::process::id()));
+        std::fs::write(&file, lines.join("\n")).unwrap();
+        for r in [cyclik::read_waypoints(&file).err(), cyclik::read_waypoints3(&file).err()] {
+            if let Some(e) = r {
+                prop_assert!(!e.to_string().contains('\n'), "errors are one line: {e}");
+            }
         }
     }
 
@@ -72,6 +147,8 @@ proptest! {
             Just("--links"), Just("--masses"), Just("--circle"), Just("--ellipse"), Just("--q0"),
             Just("--tol"), Just("--period"), Just("--cost"), Just("--mu0"), Just("--sigma"),
             Just("--method"), Just("--max-steps"), Just("--waypoints"), Just("--problem"),
+            Just("--circle3"), Just("--ellipse3"), Just("--normal"), Just("--task-space"),
+            Just("--allow-outside-limits"),
         ],
         value in prop_oneof![number(), prop::collection::vec(number(), 0..6).prop_map(|v| v.join(",")), "\\PC{0,30}"],
         cmd in prop_oneof![Just("solve"), Just("sweep"), Just("extremals"), Just("periodic"), Just("drift")],

@@ -174,8 +174,8 @@ fn equal_semi_axes_solve_exactly_as_the_circle() {
 #[test]
 fn the_panda_follows_the_spline_through_its_waypoints() {
     let file = root("data/panda-waypoints.toml");
-    let pts = cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv")))
-        .unwrap();
+    let pts =
+        cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv"))).unwrap();
     let n = pts.len();
     assert_eq!(n, 8);
     // 80 samples a period: every 10th at a knot t = k/8
@@ -244,7 +244,13 @@ fn waypoints_of_the_wrong_dimension_are_refused() {
     );
     refused(
         &["solve", "--waypoints", space.to_str().unwrap()],
-        &["space.csv", "line 2", "3 columns", "planar arm needs x,y", "--robot"],
+        &[
+            "space.csv",
+            "line 2",
+            "3 columns",
+            "planar arm needs x,y",
+            "--robot",
+        ],
     );
     // a robot takes one task in space, and the normal is a plane's
     let file = root("data/panda-waypoints.toml");
@@ -306,7 +312,11 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
             "--seed",
             "0,-0.785398,0,-2.356194,0,1.570796,3.0",
         ],
-        &["found from the seed", "panda_joint7", "allow_outside_limits"],
+        &[
+            "found from the seed",
+            "panda_joint7",
+            "allow_outside_limits",
+        ],
     );
     // allowed: one line of warning, and the run goes on from there
     let (v, err) = json_and_stderr(&[
@@ -346,6 +356,9 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
         "1",
         "--json",
     ]);
-    assert!(err.contains("warning") && err.contains("panda_joint7"), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("panda_joint7"),
+        "{err}"
+    );
     assert_eq!(nums(&d["drift"]).len(), 1);
 }

@@ -28,7 +28,12 @@ impl<const D: usize> Spline<D> {
     /// The spline through `points` (at least 3, at most [`MAX_WAYPOINTS`],
     /// finite, consecutive points distinct). D is at most `MAX_TASK`.
     pub fn new(points: &[[f64; D]], period: f64) -> Result<Self, PeriodicError> {
-        const { assert!(D >= 1 && D <= MAX_TASK, "a spline has 1 to MAX_TASK coordinates") };
+        const {
+            assert!(
+                D >= 1 && D <= MAX_TASK,
+                "a spline has 1 to MAX_TASK coordinates"
+            )
+        };
         positive("period", period)?;
         let n = points.len();
         if !(3..=MAX_WAYPOINTS).contains(&n) {

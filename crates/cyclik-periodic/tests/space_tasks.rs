@@ -136,7 +136,13 @@ fn bad_ellipse3_input_is_refused() {
     bad(Ellipse3::new([0.0; 3], 1.0, -1.0, [0.0, 0.0, 1.0], 1.0));
     bad(Ellipse3::new([0.0; 3], 1.0, 1.0, [0.0, 0.0, 0.0], 1.0));
     bad(Ellipse3::new([0.0; 3], 1.0, 1.0, [0.0, f64::NAN, 1.0], 1.0));
-    bad(Ellipse3::new([f64::INFINITY, 0.0, 0.0], 1.0, 1.0, [0.0, 0.0, 1.0], 1.0));
+    bad(Ellipse3::new(
+        [f64::INFINITY, 0.0, 0.0],
+        1.0,
+        1.0,
+        [0.0, 0.0, 1.0],
+        1.0,
+    ));
     bad(Ellipse3::new([0.0; 3], 1.0, 1.0, [0.0, 0.0, 1.0], 0.0));
 }
 
@@ -175,7 +181,12 @@ fn spline3_passes_its_waypoints_and_is_c2_periodic() {
         let want = PTS[k % n];
         for d in 0..3 {
             // t/T·N rounds to within a few ulps of the knot
-            assert!((x[d] - want[d]).abs() < 1e-13, "knot {k}: {} vs {}", x[d], want[d]);
+            assert!(
+                (x[d] - want[d]).abs() < 1e-13,
+                "knot {k}: {} vs {}",
+                x[d],
+                want[d]
+            );
         }
         // x, ẋ and ẍ continuous at every knot and across t = T: the jumps over
         // 2δ are at most 2δ times the next derivative (2× margin), round-off aside
@@ -236,7 +247,10 @@ fn spline3_in_a_plane_is_the_planar_spline_with_z_zero() {
         let t = k as f64 / 100.0;
         let (x2, v2, a2) = s2.eval(t);
         let (x3, v3, a3) = s3.eval(t);
-        assert_eq!((&x2[..2], &v2[..2], &a2[..2]), (&x3[..2], &v3[..2], &a3[..2]));
+        assert_eq!(
+            (&x2[..2], &v2[..2], &a2[..2]),
+            (&x3[..2], &v3[..2], &a3[..2])
+        );
         assert_eq!((x3[2], v3[2], a3[2]), (0.0, 0.0, 0.0));
     }
 }

@@ -106,3 +106,66 @@ impl ProblemSpec {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cyclik_urdf::ChainOptions;
+
+    /// base -j1 (revolute, [0.5, 1])- l1 -j2 (prismatic, [−0.2, 0.2])- l2
+    /// -j3 (continuous)- l3.
+    const ARM: &str = r#"<robot name="arm">
+  <link name="base"/><link name="l1"/><link name="l2"/>
+  <link name="l3"><inertial><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/><limit lower="0.5" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.3 0 0"/><axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" velocity="1" effort="1"/></joint>
+  <joint name="j3" type="continuous"><parent link="l2"/><child link="l3"/>
+    <origin xyz="0.2 0 0"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+
+    #[test]
+    fn the_worst_joint_outside_its_limits_is_named_and_continuous_joints_have_none() {
+        let robot = Robot::from_str(ARM, &ChainOptions::tip("l3")).unwrap();
+        let of = |q: &[f64]| OutsideLimits::of(&robot, q, StartSource::Given);
+        // on the limits is inside; a continuous joint may be anywhere
+        assert_eq!(of(&[0.5, 0.2, 1e9]), None);
+        assert_eq!(of(&[1.0, -0.2, -40.0]), None);
+        let o = of(&[1.25, 0.3, 100.0]).unwrap();
+        assert_eq!(
+            (
+                o.joint,
+                o.name.as_str(),
+                o.value,
+                o.lower,
+                o.upper,
+                o.others
+            ),
+            (1, "j1", 1.25, 0.5, 1.0, 1),
+            "j1 is 0.25 out, j2 0.1"
+        );
+        let o = of(&[0.6, -0.5, 0.0]).unwrap();
+        assert_eq!((o.joint, o.name.as_str(), o.others), (2, "j2", 0));
+        let line = o.to_string();
+        assert!(line.contains("joint 2 (j2) at -0.5, 0.3 below its limits [-0.2, 0.2]"));
+        assert!(line.contains("allow_outside_limits = true"), "{line}");
+        assert!(!line.contains('\n'));
+        // the spec refuses it, or lets it through and reports it
+        let spec = ProblemSpec::default();
+        assert!(matches!(
+            spec.check_limits(&robot, &[0.6, -0.5, 0.0], StartSource::Seed),
+            Err(crate::Error::OutsideLimits(OutsideLimits { joint: 2, .. }))
+        ));
+        let allowed = spec.allow_outside_limits(true);
+        let found = allowed.check_limits(&robot, &[0.6, -0.5, 0.0], StartSource::Seed);
+        assert_eq!(found.unwrap().map(|o| o.joint), Some(2));
+        assert_eq!(
+            allowed
+                .check_limits(&robot, &[0.6, 0.0, 7.0], StartSource::Seed)
+                .unwrap(),
+            None
+        );
+    }
+}

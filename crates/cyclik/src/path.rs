@@ -1,9 +1,7 @@
 //! The tasks a problem file can name, as one type.
 
 use cyclik_kinematics::TaskVector;
-use cyclik_periodic::{
-    Circle, Circle3, Ellipse, Ellipse3, HoldOrientation, Spline, Spline3, Task,
-};
+use cyclik_periodic::{Circle, Circle3, Ellipse, Ellipse3, HoldOrientation, Spline, Spline3, Task};
 
 /// The task paths a problem file or the command line can name: the circle,
 /// an ellipse, a closed spline through waypoints, in the plane or in space
