@@ -32,7 +32,19 @@ pub struct Problem {
 
 impl Problem {
     fn of_spec(spec: ProblemSpec) -> PyResult<Self> {
-        let inner = spec.build_any().map_err(value_error)?.0;
+        let (inner, info) = spec.build_any().map_err(value_error)?;
+        if let Some(o) = &info.outside_limits {
+            // allowed: a UserWarning, as the command line's warning line
+            Python::attach(|py| -> PyResult<()> {
+                let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+                let message = std::ffi::CString::new(format!(
+                    "{}; running anyway (allow_outside_limits)",
+                    o.summary()
+                ))
+                .unwrap_or_default();
+                PyErr::warn(py, category.as_any(), &message, 2)
+            })?;
+        }
         Ok(Self { spec, inner })
     }
 
@@ -98,19 +110,22 @@ impl Problem {
 
     /// A problem for a URDF arm: the serial chain from `base` (default: the
     /// root link) to `tip` (default: the only leaf reached through moving
-    /// joints), following the circle in space `circle3` (cx, cy, cz, r) in
-    /// the plane of `normal`, as a pose (`task_space="pose"`: the
-    /// orientation of the start posture held) or a position task. Without
-    /// `q0` the start posture is found on the circle's start from `seed`
-    /// (default: the URDF's neutral posture). The kinetic cost uses the
-    /// URDF's inertials.
+    /// joints), following one path in space: the circle `circle3` (cx, cy,
+    /// cz, r) or the ellipse `ellipse3` (cx, cy, cz, a, b) in the plane of
+    /// `normal`, or the spline through the x,y,z `waypoints` of a CSV file;
+    /// as a pose (`task_space="pose"`: the orientation of the start posture
+    /// held) or a position task. Without `q0` the start posture is found on
+    /// the path's start from `seed` (default: the URDF's neutral posture).
+    /// A start posture outside the joint limits raises ValueError, unless
+    /// `allow_outside_limits` (then a UserWarning). The kinetic cost uses
+    /// the URDF's inertials.
     #[staticmethod]
-    #[pyo3(signature = (robot, circle3, tip = None, base = None, task_space = "pose",
+    #[pyo3(signature = (robot, circle3 = None, tip = None, base = None, task_space = "pose",
         normal = None, q0 = None, seed = None, cost = "velocity", tol = 1e-10, period = 1.0,
-        max_steps = None))]
+        max_steps = None, ellipse3 = None, waypoints = None, allow_outside_limits = false))]
     fn from_urdf(
         robot: PathBuf,
-        circle3: Vec<f64>,
+        circle3: Option<Vec<f64>>,
         tip: Option<String>,
         base: Option<String>,
         task_space: &str,
@@ -121,6 +136,9 @@ impl Problem {
         tol: f64,
         period: f64,
         max_steps: Option<usize>,
+        ellipse3: Option<Vec<f64>>,
+        waypoints: Option<PathBuf>,
+        allow_outside_limits: bool,
     ) -> PyResult<Self> {
         let task_space = match task_space {
             "pose" => ::cyclik::TaskSpaceKind::Pose,
@@ -134,7 +152,10 @@ impl Problem {
         };
         Self::of_spec(ProblemSpec {
             robot: Some(robot),
-            circle3: Some(circle3),
+            circle3,
+            ellipse3,
+            waypoints,
+            allow_outside_limits,
             tip,
             base,
             task_space: Some(task_space),

@@ -385,3 +385,29 @@ def test_panda_inspect_has_the_spatial_fields():
 def test_a_urdf_error_is_a_value_error():
     with pytest.raises(ValueError, match="nowhere"):
         cyclik.Problem.from_urdf(PANDA, [0.4, 0.0, 0.45, 0.05], tip="nowhere")
+
+
+def test_the_panda_on_an_ellipse_and_on_waypoints_in_space():
+    e = cyclik.Problem.from_urdf(
+        PANDA, ellipse3=[0.40, 0.0, 0.45, 0.08, 0.03], normal=[1, 0, 1],
+        tip="panda_hand_tcp", seed=READY,
+    )
+    assert e.solve(method="newton").converged
+    # equal semi-axes: the circle, to the bit
+    c = panda().solve(method="newton")
+    a = cyclik.Problem.from_urdf(
+        PANDA, ellipse3=[0.40, 0.0, 0.45, 0.05, 0.05], tip="panda_hand_tcp", seed=READY
+    ).solve(method="newton")
+    assert (a.mu == c.mu).all() and a.cost == c.cost
+    w = cyclik.Problem.from_file(str(Path(PANDA).parents[1] / "panda-waypoints.toml"))
+    assert w.solve(method="newton").converged
+
+
+def test_a_start_outside_the_joint_limits_raises_unless_allowed():
+    q0 = panda().solve(method="newton").q0.copy()
+    q0[6] = 3.0  # past panda_joint7's 2.8973; the tool centre point stays put
+    with pytest.raises(ValueError, match="panda_joint7"):
+        panda(q0=q0)
+    with pytest.warns(UserWarning, match="panda_joint7"):
+        p = panda(q0=q0, allow_outside_limits=True)
+    assert p.solve(method="newton").converged

@@ -157,7 +157,7 @@ class Problem:
     @staticmethod
     def from_urdf(
         robot: Union[str, "PathLike[str]"],
-        circle3: ArrayLike,
+        circle3: Optional[ArrayLike] = None,
         tip: Optional[str] = None,
         base: Optional[str] = None,
         task_space: str = "pose",
@@ -168,8 +168,11 @@ class Problem:
         tol: float = 1e-10,
         period: float = 1.0,
         max_steps: Optional[int] = None,
+        ellipse3: Optional[ArrayLike] = None,
+        waypoints: Optional[Union[str, "PathLike[str]"]] = None,
+        allow_outside_limits: bool = False,
     ) -> "Problem":
-        """A problem for a URDF arm following a circle in space (pose or position task)."""
+        """A problem for a URDF arm following a circle, an ellipse or x,y,z waypoints in space (pose or position task)."""
     @staticmethod
     def from_file(path: Union[str, "PathLike[str]"]) -> "Problem":
         """Reads a TOML problem file; unknown keys are refused."""
