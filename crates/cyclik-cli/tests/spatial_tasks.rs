@@ -144,7 +144,7 @@ fn the_panda_holds_its_tool_on_a_tilted_ellipse() {
     assert_eq!(v["converged"], Value::Bool(true));
     assert!(v["h"].as_f64().unwrap() <= 1e6 * TOL * TOL, "{}", v["h"]);
     assert_eq!(v["max_limit_violation"].as_f64(), Some(0.0));
-    // SPEC §7 for n̂ = (1, 0, 1)/√2: u = ẑ × n̂/‖ẑ × n̂‖ = ŷ,
+    // docs/SPATIAL.md for n̂ = (1, 0, 1)/√2: u = ẑ × n̂/‖ẑ × n̂‖ = ŷ,
     // v = n̂ × u = (−1, 0, 1)/√2
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let (u, w) = ([0.0, 1.0, 0.0], [-s, 0.0, s]);

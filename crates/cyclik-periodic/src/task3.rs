@@ -6,7 +6,7 @@ use crate::{PeriodicError, Task};
 use cyclik_kinematics::{MAX_TASK, TaskVector};
 use std::f64::consts::TAU;
 
-/// The axes u, v of the plane with normal N (SPEC §7): n̂ = N/‖N‖,
+/// The axes u, v of the plane with normal N (docs/SPATIAL.md): n̂ = N/‖N‖,
 /// u = (ẑ × n̂)/‖ẑ × n̂‖ (x̂ when ‖ẑ × n̂‖ < 1e-6), v = n̂ × u. `what` names the
 /// normal in errors (finite, non-zero).
 pub(crate) fn plane_axes(

@@ -70,7 +70,7 @@ fn ellipse3_is_the_ellipse_of_its_plane() {
         }
         assert_eq!(u[2], 0.0);
         // u ⟂ n̂ too, but where ‖ẑ × n̂‖ < 1e-6 and u falls back to x̂
-        // (SPEC §7): there the plane of u, v tilts from n̂'s by under 1e-6
+        // (docs/SPATIAL.md): there the plane of u, v tilts from n̂'s by under 1e-6
         let fallback = nh[0].hypot(nh[1]) < 1e-6;
         let tilt = if fallback { 1e-6 } else { 4.0 * EPS };
         assert!(dot(&u, &nh).abs() < tilt, "n {n:?}");
