@@ -68,3 +68,21 @@ mod tests {
         assert_eq!(human(f64::NAN), "not finite");
     }
 }
+
+/// Writes `text` to standard output. A reader that has gone away (`cyclik …
+/// | head`) is not an error of cyclik's: the rest is dropped quietly instead
+/// of the panic `print!` gives on a closed pipe.
+pub fn out(text: &str) {
+    use std::io::Write;
+    let mut so = std::io::stdout().lock();
+    if let Err(e) = so.write_all(text.as_bytes()).and_then(|()| so.flush())
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        eprintln!("cyclik: could not write the output: {e}");
+    }
+}
+
+/// [`out`] with a newline.
+pub fn outln(text: &str) {
+    out(&format!("{text}\n"));
+}

@@ -386,3 +386,29 @@ fn a_sweep_file_is_old_or_whole() {
         .collect();
     assert_eq!(left, [std::ffi::OsString::from("sweep.csv")]);
 }
+
+/// `cyclik … | head` closes the pipe before cyclik has written: no panic,
+/// no message about it, the exit status of the computation.
+#[test]
+fn a_closed_output_pipe_is_not_a_panic() {
+    use std::process::Stdio;
+    for args in [
+        &["sweep", "--samples", "41", "--out", "-"][..],
+        &["solve", "--json"][..],
+        &["solve"][..],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_cyclik"))
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("cyclik runs");
+        // the reader goes away at once
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("cyclik ends");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{args:?}: stderr: {err}");
+        assert_eq!(out.status.code(), Some(0), "{args:?}: stderr: {err}");
+        assert!(err.trim().is_empty(), "{args:?}: stderr: {err}");
+    }
+}

@@ -26,12 +26,12 @@ pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
         None => motion::motion_svg(&p, &sol.shot.mu, cycles, "periodic optimum")?,
     };
     write_atomic(&a.out, doc.svg.as_bytes())?;
-    println!(
+    crate::format::outln(&format!(
         "wrote {} ({} cycles, mu = {} rad/s)",
         a.out.display(),
         cycles,
         crate::format::human_vec(&sol.shot.mu)
-    );
+    ));
     Ok(())
 }
 
@@ -48,7 +48,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
         None => crate::views::motion_views(&p, &sol.shot.mu, cycles, "periodic optimum")?,
     };
     write_atomic(&a.out, doc.svg.as_bytes())?;
-    println!(
+    crate::format::outln(&format!(
         "wrote {} (three views, {} cycle{}, {} search, H = {}, mu = {} rad/s)",
         a.out.display(),
         cycles,
@@ -56,7 +56,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
         sol.method.name(),
         human(sol.shot.h),
         crate::format::human_vec(&sol.shot.mu)
-    );
+    ));
     Ok(())
 }
 
@@ -94,12 +94,12 @@ fn search<C: Chain, T: Task, K: Metric>(
         Ok(s) if s.converged => Ok(s),
         Ok(s) => {
             let why = format!("the search did not converge ({}): nothing written", s.stop);
-            println!("{why}");
+            crate::format::outln(&why);
             Err(Failure::Search(why))
         }
         Err(e) if e.is_search_failure() => {
             let why = format!("the search failed: {}", one_line(&e.to_string()));
-            println!("{why}");
+            crate::format::outln(&why);
             Err(Failure::Search(why))
         }
         Err(e) => Err(e.into()),

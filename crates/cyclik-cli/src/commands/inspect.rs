@@ -54,12 +54,12 @@ pub(super) fn run(a: InspectArgs) -> Result<(), Failure> {
         }
     };
     if a.json {
-        println!("{}", line(&json));
+        crate::format::outln(&line(&json));
     } else {
-        println!(
+        crate::format::outln(&format!(
             "{}",
             serde_json::to_string_pretty(&json).unwrap_or_else(|e| e.to_string())
-        );
+        ));
     }
     Ok(())
 }

@@ -32,9 +32,9 @@ impl<J: Serialize> Ran<J> {
     /// Prints the JSON or the summary; a failed search becomes its failure.
     pub(crate) fn print(self, json: bool) -> Result<(), Failure> {
         if json {
-            println!("{}", crate::json::line(&self.json));
+            crate::format::outln(&crate::json::line(&self.json));
         } else {
-            print!("{}", self.human);
+            crate::format::out(&self.human);
         }
         match self.failed {
             Some(why) => Err(Failure::Search(why)),

@@ -160,7 +160,11 @@ pub(crate) fn run(a: SweepArgs) -> Result<(), Failure> {
             }
             None => {
                 let mut f = std::fs::File::open(last).map_err(io)?;
-                std::io::copy(&mut f, &mut std::io::stdout().lock()).map_err(io)?;
+                // a reader that went away (`| head`) is not an error
+                match std::io::copy(&mut f, &mut std::io::stdout().lock()) {
+                    Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io(e))?,
+                    _ => {}
+                }
                 let _ = std::fs::remove_file(last);
             }
         }
