@@ -20,6 +20,7 @@ use std::fmt::Write as _;
 use std::path::Path as FsPath;
 
 pub mod motion;
+pub mod panda;
 mod plots;
 
 /// Samples of the Fig. 2 sweep over [−w, w].
@@ -62,6 +63,8 @@ pub struct Report {
     pub drift_local: Vec<f64>,
     /// the same for the global method, re-solved from where each cycle ends
     pub drift_global: Vec<f64>,
+    /// the Franka Panda demonstration (Figs. 9 and 10, the second table)
+    pub panda: panda::PandaReport,
 }
 
 fn arm() -> PlanarChain {
@@ -113,6 +116,8 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     progress("drift of the local method");
     let drift_local = drift(&problem_a, DRIFT_CYCLES)?;
     let drift_global = repeat_solution(&problem_a, &a.shot.mu, DRIFT_CYCLES, 1e-20)?;
+    progress("the Panda: sweep, extremals, drift");
+    let panda = panda::compute_panda(panda::PANDA_SWEEP_SAMPLES)?;
     progress("trajectories");
     let times = linspace(0.0, 1.0, TIME_SAMPLES);
     let mut trajectories = vec![];
@@ -141,6 +146,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
         trajectories,
         drift_local,
         drift_global,
+        panda,
     })
 }
 
@@ -231,7 +237,7 @@ pub fn self_motion_set(chain: &PlanarChain, x: [f64; 2], samples: usize) -> Vec<
     pieces
 }
 
-fn csv_of(header: &str, rows: impl IntoIterator<Item = Vec<String>>) -> String {
+pub(crate) fn csv_of(header: &str, rows: impl IntoIterator<Item = Vec<String>>) -> String {
     let mut out = String::from(header);
     out.push('\n');
     for r in rows {
@@ -330,7 +336,7 @@ impl Report {
 
     /// (file name, contents) of every CSV file.
     pub fn csv_files(&self) -> Vec<(&'static str, String)> {
-        vec![
+        let mut files = vec![
             ("fig2-sweep.csv", crate::sweep_csv(&self.sweep)),
             ("fig3-trajectories.csv", self.trajectory_csv(&["A", "B"])),
             (
@@ -344,7 +350,9 @@ impl Report {
             ),
             ("fig7-motions.csv", self.motions_csv()),
             ("fig8-drift.csv", self.drift_csv()),
-        ]
+        ];
+        files.extend(self.panda.csv_files());
+        files
     }
 
     /// The table of section IV, paper against measured.
@@ -455,6 +463,7 @@ impl Report {
              energies are 0.7 % below the unit-mass values: its masses are not stated.",
             norm(&self.a.shot.qd_mismatch)
         );
+        t.push_str(&self.panda.table_md());
         t
     }
 }

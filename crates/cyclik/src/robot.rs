@@ -14,25 +14,29 @@ use cyclik_urdf::{ChainOptions, Robot};
 pub type SpecProblem = Problem<AnyChain, Path, AnyMetric>;
 
 impl ProblemSpec {
-    /// The URDF robot of the spec (`robot`, with `base`, `tip`, `task_space`).
-    pub fn robot(&self) -> Result<Option<Robot>, Error> {
-        let Some(file) = &self.robot else {
-            return Ok(None);
-        };
-        let options = ChainOptions {
+    /// The chain options of the spec: `base`, `tip` and `task_space`.
+    pub fn chain_options(&self) -> ChainOptions {
+        ChainOptions {
             base: self.base.clone(),
             tip: self.tip.clone(),
             task: match self.task_space.unwrap_or(TaskSpaceKind::Pose) {
                 TaskSpaceKind::Pose => TaskSpace::Pose,
                 TaskSpaceKind::Position => TaskSpace::Position,
             },
+        }
+    }
+
+    /// The URDF robot of the spec (`robot`, with `base`, `tip`, `task_space`).
+    pub fn robot(&self) -> Result<Option<Robot>, Error> {
+        let Some(file) = &self.robot else {
+            return Ok(None);
         };
-        Ok(Some(Robot::from_file(file, &options).map_err(|e| {
-            Error::BadInput {
+        Ok(Some(
+            Robot::from_file(file, &self.chain_options()).map_err(|e| Error::BadInput {
                 what: "robot",
                 message: e.to_string(),
-            }
-        })?))
+            })?,
+        ))
     }
 
     /// Checks the spec and builds the problem of any arm, with where its
@@ -59,6 +63,13 @@ impl ProblemSpec {
             )?;
             return Ok((problem, info));
         };
+        self.build_robot(robot)
+    }
+
+    /// Builds the problem of `robot` (read by the caller, e.g. from text
+    /// with [`Robot::from_str`] and [`ProblemSpec::chain_options`]) as
+    /// [`ProblemSpec::build_any`] builds that of the spec's `robot` file.
+    pub fn build_robot(&self, robot: Robot) -> Result<(SpecProblem, StartInfo), Error> {
         if self.circle.is_some() || self.ellipse.is_some() || self.waypoints.is_some() {
             return Err(Error::BadInput {
                 what: "task",

@@ -203,6 +203,7 @@ impl Report {
         ] {
             out.push((name, render(&f).map_err(plot_err)?));
         }
+        out.extend(self.panda.figures()?);
         Ok(out)
     }
 
