@@ -1,5 +1,7 @@
-//! The paper's section IV in one run: the data of Figures 2 to 7, the figures
-//! as SVG, and the table of the paper's section IV, paper against measured.
+//! The paper's section IV in one run: the data of Figures 2 to 8, the figures
+//! as SVG, and the table of the paper's section IV, paper against measured;
+//! then the same for the Franka Panda ([`panda`]: Figures 9 and 10 and the
+//! table of its extremals).
 //!
 //! [`compute`] does the numerics (a few seconds), [`Report::csv_files`],
 //! [`Report::svg_files`] and [`Report::table_md`] turn them into files; the

@@ -1,0 +1,188 @@
+//! The Panda part of `cyclik reproduce` (Figs. 9 and 10 and the table of
+//! extremals) against the command line on data/panda-circle.toml: the same
+//! numbers, zeros of the sampled H where `extremals` finds them, and a drift
+//! that grows for the local method and stays within the integrator tolerance
+//! per cycle for cyclik.
+
+use cyclik_cli::reproduce::panda::{
+    PANDA_DRIFT_CYCLES, PANDA_SWEEP_SAMPLES, PandaReport, compute_panda,
+};
+use serde_json::Value;
+use std::process::Command;
+use std::sync::OnceLock;
+
+fn report() -> &'static PandaReport {
+    static R: OnceLock<PandaReport> = OnceLock::new();
+    R.get_or_init(|| compute_panda(PANDA_SWEEP_SAMPLES).unwrap())
+}
+
+fn file() -> String {
+    format!(
+        "{}/../../data/panda-circle.toml",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+fn cyclik(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn csv(name: &str) -> String {
+    let files = report().csv_files();
+    files
+        .into_iter()
+        .find(|(n, _)| *n == name)
+        .unwrap_or_else(|| panic!("{name} not written"))
+        .1
+}
+
+fn columns(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+#[test]
+fn fig9_is_the_sweep_cyclik_sweep_writes() {
+    let f = file();
+    let cli = cyclik(&[
+        "sweep",
+        "--problem",
+        &f,
+        "--samples",
+        &PANDA_SWEEP_SAMPLES.to_string(),
+    ]);
+    assert_eq!(csv("fig9-panda-sweep.csv"), cli);
+    let rows = columns(&cli);
+    assert_eq!(rows.len(), PANDA_SWEEP_SAMPLES);
+    let w = report().problem.start().manipulability();
+    assert_eq!((rows[0][0], rows[PANDA_SWEEP_SAMPLES - 1][0]), (-w, w));
+}
+
+/// Zeros of the sampled H: at each local minimum of the samples, the
+/// parabola through it and its two neighbours; a zero of H is a double root,
+/// so there the parabola's vertex value is ~0 (within the cubic term, far
+/// below 1 % of its curvature times Δ²), while a positive minimum of H keeps
+/// a vertex value of about that minimum. Returns the vertices' μ.
+fn zeros_of_sampled_h(mu: &[f64], h: &[f64]) -> Vec<f64> {
+    let d = mu[1] - mu[0];
+    let mut out = vec![];
+    for k in 1..h.len() - 1 {
+        let (a, b, c) = (h[k - 1], h[k], h[k + 1]);
+        if !(b < a && b <= c) {
+            continue;
+        }
+        let curv = (a - 2.0 * b + c) / (2.0 * d * d);
+        let slope = (c - a) / (2.0 * d);
+        let vertex = b - slope * slope / (4.0 * curv);
+        if vertex.abs() <= 0.01 * curv * d * d {
+            out.push(mu[k] - slope / (2.0 * curv));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_sampled_zeros_of_h_are_the_extremals_of_the_table() {
+    let r = report();
+    let rows = columns(&csv("fig9-panda-sweep.csv"));
+    let mu: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let h: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+    let d = mu[1] - mu[0];
+    let zeros = zeros_of_sampled_h(&mu, &h);
+    let found: Vec<f64> = r.extremals.iter().map(|e| e.extremal.shot.mu[0]).collect();
+    assert!(!found.is_empty());
+    assert_eq!(
+        zeros.len(),
+        found.len(),
+        "zeros {zeros:?}, extremals {found:?}"
+    );
+    for (z, e) in zeros.iter().zip(&found) {
+        // the vertex of the local parabola is within a tenth of the spacing
+        assert!((z - e).abs() < 0.1 * d, "zero {z} against extremal {e}");
+    }
+    // and the table is `cyclik extremals` (same range, same samples)
+    let f = file();
+    let v: Value =
+        serde_json::from_str(&cyclik(&["extremals", "--problem", &f, "--json"])).unwrap();
+    let list = v["extremals"].as_array().unwrap();
+    assert_eq!(list.len(), r.extremals.len());
+    let table = r.table_md();
+    for (k, (j, e)) in list.iter().zip(&r.extremals).enumerate() {
+        let s = &e.extremal.shot;
+        assert_eq!(e.label, format!("E{}", k + 1));
+        assert!((j["mu"][0].as_f64().unwrap() - s.mu[0]).abs() <= 1e-12 * s.mu[0].abs());
+        assert!((j["cost"].as_f64().unwrap() - s.cost).abs() <= 1e-12 * s.cost);
+        assert_eq!(j["global"].as_bool().unwrap(), e.extremal.global);
+        assert_eq!(
+            j["max_limit_violation"].as_f64().unwrap(),
+            e.max_limit_violation
+        );
+        // closed to the default H tolerance 1e6·tol²
+        assert!(s.h <= 1e6 * r.problem.tol().powi(2), "H {}", s.h);
+        let global = if e.extremal.global { " (global)" } else { "" };
+        assert!(
+            table.contains(&format!("| E{}{global} | {:.8} |", k + 1, s.mu[0])),
+            "{table}"
+        );
+    }
+    assert_eq!(r.extremals.iter().filter(|e| e.extremal.global).count(), 1);
+}
+
+#[test]
+fn fig10_local_drift_grows_and_cyclik_stays_closed() {
+    let r = report();
+    let rows = columns(&csv("fig10-panda-drift.csv"));
+    assert_eq!(rows.len(), PANDA_DRIFT_CYCLES);
+    // the local method is `cyclik drift`
+    let f = file();
+    let v: Value = serde_json::from_str(&cyclik(&[
+        "drift",
+        "--problem",
+        &f,
+        "--cycles",
+        &PANDA_DRIFT_CYCLES.to_string(),
+        "--json",
+    ]))
+    .unwrap();
+    let cli: Vec<f64> = v["drift"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let tol = r.problem.tol();
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row[0], (k + 1) as f64);
+        assert!((row[1] - cli[k]).abs() <= 1e-12 * cli[k]);
+        // it grows every cycle, far beyond the integrator's error
+        if k > 0 {
+            assert!(row[1] > rows[k - 1][1], "cycle {}: {}", k + 1, row[1]);
+        }
+        assert!(row[1] > 1e6 * tol);
+        // cyclik's motion is re-closed to H ≤ 1e-20 (‖e‖ ≤ 1.4e-10, about
+        // tol) each cycle: after k cycles it is within k·tol of q0
+        assert!(
+            row[2] <= (k + 1) as f64 * tol,
+            "cycle {}: cyclik {} rad from q0",
+            k + 1,
+            row[2]
+        );
+    }
+    // a tenth of a radian within three cycles, more than a radian by the end
+    assert!(rows[2][1] > 0.1 && rows[PANDA_DRIFT_CYCLES - 1][1] > 1.0);
+    let figures = r.figures().unwrap();
+    let fig10 = &figures.iter().find(|(n, _)| *n == "fig10.svg").unwrap().1;
+    assert!(fig10.svg.contains("10⁻¹⁰") && fig10.svg.contains("10⁰"));
+}
