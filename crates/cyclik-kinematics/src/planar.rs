@@ -196,15 +196,17 @@ impl<const N: usize> Chain for Planar<N> {
         let (mut px, mut py) = (T::zero(), T::zero());
         for i in 0..self.nl() {
             let (li, ci, si) = (T::from_f64(self.lengths[i]), t.c[i], t.s[i]);
+            let mut jac = if i > 0 {
+                f.jac[i - 1]
+            } else {
+                Jacobian::zeros(2, self.nl())
+            };
             let (dx, dy) = (li * si, li * ci);
-            // element by element, not a copy of the whole 3×8 Jacobian
-            for j in 0..i {
-                let (a0, a1) = (f.jac[i - 1].a[0][j], f.jac[i - 1].a[1][j]);
-                f.jac[i].a[0][j] = a0 - dx;
-                f.jac[i].a[1][j] = a1 + dy;
+            for j in 0..=i {
+                jac.a[0][j] -= dx;
+                jac.a[1][j] += dy;
             }
-            f.jac[i].a[0][i] = T::zero() - dx;
-            f.jac[i].a[1][i] = T::zero() + dy;
+            f.jac[i] = jac;
             px += li * ci;
             py += li * si;
             f.pos[i][0] = px;
