@@ -402,7 +402,7 @@ pub(crate) struct SweepArgs {
     /// number of samples
     #[arg(long, default_value_t = 2001)]
     pub(crate) samples: usize,
-    /// write the CSV here (atomically) [default: standard output]
+    /// write the CSV here (atomically; `-` is standard output) [default: standard output]
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) out: Option<PathBuf>,
     /// print one JSON object instead of CSV

@@ -412,3 +412,20 @@ fn a_closed_output_pipe_is_not_a_panic() {
         assert!(err.trim().is_empty(), "{args:?}: stderr: {err}");
     }
 }
+
+/// `--out -` is standard output (no file named "-").
+#[test]
+fn sweep_out_dash_is_standard_output() {
+    let dir = tmp("dash-out");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(["sweep", "--samples", "5", "--out", "-"])
+        .current_dir(&dir)
+        .output()
+        .expect("cyclik runs");
+    ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with("mu,h,cost\n"), "stdout: {text}");
+    assert_eq!(text.lines().count(), 6, "stdout: {text}");
+    assert!(!dir.join("-").exists(), "a file named - was written");
+}

@@ -91,7 +91,8 @@ pub(crate) fn run(a: SweepArgs) -> Result<(), Failure> {
         return compute(&a)?.print(true);
     }
     let (p, lo, hi) = checked(&a)?;
-    let target = a.out.clone();
+    // `--out -` is standard output, as with no --out
+    let target = a.out.clone().filter(|p| p.as_os_str() != "-");
     let dir = match target.as_deref().and_then(Path::parent) {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         Some(_) => PathBuf::from("."),
