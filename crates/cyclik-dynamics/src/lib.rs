@@ -93,7 +93,8 @@ pub trait Inertia: Send + Sync + std::fmt::Debug {
     /// Checks that the model fits the chain (one body per joint, and what
     /// the model needs from the chain).
     fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError>;
-    /// The task kinematics (x, J, J̇q̇), M(q) (symmetric, n×n) and
+    /// The task kinematics (J, J̇q̇, and x as far as `Chain::motion_in`
+    /// gives it: the right-hand side needs no x), M(q) (symmetric, n×n) and
     /// V(q, q̇) = C(q, q̇)q̇ at (q, q̇).
     fn evaluate_in<C: Chain, T: Real>(
         &self,
@@ -132,7 +133,8 @@ impl Inertia for RigidBodies {
         let f = chain
             .body_frames_in(q)
             .unwrap_or_else(|| cyclik_kinematics::Frames::empty(chain.dof()));
-        let k = chain.kinematics_with_frames_in(&f, q, qd);
+        // J and J̇q̇: what the right-hand side needs of the task kinematics
+        let k = chain.motion_with_frames_in(&f, q, qd);
         let (m, v) = self.mass_and_bias_in(&f, qd);
         (k, m, v)
     }

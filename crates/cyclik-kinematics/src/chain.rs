@@ -93,6 +93,25 @@ pub trait Chain: Send + Sync {
         let _ = frames;
         self.kinematics_in(q, qd)
     }
+    /// [`Chain::kinematics_in`] for a caller that needs J and J̇q̇ but not
+    /// all of x (the right-hand side): a chain may leave out the part of x
+    /// that costs (a pose chain's rotation vector, left zero). The default
+    /// is [`Chain::kinematics_in`].
+    #[inline(always)]
+    fn motion_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
+        self.kinematics_in(q, qd)
+    }
+    /// [`Chain::motion_in`] from body frames already computed at q; the
+    /// default is [`Chain::kinematics_with_frames_in`].
+    #[inline(always)]
+    fn motion_with_frames_in<T: Real>(
+        &self,
+        frames: &Frames<T>,
+        q: &[T],
+        qd: &[T],
+    ) -> TaskKinematics<T> {
+        self.kinematics_with_frames_in(frames, q, qd)
+    }
     /// The pair of joints whose angles wind about (0, 0) in the paper's
     /// Figures 2 and 4 (joints 2 and 3 of a 3-link planar arm), when the
     /// question makes sense for this chain; `None` by default.

@@ -55,7 +55,7 @@ pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{
     check_regular, manipulability, manipulability_in, pinv, pinv_apply, pinv_apply_in,
-    solve_gram_in_place, weighted_pinv,
+    regular_solve_gram_in_place, solve_gram_in_place, weighted_pinv,
 };
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};

@@ -72,13 +72,44 @@ pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> 
         return Some(out);
     }
     let mut g = j.gram();
-    if !regular_gram(&g, j.rows).0 {
-        return None;
-    }
     let mut y = [T::zero(); MAX_TASK];
     y[..j.rows].copy_from_slice(&u[..j.rows]);
-    solve_gram_in_place(&mut g, j.rows, &mut y)?;
+    regular_solve_gram_in_place(&mut g, j.rows, &mut y)?;
     Some(j.mul_t(&y))
+}
+
+/// The regularity test of [`regular_gram`] and the solve of
+/// [`solve_gram_in_place`] in one: G y = b in place for a symmetric m×m G,
+/// `None` when G fails the test (or is not positive definite). For m ≥ 3 the
+/// determinant comes from the Cholesky factor (det G = Π Lᵢᵢ²) that the solve
+/// uses, instead of a separate elimination; m ≤ 2 as the two functions do.
+#[inline(always)]
+pub fn regular_solve_gram_in_place<T: Real>(
+    g: &mut [[T; MAX_TASK]; MAX_TASK],
+    m: usize,
+    b: &mut [T; MAX_TASK],
+) -> Option<()> {
+    if m <= 2 {
+        if !regular_gram(g, m).0 {
+            return None;
+        }
+        return solve_gram_in_place(g, m, b);
+    }
+    let mut trace = 0.0;
+    for i in 0..m {
+        trace += g[i][i].re();
+    }
+    cholesky_in_place(g, m).ok()?;
+    let mut det = 1.0;
+    for i in 0..m {
+        let d = g[i][i].re();
+        det *= d * d;
+    }
+    if !regular_det(det, trace, m).0 {
+        return None;
+    }
+    cholesky_solve_in_place(g, m, b);
+    Some(())
 }
 
 /// Solves G y = b in place for a symmetric positive definite m×m G (closed

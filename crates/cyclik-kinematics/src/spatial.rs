@@ -186,6 +186,75 @@ enum AxisCode {
     General,
 }
 
+/// Placement rotations that only permute and negate axes (URDF's rpy of
+/// multiples of π/2, the Panda's and most arms') get a product without
+/// multiplications: column c of R·P is ±(column `col[c]` of R).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum RotCode {
+    /// P[col[c]][c] = ±1 (`neg[c]` when −1), every other entry within
+    /// [`SNAP_TOL`] of 0
+    Signed {
+        col: [usize; 3],
+        neg: [bool; 3],
+    },
+    General,
+}
+
+/// Entries of a placement rotation within this of 0 or ±1 count as exact
+/// (sin_cos(π/2) gives cos = 6e-17, not 0).
+const SNAP_TOL: f64 = 1e-15;
+
+impl RotCode {
+    fn of(p: &M3<f64>) -> Self {
+        let mut col = [0; 3];
+        let mut neg = [false; 3];
+        for c in 0..3 {
+            let big: Vec<usize> = (0..3).filter(|&k| p[k][c].abs() > SNAP_TOL).collect();
+            match big[..] {
+                [k] if (p[k][c].abs() - 1.0).abs() <= SNAP_TOL => {
+                    col[c] = k;
+                    neg[c] = p[k][c] < 0.0;
+                }
+                _ => return RotCode::General,
+            }
+        }
+        RotCode::Signed { col, neg }
+    }
+}
+
+/// R · P for a placement rotation P of code `code`.
+#[inline(always)]
+fn mul_placement<T: Real>(r: &M3<T>, p: &M3<f64>, code: RotCode) -> M3<T> {
+    match code {
+        RotCode::Signed { col, neg } => {
+            let mut out = *r;
+            for c in 0..3 {
+                for row in 0..3 {
+                    let v = r[row][col[c]];
+                    out[row][c] = if neg[c] { -v } else { v };
+                }
+            }
+            out
+        }
+        RotCode::General => vec3::mul_mm_c(r, p),
+    }
+}
+
+/// R · t, skipping the zero entries of t (most URDF offsets lie along one axis).
+#[inline(always)]
+fn mul_offset<T: Real>(r: &M3<T>, t: &V3<f64>) -> V3<T> {
+    let mut out = vec3::zero::<T>();
+    for k in 0..3 {
+        if t[k] != 0.0 {
+            let tk = T::from_f64(t[k]);
+            for row in 0..3 {
+                out[row] += r[row][k] * tk;
+            }
+        }
+    }
+    out
+}
+
 /// A spatial serial chain of n ≤ [`MAX_DOF`] revolute and prismatic joints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpatialChain {
@@ -194,6 +263,7 @@ pub struct SpatialChain {
     place: [Placement; MAX_DOF],
     axis: [V3<f64>; MAX_DOF],
     code: [AxisCode; MAX_DOF],
+    rot_code: [RotCode; MAX_DOF],
     tip: Placement,
     task: TaskSpace,
     reach: f64,
@@ -238,6 +308,7 @@ impl SpatialChain {
             place: [Placement::identity(); MAX_DOF],
             axis: [[0.0; 3]; MAX_DOF],
             code: [AxisCode::General; MAX_DOF],
+            rot_code: [RotCode::General; MAX_DOF],
             tip,
             task,
             reach: 0.0,
@@ -259,6 +330,7 @@ impl SpatialChain {
             chain.kind[j] = s.kind;
             chain.place[j] = s.placement;
             chain.axis[j] = s.axis;
+            chain.rot_code[j] = RotCode::of(&s.placement.rotation);
             chain.code[j] = match s.axis {
                 [x, 0.0, 0.0] if x.abs() == 1.0 => AxisCode::Aligned(0, x),
                 [0.0, y, 0.0] if y.abs() == 1.0 => AxisCode::Aligned(1, y),
@@ -326,8 +398,8 @@ impl SpatialChain {
         let mut p_prev: V3<T> = vec3::zero();
         for j in 0..self.n {
             let pl = &self.place[j];
-            let r0 = vec3::mul_mm_c(&r_prev, &pl.rotation);
-            let p0 = vec3::add(&p_prev, &vec3::mul_mv_c(&r_prev, &pl.translation));
+            let r0 = mul_placement(&r_prev, &pl.rotation, self.rot_code[j]);
+            let p0 = vec3::add(&p_prev, &mul_offset(&r_prev, &pl.translation));
             let a = match self.code[j] {
                 AxisCode::Aligned(k, s) => {
                     let s = T::from_f64(s);

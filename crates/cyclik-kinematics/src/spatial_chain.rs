@@ -53,6 +53,27 @@ impl Chain for SpatialChain {
         TaskKinematics { x, jac, jdot_qdot }
     }
 
+    /// J and J̇q̇ with x = (p, 0): the rotation vector (an atan2 and a sine)
+    /// is left out.
+    #[inline(always)]
+    fn motion_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
+        let f = self.frames_in(q);
+        self.motion_with_frames_in(&f, q, qd)
+    }
+
+    #[inline(always)]
+    fn motion_with_frames_in<T: Real>(
+        &self,
+        f: &Frames<T>,
+        _q: &[T],
+        qd: &[T],
+    ) -> TaskKinematics<T> {
+        let (p, _, jac, jdot_qdot) = self.tip_of(f, qd);
+        let mut x = [T::zero(); MAX_TASK];
+        x[..3].copy_from_slice(&p);
+        TaskKinematics { x, jac, jdot_qdot }
+    }
+
     fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<Frames<T>> {
         Some(self.frames_in(q))
     }

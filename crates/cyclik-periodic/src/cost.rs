@@ -9,7 +9,8 @@ use std::sync::Arc;
 /// What a metric evaluates at (q, q̇): the task kinematics, and M(q) with
 /// V(q, q̇) unless M = I.
 pub struct MetricEval<T> {
-    /// x, J and J̇q̇ of the task point
+    /// J and J̇q̇ of the task point, and x as far as [`Chain::motion_in`]
+    /// gives it (the right-hand side needs no x)
     pub kinematics: TaskKinematics<T>,
     /// M(q) and V(q, q̇) = C(q, q̇)q̇, or `None` for M = I, V = 0
     pub inertia: Option<(Square<T>, [T; MAX_DOF])>,
@@ -43,7 +44,7 @@ impl Metric for VelocityNorm {
     #[inline(always)]
     fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
         MetricEval {
-            kinematics: chain.kinematics_in(q, qd),
+            kinematics: chain.motion_in(q, qd),
             inertia: None,
         }
     }

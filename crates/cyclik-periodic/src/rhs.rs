@@ -1,9 +1,9 @@
 //! The Euler–Lagrange right-hand side (the paper's eq. 11; eq. 28 for M = I).
 
 use crate::{Cost, Metric, PostureCost, Task};
-use cyclik_kinematics::linalg::regular_gram;
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_in, solve_gram_in_place,
+    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_in,
+    regular_solve_gram_in_place,
 };
 use cyclik_ode::{Flow, System};
 
@@ -268,11 +268,8 @@ fn kinetic_accel<R: Real>(
         }
         lam[r] = s - b[r];
     }
-    // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀY
-    if !regular_gram(&gm, m).0 {
-        return None;
-    }
-    solve_gram_in_place(&mut gm, m, &mut lam)?;
+    // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀY, and the solve
+    regular_solve_gram_in_place(&mut gm, m, &mut lam)?;
     let mut z = [R::zero(); MAX_DOF];
     for i in 0..n {
         let mut t = ff[i];

@@ -64,6 +64,17 @@ impl Chain for AnyChain {
     ) -> TaskKinematics<T> {
         each!(self, c => c.kinematics_with_frames_in(f, q, qd))
     }
+    fn motion_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
+        each!(self, c => c.motion_in(q, qd))
+    }
+    fn motion_with_frames_in<T: Real>(
+        &self,
+        f: &Frames<T>,
+        q: &[T],
+        qd: &[T],
+    ) -> TaskKinematics<T> {
+        each!(self, c => c.motion_with_frames_in(f, q, qd))
+    }
     fn winding_joints(&self) -> Option<(usize, usize)> {
         each!(self, c => c.winding_joints())
     }
