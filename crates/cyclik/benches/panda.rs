@@ -25,9 +25,16 @@ fn problem(cost: CostKind) -> SpecProblem {
 }
 
 /// The fastest of 50 batches of `calls` calls, per call, in ns.
+/// `CYCLIK_BENCH_BATCHES=B` takes B batches instead (1 under callgrind, where
+/// the instruction count of two runs with different B, divided by the calls
+/// between them, is the count per call).
 fn fastest(calls: usize, mut f: impl FnMut()) -> f64 {
+    let batches = std::env::var("CYCLIK_BENCH_BATCHES")
+        .ok()
+        .and_then(|b| b.parse().ok())
+        .unwrap_or(50);
     let mut best = f64::INFINITY;
-    for _ in 0..50 {
+    for _ in 0..batches {
         let t = Instant::now();
         for _ in 0..calls {
             f();
