@@ -44,6 +44,11 @@ fn fastest(calls: usize, mut f: impl FnMut()) -> f64 {
     best
 }
 
+/// False when `CYCLIK_BENCH_ONLY` names another figure (for callgrind runs).
+fn wanted(name: &str) -> bool {
+    std::env::var("CYCLIK_BENCH_ONLY").map_or(true, |only| only == name)
+}
+
 fn bench(c: &mut Criterion) {
     let pv = problem(CostKind::Velocity);
     let pk = problem(CostKind::Kinetic);
@@ -62,6 +67,9 @@ fn bench(c: &mut Criterion) {
     let mut elk = EulerLagrange::new(&chain, pk.task(), pk.cost());
     let mut elv = EulerLagrange::new(&chain, pv.task(), pv.cost());
     for (name, el) in [("rhs_kinetic", &mut elk), ("rhs_velocity", &mut elv)] {
+        if !wanted(name) {
+            continue;
+        }
         let ns = fastest(20_000, || {
             let _ = black_box(el.rhs(black_box(0.3), black_box(&y), &mut dy));
         });
@@ -75,6 +83,9 @@ fn bench(c: &mut Criterion) {
     }
 
     for (name, p) in [("shot_velocity", &pv), ("shot_kinetic", &pk)] {
+        if !wanted(name) {
+            continue;
+        }
         let s = shoot(p, &mu, ShotOptions::default()).expect("the Panda shot integrates");
         let ns = fastest(2, || {
             black_box(shoot(p, black_box(&mu), ShotOptions::default()).unwrap());
