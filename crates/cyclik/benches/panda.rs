@@ -46,7 +46,9 @@ fn fastest(calls: usize, mut f: impl FnMut()) -> f64 {
 
 /// False when `CYCLIK_BENCH_ONLY` names another figure (for callgrind runs).
 fn wanted(name: &str) -> bool {
-    std::env::var("CYCLIK_BENCH_ONLY").map_or(true, |only| only == name)
+    std::env::var("CYCLIK_BENCH_ONLY")
+        .ok()
+        .is_none_or(|only| only == name)
 }
 
 fn bench(c: &mut Criterion) {
