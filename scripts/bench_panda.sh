@@ -87,7 +87,7 @@ python3 - "$OUT" <<'PY'
 import re, sys
 out = sys.argv[1]
 def minimum(pattern, text, scale=1.0):
-    v = [float(m) * scale for m in re.findall(pattern, text)]
+    v = [float(m) * scale for m in re.findall(pattern, text, re.M)]
     return min(v) if v else None
 pin = open(f"{out}/pinocchio.txt").read()
 cyc = open(f"{out}/cyclik.txt").read()
@@ -113,9 +113,11 @@ for k, v in c.items():
         continue
     unit, shown = ("µs", v / 1e3) if k.startswith("shot") else ("ns", v)
     extra = f", {ev[k][0]} evaluations" if k in ev and ev[k] else ""
-    ratio = f", {v / allin:.2f}× Pinocchio's all-in-one" if allin else ""
+    ratio = f", {v / allin:.2f}× Pinocchio's all-in-one" if allin and not k.startswith("shot") else ""
     met = "met" if v <= targets[k] else "NOT met"
     print(f"  cyclik panda/{k:14s} {shown:10.1f} {unit}{extra}{ratio}; target ≤ {targets[k] / (1e3 if unit == 'µs' else 1):g} {unit}: {met}")
+print("  (cyclik: fastest of 50 batches; Pinocchio: mean of 200 000 calls. On a loaded machine")
+print("   compare instruction counts instead: docs/PERFORMANCE.md)")
 if allin is None:
     print("  (no Pinocchio figures: see the messages above)")
 PY
