@@ -35,6 +35,7 @@ mod chain;
 mod error;
 mod frames;
 mod jacobian;
+mod lanes;
 pub mod linalg;
 mod null;
 mod pinv;
@@ -51,6 +52,7 @@ pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
 pub use error::{KinematicsError, check_len};
 pub use frames::{Frames, JointKind};
 pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};
+pub use lanes::{Lanes, sin_cos_lanes};
 pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{

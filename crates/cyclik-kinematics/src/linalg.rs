@@ -109,13 +109,29 @@ pub fn det_small<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> T {
 /// The regularity ratio det(G)/(tr(G)/m)^m of an m×m Gram matrix (0 when its
 /// trace is not positive), and whether it exceeds [`SINGULAR_RATIO`]: the one
 /// test of "singular" in cyclik.
+///
+/// For SIMD scalars ([`Real::LANES`] > 1) every lane must pass, and the ratio
+/// returned is the smallest.
 #[inline(always)]
 pub fn regular_gram<T: Real>(g: &[[T; MAX_TASK]; MAX_TASK], m: usize) -> (bool, f64) {
-    let mut tr = 0.0;
-    for i in 0..m {
-        tr += g[i][i].re();
+    let det = det_small(g, m);
+    if T::LANES == 1 {
+        let mut tr = 0.0;
+        for i in 0..m {
+            tr += g[i][i].re();
+        }
+        return regular_det(det.re(), tr, m);
     }
-    regular_det(det_small(g, m).re(), tr, m)
+    let mut out = (true, f64::INFINITY);
+    for l in 0..T::LANES {
+        let mut tr = 0.0;
+        for i in 0..m {
+            tr += g[i][i].lane(l);
+        }
+        let (ok, ratio) = regular_det(det.lane(l), tr, m);
+        out = (out.0 && ok, out.1.min(ratio));
+    }
+    out
 }
 
 /// [`regular_gram`] from the determinant and the trace of the m×m Gram

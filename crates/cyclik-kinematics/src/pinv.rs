@@ -60,7 +60,9 @@ pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> 
             g11 += b[k] * b[k];
         }
         let det = g00 * g11 - g01 * g01;
-        if !regular_det(det.re(), g00.re() + g11.re(), 2).0 {
+        let tr = g00 + g11;
+        // lane by lane for SIMD scalars (one lane, the value, otherwise)
+        if !(0..T::LANES).all(|l| regular_det(det.lane(l), tr.lane(l), 2).0) {
             return None;
         }
         let y0 = (g11 * u[0] - g01 * u[1]) / det;

@@ -41,6 +41,16 @@ pub trait Real:
     fn zero() -> Self {
         Self::from_f64(0.0)
     }
+    /// How many independent values one scalar carries: 1, or K for the SIMD
+    /// lanes of [`Lanes`](crate::Lanes), whose tests of regularity must hold
+    /// lane by lane.
+    const LANES: usize = 1;
+    /// The value of lane `l` (< [`Real::LANES`]); the value itself for a
+    /// one-lane scalar.
+    #[inline]
+    fn lane(self, _l: usize) -> f64 {
+        self.re()
+    }
 }
 
 impl Real for f64 {
@@ -207,7 +217,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// fdlibm's __kernel_sin on [−π/4, π/4] (tail term dropped).
 #[inline(always)]
-fn kernel_sin(x: f64) -> f64 {
+pub(crate) fn kernel_sin(x: f64) -> f64 {
     const S1: f64 = -1.666_666_666_666_663_2e-1;
     const S2: f64 = 8.333_333_333_322_49e-3;
     const S3: f64 = -1.984_126_982_985_795e-4;
@@ -222,7 +232,7 @@ fn kernel_sin(x: f64) -> f64 {
 
 /// fdlibm's __kernel_cos on [−π/4, π/4] (tail term dropped).
 #[inline(always)]
-fn kernel_cos(x: f64) -> f64 {
+pub(crate) fn kernel_cos(x: f64) -> f64 {
     const C1: f64 = 4.166_666_666_666_660_2e-2;
     const C2: f64 = -1.388_888_888_887_411e-3;
     const C3: f64 = 2.480_158_728_947_673e-5;

@@ -34,7 +34,14 @@ pub(crate) trait Pair {
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>>;
     /// The scaled error norm of the step just computed (`w.scale` is set).
-    fn error(&self, w: &Work, h: f64) -> f64;
+    #[inline(always)]
+    fn error(&self, w: &Work, h: f64) -> f64 {
+        self.error_of(w, h, 0, 1, w.dim)
+    }
+    /// [`Pair::error`] over the `count` components `first`, `first + stride`,
+    /// …: one lane of a lane-interleaved state (`crate::lanes`), or with
+    /// (0, 1, dim) the whole state.
+    fn error_of(&self, w: &Work, h: f64, first: usize, stride: usize, count: usize) -> f64;
     /// Whether what [`Pair::stages`] computed at the new point besides
     /// `y_new` (the FSAL stage) is finite.
     fn new_point_finite(&self, w: &Work) -> bool;
@@ -96,7 +103,7 @@ pub(crate) fn fsal_stages<'r, S: System + ?Sized>(
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
 /// stage 1 is scratch.
-fn initial_step<S: System + ?Sized>(
+pub(crate) fn initial_step<S: System + ?Sized>(
     w: &mut Work,
     sys: &mut S,
     t0: f64,

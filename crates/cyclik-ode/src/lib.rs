@@ -59,6 +59,7 @@ mod dop853_tableau;
 mod dopri5;
 mod error;
 mod integrator;
+mod lanes;
 mod observer;
 mod options;
 mod rk4;
@@ -69,6 +70,7 @@ mod verner9_tableau;
 
 pub use error::{OdeError, Stats};
 pub use integrator::Integrator;
+pub use lanes::{LaneIntegrator, LaneRun, LaneStops, LaneSystem};
 pub use observer::{NoObserver, Observer, Sampler, StepView};
 pub use options::{Atol, Options};
 pub use system::{Flow, System};
