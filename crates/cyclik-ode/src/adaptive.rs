@@ -34,14 +34,7 @@ pub(crate) trait Pair {
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>>;
     /// The scaled error norm of the step just computed (`w.scale` is set).
-    #[inline(always)]
-    fn error(&self, w: &Work, h: f64) -> f64 {
-        self.error_of(w, h, 0, 1, w.dim)
-    }
-    /// [`Pair::error`] over the `count` components `first`, `first + stride`,
-    /// …: one lane of a lane-interleaved state (`crate::lanes`), or with
-    /// (0, 1, dim) the whole state.
-    fn error_of(&self, w: &Work, h: f64, first: usize, stride: usize, count: usize) -> f64;
+    fn error(&self, w: &Work, h: f64) -> f64;
     /// Whether what [`Pair::stages`] computed at the new point besides
     /// `y_new` (the FSAL stage) is finite.
     fn new_point_finite(&self, w: &Work) -> bool;

@@ -36,12 +36,10 @@ impl Pair for Dop853 {
     }
 
     /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.
-    #[inline(always)]
-    fn error_of(&self, w: &Work, h: f64, first: usize, stride: usize, count: usize) -> f64 {
+    fn error(&self, w: &Work, h: f64) -> f64 {
         let n = w.dim;
         let (mut e5, mut e3) = (0.0, 0.0);
-        for m in 0..count {
-            let i = first + m * stride;
+        for i in 0..n {
             let (mut a, mut b) = (0.0, 0.0);
             for s in 0..13 {
                 let k = w.k[s * n + i];
@@ -55,7 +53,7 @@ impl Pair for Dop853 {
         if e5 == 0.0 && e3 == 0.0 {
             return 0.0;
         }
-        h.abs() * e5 / ((e5 + 0.01 * e3) * count as f64).sqrt()
+        h.abs() * e5 / ((e5 + 0.01 * e3) * n as f64).sqrt()
     }
 
     fn new_point_finite(&self, w: &Work) -> bool {

@@ -119,12 +119,10 @@ impl Pair for Dopri5 {
         })
     }
 
-    #[inline(always)]
-    fn error_of(&self, w: &Work, h: f64, first: usize, stride: usize, count: usize) -> f64 {
+    fn error(&self, w: &Work, h: f64) -> f64 {
         let n = w.dim;
         let mut sum = 0.0;
-        for m in 0..count {
-            let i = first + m * stride;
+        for i in 0..n {
             let mut e = 0.0;
             for (s, &c) in DOPRI5_E.iter().enumerate() {
                 e += c * w.k[s * n + i];
@@ -132,7 +130,7 @@ impl Pair for Dopri5 {
             let r = h * e / w.scale[i];
             sum += r * r;
         }
-        (sum / count as f64).sqrt()
+        (sum / n as f64).sqrt()
     }
 
     fn new_point_finite(&self, w: &Work) -> bool {

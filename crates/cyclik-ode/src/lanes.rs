@@ -95,6 +95,8 @@ pub struct LaneRun<S, const K: usize> {
 /// The buffers of one method for K lanes of one dimension, reusable.
 pub struct LaneIntegrator<const K: usize> {
     inner: Integrator,
+    /// one lane's stages and scale, for the method's own error norm
+    lane: Integrator,
     scratch: Vec<[f64; K]>,
 }
 
@@ -169,6 +171,7 @@ impl<const K: usize> LaneIntegrator<K> {
     pub fn new(method: Method, dim: usize) -> Self {
         Self {
             inner: Integrator::new(method, dim * K),
+            lane: Integrator::new(method, dim),
             scratch: vec![[0.0; K]; dim],
         }
     }
@@ -209,11 +212,12 @@ impl<const K: usize> LaneIntegrator<K> {
         };
         let method = self.inner.method();
         let w = &mut self.inner.w;
+        let lw = &mut self.lane.w;
         let stats = match method {
-            Method::Dopri5 => drive(&crate::dopri5::Dopri5, w, &mut ad, t0, y, t1, opts),
-            Method::Dop853 => drive(&crate::dop853::Dop853, w, &mut ad, t0, y, t1, opts),
-            Method::Vern7 => drive(&crate::verner::VERN7, w, &mut ad, t0, y, t1, opts),
-            Method::Vern9 => drive(&crate::verner::VERN9, w, &mut ad, t0, y, t1, opts),
+            Method::Dopri5 => drive(&crate::dopri5::Dopri5, w, lw, &mut ad, t0, y, t1, opts),
+            Method::Dop853 => drive(&crate::dop853::Dop853, w, lw, &mut ad, t0, y, t1, opts),
+            Method::Vern7 => drive(&crate::verner::VERN7, w, lw, &mut ad, t0, y, t1, opts),
+            Method::Vern9 => drive(&crate::verner::VERN9, w, lw, &mut ad, t0, y, t1, opts),
             _ => {
                 return Err(OdeError::BadProblem {
                     what: "lanes need a method with step control",
@@ -236,6 +240,7 @@ impl<const K: usize> LaneIntegrator<K> {
 fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
     pair: &P,
     w: &mut Work,
+    lw: &mut Work,
     ad: &mut Adapter<'_, L, K>,
     t0: f64,
     y: &mut [[f64; K]],
@@ -311,10 +316,11 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
             let t_new = (t + h).min(t1);
             let hh = t_new - t;
             let flat = y.as_flattened();
-            match pair.stages(w, ad, t, flat, hh) {
-                Ok(e) => stats.evaluations += e,
+            let used = match pair.stages(w, ad, t, flat, hh) {
+                Ok(e) => e,
                 Err(_) => break 'steps,
-            }
+            };
+            stats.evaluations += used;
             for i in 0..n {
                 w.scale[i] = opts.atol.get(i / K) + flat[i].abs().max(w.y_new[i].abs()) * opts.rtol;
             }
@@ -323,7 +329,17 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
                 if !ad.stops.live[l] {
                     continue;
                 }
-                let e = pair.error_of(w, hh, l, K, dim);
+                // the method's own norm on this lane's stages (stage 0 and
+                // the `used` evaluated ones) and scale
+                for st in 0..=used {
+                    for i in 0..dim {
+                        lw.k[st * dim + i] = w.k[st * n + i * K + l];
+                    }
+                }
+                for i in 0..dim {
+                    lw.scale[i] = w.scale[i * K + l];
+                }
+                let e = pair.error(lw, hh);
                 let finite = (0..dim).all(|i| w.y_new[i * K + l].is_finite());
                 if e.is_nan() || !finite {
                     ad.stops.end(l, OdeError::NonFinite { t });

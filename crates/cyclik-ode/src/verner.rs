@@ -129,12 +129,10 @@ impl<const P: usize> Pair for Verner<P> {
         Ok(s - 1)
     }
 
-    #[inline(always)]
-    fn error_of(&self, w: &Work, h: f64, first: usize, stride: usize, count: usize) -> f64 {
+    fn error(&self, w: &Work, h: f64) -> f64 {
         let n = w.dim;
         let mut sum = 0.0;
-        for m in 0..count {
-            let i = first + m * stride;
+        for i in 0..n {
             let mut e = 0.0;
             for &(j, c) in self.e {
                 e += c * w.k[j * n + i];
@@ -142,7 +140,7 @@ impl<const P: usize> Pair for Verner<P> {
             let r = h * e / w.scale[i];
             sum += r * r;
         }
-        (sum / count as f64).sqrt()
+        (sum / n as f64).sqrt()
     }
 
     fn new_point_finite(&self, _w: &Work) -> bool {

@@ -88,13 +88,11 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
     }
     let h_tol = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
     let mus = linspace(lo, hi, samples);
-    let g: Vec<Option<f64>> = mus
-        .par_iter()
-        .map(|&m| {
-            shoot(problem, &[m], ShotOptions::default())
-                .ok()
-                .map(|s| s.nte[0])
-        })
+    // the sampling in lanes, with the sampling method; the refinement below
+    // with the problem's
+    let g: Vec<Option<f64>> = crate::sweep::sample_shots(problem, &mus)
+        .into_iter()
+        .map(|s| s.ok().map(|s| s.nte[0]))
         .collect();
     let mut brackets = vec![];
     for i in 0..samples - 1 {

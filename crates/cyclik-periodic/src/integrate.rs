@@ -66,8 +66,20 @@ pub fn integrate_state<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     k: usize,
     obs: &mut O,
 ) -> Result<Stats, PeriodicError> {
+    integrate_state_by(problem, problem.method(), y, k, obs)
+}
+
+/// [`integrate_state`] with another method than the problem's.
+pub(crate) fn integrate_state_by<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
+    problem: &Problem<C, T, K>,
+    method: cyclik_ode::Method,
+    y: &mut [f64],
+    k: usize,
+    obs: &mut O,
+) -> Result<Stats, PeriodicError> {
     struct Run<'a, C: Chain, T: Task, K: Metric, O: Observer + ?Sized> {
         problem: &'a Problem<C, T, K>,
+        method: cyclik_ode::Method,
         y: &'a mut [f64],
         k: usize,
         obs: &'a mut O,
@@ -78,7 +90,7 @@ pub fn integrate_state<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
             let p = self.problem;
             let el = EulerLagrange::new(chain, p.task(), p.cost());
             let mut sys = Variational::new(el, self.k);
-            let mut int = Integrator::new(p.method(), self.y.len());
+            let mut int = Integrator::new(self.method, self.y.len());
             int.integrate(
                 &mut sys,
                 0.0,
@@ -92,7 +104,13 @@ pub fn integrate_state<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     let n = problem.chain().dof();
     problem
         .chain()
-        .with_twin(Run { problem, y, k, obs })
+        .with_twin(Run {
+            problem,
+            method,
+            y,
+            k,
+            obs,
+        })
         .map_err(|e| ode_error(e, n))
 }
 

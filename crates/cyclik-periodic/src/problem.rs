@@ -27,6 +27,8 @@ pub struct Problem<C: Chain, T: Task, K: Metric = VelocityNorm> {
     tol: f64,
     max_steps: usize,
     method: Method,
+    /// whether `method` was chosen by the caller (not the default)
+    method_set: bool,
     start: Start,
 }
 
@@ -42,6 +44,7 @@ pub struct ProblemBuilder<C: Chain, T: Task, K: Metric = VelocityNorm> {
     tol: f64,
     max_steps: usize,
     method: Method,
+    method_set: bool,
     q0: Option<Vec<f64>>,
 }
 
@@ -55,6 +58,7 @@ impl<C: Chain, T: Task> Problem<C, T, VelocityNorm> {
             tol: 1e-10,
             max_steps: DEFAULT_MAX_STEPS,
             method: Method::Dop853,
+            method_set: false,
             q0: None,
         }
     }
@@ -70,6 +74,7 @@ impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
             tol: self.tol,
             max_steps: self.max_steps,
             method: self.method,
+            method_set: self.method_set,
             q0: self.q0,
         }
     }
@@ -86,6 +91,7 @@ impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
     /// The integration method (an adaptive one).
     pub fn method(mut self, method: Method) -> Self {
         self.method = method;
+        self.method_set = true;
         self
     }
     /// The start posture (projected onto x(t0) by the build).
@@ -145,6 +151,7 @@ impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
             tol: self.tol,
             max_steps: self.max_steps,
             method: self.method,
+            method_set: self.method_set,
             start,
         })
     }
@@ -186,9 +193,22 @@ impl<C: Chain, T: Task, K: Metric> Problem<C, T, K> {
     pub fn max_steps(&self) -> usize {
         self.max_steps
     }
-    /// The integration method.
+    /// The integration method of single shots and searches.
     pub fn method(&self) -> Method {
         self.method
+    }
+    /// The integration method of many independent shots (sweeps, the
+    /// sampling of extremals): the problem's method when it was set
+    /// ([`ProblemBuilder::method`]), else the one measured best at this
+    /// tolerance on the shot (docs/PERFORMANCE.md, "Integrators by
+    /// tolerance": Vern9 from 1e-12 to 1e-8, with 17–20 % fewer evaluations
+    /// than DOP853 and smaller errors), DOP853 outside what was measured.
+    pub fn sampling_method(&self) -> Method {
+        if self.method_set || !(1e-12..=1e-8).contains(&self.tol) {
+            self.method
+        } else {
+            Method::Vern9
+        }
     }
     /// The prepared start.
     pub fn start(&self) -> &Start {

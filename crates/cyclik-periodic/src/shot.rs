@@ -1,7 +1,7 @@
 //! One shot: integrate the Euler–Lagrange equation over a period from
 //! q̇(t0) = J⁺ẋ(t0) − Nμ and measure how far the arm is from home (eq. 20, 21).
 
-use crate::integrate::{integrate_sensitive, integrate_state};
+use crate::integrate::{integrate_sensitive, integrate_state_by};
 use crate::observe::WindingCounter;
 use crate::{Metric, PeriodicError, Problem, Start, Task};
 use cyclik_kinematics::{Chain, MAX_DOF, Vector};
@@ -60,6 +60,17 @@ pub fn shoot_from<C: Chain, T: Task, K: Metric>(
     mu: &[f64],
     opts: ShotOptions,
 ) -> Result<Shot, PeriodicError> {
+    shoot_by(problem, start, mu, opts, problem.method())
+}
+
+/// [`shoot_from`] with another method than the problem's.
+pub(crate) fn shoot_by<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    start: &Start,
+    mu: &[f64],
+    opts: ShotOptions,
+    method: cyclik_ode::Method,
+) -> Result<Shot, PeriodicError> {
     problem.check_mu(mu)?;
     let n = problem.chain().dof();
     let qd0 = start.initial_velocity(mu);
@@ -69,10 +80,13 @@ pub fn shoot_from<C: Chain, T: Task, K: Metric>(
     let pair = problem.chain().winding_joints().filter(|_| opts.winding);
     let (stats, winding) = if let Some((a, b)) = pair {
         let mut w = WindingCounter::new(a, b);
-        let s = integrate_state(problem, &mut y, 0, &mut w)?;
+        let s = integrate_state_by(problem, method, &mut y, 0, &mut w)?;
         (s, Some(w.turns()))
     } else {
-        (integrate_state(problem, &mut y, 0, &mut NoObserver)?, None)
+        (
+            integrate_state_by(problem, method, &mut y, 0, &mut NoObserver)?,
+            None,
+        )
     };
     Ok(measure(start, mu, &qd0[..n], &y, stats, winding))
 }

@@ -1,0 +1,174 @@
+//! Shots in SIMD lanes: [`LANES`] neighbouring values of μ integrated in
+//! lock-step ([`cyclik_ode::LaneIntegrator`]), the Euler–Lagrange right-hand
+//! side evaluated once for all of them in the lane scalar
+//! [`Lanes`](cyclik_kinematics::Lanes) — the same generic `accel_in` as a
+//! single shot, no second copy of the formulas. The task's x, ẋ, ẍ at t are
+//! computed once per evaluation for every lane.
+//!
+//! A lane that fails the regularity test is found by evaluating each lane
+//! alone (in `f64`, the same formulas) and masked; a lane that failed for any
+//! reason is shot again alone, so that a failed sample reports exactly the
+//! error a single shot reports. Lanes take one shared step size from the worst
+//! lane's error, so their results agree with single shots to the integrator's
+//! tolerance, not bit for bit.
+//!
+//! Problems with a posture term in the cost are shot one by one: its gradient
+//! is an `f64` function behind `dyn`, not a lane-wise one.
+
+use crate::rhs::{EulerLagrange, RhsFailure};
+use crate::shot::{Shot, ShotOptions, measure, shoot_by};
+use crate::{Metric, PeriodicError, Problem, Task};
+use cyclik_kinematics::{Chain, ChainVisitor, Lanes, MAX_DOF};
+use cyclik_ode::{LaneIntegrator, LaneRun, LaneStops, LaneSystem, Method, OdeError};
+
+/// Lanes per batch: 8 when the build targets AVX-512 (`-C target-cpu=native`
+/// on such a machine), else 4 (AVX2's width; two SSE2 instructions each on
+/// the baseline x86-64 target).
+pub const LANES: usize = if cfg!(target_feature = "avx512f") {
+    8
+} else {
+    4
+};
+
+/// The Euler–Lagrange right-hand side on lanes.
+struct LaneEl<'a, C: Chain, T: Task + ?Sized, K: Metric> {
+    el: EulerLagrange<'a, C, T, K>,
+}
+
+impl<C: Chain, T: Task + ?Sized, K: Metric, const L: usize> LaneSystem<L> for LaneEl<'_, C, T, K> {
+    type Stop = RhsFailure;
+    #[inline]
+    fn rhs(
+        &mut self,
+        t: f64,
+        y: &[[f64; L]],
+        dy: &mut [[f64; L]],
+        stops: &mut LaneStops<RhsFailure, L>,
+    ) {
+        let n = self.el.chain().dof();
+        let mut q = [Lanes::<L>::splat(0.0); MAX_DOF];
+        let mut qd = q;
+        for i in 0..n {
+            q[i] = Lanes(y[i]);
+            qd[i] = Lanes(y[n + i]);
+        }
+        if let Some((qdd, rdot)) = self.el.accel_in(t, &q[..n], &qd[..n]) {
+            for i in 0..n {
+                dy[i] = y[n + i];
+                dy[n + i] = qdd[i].0;
+            }
+            dy[2 * n] = rdot.0;
+            return;
+        }
+        // some lane failed the regularity test: each live lane alone
+        for l in 0..L {
+            if !stops.live(l) {
+                continue;
+            }
+            let (mut ql, mut qdl) = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
+            for i in 0..n {
+                ql[i] = y[i][l];
+                qdl[i] = y[n + i][l];
+            }
+            match self.el.accel(t, &ql[..n], &qdl[..n]) {
+                Some((qdd, rdot)) => {
+                    for i in 0..n {
+                        dy[i][l] = qdl[i];
+                        dy[n + i][l] = qdd[i];
+                    }
+                    dy[2 * n][l] = rdot;
+                }
+                None => stops.stop(l, self.el.failure_at(t, &ql[..n])),
+            }
+        }
+    }
+}
+
+/// Whether shots of this problem can go in lanes.
+pub(crate) fn lanes_apply<C: Chain, T: Task, K: Metric>(problem: &Problem<C, T, K>) -> bool {
+    problem.cost().posture().is_none()
+}
+
+/// One shot per μ (each of length n − m) from the problem's start with
+/// [`Problem::sampling_method`], [`LANES`] at a time in lock-step (one by one
+/// when the cost has a posture term), in the order of `mus`. Each result is a
+/// single shot's to the integrator's tolerance; a failed one is the single
+/// shot's error exactly.
+pub fn shoot_lanes<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    mus: &[&[f64]],
+) -> Vec<Result<Shot, PeriodicError>> {
+    let method = problem.sampling_method();
+    if !lanes_apply(problem) {
+        return mus
+            .iter()
+            .map(|mu| shoot_by(problem, problem.start(), mu, ShotOptions::default(), method))
+            .collect();
+    }
+    mus.chunks(LANES)
+        .flat_map(|c| batch::<C, T, K, LANES>(problem, c, method))
+        .collect()
+}
+
+/// At most L shots in one lock-step solve.
+fn batch<C: Chain, T: Task, K: Metric, const L: usize>(
+    problem: &Problem<C, T, K>,
+    mus: &[&[f64]],
+    method: Method,
+) -> Vec<Result<Shot, PeriodicError>> {
+    let start = problem.start();
+    let n = problem.chain().dof();
+    let single = |mu: &[f64]| shoot_by(problem, start, mu, ShotOptions::default(), method);
+    // a bad μ is its own (single-shot) error; its lane repeats a good one
+    let Some(good) = mus.iter().position(|mu| problem.check_mu(mu).is_ok()) else {
+        return mus.iter().map(|mu| single(mu)).collect();
+    };
+    let lane_mu = |l: usize| match mus.get(l) {
+        Some(mu) if problem.check_mu(mu).is_ok() => *mu,
+        _ => mus[good],
+    };
+    let qd0: Vec<_> = (0..L).map(|l| start.initial_velocity(lane_mu(l))).collect();
+    let mut y = vec![[0.0; L]; 2 * n + 1];
+    for l in 0..L {
+        for i in 0..n {
+            y[i][l] = start.q0()[i];
+            y[n + i][l] = qd0[l][i];
+        }
+    }
+    let run = problem.chain().with_twin(Run {
+        problem,
+        method,
+        y: &mut y,
+    });
+    let mut out = Vec::with_capacity(mus.len());
+    for (l, mu) in mus.iter().enumerate() {
+        let shot = match &run {
+            Ok(r) if r.lanes[l].is_ok() && problem.check_mu(mu).is_ok() => {
+                let yl: Vec<f64> = y.iter().map(|row| row[l]).collect();
+                Ok(measure(start, mu, &qd0[l][..n], &yl, r.stats, None))
+            }
+            _ => single(mu),
+        };
+        out.push(shot);
+    }
+    out
+}
+
+/// The lock-step solve on the chain's fastest twin.
+struct Run<'a, C: Chain, T: Task, K: Metric, const L: usize> {
+    problem: &'a Problem<C, T, K>,
+    method: Method,
+    y: &'a mut [[f64; L]],
+}
+
+impl<C: Chain, T: Task, K: Metric, const L: usize> ChainVisitor for Run<'_, C, T, K, L> {
+    type Out = Result<LaneRun<RhsFailure, L>, OdeError<RhsFailure>>;
+    fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
+        let p = self.problem;
+        let mut sys = LaneEl {
+            el: EulerLagrange::new(chain, p.task(), p.cost()),
+        };
+        let mut int = LaneIntegrator::<L>::new(self.method, self.y.len());
+        int.integrate(&mut sys, 0.0, self.y, p.task().period(), &p.ode_options())
+    }
+}
