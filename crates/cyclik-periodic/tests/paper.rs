@@ -376,8 +376,20 @@ fn sweep_matches_single_shots_and_keeps_going_past_failures() {
     let mus = linspace(-1.0, 1.0, 5);
     let samples = sweep(&p, &mus).unwrap();
     assert_eq!(samples.len(), 5);
+    // the sweep shoots in lanes with the sampling method (tests/lanes.rs):
+    // the same as single shots of that method to the integrator's tolerance
+    let one = Problem::builder(arm(), Circle::paper())
+        .start(&A)
+        .method(p.sampling_method())
+        .build()
+        .unwrap();
     for s in &samples {
-        let single = shoot(&p, &[s.mu], ShotOptions::default()).unwrap();
-        assert_eq!(s.result.as_ref().unwrap(), &(single.h, single.cost));
+        let single = shoot(&one, &[s.mu], ShotOptions::default()).unwrap();
+        let (h, r) = *s.result.as_ref().unwrap();
+        assert!((r - single.cost).abs() <= 100.0 * p.tol() * single.cost);
+        // ‖Δe‖ ≤ 100·tol·(1 + ‖e‖) and H = ½‖e‖²
+        let e = (2.0 * single.h).sqrt();
+        let de = 100.0 * p.tol() * (1.0 + e);
+        assert!((h - single.h).abs() <= e * de + de * de);
     }
 }
