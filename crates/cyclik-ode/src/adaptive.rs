@@ -107,7 +107,7 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
 /// stage 1 is scratch.
-fn initial_step<const DIM: usize, S: System + ?Sized>(
+pub(crate) fn initial_step<const DIM: usize, S: System + ?Sized>(
     w: &mut Work,
     sys: &mut S,
     t0: f64,
