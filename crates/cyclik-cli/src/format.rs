@@ -51,24 +51,6 @@ pub fn sweep_csv(samples: &[SweepSample]) -> String {
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
-#[cfg(test)]
-mod tests {
-    use cyclik::human;
-
-    #[test]
-    fn numbers_keep_their_digits() {
-        assert_eq!(human(2.455), "2.455");
-        assert_eq!(human(1e-30), "1e-30");
-        assert_eq!(human(-0.03451039), "-0.03451039");
-        assert_eq!(human(2.63396361234), "2.6339636");
-        assert_eq!(human(0.0), "0");
-        assert_eq!(human(15.238436), "15.238436");
-        assert_eq!(human(2.6e-9), "2.6e-9");
-        assert_eq!(human(3e7), "3e7");
-        assert_eq!(human(f64::NAN), "not finite");
-    }
-}
-
 /// Writes `text` to standard output. A reader that has gone away (`cyclik …
 /// | head`) is not an error of cyclik's: the rest is dropped quietly instead
 /// of the panic `print!` gives on a closed pipe.
@@ -85,4 +67,22 @@ pub fn out(text: &str) {
 /// [`out`] with a newline.
 pub fn outln(text: &str) {
     out(&format!("{text}\n"));
+}
+
+#[cfg(test)]
+mod tests {
+    use cyclik::human;
+
+    #[test]
+    fn numbers_keep_their_digits() {
+        assert_eq!(human(2.455), "2.455");
+        assert_eq!(human(1e-30), "1e-30");
+        assert_eq!(human(-0.03451039), "-0.03451039");
+        assert_eq!(human(2.63396361234), "2.6339636");
+        assert_eq!(human(0.0), "0");
+        assert_eq!(human(15.238436), "15.238436");
+        assert_eq!(human(2.6e-9), "2.6e-9");
+        assert_eq!(human(3e7), "3e7");
+        assert_eq!(human(f64::NAN), "not finite");
+    }
 }

@@ -239,6 +239,8 @@ fn kinetic_accel<R: Real>(
     // Y = Jᵀ's rows, copied element by element (only the m×n that are used)
     let mut y = [[R::zero(); MAX_DOF]; MAX_TASK];
     for (yr, jr) in y.iter_mut().zip(&j.a).take(m) {
+        // element loops: a memcpy call costs more than n moves
+        #[allow(clippy::manual_memcpy)]
         for i in 0..n {
             yr[i] = jr[i];
         }

@@ -56,10 +56,9 @@ pub(super) fn run(a: InspectArgs) -> Result<(), Failure> {
     if a.json {
         crate::format::outln(&line(&json));
     } else {
-        crate::format::outln(&format!(
-            "{}",
-            serde_json::to_string_pretty(&json).unwrap_or_else(|e| e.to_string())
-        ));
+        crate::format::outln(
+            &serde_json::to_string_pretty(&json).unwrap_or_else(|e| e.to_string()),
+        );
     }
     Ok(())
 }
