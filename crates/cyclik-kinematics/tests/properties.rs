@@ -79,13 +79,38 @@ proptest! {
         let jp = pinv(&j).unwrap();
         let m = spd_from(&qd, n);
         let jm = weighted_pinv(&j, &m).unwrap();
+        // A backward-stable solve of the 2×2 system G x = e leaves a residual of
+        // order ε·cond(G). G_M = J M⁻¹ Jᵀ has the condition number of its inverse
+        // J_M⁺ᵀ M J_M⁺, which is computed here from the result; the plain G = JJᵀ
+        // likewise from J⁺ᵀJ⁺.
+        let tol = |x: &[[f64; MAX_DOF]], w: Option<&Square>| -> f64 {
+            let mut h = [[0.0; 2]; 2];
+            for a in 0..2 {
+                for b in 0..2 {
+                    h[a][b] = (0..n)
+                        .map(|r| {
+                            let wx: f64 = match w {
+                                Some(w) => (0..n).map(|c| w[r][c] * x[b][c]).sum(),
+                                None => x[b][r],
+                            };
+                            x[a][r] * wx
+                        })
+                        .sum();
+                }
+            }
+            let (tr, det) = (h[0][0] + h[1][1], h[0][0] * h[1][1] - h[0][1] * h[1][0]);
+            let disc = (tr * tr / 4.0 - det).max(0.0).sqrt();
+            let cond = (tr / 2.0 + disc) / (tr / 2.0 - disc);
+            64.0 * f64::EPSILON * cond.max(1.0)
+        };
+        let (tol_p, tol_m) = (tol(&jp, None), tol(&jm, Some(&m)));
         for c in 0..2 {
             let a = j.mul(&jp[c]);
             let b = j.mul(&jm[c]);
             for r in 0..2 {
                 let want = if r == c { 1.0 } else { 0.0 };
-                prop_assert!((a[r] - want).abs() < 1e-10, "JJ⁺");
-                prop_assert!((b[r] - want).abs() < 1e-10, "JJ_M⁺");
+                prop_assert!((a[r] - want).abs() < tol_p, "JJ⁺: {} vs tolerance {tol_p}", a[r] - want);
+                prop_assert!((b[r] - want).abs() < tol_m, "JJ_M⁺: {} vs tolerance {tol_m}", b[r] - want);
             }
         }
         // P = I − J_M⁺J is idempotent.
@@ -98,7 +123,7 @@ proptest! {
         for r in 0..n {
             for c in 0..n {
                 let pp: f64 = (0..n).map(|k| p[r][k] * p[k][c]).sum();
-                prop_assert!((pp - p[r][c]).abs() < 1e-9, "P² ≠ P at {r},{c}");
+                prop_assert!((pp - p[r][c]).abs() < 1e3 * tol_m, "P² ≠ P at {r},{c}");
             }
         }
     }
