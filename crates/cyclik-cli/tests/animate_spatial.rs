@@ -1,37 +1,15 @@
 //! `cyclik animate` of a robot: the Franka Panda of data/panda-circle.toml in
 //! three orthographic views, alone and with the local method overlaid.
 
+mod common;
+
+use common::{cyclik, ok, root};
 use cyclik::{Chain, ProblemSpec};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn root(rel: &str) -> String {
-    format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
-
-fn ok(args: &[&str]) -> Output {
-    let out = cyclik(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
 
 fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cyclik-test-views-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::tmp("test-views", name)
 }
 
 /// Numbers of an attribute list "a,b c,d;..." split into frames of points.

@@ -1,20 +1,13 @@
 //! Every bad input: exit 2 and one line naming the input; every failure during
 //! a search: exit 1 with what was reached. Run through the binary.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
+use common::cyclik;
+use serde_json::Value;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("cyclik-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::tmp("bad", name)
 }
 
 /// Exit 2, exactly one line on stderr, containing `needle`; nothing on stdout.

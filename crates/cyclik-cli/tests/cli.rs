@@ -1,15 +1,11 @@
 //! The `cyclik` binary run as a user runs it: JSON parsed, exit codes checked.
 
+mod common;
+
+use common::cyclik;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
+use std::process::Output;
 
 fn data(name: &str) -> String {
     let p: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "..", "data", name]

@@ -1,46 +1,10 @@
 //! Spatial arms from the command line: the Franka Panda of data/robots
 //! drawing a circle with its orientation held (data/panda-circle.toml).
 
+mod common;
+
+use common::{json, nums, refused, root, rotation_offset};
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn root(rel: &str) -> String {
-    format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = cyclik(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn nums(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-fn refused(args: &[&str], needle: &str) {
-    let out = cyclik(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-}
 
 #[test]
 fn the_panda_draws_its_circle_and_comes_back() {
@@ -90,20 +54,7 @@ fn the_panda_draws_its_circle_and_comes_back() {
                 want[k]
             );
         }
-        // the same rotation: the rotation vector, or (at an angle of π, the
-        // tool pointing down) its negative
-        let d = |sign: f64| -> f64 {
-            (3..6)
-                .map(|k| (r[x + k] - sign * first[x + k]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
-        let angle = (3..6).map(|k| first[x + k].powi(2)).sum::<f64>().sqrt();
-        let off = if (angle - std::f64::consts::PI).abs() < 1e-6 {
-            d(1.0).min(d(-1.0))
-        } else {
-            d(1.0)
-        };
+        let off = rotation_offset(&r, &first, x);
         assert!(off < 1e-8, "t {t}: the orientation moved by {off:e}");
     }
     // the gradient search finds the same extremal
@@ -221,7 +172,7 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
     let urdf = root("data/robots/panda.urdf");
     refused(
         &["solve", "--robot", &urdf, "--circle3", "0.4,0,0.45,0.05"],
-        "panda_hand_tcp",
+        &["panda_hand_tcp"],
     );
     refused(
         &[
@@ -233,7 +184,7 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle3",
             "0.4,0,0.45,0.05",
         ],
-        "nowhere",
+        &["nowhere"],
     );
     refused(
         &[
@@ -243,7 +194,7 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle3",
             "0.4,0,0.45,0.05",
         ],
-        "arm.urdf",
+        &["arm.urdf"],
     );
     refused(
         &[
@@ -255,9 +206,12 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle",
             "6,0,1",
         ],
-        "circle3",
+        &["circle3"],
     );
-    refused(&["solve", "--circle3", "0.4,0,0.45,0.05"], "need a robot");
+    refused(
+        &["solve", "--circle3", "0.4,0,0.45,0.05"],
+        &["need a robot"],
+    );
     refused(
         &[
             "solve",
@@ -268,7 +222,7 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle3",
             "0.4,0,0.45",
         ],
-        "CX,CY,CZ,R",
+        &["CX,CY,CZ,R"],
     );
     refused(
         &[
@@ -280,6 +234,6 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle3",
             "3,0,0.45,0.05",
         ],
-        "",
+        &[""],
     );
 }

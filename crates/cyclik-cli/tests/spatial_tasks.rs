@@ -3,10 +3,12 @@
 //! (data/panda-waypoints.toml), and start postures outside the joint limits
 //! (refused, or run with `--allow-outside-limits` and a warning).
 
+mod common;
+
+use common::{json_and_stderr, nums, refused, root, rotation_offset};
 use serde_json::Value;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 /// The integrator tolerance of data/panda-circle.toml.
 const TOL: f64 = 1e-10;
@@ -19,54 +21,15 @@ const EVALS_PER_STEP: f64 = 12.0;
 /// position rows is at most this, in m/rad.
 const REACH: f64 = 1.2;
 
-fn root(rel: &str) -> String {
-    format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"))
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cyclik-tasks3-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::tmp("tasks3", name)
 }
 
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
-
-/// The JSON of a run that must succeed, and its stderr.
-fn json_and_stderr(args: &[&str]) -> (Value, String) {
-    let out = cyclik(args);
-    let err = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
-    (serde_json::from_slice(&out.stdout).unwrap(), err)
-}
-
+/// The JSON of a run that must succeed and say nothing on stderr.
 fn json(args: &[&str]) -> Value {
     let (v, err) = json_and_stderr(args);
     assert!(err.is_empty(), "{args:?}: nothing on stderr, got {err}");
     v
-}
-
-fn nums(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-/// Exit 2 and one line on stderr holding every needle.
-fn refused(args: &[&str], needles: &[&str]) {
-    let out = cyclik(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    for needle in needles {
-        assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-    }
 }
 
 /// How far the task tolerance lets the tip stray in a converged solve: the
@@ -91,7 +54,6 @@ fn follows(v: &Value, want: impl Fn(f64) -> [f64; 3], tol: f64) {
     assert_eq!(cols.len() - x, 6, "a pose task: x1…x6");
     let rows = v["trajectory"].as_array().unwrap();
     let first = nums(&rows[0]);
-    let angle = (3..6).map(|k| first[x + k].powi(2)).sum::<f64>().sqrt();
     for r in rows {
         let r = nums(r);
         let (t, p) = (r[0], want(r[0]));
@@ -104,19 +66,7 @@ fn follows(v: &Value, want: impl Fn(f64) -> [f64; 3], tol: f64) {
                 p[k]
             );
         }
-        // the same rotation: its rotation vector, or at an angle of π (the
-        // tool pointing down) its negative
-        let d = |sign: f64| -> f64 {
-            (3..6)
-                .map(|k| (r[x + k] - sign * first[x + k]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
-        let off = if (angle - PI).abs() < 1e-6 {
-            d(1.0).min(d(-1.0))
-        } else {
-            d(1.0)
-        };
+        let off = rotation_offset(&r, &first, x);
         assert!(off < tol, "t {t}: the orientation moved by {off:e}");
     }
 }

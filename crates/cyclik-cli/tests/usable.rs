@@ -2,16 +2,12 @@
 //! trajectory out, the one-line failures, clap's tips, the fallback to Newton,
 //! output independent of the thread count.
 
+mod common;
+
+use common::cyclik;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};
-
-fn cyclik(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cyclik"))
-        .args(args)
-        .output()
-        .expect("run cyclik")
-}
 
 fn json(out: &Output) -> Value {
     serde_json::from_slice(&out.stdout)
