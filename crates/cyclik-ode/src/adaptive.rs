@@ -153,6 +153,55 @@ pub(crate) fn initial_step<const DIM: usize, S: System + ?Sized>(
     })
 }
 
+/// The step-size factors of [`integrate`] and the lane driver: after an
+/// accepted step `safety · err^(−1/(q+1))` up to the largest factor (not above
+/// 1 right after a rejection) and the largest step; after a rejection the same
+/// down to the smallest factor (the smallest outright when the step was not
+/// finite).
+pub(crate) struct StepControl {
+    exponent: f64,
+    min_factor: f64,
+    max_factor: f64,
+    safety: f64,
+    max_step: f64,
+}
+
+impl StepControl {
+    pub(crate) fn new<P: Pair>(pair: &P, opts: &Options) -> Self {
+        let (min_factor, max_factor) = pair.factor_bounds();
+        Self {
+            exponent: -1.0 / (pair.err_order() + 1.0),
+            min_factor: opts.min_factor.unwrap_or(min_factor),
+            max_factor: opts.max_factor.unwrap_or(max_factor),
+            safety: opts.safety,
+            max_step: opts.max_step,
+        }
+    }
+
+    /// The next step after an accepted step `h` of error `err`.
+    pub(crate) fn after_accept(&self, h: f64, err: f64, rejected: bool) -> f64 {
+        let mut factor = if err == 0.0 {
+            self.max_factor
+        } else {
+            self.max_factor.min(self.safety * err.powf(self.exponent))
+        };
+        if rejected {
+            factor = factor.min(1.0);
+        }
+        (h * factor).min(self.max_step)
+    }
+
+    /// The retry after a rejected step `h` of error `err`.
+    pub(crate) fn after_reject(&self, h: f64, err: f64, not_finite: bool) -> f64 {
+        let factor = if not_finite {
+            self.min_factor
+        } else {
+            self.min_factor.max(self.safety * err.powf(self.exponent))
+        };
+        h * factor
+    }
+}
+
 /// Integrates from (t0, y) to t1 with `pair` under `opts` (already validated).
 pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     pair: &P,
@@ -166,10 +215,7 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
 ) -> Result<Stats, OdeError<S::Stop>> {
     let n = w.n::<DIM>();
     let err_order = pair.err_order();
-    let exponent = -1.0 / (err_order + 1.0);
-    let (min_factor, max_factor) = pair.factor_bounds();
-    let min_factor = opts.min_factor.unwrap_or(min_factor);
-    let max_factor = opts.max_factor.unwrap_or(max_factor);
+    let control = StepControl::new(pair, opts);
     let want_dense = obs.wants_dense();
     let mut stats = Stats::default();
 
@@ -221,14 +267,6 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
                 && err < 1.0
                 && pair.accept::<DIM, S>(w, sys, t, y, hh, want_dense, last, &mut stats)?
             {
-                let mut factor = if err == 0.0 {
-                    max_factor
-                } else {
-                    max_factor.min(opts.safety * err.powf(exponent))
-                };
-                if rejected {
-                    factor = factor.min(1.0);
-                }
                 stats.accepted += 1;
                 obs.step(&StepView {
                     t_old: t,
@@ -240,18 +278,13 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
                 y.copy_from_slice(&w.y_new);
                 pair.advance::<DIM>(w, last);
                 t = t_new;
-                h = (hh * factor).min(opts.max_step);
+                h = control.after_accept(hh, err, rejected);
                 break;
             } else {
                 // a step that passed the error test but whose derivative at the
                 // new point is not finite is refused like a NaN step
                 last_nan |= err < 1.0;
-                let factor = if last_nan {
-                    min_factor
-                } else {
-                    min_factor.max(opts.safety * err.powf(exponent))
-                };
-                h = hh * factor;
+                h = control.after_reject(hh, err, last_nan);
                 rejected = true;
                 stats.rejected += 1;
             }

@@ -21,7 +21,7 @@
 //! alone, so a caller that needs the exact failure of a single solve solves
 //! that lane again alone (failures are rare; that keeps the lanes simple).
 
-use crate::adaptive::{Pair, initial_step};
+use crate::adaptive::{Pair, StepControl, initial_step};
 use crate::integrator::Work;
 use crate::{Flow, Integrator, Method, OdeError, Options, Stats, System};
 
@@ -249,10 +249,7 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
 ) -> Stats {
     let dim = y.len();
     let n = w.dim;
-    let exponent = -1.0 / (pair.err_order() + 1.0);
-    let (min_factor, max_factor) = pair.factor_bounds();
-    let min_factor = opts.min_factor.unwrap_or(min_factor);
-    let max_factor = opts.max_factor.unwrap_or(max_factor);
+    let control = StepControl::new(pair, opts);
     let mut stats = Stats::default();
     ad.mask_non_finite(t0, y);
     let substitute = |ad: &Adapter<'_, L, K>, y: &mut [[f64; K]]| {
@@ -360,22 +357,14 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
                 {
                     break 'steps;
                 }
-                let mut factor = if err == 0.0 {
-                    max_factor
-                } else {
-                    max_factor.min(opts.safety * err.powf(exponent))
-                };
-                if rejected {
-                    factor = factor.min(1.0);
-                }
                 stats.accepted += 1;
                 y.as_flattened_mut().copy_from_slice(&w.y_new);
                 pair.advance::<0>(w, last);
                 t = t_new;
-                h = (hh * factor).min(opts.max_step);
+                h = control.after_accept(hh, err, rejected);
                 break;
             }
-            h = hh * min_factor.max(opts.safety * err.powf(exponent));
+            h = control.after_reject(hh, err, false);
             rejected = true;
             stats.rejected += 1;
         }
