@@ -7,7 +7,10 @@
 //! runs from any folder; the numbers are those of `cyclik sweep|extremals|
 //! drift --problem data/panda-circle.toml` (the tests compare them).
 
-use super::{csv_of, plots::plot_err};
+use super::{
+    csv_of,
+    plots::{drift_figure, plot_err},
+};
 use crate::fmt_num;
 use cyclik::{
     Error, Extremal, ExtremalOptions, ProblemSpec, Robot, SpecProblem, StartInfo, SweepSample,
@@ -193,27 +196,11 @@ impl PandaReport {
             ],
         )
         .width(1280.0);
-        let cycles = |v: &[f64]| {
-            v.iter()
-                .enumerate()
-                .map(|(k, d)| ((k + 1) as f64, *d))
-                .collect()
-        };
-        let fig10 = Figure::new(
+        let fig10 = drift_figure(
             &format!("Fig. 10: Panda drift over {PANDA_DRIFT_CYCLES} cycles"),
-            vec![Panel::new(
-                Axis::new("cycle k").integer(),
-                Axis::new("‖q(kT) − q(0)‖ / rad").log(),
-                vec![
-                    Series::new("local: q̇ = J⁺ẋ", cycles(&self.drift_local), 1).markers(),
-                    Series::new(
-                        "cyclik: global extremal, re-closed",
-                        cycles(&self.drift_closed),
-                        0,
-                    )
-                    .markers(),
-                ],
-            )],
+            &self.drift_local,
+            "cyclik: global extremal, re-closed",
+            &self.drift_closed,
         );
         Ok(vec![
             ("fig9.svg", render(&fig9).map_err(plot_err)?),

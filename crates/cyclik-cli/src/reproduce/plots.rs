@@ -6,6 +6,28 @@ use cyclik::Error;
 use cyclik_figures::{Axis, Figure, PALETTE, Panel, Rendered, Series, render, strobe};
 use cyclik_periodic::{Circle, linspace};
 
+/// A drift figure (Figs. 8 and 10): ‖q(kT) − q(0)‖ per cycle k on a log
+/// axis, the local method against cyclik's `global` (labelled `label`).
+pub(super) fn drift_figure(title: &str, local: &[f64], label: &str, global: &[f64]) -> Figure {
+    let cycles = |v: &[f64]| {
+        v.iter()
+            .enumerate()
+            .map(|(k, d)| ((k + 1) as f64, *d))
+            .collect()
+    };
+    Figure::new(
+        title,
+        vec![Panel::new(
+            Axis::new("cycle k").integer(),
+            Axis::new("‖q(kT) − q(0)‖ / rad").log(),
+            vec![
+                Series::new("local: q̇ = J⁺ẋ", cycles(local), 1).markers(),
+                Series::new(label, cycles(global), 0).markers(),
+            ],
+        )],
+    )
+}
+
 pub(super) fn plot_err<E: std::fmt::Display>(e: E) -> Error {
     Error::BadInput {
         what: "figure",
@@ -173,23 +195,11 @@ impl Report {
             sticks,
         )
         .width(1280.0);
-        let cycles = |v: &[f64]| {
-            v.iter()
-                .enumerate()
-                .map(|(k, d)| ((k + 1) as f64, *d))
-                .collect()
-        };
-        let fig8 = Figure::new(
+        let fig8 = drift_figure(
             &format!("Fig. 8: drift over {DRIFT_CYCLES} cycles from posture A"),
-            vec![Panel::new(
-                Axis::new("cycle k").integer(),
-                Axis::new("‖q(kT) − q(0)‖ / rad").log(),
-                vec![
-                    Series::new("local: q̇ = J⁺ẋ", cycles(&self.drift_local), 1).markers(),
-                    Series::new("global: cyclik, re-solved", cycles(&self.drift_global), 0)
-                        .markers(),
-                ],
-            )],
+            &self.drift_local,
+            "global: cyclik, re-solved",
+            &self.drift_global,
         );
         let mut out = vec![];
         for (name, f) in [
