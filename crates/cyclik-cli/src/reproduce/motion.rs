@@ -3,11 +3,10 @@
 //! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
 
 use super::plots::plot_err;
-use cyclik::Error;
+use cyclik::{Error, local_motion};
 use cyclik::PlanarProblem as Problem;
 use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
-use cyclik_kinematics::{Chain, MAX_DOF, PlanarChain, pinv_apply};
-use cyclik_ode::{Flow, Integrator, Sampler, System};
+use cyclik_kinematics::{Chain, PlanarChain};
 use cyclik_periodic::{Task, linspace, trajectory};
 
 /// Frames per period of a one-arm animation.
@@ -25,59 +24,6 @@ pub fn arm_points(chain: &PlanarChain, q: &[f64]) -> Vec<(f64, f64)> {
         pts.push((p[0], p[1]));
     }
     pts
-}
-
-/// q̇ = J⁺(q)ẋ(t); stops (with the time) where J loses rank.
-struct ResolvedRate<'a> {
-    problem: &'a Problem,
-}
-
-impl System for ResolvedRate<'_> {
-    type Stop = f64;
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<f64> {
-        let j = self.problem.chain().jacobian(y);
-        let (_, xd, _) = self.problem.task().eval(t);
-        match pinv_apply(&j, &xd[..self.problem.chain().task_dim()]) {
-            Ok(v) => {
-                dy.copy_from_slice(&v[..y.len()]);
-                Flow::Continue
-            }
-            Err(_) => Flow::Stop(t),
-        }
-    }
-}
-
-/// The postures of resolved-rate control from the problem's start at the
-/// (ascending, non-negative) `times`, which may span many periods: one DOP853
-/// run at the problem's tolerance, sampled from its dense output.
-pub fn local_motion(problem: &Problem, times: &[f64]) -> Result<Vec<Vec<f64>>, Error> {
-    let n = problem.chain().dof();
-    debug_assert!(n <= MAX_DOF);
-    let mut y = problem.start().q0().to_vec();
-    let t1 = times.last().copied().unwrap_or(0.0);
-    if times.is_empty() || !(t1 > 0.0) {
-        return Err(Error::BadInput {
-            what: "local motion",
-            message: "needs ascending times ending after 0".into(),
-        });
-    }
-    let mut sampler = Sampler::new(times.to_vec());
-    let mut int = Integrator::new(problem.method(), n);
-    int.integrate(
-        &mut ResolvedRate { problem },
-        0.0,
-        &mut y,
-        t1,
-        &problem.ode_options(),
-        &mut sampler,
-    )
-    .map_err(|e| Error::BadInput {
-        what: "local motion",
-        message: format!("resolved-rate control failed: {e}"),
-    })?;
-    let mut out = sampler.values;
-    out.resize(times.len(), y);
-    Ok(out)
 }
 
 /// `cycles` periods of the solution with null-space start `mu`, sampled
