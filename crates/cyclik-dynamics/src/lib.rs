@@ -94,14 +94,17 @@ pub trait Inertia: Send + Sync + std::fmt::Debug {
     /// the model needs from the chain).
     fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError>;
     /// The task kinematics (J, J̇q̇, and x as far as `Chain::motion_in`
-    /// gives it: the right-hand side needs no x), M(q) (symmetric, n×n) and
-    /// V(q, q̇) = C(q, q̇)q̇ at (q, q̇).
+    /// gives it: the right-hand side needs no x) at (q, q̇), with M(q)
+    /// (symmetric, n×n) and V(q, q̇) = C(q, q̇)q̇ written into the caller's
+    /// `m` and `v`, which arrive zero.
     fn evaluate_in<C: Chain, T: Real>(
         &self,
         chain: &C,
         q: &[T],
         qd: &[T],
-    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]);
+        m: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T>;
 }
 
 /// Rigid bodies take the chain's body frames: CRBA for M, RNEA for V, and
@@ -128,14 +131,16 @@ impl Inertia for RigidBodies {
         chain: &C,
         q: &[T],
         qd: &[T],
-    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]) {
+        m: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
         // `check` made sure the chain has frames; an empty carrier otherwise
         let f = chain
             .body_frames_in(q)
             .unwrap_or_else(|| cyclik_kinematics::Frames::empty(chain.dof()));
         // J and J̇q̇: what the right-hand side needs of the task kinematics
         let k = chain.motion_with_frames_in(&f, q, qd);
-        let (m, v) = self.mass_and_bias_in(&f, qd);
-        (k, m, v)
+        (*m, *v) = self.mass_and_bias_in(&f, qd);
+        k
     }
 }

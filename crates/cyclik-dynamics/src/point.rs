@@ -67,7 +67,9 @@ impl PointMasses {
         q: &[f64],
         qd: &[f64],
     ) -> (Square, Vector) {
-        self.sums_in(&chain.link_frames_in(q, qd))
+        let (mut m, mut v) = ([[0.0; MAX_DOF]; MAX_DOF], [0.0; MAX_DOF]);
+        chain.kinematics_and_point_sums_in(self.masses(), q, qd, &mut m, &mut v);
+        (m, v)
     }
 
     /// The Coriolis matrix C(q, q̇) = Σ mᵢ JᵢᵀJ̇ᵢ: V = Cq̇ and Ṁ − 2C is skew.
@@ -138,60 +140,26 @@ impl Inertia for PointMasses {
         Ok(())
     }
 
-    /// The link frames and the tip kinematics in one pass over the chain,
-    /// then [`PointMasses::sums_in`].
+    /// The tip kinematics and M, V in one pass over the chain
+    /// ([`Chain::kinematics_and_point_sums_in`] with the masses as weights).
     #[inline(always)]
     fn evaluate_in<C: Chain, T: Real>(
         &self,
         chain: &C,
         q: &[T],
         qd: &[T],
-    ) -> (TaskKinematics<T>, Square<T>, [T; MAX_DOF]) {
-        let (k, f) = chain.kinematics_and_frames_in(q, qd);
-        // n from the chain: a compile-time constant for a fixed-size chain,
-        // so the loops of the sums unroll
-        let (m, v) = self.sums_sized(&f, chain.dof());
-        (k, m, v)
+        m: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        chain.kinematics_and_point_sums_in(self.masses(), q, qd, m, v)
     }
 }
 
 impl PointMasses {
-    /// M = Σ mᵢ JᵢᵀJᵢ and V = Σ mᵢ Jᵢᵀ(J̇ᵢq̇) from the link frames, lower
-    /// triangle then mirrored.
+    /// M = Σ mᵢ JᵢᵀJᵢ and V = Σ mᵢ Jᵢᵀ(J̇ᵢq̇) from the link frames
+    /// ([`LinkFrames::weighted_sums`] with the masses as weights).
     #[inline(always)]
     pub fn sums_in<T: Real>(&self, f: &LinkFrames<T>) -> (Square<T>, [T; MAX_DOF]) {
-        self.sums_sized(f, f.jac[0].cols)
-    }
-
-    /// [`PointMasses::sums_in`] for a chain of `n` joints.
-    #[inline(always)]
-    fn sums_sized<T: Real>(&self, f: &LinkFrames<T>, n: usize) -> (Square<T>, [T; MAX_DOF]) {
-        let d = f.dim;
-        let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
-        let mut v = [T::zero(); MAX_DOF];
-        for i in 0..f.links {
-            let (wi, jac, a) = (T::from_f64(self.m[i]), &f.jac[i], &f.jdot_qdot[i]);
-            // columns beyond i are zero (serial chain)
-            for r in 0..n.min(i + 1) {
-                let mut vr = T::zero();
-                for k in 0..d {
-                    vr += jac.a[k][r] * a[k];
-                }
-                v[r] += wi * vr;
-                for c in 0..=r {
-                    let mut s = T::zero();
-                    for k in 0..d {
-                        s += jac.a[k][r] * jac.a[k][c];
-                    }
-                    g[r][c] += wi * s;
-                }
-            }
-        }
-        for r in 0..n {
-            for c in 0..r {
-                g[c][r] = g[r][c];
-            }
-        }
-        (g, v)
+        f.weighted_sums(self.masses(), f.jac[0].cols)
     }
 }

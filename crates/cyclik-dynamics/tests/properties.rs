@@ -200,9 +200,20 @@ proptest! {
         let n = arm.dof();
         prop_assert!(pm.check(&arm).is_ok());
         let (mm, v) = pm.inertia_and_coriolis(&arm, &q, &qd);
+        // the planar chain's fused sums (on the link-end positions) against
+        // the sums over the stored link Jacobians: the same terms rounded in
+        // another order, each entry a sum of at most n² products bounded by
+        // mᵢ·reach² (M) and mᵢ·reach²·|q̇|² (V)
         let (mt, vt) = pm.sums_in(&arm.link_frames_in(&q, &qd));
-        prop_assert_eq!(mm, mt);
-        prop_assert_eq!(v, vt);
+        let reach2 = arm.reach() * arm.reach();
+        let speed2: f64 = qd.iter().map(|x| x * x).sum();
+        let tol = 64.0 * f64::EPSILON * (n * n) as f64 * m.iter().sum::<f64>() * reach2;
+        for r in 0..n {
+            prop_assert!((v[r] - vt[r]).abs() <= tol * (1.0 + speed2), "V[{r}]: {} vs {}", v[r], vt[r]);
+            for c in 0..n {
+                prop_assert!((mm[r][c] - mt[r][c]).abs() <= tol, "M[{r}][{c}]: {} vs {}", mm[r][c], mt[r][c]);
+            }
+        }
         prop_assert_eq!(mm, pm.inertia(&arm, &q));
         prop_assert_eq!(v, pm.coriolis(&arm, &q, &qd));
         // V is quadratic in q̇: no velocity, no Coriolis force

@@ -1,6 +1,6 @@
 //! The `Chain` trait: what cyclik needs to know about an arm's geometry.
 
-use crate::{Dual, Frames, Jacobian, MAX_DOF, MAX_TASK, POINT_ROWS, Real, TaskVector};
+use crate::{Dual, Frames, Jacobian, MAX_DOF, MAX_TASK, POINT_ROWS, Real, Square, TaskVector};
 
 /// The task point of a chain at (q, q̇): x = f(q), J = ∂f/∂q and J̇q̇, in one
 /// scalar type.
@@ -31,6 +31,49 @@ pub struct LinkFrames<T = f64> {
     pub jac: [Jacobian<T, POINT_ROWS>; MAX_DOF],
     /// J̇ᵢ q̇
     pub jdot_qdot: [[T; MAX_TASK]; MAX_DOF],
+}
+
+impl<T: Real> LinkFrames<T> {
+    /// G = Σ wᵢ JᵢᵀJᵢ and v = Σ wᵢ Jᵢᵀ(J̇ᵢq̇) over the points of a chain of
+    /// `n` joints (with masses as weights: the point-mass inertia M and the
+    /// velocity term V), the lower triangle then mirrored. Columns beyond i
+    /// of Jᵢ are zero (serial chain) and are skipped.
+    #[inline(always)]
+    pub fn weighted_sums(&self, w: &[f64], n: usize) -> (Square<T>, [T; MAX_DOF]) {
+        let mut g = [[T::zero(); MAX_DOF]; MAX_DOF];
+        let mut v = [T::zero(); MAX_DOF];
+        self.add_weighted_sums(w, n, &mut g, &mut v);
+        (g, v)
+    }
+
+    /// [`LinkFrames::weighted_sums`] added into `g` (its lower triangle,
+    /// then mirrored: `g` must be symmetric on entry) and `v`.
+    #[inline(always)]
+    pub fn add_weighted_sums(&self, w: &[f64], n: usize, g: &mut Square<T>, v: &mut [T; MAX_DOF]) {
+        let d = self.dim;
+        for i in 0..self.links {
+            let (wi, jac, a) = (T::from_f64(w[i]), &self.jac[i], &self.jdot_qdot[i]);
+            for r in 0..n.min(i + 1) {
+                let mut vr = T::zero();
+                for k in 0..d {
+                    vr += jac.a[k][r] * a[k];
+                }
+                v[r] += wi * vr;
+                for c in 0..=r {
+                    let mut s = T::zero();
+                    for k in 0..d {
+                        s += jac.a[k][r] * jac.a[k][c];
+                    }
+                    g[r][c] += wi * s;
+                }
+            }
+        }
+        for r in 0..n {
+            for c in 0..r {
+                g[c][r] = g[r][c];
+            }
+        }
+    }
 }
 
 /// A serial chain: the forward kinematics of its task point and of its link
@@ -75,6 +118,25 @@ pub trait Chain: Send + Sync {
         qd: &[T],
     ) -> (TaskKinematics<T>, LinkFrames<T>) {
         (self.kinematics_in(q, qd), self.link_frames_in(q, qd))
+    }
+    /// The task kinematics, and the weighted sums of
+    /// [`LinkFrames::weighted_sums`] over the link points added into `g` and
+    /// `v` (the caller's buffers, zero for the sums alone), `w` one weight
+    /// per link: the point-mass M and V at every step of the kinetic cost.
+    /// The default sums [`Chain::kinematics_and_frames_in`]; a chain may fuse
+    /// the two and store no Jacobian per point.
+    #[inline(always)]
+    fn kinematics_and_point_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+        g: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        let (k, f) = self.kinematics_and_frames_in(q, qd);
+        f.add_weighted_sums(w, self.dof(), g, v);
+        k
     }
     /// The joint axes and body frames of the chain (what rigid-body dynamics
     /// needs), when the chain has them; `None` by default.

@@ -239,6 +239,74 @@ impl<const N: usize> Chain for Planar<N> {
         (k, f)
     }
 
+    /// Column j of Jᵢ is R₉₀(pᵢ − p_{j−1}) (p₋₁ the base), so
+    /// G_jk = Σ_{i ≥ max(j,k)} wᵢ (pᵢ − p_{j−1})·(pᵢ − p_{k−1}) and
+    /// v_j = Σ_{i ≥ j} wᵢ R₉₀(pᵢ − p_{j−1})·aᵢ with aᵢ = J̇ᵢq̇: sums on the
+    /// link-end positions, no Jacobian per point stored; the tip's x, J and
+    /// J̇q̇ come from the same positions.
+    #[inline(always)]
+    fn kinematics_and_point_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+        g: &mut crate::Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        let n = self.nl();
+        let t = self.trig(q);
+        let rates = rates(n, qd);
+        // p[i + 1] is link end i, p[0] the base; a[i] = J̇ᵢq̇
+        let mut px = [T::zero(); MAX_DOF + 1];
+        let mut py = [T::zero(); MAX_DOF + 1];
+        let mut ax = [T::zero(); MAX_DOF];
+        let mut ay = [T::zero(); MAX_DOF];
+        let (mut sx, mut sy) = (T::zero(), T::zero());
+        for i in 0..n {
+            let l = T::from_f64(self.lengths[i]);
+            px[i + 1] = px[i] + l * t.c[i];
+            py[i + 1] = py[i] + l * t.s[i];
+            let lw2 = l * rates[i] * rates[i];
+            sx -= lw2 * t.c[i];
+            sy -= lw2 * t.s[i];
+            ax[i] = sx;
+            ay[i] = sy;
+        }
+        let mut jac = Jacobian::zeros(2, n);
+        for c in 0..n {
+            jac.a[0][c] = py[c] - py[n];
+            jac.a[1][c] = px[n] - px[c];
+        }
+        let mut x = [T::zero(); MAX_TASK];
+        let mut a = [T::zero(); MAX_TASK];
+        (x[0], x[1]) = (px[n], py[n]);
+        (a[0], a[1]) = (ax[n - 1], ay[n - 1]);
+        for i in 0..n {
+            let wi = T::from_f64(w[i]);
+            // d_j = pᵢ − p_{j−1} for j ≤ i
+            let mut dx = [T::zero(); MAX_DOF];
+            let mut dy = [T::zero(); MAX_DOF];
+            for j in 0..=i {
+                dx[j] = px[i + 1] - px[j];
+                dy[j] = py[i + 1] - py[j];
+                v[j] += wi * (dx[j] * ay[i] - dy[j] * ax[i]);
+                for k in 0..=j {
+                    g[j][k] += wi * (dx[j] * dx[k] + dy[j] * dy[k]);
+                }
+            }
+        }
+        for j in 0..n {
+            for k in 0..j {
+                g[k][j] = g[j][k];
+            }
+        }
+        TaskKinematics {
+            x,
+            jac,
+            jdot_qdot: a,
+        }
+    }
+
     fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<crate::Frames<T>> {
         Some(self.frames_in(q))
     }

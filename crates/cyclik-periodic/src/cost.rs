@@ -6,16 +6,6 @@ use cyclik_dynamics::{Inertia, PointMasses};
 use cyclik_kinematics::{Chain, MAX_DOF, Real, Square, TaskKinematics};
 use std::sync::Arc;
 
-/// What a metric evaluates at (q, q̇): the task kinematics, and M(q) with
-/// V(q, q̇) unless M = I.
-pub struct MetricEval<T> {
-    /// J and J̇q̇ of the task point, and x as far as [`Chain::motion_in`]
-    /// gives it (the right-hand side needs no x)
-    pub kinematics: TaskKinematics<T>,
-    /// M(q) and V(q, q̇) = C(q, q̇)q̇, or `None` for M = I, V = 0
-    pub inertia: Option<(Square<T>, [T; MAX_DOF])>,
-}
-
 /// The metric M of the kinetic part ½q̇ᵀMq̇ of the cost.
 ///
 /// [`VelocityNorm`] (M = I) and [`Kinetic`] (any [`Inertia`] of
@@ -26,8 +16,25 @@ pub trait Metric: Send + Sync + std::fmt::Debug {
     fn name(&self) -> &str;
     /// Checks that the metric fits the chain.
     fn check<C: Chain>(&self, chain: &C) -> Result<(), PeriodicError>;
-    /// The task kinematics and M, V at (q, q̇), in one pass over the chain.
-    fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T>;
+    /// The task kinematics at (q, q̇) (J, J̇q̇, and x as far as
+    /// [`Chain::motion_in`] gives it: the right-hand side needs no x) and,
+    /// in the same pass over the chain, M(q) and V(q, q̇) = C(q, q̇)q̇
+    /// written into `m` and `v`, which arrive zero. Writing into the
+    /// caller's buffers keeps the n×n matrix from being copied at every step.
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        m: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T>;
+    /// M = I and V = 0 at every posture. The right-hand side then solves
+    /// with J⁺ and calls the chain's kinematics alone, never
+    /// `evaluate_in`; false by default.
+    fn identity(&self) -> bool {
+        false
+    }
 }
 
 /// M = I: the joint-velocity norm (the paper's eq. 27).
@@ -42,11 +49,22 @@ impl Metric for VelocityNorm {
         Ok(())
     }
     #[inline(always)]
-    fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
-        MetricEval {
-            kinematics: chain.motion_in(q, qd),
-            inertia: None,
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        m: &mut Square<T>,
+        _v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        for (i, row) in m.iter_mut().enumerate().take(chain.dof()) {
+            row[i] = T::from_f64(1.0);
         }
+        chain.motion_in(q, qd)
+    }
+    #[inline(always)]
+    fn identity(&self) -> bool {
+        true
     }
 }
 
@@ -62,12 +80,15 @@ impl<I: Inertia> Metric for Kinetic<I> {
         Ok(self.0.check(chain)?)
     }
     #[inline(always)]
-    fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
-        let (kinematics, m, v) = self.0.evaluate_in(chain, q, qd);
-        MetricEval {
-            kinematics,
-            inertia: Some((m, v)),
-        }
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        m: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        self.0.evaluate_in(chain, q, qd, m, v)
     }
 }
 

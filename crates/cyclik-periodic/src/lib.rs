@@ -59,7 +59,7 @@ mod sweep;
 mod task;
 mod task3;
 
-pub use cost::{Cost, Kinetic, Metric, MetricEval, VelocityNorm};
+pub use cost::{Cost, Kinetic, Metric, VelocityNorm};
 pub use display::{human, human_vec};
 pub use drift::{drift, local_motion, repeat_solution};
 pub use error::PeriodicError;

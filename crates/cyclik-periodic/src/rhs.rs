@@ -70,15 +70,64 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
     pub fn accel_in<R: Real>(&self, t: f64, q: &[R], qd: &[R]) -> Option<([R; MAX_DOF], R)> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();
-        // one pass over the chain for x, J, J̇q̇ and (for a kinetic cost) M, V
-        let mut eval = self.metric.evaluate_in(self.chain, q, qd);
-        let (j, jdqd) = (&eval.kinematics.jac, &eval.kinematics.jdot_qdot);
+        if self.metric.identity() {
+            // M = I: q̈ = f + J⁺(b − Jf), no matrix of the metric
+            let k = self.chain.motion_in(q, qd);
+            let (mut b, f, g) = self.task_and_posture(t, q, &k);
+            let j = &k.jac;
+            let mut qdd = f;
+            let jf = j.mul(&f);
+            for i in 0..m {
+                b[i] -= jf[i];
+            }
+            let corr = pinv_apply_in(j, &b)?;
+            for i in 0..n {
+                qdd[i] += corr[i];
+            }
+            let mut ke = R::zero();
+            for v in &qd[..n] {
+                ke += *v * *v;
+            }
+            return Some((qdd, R::from_f64(0.5) * ke + g));
+        }
+        // one pass over the chain for J, J̇q̇, M and V, the last two written
+        // here in place (no n×n copy per step)
+        let mut mm = [[R::zero(); MAX_DOF]; MAX_DOF];
+        let mut v = [R::zero(); MAX_DOF];
+        let k = self.metric.evaluate_in(self.chain, q, qd, &mut mm, &mut v);
+        let (b, mut f, g) = self.task_and_posture(t, q, &k);
+        // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
+        let mut ke = R::zero();
+        for r in 0..n {
+            let mut row = R::zero();
+            for c in 0..n {
+                row += mm[r][c] * qd[c];
+            }
+            ke += qd[r] * row;
+        }
+        for i in 0..n {
+            f[i] -= v[i];
+        }
+        kinetic_accel(&mut mm, &f, &k.jac, &b, n, m).map(|qdd| (qdd, R::from_f64(0.5) * ke + g))
+    }
+
+    /// b = ẍ(t) − J̇q̇, and the posture term's ρ∇g (q) and ρg(q) (zero
+    /// without one).
+    #[inline(always)]
+    fn task_and_posture<R: Real>(
+        &self,
+        t: f64,
+        q: &[R],
+        k: &cyclik_kinematics::TaskKinematics<R>,
+    ) -> ([R; MAX_TASK], [R; MAX_DOF], R) {
+        let n = self.chain.dof();
+        let m = self.chain.task_dim();
         let (_, _, xdd) = self.task.eval(t);
         let mut b = [R::zero(); MAX_TASK];
         for i in 0..m {
-            b[i] = R::from_f64(xdd[i]) - jdqd[i];
+            b[i] = R::from_f64(xdd[i]) - k.jdot_qdot[i];
         }
-        let (mut f, g) = match self.posture {
+        let (f, g) = match self.posture {
             Some((rho, g)) => {
                 let chain: &dyn cyclik_kinematics::ArmView = self.chain;
                 let grad = lift_vector(q, n, |p| g.gradient(chain, p));
@@ -96,40 +145,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
             }
             None => ([R::zero(); MAX_DOF], R::zero()),
         };
-        match &mut eval.inertia {
-            None => {
-                let mut qdd = f;
-                let jf = j.mul(&f);
-                for i in 0..m {
-                    b[i] -= jf[i];
-                }
-                let corr = pinv_apply_in(j, &b)?;
-                for i in 0..n {
-                    qdd[i] += corr[i];
-                }
-                let mut ke = R::zero();
-                for v in &qd[..n] {
-                    ke += *v * *v;
-                }
-                Some((qdd, R::from_f64(0.5) * ke + g))
-            }
-            Some((mm, v)) => {
-                let (mm, v) = (&mut *mm, &*v);
-                // ½q̇ᵀMq̇ first, then M is factored in place (no copy of it)
-                let mut ke = R::zero();
-                for r in 0..n {
-                    let mut row = R::zero();
-                    for c in 0..n {
-                        row += mm[r][c] * qd[c];
-                    }
-                    ke += qd[r] * row;
-                }
-                for i in 0..n {
-                    f[i] -= v[i];
-                }
-                kinetic_accel(mm, &f, j, &b, n).map(|qdd| (qdd, R::from_f64(0.5) * ke + g))
-            }
-        }
+        (b, f, g)
     }
 
     /// The reason to stop at a posture where the right-hand side has no value.
@@ -203,7 +219,8 @@ fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; 
 /// F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the m×m system
 /// (YᵀY)λ = YᵀF − b ([`solve_gram_in_place`]; closed form for m = 2), and
 /// q̈ = L⁻ᵀ(F − Yλ) by one backward sweep. The reciprocals of L's diagonal are
-/// taken once: the sweeps multiply.
+/// taken once: the sweeps multiply. n and m come from the chain (compile-time
+/// constants for a fixed-size twin, so the loops unroll), not from `j`.
 #[inline(always)]
 fn kinetic_accel<R: Real>(
     l: &mut [[R; MAX_DOF]; MAX_DOF],
@@ -211,8 +228,9 @@ fn kinetic_accel<R: Real>(
     j: &cyclik_kinematics::Jacobian<R>,
     b: &[R; MAX_TASK],
     n: usize,
+    m: usize,
 ) -> Option<[R; MAX_DOF]> {
-    let m = j.rows;
+    debug_assert_eq!((j.rows, j.cols), (m, n));
     let one = R::from_f64(1.0);
     let mut inv = [R::zero(); MAX_DOF];
     for c in 0..n {

@@ -72,7 +72,8 @@ fn the_trait_gives_the_inherent_kinematics_and_dynamics() {
     assert!((chain.residual(&target, &Q)[0] - 1e-3).abs() < 1e-12);
     let bodies = robot.bodies();
     bodies.check(chain).unwrap();
-    let (_, m, v) = bodies.evaluate_in(chain, &Q, &QD);
+    let (mut m, mut v) = ([[0.0; MAX_DOF]; MAX_DOF], [0.0; MAX_DOF]);
+    bodies.evaluate_in(chain, &Q, &QD, &mut m, &mut v);
     let frames = chain.frames(&Q);
     let (m2, v2) = bodies.mass_and_bias_in(&frames, &QD);
     for r in 0..7 {

@@ -5,8 +5,8 @@
 //!     cargo run --release -p cyclik --example own_cost
 
 use cyclik::{
-    ArmView, Chain, Circle, Cost, MAX_DOF, Metric, MetricEval, PeriodicError, PlanarChain,
-    PostureCost, Problem, Real, SearchOptions, ShotOptions, Vector, shoot, solve_newton,
+    ArmView, Chain, Circle, Cost, MAX_DOF, Metric, PeriodicError, PlanarChain, PostureCost,
+    Problem, Real, SearchOptions, ShotOptions, Square, TaskKinematics, Vector, shoot, solve_newton,
 };
 use std::sync::Arc;
 
@@ -30,15 +30,19 @@ impl Metric for Weighted {
         }
         Ok(())
     }
-    fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
-        let mut m = [[T::zero(); MAX_DOF]; MAX_DOF];
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        m: &mut Square<T>,
+        _v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        // M = diag(w), constant: V = 0, and `v` arrives zero
         for (i, w) in self.w.iter().enumerate() {
             m[i][i] = T::from_f64(*w);
         }
-        MetricEval {
-            kinematics: chain.kinematics_in(q, qd),
-            inertia: Some((m, [T::zero(); MAX_DOF])),
-        }
+        chain.kinematics_in(q, qd)
     }
 }
 

@@ -1,8 +1,8 @@
 //! The arms a problem file can name, as one type.
 
 use cyclik_kinematics::{
-    Chain, ChainVisitor, Frames, LinkFrames, PlanarChain, Real, SpatialChain, TaskKinematics,
-    TaskVector,
+    Chain, ChainVisitor, Frames, LinkFrames, MAX_DOF, PlanarChain, Real, SpatialChain, Square,
+    TaskKinematics, TaskVector,
 };
 
 /// The arms a problem file or the command line can name: a planar chain
@@ -52,6 +52,16 @@ impl Chain for AnyChain {
         qd: &[T],
     ) -> (TaskKinematics<T>, LinkFrames<T>) {
         each!(self, c => c.kinematics_and_frames_in(q, qd))
+    }
+    fn kinematics_and_point_sums_in<T: Real>(
+        &self,
+        w: &[f64],
+        q: &[T],
+        qd: &[T],
+        g: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        each!(self, c => c.kinematics_and_point_sums_in(w, q, qd, g, v))
     }
     fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<Frames<T>> {
         each!(self, c => c.body_frames_in(q))

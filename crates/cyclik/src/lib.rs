@@ -45,17 +45,17 @@ pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpa
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
 pub use cyclik_kinematics::{
     ArmView, Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK,
-    PlanarChain, Real, Sought, TaskKinematics, TaskVector, Vector, manipulability, null_basis,
-    pinv_apply, project_onto, seek,
+    PlanarChain, Real, Sought, Square, TaskKinematics, TaskVector, Vector, manipulability,
+    null_basis, pinv_apply, project_onto, seek,
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
 pub use cyclik_periodic::{
     Basis, Circle, Cost, Ellipse, Extremal, ExtremalOptions, JointLimits, Kinetic, Metric,
-    MetricEval, NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution, PostureCost,
-    Problem, ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Solution, Spline,
-    Start, Stop, SweepSample, Task, VelocityNorm, default_h_tol, drift, extremals, human,
-    human_vec, linspace, path_integral, repeat_solution, shoot, shoot_from, shoot_sensitive,
-    solve_gradient, solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
+    NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution, PostureCost, Problem,
+    ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Solution, Spline, Start, Stop,
+    SweepSample, Task, VelocityNorm, default_h_tol, drift, extremals, human, human_vec, linspace,
+    path_integral, repeat_solution, shoot, shoot_from, shoot_sensitive, solve_gradient,
+    solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
 };
 
 use std::path::PathBuf;

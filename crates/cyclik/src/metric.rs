@@ -1,8 +1,8 @@
 //! The costs a problem file can name, as one type.
 
 use cyclik_dynamics::{PointMasses, RigidBodies};
-use cyclik_kinematics::{Chain, Real};
-use cyclik_periodic::{Kinetic, Metric, MetricEval, PeriodicError, VelocityNorm};
+use cyclik_kinematics::{Chain, MAX_DOF, Real, Square, TaskKinematics};
+use cyclik_periodic::{Kinetic, Metric, PeriodicError, VelocityNorm};
 
 /// The metrics a problem file or the command line can name. A library user
 /// passes any [`Metric`] of their own to `Cost::new` instead.
@@ -35,11 +35,22 @@ impl Metric for AnyMetric {
         }
     }
     #[inline(always)]
-    fn evaluate_in<C: Chain, T: Real>(&self, chain: &C, q: &[T], qd: &[T]) -> MetricEval<T> {
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        mm: &mut Square<T>,
+        v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
         match self {
-            AnyMetric::Velocity(m) => m.evaluate_in(chain, q, qd),
-            AnyMetric::Kinetic(m) => m.evaluate_in(chain, q, qd),
-            AnyMetric::Rigid(m) => m.evaluate_in(chain, q, qd),
+            AnyMetric::Velocity(m) => m.evaluate_in(chain, q, qd, mm, v),
+            AnyMetric::Kinetic(m) => m.evaluate_in(chain, q, qd, mm, v),
+            AnyMetric::Rigid(m) => m.evaluate_in(chain, q, qd, mm, v),
         }
+    }
+    #[inline(always)]
+    fn identity(&self) -> bool {
+        matches!(self, AnyMetric::Velocity(_))
     }
 }

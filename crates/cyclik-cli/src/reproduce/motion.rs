@@ -3,8 +3,8 @@
 //! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
 
 use super::plots::plot_err;
-use cyclik::{Error, local_motion};
 use cyclik::PlanarProblem as Problem;
+use cyclik::{Error, local_motion};
 use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
 use cyclik_kinematics::{Chain, PlanarChain};
 use cyclik_periodic::{Task, linspace, trajectory};
