@@ -39,6 +39,7 @@ mod lanes;
 pub mod linalg;
 mod null;
 mod pinv;
+mod placement;
 mod planar;
 mod project;
 mod real;
@@ -57,14 +58,16 @@ pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{
     check_regular, manipulability, manipulability_in, pinv, pinv_apply, pinv_apply_in,
-    regular_solve_gram_in_place, solve_gram_in_place, weighted_pinv,
+    pinv_apply_sized, regular_solve_gram_in_place, solve_gram_in_place, weighted_pinv,
 };
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real, sin_cos};
 pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
 pub use so3::{exp_so3, log_so3};
-pub use spatial::{JointSpec, Placement, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL};
+pub use spatial::{
+    JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL,
+};
 
 /// Largest number of joints the fixed-size path supports.
 pub const MAX_DOF: usize = 8;

@@ -49,12 +49,27 @@ pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
 /// test. The hot path's version: no error value to build.
 #[inline(always)]
 pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> {
-    if j.rows == 2 {
+    pinv_apply_sized(j, u, j.rows, j.cols)
+}
+
+/// [`pinv_apply_in`] for a J of `m` rows and `n` columns given by the caller
+/// (a chain's `task_dim()` and `dof()`, compile-time constants for a
+/// fixed-size twin: the loops unroll and the planar branch is decided at
+/// compile time).
+#[inline(always)]
+pub fn pinv_apply_sized<T: Real>(
+    j: &Jacobian<T>,
+    u: &[T],
+    m: usize,
+    n: usize,
+) -> Option<[T; MAX_DOF]> {
+    debug_assert_eq!((j.rows, j.cols), (m, n));
+    if m == 2 {
         // the planar case: (JJᵀ)⁻¹ of the 2×2 Gram matrix in closed form, from
         // three sums over the columns (no Gram array)
         let (a, b) = (&j.a[0], &j.a[1]);
         let (mut g00, mut g01, mut g11) = (T::zero(), T::zero(), T::zero());
-        for k in 0..j.cols {
+        for k in 0..n {
             g00 += a[k] * a[k];
             g01 += a[k] * b[k];
             g11 += b[k] * b[k];
@@ -68,16 +83,35 @@ pub fn pinv_apply_in<T: Real>(j: &Jacobian<T>, u: &[T]) -> Option<[T; MAX_DOF]> 
         let y0 = (g11 * u[0] - g01 * u[1]) / det;
         let y1 = (g00 * u[1] - g01 * u[0]) / det;
         let mut out = [T::zero(); MAX_DOF];
-        for k in 0..j.cols {
+        for k in 0..n {
             out[k] = a[k] * y0 + b[k] * y1;
         }
         return Some(out);
     }
-    let mut g = j.gram();
+    // G = JJᵀ, its lower triangle mirrored
+    let mut g = [[T::zero(); MAX_TASK]; MAX_TASK];
+    for r in 0..m {
+        for c in 0..=r {
+            let mut s = T::zero();
+            for k in 0..n {
+                s += j.a[r][k] * j.a[c][k];
+            }
+            g[r][c] = s;
+            g[c][r] = s;
+        }
+    }
     let mut y = [T::zero(); MAX_TASK];
-    y[..j.rows].copy_from_slice(&u[..j.rows]);
-    regular_solve_gram_in_place(&mut g, j.rows, &mut y)?;
-    Some(j.mul_t(&y))
+    y[..m].copy_from_slice(&u[..m]);
+    regular_solve_gram_in_place(&mut g, m, &mut y)?;
+    let mut out = [T::zero(); MAX_DOF];
+    for k in 0..n {
+        let mut s = T::zero();
+        for r in 0..m {
+            s += j.a[r][k] * y[r];
+        }
+        out[k] = s;
+    }
+    Some(out)
 }
 
 /// The regularity test of [`regular_gram`] and the solve of

@@ -14,78 +14,7 @@ use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
 use thiserror::Error;
 
-/// A rigid placement: x_parent = rotation · x_child + translation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Placement {
-    /// child → parent rotation, by rows
-    pub rotation: M3<f64>,
-    /// the child origin in the parent frame
-    pub translation: V3<f64>,
-}
-
-impl Default for Placement {
-    fn default() -> Self {
-        Self::identity()
-    }
-}
-
-impl Placement {
-    /// The identity placement.
-    pub fn identity() -> Self {
-        Self {
-            rotation: vec3::identity(),
-            translation: [0.0; 3],
-        }
-    }
-
-    /// URDF's `<origin xyz rpy>`: R = Rz(yaw) Ry(pitch) Rx(roll).
-    pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
-        let (sr, cr) = rpy[0].sin_cos();
-        let (sp, cp) = rpy[1].sin_cos();
-        let (sy, cy) = rpy[2].sin_cos();
-        let rotation = [
-            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
-        ];
-        Self {
-            rotation,
-            translation: xyz,
-        }
-    }
-
-    /// self ∘ other: first `other`, then `self` (parent ← mid ← child).
-    pub fn then(&self, other: &Placement) -> Placement {
-        let t = vec3::mul_mv(&self.rotation, &other.translation);
-        Placement {
-            rotation: vec3::mul_mm(&self.rotation, &other.rotation),
-            translation: vec3::add(&self.translation, &t),
-        }
-    }
-
-    /// A point of the child frame in the parent frame.
-    pub fn apply(&self, p: &V3<f64>) -> V3<f64> {
-        vec3::add(&self.translation, &vec3::mul_mv(&self.rotation, p))
-    }
-
-    fn finite(&self) -> bool {
-        self.rotation.iter().flatten().all(|v| v.is_finite())
-            && self.translation.iter().all(|v| v.is_finite())
-    }
-
-    /// Largest entry of |RᵀR − I|.
-    fn orthonormality_defect(&self) -> f64 {
-        let r = &self.rotation;
-        let mut worst: f64 = 0.0;
-        for i in 0..3 {
-            for j in 0..3 {
-                let d: f64 = (0..3).map(|k| r[k][i] * r[k][j]).sum();
-                worst = worst.max((d - if i == j { 1.0 } else { 0.0 }).abs());
-            }
-        }
-        worst
-    }
-}
+pub use crate::placement::Placement;
 
 /// One moving joint of a [`SpatialChain`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -255,9 +184,16 @@ fn mul_offset<T: Real>(r: &M3<T>, t: &V3<f64>) -> V3<T> {
     out
 }
 
-/// A spatial serial chain of n ≤ [`MAX_DOF`] revolute and prismatic joints.
+/// A spatial serial chain of n ≤ [`MAX_DOF`] revolute and prismatic joints,
+/// for a task of dimension m.
+///
+/// `N` and `M` are 0 for a chain sized at run time ([`SpatialChain`], what
+/// [`SpatialChain::new`] builds); a twin with `N = n` and `M = m`
+/// ([`Spatial::fixed`]) is the same chain with both known at compile time,
+/// so that every loop over the joints and the task rows unrolls. The
+/// integrators take the twin through [`crate::Chain::with_twin`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialChain {
+pub struct Spatial<const N: usize = 0, const M: usize = 0> {
     n: usize,
     kind: [JointKind; MAX_DOF],
     place: [Placement; MAX_DOF],
@@ -274,6 +210,9 @@ pub struct SpatialChain {
 /// and J̇q̇ (classical acceleration of the tip point, then the angular
 /// acceleration, at q̈ = 0).
 pub type Tip<T> = (V3<T>, M3<T>, Jacobian<T>, [T; MAX_TASK]);
+
+/// A spatial chain sized at run time.
+pub type SpatialChain = Spatial<0, 0>;
 
 impl SpatialChain {
     /// A checked chain: 1 to [`MAX_DOF`] joints with unit axes and finite,
@@ -344,25 +283,45 @@ impl SpatialChain {
         Ok(chain)
     }
 
+    /// The same chain with another task space.
+    pub fn with_task(mut self, task: TaskSpace) -> Self {
+        self.task = task;
+        self
+    }
+}
+
+impl<const N: usize, const M: usize> Spatial<N, M> {
+    /// The twin with n = `N2` and m = `M2` known at compile time, when they
+    /// are this chain's.
+    pub fn fixed<const N2: usize, const M2: usize>(&self) -> Option<Spatial<N2, M2>> {
+        (N2 == self.dof() && M2 == self.task_dim()).then_some(Spatial {
+            n: self.n,
+            kind: self.kind,
+            place: self.place,
+            axis: self.axis,
+            code: self.code,
+            rot_code: self.rot_code,
+            tip: self.tip,
+            task: self.task,
+            reach: self.reach,
+        })
+    }
+
     /// n.
+    #[inline(always)]
     pub fn dof(&self) -> usize {
-        self.n
+        if N == 0 { self.n } else { N }
     }
 
     /// m: 6 for a pose task, 3 for a position task.
+    #[inline(always)]
     pub fn task_dim(&self) -> usize {
-        self.task.dim()
+        if M == 0 { self.task.dim() } else { M }
     }
 
     /// The task space.
     pub fn task_space(&self) -> TaskSpace {
         self.task
-    }
-
-    /// The same chain with another task space.
-    pub fn with_task(mut self, task: TaskSpace) -> Self {
-        self.task = task;
-        self
     }
 
     /// A length scale: the sum of the lengths of the joint and tip offsets.
@@ -372,17 +331,17 @@ impl SpatialChain {
 
     /// The joint kinds.
     pub fn kinds(&self) -> &[JointKind] {
-        &self.kind[..self.n]
+        &self.kind[..self.dof()]
     }
 
     /// The joint placements (q = 0).
     pub fn placements(&self) -> &[Placement] {
-        &self.place[..self.n]
+        &self.place[..self.dof()]
     }
 
     /// The joint axes, each in its joint frame.
     pub fn axes(&self) -> &[V3<f64>] {
-        &self.axis[..self.n]
+        &self.axis[..self.dof()]
     }
 
     /// The tip placement in the last body's frame.
@@ -393,10 +352,10 @@ impl SpatialChain {
     /// Axes and body frames in the base frame (no allocation).
     #[inline(always)]
     pub fn frames_in<T: Real>(&self, q: &[T]) -> Frames<T> {
-        let mut f = Frames::empty(self.n);
+        let mut f = Frames::empty(self.dof());
         let mut r_prev: M3<T> = vec3::identity();
         let mut p_prev: V3<T> = vec3::zero();
-        for j in 0..self.n {
+        for j in 0..self.dof() {
             let pl = &self.place[j];
             let r0 = mul_placement(&r_prev, &pl.rotation, self.rot_code[j]);
             let p0 = vec3::add(&p_prev, &mul_offset(&r_prev, &pl.translation));
@@ -470,7 +429,7 @@ impl SpatialChain {
     /// dynamics).
     #[inline(always)]
     pub fn tip_of<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> Tip<T> {
-        let n = self.n;
+        let n = self.dof();
         let m = self.task_dim();
         let (rn, on) = (&f.rot[n - 1], &f.origin[n - 1]);
         let d_tip = vec3::mul_mv_c(rn, &self.tip.translation);
@@ -540,19 +499,19 @@ impl SpatialChain {
     /// The tip position.
     pub fn position(&self, q: &[f64]) -> V3<f64> {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.n]).0
+        self.tip(q, &zero[..self.dof()]).0
     }
 
     /// The tip rotation (tip → base).
     pub fn rotation(&self, q: &[f64]) -> M3<f64> {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.n]).1
+        self.tip(q, &zero[..self.dof()]).1
     }
 
     /// The tip Jacobian (m×n).
     pub fn jacobian(&self, q: &[f64]) -> Jacobian {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.n]).2
+        self.tip(q, &zero[..self.dof()]).2
     }
 
     /// J̇q̇ of the tip (length m).
@@ -570,7 +529,7 @@ impl SpatialChain {
     /// The task error of a target pose: (p_target − p(q), log(R_target R(q)ᵀ))
     /// for a pose task, the first 3 entries for a position task.
     pub fn task_error(&self, p_target: &V3<f64>, r_target: &M3<f64>, q: &[f64]) -> TaskVector {
-        let (p, r, _, _) = self.tip(q, &[0.0; MAX_DOF][..self.n]);
+        let (p, r, _, _) = self.tip(q, &[0.0; MAX_DOF][..self.dof()]);
         let mut e = [0.0; MAX_TASK];
         for k in 0..3 {
             e[k] = p_target[k] - p[k];

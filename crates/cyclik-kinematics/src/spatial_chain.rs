@@ -1,22 +1,38 @@
 //! [`SpatialChain`] as a [`Chain`]: the tip's pose (or position) as the task
 //! point, the far end of every link as the link points.
 
-use crate::spatial::SpatialChain;
+use crate::spatial::Spatial;
 use crate::vec3::{self, V3};
 use crate::{
-    Chain, Frames, Jacobian, JointKind, LinkFrames, MAX_DOF, MAX_TASK, Real, TaskKinematics,
-    TaskSpace, TaskVector, exp_so3, log_so3,
+    Chain, ChainVisitor, Frames, Jacobian, JointKind, LinkFrames, MAX_DOF, MAX_TASK, Real,
+    TaskKinematics, TaskSpace, TaskVector, exp_so3, log_so3,
 };
 
-impl Chain for SpatialChain {
+impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
+    #[inline(always)]
     fn dof(&self) -> usize {
-        SpatialChain::dof(self)
+        Spatial::dof(self)
     }
+    #[inline(always)]
     fn task_dim(&self) -> usize {
-        SpatialChain::task_dim(self)
+        Spatial::task_dim(self)
     }
     fn reach(&self) -> f64 {
-        SpatialChain::reach(self)
+        Spatial::reach(self)
+    }
+
+    /// A run-time-sized chain of 7 joints with a pose task (the Panda, the
+    /// iiwa, most redundant arms) hands over its compile-time twin
+    /// `Spatial<7, 6>`: every loop of the right-hand side over the joints
+    /// and the task rows unrolls. Others, and the twin itself, go as they are.
+    fn with_twin<V: ChainVisitor>(&self, v: V) -> V::Out {
+        if N == 0
+            && M == 0
+            && let Some(f) = self.fixed::<7, 6>()
+        {
+            return v.visit(&f);
+        }
+        v.visit(self)
     }
 
     #[inline(always)]
@@ -95,7 +111,7 @@ impl Chain for SpatialChain {
     /// (prismatic) for j ≤ i; J̇ᵢq̇ = Σ_j q̇_j d/dt(column j) with
     /// ż_j = ω_{j−1} × z_j and the velocity of o_j (fixed in body j − 1).
     fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
-        let n = SpatialChain::dof(self);
+        let n = Spatial::dof(self);
         let f = self.frames_in(q);
         let tip = self.tip_of(&f, qd).0;
         let point = |i: usize| if i + 1 < n { f.origin[i + 1] } else { tip };

@@ -2,7 +2,7 @@
 
 use crate::{Cost, Metric, PostureCost, Task};
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_in,
+    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_sized,
     regular_solve_gram_in_place,
 };
 use cyclik_ode::{Flow, System};
@@ -80,7 +80,7 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
             for i in 0..m {
                 b[i] -= jf[i];
             }
-            let corr = pinv_apply_in(j, &b)?;
+            let corr = pinv_apply_sized(j, &b, m, n)?;
             for i in 0..n {
                 qdd[i] += corr[i];
             }

@@ -343,4 +343,29 @@ proptest! {
             prop_assert_eq!(a3[k], a6[k]);
         }
     }
+
+    #[test]
+    fn the_compile_time_twin_is_the_same_chain((chain, _b, q, qd) in arb_system()) {
+        // what with_twin hands the integrators for 7 joints and a pose task:
+        // the same arithmetic in the same order, so the same bits
+        use cyclik_kinematics::{Chain, Spatial};
+        let twin = chain.fixed::<7, 6>();
+        prop_assert_eq!(twin.is_some(), chain.dof() == 7);
+        prop_assert!(chain.fixed::<7, 3>().is_none(), "a pose chain has no position twin");
+        if let Some(t) = twin {
+            prop_assert_eq!(Chain::dof(&t), 7);
+            prop_assert_eq!(Chain::task_dim(&t), 6);
+            let (a, b) = (chain.kinematics_in(&q, &qd), t.kinematics_in(&q, &qd));
+            prop_assert_eq!(a.x, b.x);
+            prop_assert_eq!(a.jac, b.jac);
+            prop_assert_eq!(a.jdot_qdot, b.jdot_qdot);
+            let (fa, fb) = (chain.frames(&q), t.frames(&q));
+            prop_assert_eq!(fa.rot, fb.rot);
+            prop_assert_eq!(fa.origin, fb.origin);
+            let (la, lb) = (chain.link_frames_in(&q, &qd), t.link_frames_in(&q, &qd));
+            prop_assert_eq!(la.jac, lb.jac);
+            prop_assert_eq!(la.jdot_qdot, lb.jdot_qdot);
+            let _: Spatial<7, 6> = t;
+        }
+    }
 }

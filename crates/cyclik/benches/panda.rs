@@ -65,7 +65,11 @@ fn bench(c: &mut Criterion) {
     y[n..2 * n].copy_from_slice(&pv.start().initial_velocity(&mu)[..n]);
     let mut dy = [0.0; 15];
 
-    // the chain the shots integrate on (AnyChain hands it over once per shot)
+    // the chain the shots integrate on: AnyChain hands the spatial chain's
+    // compile-time twin over once per shot (`Chain::with_twin`)
+    let chain = chain
+        .fixed::<7, 6>()
+        .expect("the Panda has 7 joints and a pose task");
     let mut elk = EulerLagrange::new(&chain, pk.task(), pk.cost());
     let mut elv = EulerLagrange::new(&chain, pv.task(), pv.cost());
     for (name, el) in [("rhs_kinetic", &mut elk), ("rhs_velocity", &mut elv)] {
