@@ -76,9 +76,13 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> EulerLagrange<'a, C, T, K> {
             let (mut b, f, g) = self.task_and_posture(t, q, &k);
             let j = &k.jac;
             let mut qdd = f;
-            let jf = j.mul(&f);
-            for i in 0..m {
-                b[i] -= jf[i];
+            // without a posture term f = 0: b − J·0 and 0 + J⁺b are b and J⁺b
+            // to the bit, so the product is skipped
+            if self.posture.is_some() {
+                let jf = j.mul(&f);
+                for i in 0..m {
+                    b[i] -= jf[i];
+                }
             }
             let corr = pinv_apply_sized(j, &b, m, n)?;
             for i in 0..n {
