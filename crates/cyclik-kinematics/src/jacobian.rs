@@ -60,9 +60,18 @@ impl<T: Real, const R: usize> Jacobian<T, R> {
     /// Jᵀ u (length n).
     #[inline(always)]
     pub fn mul_t(&self, u: &[T]) -> [T; MAX_DOF] {
+        self.mul_t_sized(u, self.rows, self.cols)
+    }
+
+    /// [`Jacobian::mul_t`] with m = `rows` and n = `cols` from the caller (a
+    /// chain's `task_dim()` and `dof()`, constants for a fixed-size twin, so
+    /// the loops unroll).
+    #[inline(always)]
+    pub fn mul_t_sized(&self, u: &[T], rows: usize, cols: usize) -> [T; MAX_DOF] {
+        debug_assert_eq!((self.rows, self.cols), (rows, cols));
         let mut out = [T::zero(); MAX_DOF];
-        for i in 0..self.rows {
-            for j in 0..self.cols {
+        for i in 0..rows {
+            for j in 0..cols {
                 out[j] += self.a[i][j] * u[i];
             }
         }
@@ -72,11 +81,18 @@ impl<T: Real, const R: usize> Jacobian<T, R> {
     /// The Gram matrix JJᵀ (m×m).
     #[inline(always)]
     pub fn gram(&self) -> [[T; MAX_TASK]; MAX_TASK] {
+        self.gram_sized(self.rows, self.cols)
+    }
+
+    /// [`Jacobian::gram`] with m = `rows` and n = `cols` from the caller.
+    #[inline(always)]
+    pub fn gram_sized(&self, rows: usize, cols: usize) -> [[T; MAX_TASK]; MAX_TASK] {
+        debug_assert_eq!((self.rows, self.cols), (rows, cols));
         let mut g = [[T::zero(); MAX_TASK]; MAX_TASK];
-        for i in 0..self.rows {
+        for i in 0..rows {
             for k in 0..=i {
                 let mut s = T::zero();
-                for j in 0..self.cols {
+                for j in 0..cols {
                     s += self.a[i][j] * self.a[k][j];
                 }
                 g[i][k] = s;

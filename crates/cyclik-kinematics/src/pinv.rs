@@ -88,30 +88,11 @@ pub fn pinv_apply_sized<T: Real>(
         }
         return Some(out);
     }
-    // G = JJᵀ, its lower triangle mirrored
-    let mut g = [[T::zero(); MAX_TASK]; MAX_TASK];
-    for r in 0..m {
-        for c in 0..=r {
-            let mut s = T::zero();
-            for k in 0..n {
-                s += j.a[r][k] * j.a[c][k];
-            }
-            g[r][c] = s;
-            g[c][r] = s;
-        }
-    }
+    let mut g = j.gram_sized(m, n);
     let mut y = [T::zero(); MAX_TASK];
     y[..m].copy_from_slice(&u[..m]);
     regular_solve_gram_in_place(&mut g, m, &mut y)?;
-    let mut out = [T::zero(); MAX_DOF];
-    for k in 0..n {
-        let mut s = T::zero();
-        for r in 0..m {
-            s += j.a[r][k] * y[r];
-        }
-        out[k] = s;
-    }
-    Some(out)
+    Some(j.mul_t_sized(&y, m, n))
 }
 
 /// The regularity test of [`regular_gram`] and the solve of
