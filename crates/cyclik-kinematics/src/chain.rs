@@ -86,6 +86,10 @@ impl<T: Real> LinkFrames<T> {
 /// must not allocate: they run in the integrator's inner loop. Masses and
 /// inertias are not the chain's business: they live in `cyclik-dynamics`.
 pub trait Chain: Send + Sync {
+    /// The number of joints when the type fixes it at compile time (a
+    /// compile-time-sized twin, see [`Chain::with_twin`]), else 0 (the
+    /// default). When not 0 it equals [`Chain::dof`].
+    const FIXED_DOF: usize = 0;
     /// Number of joints n (at most [`MAX_DOF`]).
     fn dof(&self) -> usize;
     /// Task dimension m (at most [`MAX_TASK`]).

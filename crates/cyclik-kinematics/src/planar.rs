@@ -148,6 +148,7 @@ fn rates<T: Real>(n: usize, qd: &[T]) -> [T; MAX_DOF] {
 }
 
 impl<const N: usize> Chain for Planar<N> {
+    const FIXED_DOF: usize = N;
     #[inline(always)]
     fn dof(&self) -> usize {
         self.nl()

@@ -9,6 +9,7 @@ use crate::{
 };
 
 impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
+    const FIXED_DOF: usize = N;
     #[inline(always)]
     fn dof(&self) -> usize {
         Spatial::dof(self)

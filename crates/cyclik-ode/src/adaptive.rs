@@ -33,8 +33,11 @@ pub(crate) trait Pair {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>>;
-    /// The scaled error norm of the step just computed (`w.scale` is set).
-    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64;
+    /// The scaled error norm of the step just computed (`w.scale` is set),
+    /// for each of K interleaved lanes: lane l's components are `i·K + l`
+    /// (see [`crate::LaneIntegrator`]), and its norm is the method's own over
+    /// them, as if that lane were solved alone. K = 1 is the whole state.
+    fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K];
     /// Whether what [`Pair::stages`] computed at the new point besides
     /// `y_new` (the FSAL stage) is finite.
     fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool;
@@ -106,8 +109,10 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
 }
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),
-/// stage 1 is scratch.
-pub(crate) fn initial_step<const DIM: usize, S: System + ?Sized>(
+/// stage 1 is scratch. The state is K interleaved lanes (component i of the
+/// system at `i·K..`, see [`crate::LaneIntegrator`]; K = 1 for one solve),
+/// and the norms run over all of them.
+pub(crate) fn initial_step<const DIM: usize, const K: usize, S: System + ?Sized>(
     w: &mut Work,
     sys: &mut S,
     t0: f64,
@@ -123,7 +128,7 @@ pub(crate) fn initial_step<const DIM: usize, S: System + ?Sized>(
     let f1 = &mut rest[..n];
     let rms = |v: &mut dyn Iterator<Item = f64>| (v.map(|x| x * x).sum::<f64>() / n as f64).sqrt();
     for i in 0..n {
-        w.scale[i] = opts.atol.get(i) + y[i].abs() * opts.rtol;
+        w.scale[i] = opts.atol.get(i / K) + y[i].abs() * opts.rtol;
     }
     let sc = &w.scale;
     let d0 = rms(&mut (0..n).map(|i| y[i] / sc[i]));
@@ -226,7 +231,7 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
     }
     let mut h = match opts.first_step {
         Some(h) => h.min(t1 - t0),
-        None => initial_step::<DIM, S>(w, sys, t0, y, t1, opts, err_order, &mut stats)?,
+        None => initial_step::<DIM, 1, S>(w, sys, t0, y, t1, opts, err_order, &mut stats)?,
     };
     let mut t = t0;
     let mut attempts = 0usize;
@@ -258,7 +263,7 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
             for i in 0..n {
                 w.scale[i] = opts.atol.get(i) + y[i].abs().max(w.y_new[i].abs()) * opts.rtol;
             }
-            let err = pair.error::<DIM>(w, hh);
+            let [err] = pair.errors::<DIM, 1>(w, hh);
             last_nan = err.is_nan()
                 || w.y_new.iter().any(|v| !v.is_finite())
                 || !pair.new_point_finite::<DIM>(w);

@@ -36,24 +36,31 @@ impl Pair for Dop853 {
     }
 
     /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.
-    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+    fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
         let n = w.n::<DIM>();
-        let (mut e5, mut e3) = (0.0, 0.0);
-        for i in 0..n {
-            let (mut a, mut b) = (0.0, 0.0);
+        let (mut e5, mut e3) = ([0.0; K], [0.0; K]);
+        for i in (0..n / K).map(|c| c * K) {
+            let (mut a, mut b) = ([0.0; K], [0.0; K]);
             for s in 0..13 {
-                let k = w.k[s * n + i];
-                a += E5[s] * k;
-                b += E3[s] * k;
+                let k = &w.k[s * n + i..s * n + i + K];
+                for l in 0..K {
+                    a[l] += E5[s] * k[l];
+                    b[l] += E3[s] * k[l];
+                }
             }
-            let sc = w.scale[i];
-            e5 += (a / sc) * (a / sc);
-            e3 += (b / sc) * (b / sc);
+            for l in 0..K {
+                let sc = w.scale[i + l];
+                e5[l] += (a[l] / sc) * (a[l] / sc);
+                e3[l] += (b[l] / sc) * (b[l] / sc);
+            }
         }
-        if e5 == 0.0 && e3 == 0.0 {
-            return 0.0;
-        }
-        h.abs() * e5 / ((e5 + 0.01 * e3) * n as f64).sqrt()
+        std::array::from_fn(|l| {
+            if e5[l] == 0.0 && e3[l] == 0.0 {
+                0.0
+            } else {
+                h.abs() * e5[l] / ((e5[l] + 0.01 * e3[l]) * (n / K) as f64).sqrt()
+            }
+        })
     }
 
     fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {

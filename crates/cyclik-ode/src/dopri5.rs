@@ -119,18 +119,23 @@ impl Pair for Dopri5 {
         })
     }
 
-    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+    fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
         let n = w.n::<DIM>();
-        let mut sum = 0.0;
-        for i in 0..n {
-            let mut e = 0.0;
+        let mut sum = [0.0; K];
+        for i in (0..n / K).map(|c| c * K) {
+            let mut e = [0.0; K];
             for (s, &c) in DOPRI5_E.iter().enumerate() {
-                e += c * w.k[s * n + i];
+                let k = &w.k[s * n + i..s * n + i + K];
+                for l in 0..K {
+                    e[l] += c * k[l];
+                }
             }
-            let r = h * e / w.scale[i];
-            sum += r * r;
+            for l in 0..K {
+                let r = h * e[l] / w.scale[i + l];
+                sum[l] += r * r;
+            }
         }
-        (sum / n as f64).sqrt()
+        sum.map(|s| (s / (n / K) as f64).sqrt())
     }
 
     fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {

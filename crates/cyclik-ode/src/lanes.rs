@@ -29,6 +29,10 @@ use crate::{Flow, Integrator, Method, OdeError, Options, Stats, System};
 pub trait LaneSystem<const K: usize> {
     /// Why a lane may be stopped.
     type Stop;
+    /// The state's dimension when it is known at compile time (a system on a
+    /// fixed-size chain), else 0. With it the stage loops of the common sizes
+    /// run over a trip count known at compile time, fully unrolled.
+    const DIM: usize = 0;
     /// Writes f(t, y) of each lane into `dy` (row i: component i of every
     /// lane). Lanes not [`LaneStops::live`] may hold any finite values and
     /// their derivatives are ignored; a lane that cannot be evaluated is
@@ -95,8 +99,6 @@ pub struct LaneRun<S, const K: usize> {
 /// The buffers of one method for K lanes of one dimension, reusable.
 pub struct LaneIntegrator<const K: usize> {
     inner: Integrator,
-    /// one lane's stages and scale, for the method's own error norm
-    lane: Integrator,
     scratch: Vec<[f64; K]>,
 }
 
@@ -171,7 +173,6 @@ impl<const K: usize> LaneIntegrator<K> {
     pub fn new(method: Method, dim: usize) -> Self {
         Self {
             inner: Integrator::new(method, dim * K),
-            lane: Integrator::new(method, dim),
             scratch: vec![[0.0; K]; dim],
         }
     }
@@ -212,12 +213,36 @@ impl<const K: usize> LaneIntegrator<K> {
         };
         let method = self.inner.method();
         let w = &mut self.inner.w;
-        let lw = &mut self.lane.w;
+        // the flattened size, a constant after monomorphisation: the sizes
+        // listed (3-, 4- and 7-joint chains' states on 4 or 8 lanes) get a
+        // driver of their own, the match on a constant keeps only one arm
+        macro_rules! sized {
+            ($pair:expr) => {
+                match L::DIM * K {
+                    28 => drive::<_, _, K, 28>($pair, w, &mut ad, t0, y, t1, opts),
+                    36 => drive::<_, _, K, 36>($pair, w, &mut ad, t0, y, t1, opts),
+                    56 => drive::<_, _, K, 56>($pair, w, &mut ad, t0, y, t1, opts),
+                    60 => drive::<_, _, K, 60>($pair, w, &mut ad, t0, y, t1, opts),
+                    72 => drive::<_, _, K, 72>($pair, w, &mut ad, t0, y, t1, opts),
+                    120 => drive::<_, _, K, 120>($pair, w, &mut ad, t0, y, t1, opts),
+                    _ => drive::<_, _, K, 0>($pair, w, &mut ad, t0, y, t1, opts),
+                }
+            };
+        }
+        if L::DIM != 0 && L::DIM != dim {
+            return Err(OdeError::BadProblem {
+                what: "state length differs from the system's compile-time dimension",
+            });
+        }
         let stats = match method {
-            Method::Dopri5 => drive(&crate::dopri5::Dopri5, w, lw, &mut ad, t0, y, t1, opts),
-            Method::Dop853 => drive(&crate::dop853::Dop853, w, lw, &mut ad, t0, y, t1, opts),
-            Method::Vern7 => drive(&crate::verner::VERN7, w, lw, &mut ad, t0, y, t1, opts),
-            Method::Vern9 => drive(&crate::verner::VERN9, w, lw, &mut ad, t0, y, t1, opts),
+            Method::Dopri5 => {
+                drive::<_, _, K, 0>(&crate::dopri5::Dopri5, w, &mut ad, t0, y, t1, opts)
+            }
+            Method::Dop853 => sized!(&crate::dop853::Dop853),
+            Method::Vern7 => {
+                drive::<_, _, K, 0>(&crate::verner::VERN7, w, &mut ad, t0, y, t1, opts)
+            }
+            Method::Vern9 => sized!(&crate::verner::VERN9),
             _ => {
                 return Err(OdeError::BadProblem {
                     what: "lanes need a method with step control",
@@ -236,19 +261,19 @@ impl<const K: usize> LaneIntegrator<K> {
 }
 
 /// The step loop of `adaptive::integrate` with the lanes' step control (see
-/// the module's essay); no observer, no dense output.
-fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
+/// the module's essay); no observer, no dense output. `N` is the flattened
+/// state's length (dimension × K) when fixed at compile time, else 0.
+fn drive<P: Pair, L: LaneSystem<K>, const K: usize, const N: usize>(
     pair: &P,
     w: &mut Work,
-    lw: &mut Work,
     ad: &mut Adapter<'_, L, K>,
     t0: f64,
     y: &mut [[f64; K]],
     t1: f64,
     opts: &Options,
 ) -> Stats {
-    let dim = y.len();
-    let n = w.dim;
+    let n = w.n::<N>();
+    debug_assert_eq!(n, y.len() * K);
     let control = StepControl::new(pair, opts);
     let mut stats = Stats::default();
     ad.mask_non_finite(t0, y);
@@ -272,7 +297,7 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
     substitute(ad, y);
     let mut h = match opts.first_step {
         Some(h) => h.min(t1 - t0),
-        None => match initial_step::<0, _>(
+        None => match initial_step::<N, K, _>(
             w,
             ad,
             t0,
@@ -313,7 +338,7 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
             let t_new = (t + h).min(t1);
             let hh = t_new - t;
             let flat = y.as_flattened();
-            let used = match pair.stages::<0, _>(w, ad, t, flat, hh) {
+            let used = match pair.stages::<N, _>(w, ad, t, flat, hh) {
                 Ok(e) => e,
                 Err(_) => break 'steps,
             };
@@ -321,27 +346,23 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
             for i in 0..n {
                 w.scale[i] = opts.atol.get(i / K) + flat[i].abs().max(w.y_new[i].abs()) * opts.rtol;
             }
+            // each lane's own norm, over its components of the stages
+            let errs = pair.errors::<N, K>(w, hh);
+            let mut bad = [false; K];
+            for r in w.y_new[..n].as_chunks::<K>().0 {
+                for l in 0..K {
+                    bad[l] |= !r[l].is_finite();
+                }
+            }
             let mut err = 0.0f64;
             for l in 0..K {
                 if !ad.stops.live[l] {
                     continue;
                 }
-                // the method's own norm on this lane's stages (stage 0 and
-                // the `used` evaluated ones) and scale
-                for st in 0..=used {
-                    for i in 0..dim {
-                        lw.k[st * dim + i] = w.k[st * n + i * K + l];
-                    }
-                }
-                for i in 0..dim {
-                    lw.scale[i] = w.scale[i * K + l];
-                }
-                let e = pair.error::<0>(lw, hh);
-                let finite = (0..dim).all(|i| w.y_new[i * K + l].is_finite());
-                if e.is_nan() || !finite {
+                if errs[l].is_nan() || bad[l] {
                     ad.stops.end(l, OdeError::NonFinite { t });
                 } else {
-                    err = err.max(e);
+                    err = err.max(errs[l]);
                 }
             }
             if !ad.stops.any_live() {
@@ -352,14 +373,14 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize>(
                 // a lane that is not finite at the new point is masked there,
                 // and the step stands for the others
                 if pair
-                    .accept::<0, _>(w, ad, t, flat, hh, false, last, &mut stats)
+                    .accept::<N, _>(w, ad, t, flat, hh, false, last, &mut stats)
                     .is_err()
                 {
                     break 'steps;
                 }
                 stats.accepted += 1;
                 y.as_flattened_mut().copy_from_slice(&w.y_new);
-                pair.advance::<0>(w, last);
+                pair.advance::<N>(w, last);
                 t = t_new;
                 h = control.after_accept(hh, err, rejected);
                 break;
@@ -436,6 +457,81 @@ mod tests {
                 (y[1][l] - ys[1]).abs() < 100.0 * tol * ys[1].abs().max(1.0),
                 "lane {l}"
             );
+        }
+    }
+
+    /// A 7-dimensional system (the 3-joint chains' state size), with its
+    /// dimension fixed at compile time or not.
+    struct Chain7<const FIXED: bool>;
+    impl<const FIXED: bool> LaneSystem<4> for Chain7<FIXED> {
+        type Stop = &'static str;
+        const DIM: usize = if FIXED { 7 } else { 0 };
+        fn rhs(
+            &mut self,
+            t: f64,
+            y: &[[f64; 4]],
+            dy: &mut [[f64; 4]],
+            _: &mut LaneStops<&'static str, 4>,
+        ) {
+            for l in 0..4 {
+                for i in 0..7 {
+                    dy[i][l] = -(i as f64 + 1.0) * y[(i + 1) % 7][l] + t.cos();
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_sized_driver_gives_the_unsized_bits_for_every_method() {
+        for method in [Method::Dop853, Method::Vern9, Method::Vern7, Method::Dopri5] {
+            let y0: Vec<[f64; 4]> = (0..7)
+                .map(|i| [0.1 * i as f64, -0.2, 0.3, 1.0 / (i as f64 + 1.0)])
+                .collect();
+            let (mut a, mut b) = (y0.clone(), y0);
+            let opts = Options::tol(1e-11);
+            let ra = LaneIntegrator::<4>::new(method, 7)
+                .integrate(&mut Chain7::<true>, 0.0, &mut a, 2.0, &opts)
+                .unwrap();
+            let rb = LaneIntegrator::<4>::new(method, 7)
+                .integrate(&mut Chain7::<false>, 0.0, &mut b, 2.0, &opts)
+                .unwrap();
+            assert_eq!(ra.stats, rb.stats, "{method:?}");
+            assert_eq!(a, b, "{method:?}");
+            assert!(ra.lanes.iter().all(|r| r.is_ok()));
+        }
+        // a fixed dimension that the state does not have is refused
+        let mut y = vec![[0.0; 4]; 6];
+        let r = LaneIntegrator::<4>::new(Method::Vern9, 6).integrate(
+            &mut Chain7::<true>,
+            0.0,
+            &mut y,
+            1.0,
+            &Options::tol(1e-8),
+        );
+        assert!(matches!(r, Err(OdeError::BadProblem { .. })));
+    }
+
+    #[test]
+    fn a_per_component_atol_applies_to_every_lane() {
+        let mut y = [[1.0; 4], [2.0; 4]];
+        let opts = Options {
+            atol: crate::Atol::PerComponent(vec![1e-12, 1e-6]),
+            ..Options::tol(1e-10)
+        };
+        let run = LaneIntegrator::<4>::new(Method::Vern9, 2)
+            .integrate(
+                &mut Decay {
+                    a: [-1.0, 0.5, -2.0, 1.5],
+                },
+                0.0,
+                &mut y,
+                0.4,
+                &opts,
+            )
+            .unwrap();
+        assert!(run.lanes.iter().all(|r| r.is_ok()));
+        for (l, a) in [-1.0f64, 0.5, -2.0, 1.5].into_iter().enumerate() {
+            assert!((y[0][l] - (a * 0.4).exp()).abs() < 1e-9);
         }
     }
 

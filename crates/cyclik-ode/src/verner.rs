@@ -66,25 +66,87 @@ pub(crate) const VERN9: Verner<9> = Verner {
     r: &v9::R,
 };
 
-/// out = y + h Σ_j a_j k_j over the sparse `row` (not empty), stage by stage
-/// over contiguous rows of `k`, so the inner loops run over components.
+/// out = y + h Σ_j a_j k_j over the sparse `row` (not empty). The components
+/// go in blocks of [`BLOCK`], each block's sum kept in registers over the
+/// row's terms (the block's components are adjacent: SIMD), then one store;
+/// each component's terms are summed in the row's order, block or not.
 #[inline(always)]
-fn combine(out: &mut [f64], y: &[f64], h: f64, row: &[(usize, f64)], k: &[f64], n: usize) {
-    let out = &mut out[..n];
-    let stage = |j: usize| &k[j * n..(j + 1) * n];
-    let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
-    for (o, &kv) in out.iter_mut().zip(stage(j0)) {
-        *o = a0 * kv;
+fn combine<const DIM: usize>(
+    out: &mut [f64],
+    y: &[f64],
+    h: f64,
+    row: &[(usize, f64)],
+    k: &[f64],
+    n: usize,
+) {
+    if DIM > 0 {
+        return combine_sized::<DIM>(out, y, h, row, k);
     }
-    for &(j, a) in rest {
-        for (o, &kv) in out.iter_mut().zip(stage(j)) {
-            *o += a * kv;
+    let out = &mut out[..n];
+    let y = &y[..n];
+    let blocks = n / BLOCK;
+    for b in 0..blocks {
+        let i = b * BLOCK;
+        let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
+        let k0 = &k[j0 * n + i..j0 * n + i + BLOCK];
+        let mut acc = [0.0; BLOCK];
+        for l in 0..BLOCK {
+            acc[l] = a0 * k0[l];
+        }
+        for &(j, a) in rest {
+            let kj = &k[j * n + i..j * n + i + BLOCK];
+            for l in 0..BLOCK {
+                acc[l] += a * kj[l];
+            }
+        }
+        for l in 0..BLOCK {
+            out[i + l] = y[i + l] + h * acc[l];
         }
     }
-    for (o, &yv) in out.iter_mut().zip(&y[..n]) {
-        *o = yv + h * *o;
+    for i in blocks * BLOCK..n {
+        let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
+        let mut acc = a0 * k[j0 * n + i];
+        for &(j, a) in rest {
+            acc += a * k[j * n + i];
+        }
+        out[i] = y[i] + h * acc;
     }
 }
+
+/// [`combine`] for a dimension fixed at compile time: the stages as arrays,
+/// the whole sum in registers (or one stack array) over the row's terms, each
+/// component's terms in the row's order as in [`combine`]. Not inlined: in a
+/// function of its own the sum stays in registers (inlined into the stage
+/// loop it was spilled, measured 2.5× the instructions).
+#[inline(never)]
+fn combine_sized<const N: usize>(
+    out: &mut [f64],
+    y: &[f64],
+    h: f64,
+    row: &[(usize, f64)],
+    k: &[f64],
+) {
+    let (ks, _) = k.as_chunks::<N>();
+    let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
+    let mut acc = [0.0; N];
+    let k0 = &ks[j0];
+    for l in 0..N {
+        acc[l] = a0 * k0[l];
+    }
+    for &(j, a) in rest {
+        let kj = &ks[j];
+        for l in 0..N {
+            acc[l] += a * kj[l];
+        }
+    }
+    for ((o, &yv), &s) in out[..N].iter_mut().zip(&y[..N]).zip(&acc) {
+        *o = yv + h * s;
+    }
+}
+
+/// Components per block of [`combine`]: two SSE2 registers, one AVX2
+/// register; it divides the lane states' lengths (dimension × 4 or 8).
+const BLOCK: usize = 4;
 
 impl<const P: usize> Verner<P> {
     /// Stages of a step.
@@ -122,25 +184,30 @@ impl<const P: usize> Pair for Verner<P> {
         let s = self.s();
         for st in 1..s {
             let (done, rest) = w.k.split_at_mut(st * n);
-            combine(&mut w.y_tmp, y, h, self.a[st], done, n);
+            combine::<DIM>(&mut w.y_tmp, y, h, self.a[st], done, n);
             eval(sys, t + self.c[st] * h, &w.y_tmp, &mut rest[..n])?;
         }
-        combine(&mut w.y_new, y, h, self.b, &w.k, n);
+        combine::<DIM>(&mut w.y_new, y, h, self.b, &w.k, n);
         Ok(s - 1)
     }
 
-    fn error<const DIM: usize>(&self, w: &Work, h: f64) -> f64 {
+    fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
         let n = w.n::<DIM>();
-        let mut sum = 0.0;
-        for i in 0..n {
-            let mut e = 0.0;
+        let mut sum = [0.0; K];
+        for i in (0..n / K).map(|c| c * K) {
+            let mut e = [0.0; K];
             for &(j, c) in self.e {
-                e += c * w.k[j * n + i];
+                let k = &w.k[j * n + i..j * n + i + K];
+                for l in 0..K {
+                    e[l] += c * k[l];
+                }
             }
-            let r = h * e / w.scale[i];
-            sum += r * r;
+            for l in 0..K {
+                let r = h * e[l] / w.scale[i + l];
+                sum[l] += r * r;
+            }
         }
-        (sum / n as f64).sqrt()
+        sum.map(|s| (s / (n / K) as f64).sqrt())
     }
 
     fn new_point_finite<const DIM: usize>(&self, _w: &Work) -> bool {
@@ -175,7 +242,7 @@ impl<const P: usize> Pair for Verner<P> {
             for (x, (&c, row)) in self.c_extra.iter().zip(self.a_extra).enumerate() {
                 let st = s + 1 + x;
                 let (done, rest) = w.k.split_at_mut(st * n);
-                combine(&mut w.y_tmp, y, h, row, done, n);
+                combine::<DIM>(&mut w.y_tmp, y, h, row, done, n);
                 eval(sys, t + c * h, &w.y_tmp, &mut rest[..n])?;
             }
             stats.evaluations += self.c_extra.len();

@@ -37,6 +37,12 @@ struct LaneEl<'a, C: Chain, T: Task + ?Sized, K: Metric> {
 
 impl<C: Chain, T: Task + ?Sized, K: Metric, const L: usize> LaneSystem<L> for LaneEl<'_, C, T, K> {
     type Stop = RhsFailure;
+    /// q, q̇ and the cost's integrand
+    const DIM: usize = if C::FIXED_DOF == 0 {
+        0
+    } else {
+        2 * C::FIXED_DOF + 1
+    };
     #[inline]
     fn rhs(
         &mut self,
