@@ -130,6 +130,19 @@ impl<L: LaneSystem<K>, const K: usize> Adapter<'_, L, K> {
     }
 }
 
+/// Whether every value of every row is finite: x − x is 0 for a finite x
+/// and NaN otherwise, summed lane-wise (SIMD, no branch per value).
+#[inline(always)]
+fn all_finite<const K: usize>(rows: &[[f64; K]]) -> bool {
+    let mut acc = [0.0; K];
+    for r in rows {
+        for l in 0..K {
+            acc[l] += r[l] - r[l];
+        }
+    }
+    acc.iter().all(|&a| a == 0.0)
+}
+
 impl<L: LaneSystem<K>, const K: usize> System for Adapter<'_, L, K> {
     type Stop = AllMasked;
     #[inline(always)]
@@ -137,13 +150,18 @@ impl<L: LaneSystem<K>, const K: usize> System for Adapter<'_, L, K> {
         let (yc, _) = y.as_chunks::<K>();
         let (dc, _) = dy.as_chunks_mut::<K>();
         self.stops.t = t;
-        self.mask_non_finite(t, yc);
-        let Some(live) = self.stops.first_live() else {
-            return Flow::Stop(AllMasked);
-        };
-        if self.stops.live.iter().all(|&v| v) {
+        // the common case: every lane live and finite, nothing to substitute
+        let all_live = self.stops.live.iter().all(|&v| v);
+        if all_live && all_finite(yc) {
             self.sys.rhs(t, yc, dc, &mut self.stops);
+            if self.stops.live.iter().all(|&v| v) && all_finite(dc) {
+                return Flow::Continue;
+            }
         } else {
+            self.mask_non_finite(t, yc);
+            let Some(live) = self.stops.first_live() else {
+                return Flow::Stop(AllMasked);
+            };
             // masked lanes see a live lane's state, so that they cannot fail
             for (s, r) in self.scratch.iter_mut().zip(yc) {
                 for l in 0..K {
