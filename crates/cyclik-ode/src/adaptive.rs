@@ -85,27 +85,74 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
         } else {
             &mut w.y_tmp[..n]
         };
-        // stage by stage over contiguous rows, so the inner loops run over
-        // the n components (unrolled when n is a compile-time DIM); the sums
-        // are in the order j = 0, 1, …, and a zero coefficient adds nothing
-        let out = &mut target[..n];
-        let stage = |j: usize| &done[j * n..(j + 1) * n];
-        for (o, &kv) in out.iter_mut().zip(stage(0)) {
-            *o = arow[0] * kv;
-        }
-        for (j, &a) in arow.iter().enumerate().skip(1) {
-            if a != 0.0 {
+        // a compile-time dimension sums in registers; else stage by stage
+        // over contiguous rows, so the inner loops run over the n
+        // components; the sums are in the order j = 0, 1, …, and a zero
+        // coefficient (past the first) adds nothing
+        let nonzero = arow
+            .iter()
+            .copied()
+            .enumerate()
+            .skip(1)
+            .filter(|&(_, a)| a != 0.0);
+        if DIM > 0 {
+            stage_sum::<DIM, _>(
+                target,
+                y,
+                h,
+                std::iter::once((0, arow[0])).chain(nonzero),
+                done,
+            );
+        } else {
+            let out = &mut target[..n];
+            let stage = |j: usize| &done[j * n..(j + 1) * n];
+            for (o, &kv) in out.iter_mut().zip(stage(0)) {
+                *o = arow[0] * kv;
+            }
+            for (j, a) in nonzero {
                 for (o, &kv) in out.iter_mut().zip(stage(j)) {
                     *o += a * kv;
                 }
             }
-        }
-        for (o, &yv) in out.iter_mut().zip(&y[..n]) {
-            *o = yv + h * *o;
+            for (o, &yv) in out.iter_mut().zip(&y[..n]) {
+                *o = yv + h * *o;
+            }
         }
         eval(sys, t + cs * h, target, &mut rest[..n])?;
     }
     Ok(last)
+}
+
+/// out = y + h Σ_j a_j k_j over `terms` (j, a_j), not empty, for a dimension
+/// `N` fixed at compile time: the stages taken as arrays, the whole sum kept
+/// in registers (or one stack array) over the terms, each component's terms
+/// summed in their order, then one store. Not inlined: inlined into a stage
+/// loop the sum was spilled to memory at every term (measured 2.5× the
+/// instructions).
+#[inline(never)]
+pub(crate) fn stage_sum<const N: usize, I: Iterator<Item = (usize, f64)>>(
+    out: &mut [f64],
+    y: &[f64],
+    h: f64,
+    mut terms: I,
+    k: &[f64],
+) {
+    let (ks, _) = k.as_chunks::<N>();
+    let (j0, a0) = terms.next().expect("a stage has a nonzero row");
+    let mut acc = [0.0; N];
+    let k0 = &ks[j0];
+    for l in 0..N {
+        acc[l] = a0 * k0[l];
+    }
+    for (j, a) in terms {
+        let kj = &ks[j];
+        for l in 0..N {
+            acc[l] += a * kj[l];
+        }
+    }
+    for ((o, &yv), &s) in out[..N].iter_mut().zip(&y[..N]).zip(&acc) {
+        *o = yv + h * s;
+    }
 }
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),

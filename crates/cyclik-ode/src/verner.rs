@@ -80,7 +80,7 @@ fn combine<const DIM: usize>(
     n: usize,
 ) {
     if DIM > 0 {
-        return combine_sized::<DIM>(out, y, h, row, k);
+        return crate::adaptive::stage_sum::<DIM, _>(out, y, h, row.iter().copied(), k);
     }
     let out = &mut out[..n];
     let y = &y[..n];
@@ -110,37 +110,6 @@ fn combine<const DIM: usize>(
             acc += a * k[j * n + i];
         }
         out[i] = y[i] + h * acc;
-    }
-}
-
-/// [`combine`] for a dimension fixed at compile time: the stages as arrays,
-/// the whole sum in registers (or one stack array) over the row's terms, each
-/// component's terms in the row's order as in [`combine`]. Not inlined: in a
-/// function of its own the sum stays in registers (inlined into the stage
-/// loop it was spilled, measured 2.5× the instructions).
-#[inline(never)]
-fn combine_sized<const N: usize>(
-    out: &mut [f64],
-    y: &[f64],
-    h: f64,
-    row: &[(usize, f64)],
-    k: &[f64],
-) {
-    let (ks, _) = k.as_chunks::<N>();
-    let (&(j0, a0), rest) = row.split_first().expect("a stage has a nonzero row");
-    let mut acc = [0.0; N];
-    let k0 = &ks[j0];
-    for l in 0..N {
-        acc[l] = a0 * k0[l];
-    }
-    for &(j, a) in rest {
-        let kj = &ks[j];
-        for l in 0..N {
-            acc[l] += a * kj[l];
-        }
-    }
-    for ((o, &yv), &s) in out[..N].iter_mut().zip(&y[..N]).zip(&acc) {
-        *o = yv + h * s;
     }
 }
 
