@@ -32,6 +32,7 @@
 #![deny(missing_docs)]
 
 mod chain;
+mod duals;
 mod error;
 mod frames;
 mod jacobian;
@@ -50,6 +51,7 @@ mod spatial_chain;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
+pub use duals::Duals;
 pub use error::{KinematicsError, check_len};
 pub use frames::{Frames, JointKind};
 pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};

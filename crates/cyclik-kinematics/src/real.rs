@@ -1,5 +1,6 @@
 //! Scalars the kinematics can be evaluated in: `f64`, and forward-mode dual
-//! numbers ([`Dual`]) that carry one directional derivative alongside the value.
+//! numbers ([`Dual`]) that carry one directional derivative alongside the value
+//! ([`Duals`](crate::Duals) carries several).
 //!
 //! A chain written once over [`Real`] gets exact directional derivatives of its
 //! kinematics for free: evaluate it at q + ε·dq and read the ε part. The
@@ -50,6 +51,20 @@ pub trait Real:
     #[inline]
     fn lane(self, _l: usize) -> f64 {
         self.re()
+    }
+    /// How many directional derivatives one scalar carries: 0 for `f64` and
+    /// lanes, 1 for [`Dual`], D for [`Duals<D>`](crate::Duals).
+    const TANGENTS: usize = 0;
+    /// Derivative part `d` (0 when `d` ≥ [`Real::TANGENTS`]).
+    #[inline]
+    fn tangent_at(self, d: usize) -> f64 {
+        if d == 0 { self.tangent() } else { 0.0 }
+    }
+    /// A scalar with value `re` and derivative parts `eps` (those past
+    /// [`Real::TANGENTS`] are dropped, missing ones are 0).
+    #[inline]
+    fn with_tangents(re: f64, eps: &[f64]) -> Self {
+        Self::with_tangent(re, eps.first().copied().unwrap_or(0.0))
     }
 }
 
@@ -157,6 +172,7 @@ impl MulAssign for Dual {
 }
 
 impl Real for Dual {
+    const TANGENTS: usize = 1;
     #[inline]
     fn from_f64(v: f64) -> Self {
         Self::new(v, 0.0)

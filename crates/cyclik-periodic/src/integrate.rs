@@ -3,7 +3,7 @@
 
 use crate::rhs::{EulerLagrange, RhsFailure};
 use crate::{Metric, PeriodicError, Problem, Task};
-use cyclik_kinematics::{Chain, ChainVisitor, Dual, MAX_DOF, Vector};
+use cyclik_kinematics::{Chain, ChainVisitor, Dual, Duals, MAX_DOF, Real, Vector};
 use cyclik_ode::{Flow, Integrator, Observer, OdeError, Stats, System};
 
 /// The Euler–Lagrange system with its variational equations: the state is
@@ -22,6 +22,50 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> Variational<'a, C, T, K> {
     }
 }
 
+impl<C: Chain, T: Task + ?Sized, K: Metric> Variational<'_, C, T, K> {
+    /// The derivatives of tangent pairs c … c + D − 1 (and of the state
+    /// itself when c = 0) from one evaluation in the scalar `R`, which
+    /// carries D directions; false at a singular posture. Each part is
+    /// what a [`Dual`] seeded with that direction alone gives, bit for bit.
+    #[inline(always)]
+    fn directions<R: Real, const D: usize>(
+        &self,
+        t: f64,
+        y: &[f64],
+        dy: &mut [f64],
+        c: usize,
+    ) -> bool {
+        let n = self.el.chain().dof();
+        let base = |d: usize| 2 * n + 1 + 2 * n * (c + d);
+        let mut q = [R::zero(); MAX_DOF];
+        let mut qd = [R::zero(); MAX_DOF];
+        for i in 0..n {
+            let dq: [f64; D] = std::array::from_fn(|d| y[base(d) + i]);
+            let dqd: [f64; D] = std::array::from_fn(|d| y[base(d) + n + i]);
+            q[i] = R::with_tangents(y[i], &dq);
+            qd[i] = R::with_tangents(y[n + i], &dqd);
+        }
+        let Some((qdd, rdot)) = self.el.accel_in(t, &q[..n], &qd[..n]) else {
+            return false;
+        };
+        if c == 0 {
+            dy[..n].copy_from_slice(&y[n..2 * n]);
+            for i in 0..n {
+                dy[n + i] = qdd[i].re();
+            }
+            dy[2 * n] = rdot.re();
+        }
+        for d in 0..D {
+            let b = base(d);
+            dy[b..b + n].copy_from_slice(&y[b + n..b + 2 * n]);
+            for i in 0..n {
+                dy[b + n + i] = qdd[i].tangent_at(d);
+            }
+        }
+        true
+    }
+}
+
 impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> {
     type Stop = RhsFailure;
     #[inline]
@@ -30,28 +74,18 @@ impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> 
         if self.k == 0 {
             return self.el.rhs(t, y, dy);
         }
-        for c in 0..self.k {
-            let base = 2 * n + 1 + 2 * n * c;
-            let mut q = [Dual::default(); MAX_DOF];
-            let mut qd = [Dual::default(); MAX_DOF];
-            for i in 0..n {
-                q[i] = Dual::new(y[i], y[base + i]);
-                qd[i] = Dual::new(y[n + i], y[base + n + i]);
-            }
-            let Some((qdd, rdot)) = self.el.accel_in(t, &q[..n], &qd[..n]) else {
-                return Flow::Stop(self.el.failure_at(t, &y[..n]));
+        // two directions per evaluation ([`Duals`]), the odd one alone
+        let mut c = 0;
+        while c < self.k {
+            let ok = if c + 1 < self.k {
+                self.directions::<Duals<2>, 2>(t, y, dy, c)
+            } else {
+                self.directions::<Dual, 1>(t, y, dy, c)
             };
-            if c == 0 {
-                dy[..n].copy_from_slice(&y[n..2 * n]);
-                for i in 0..n {
-                    dy[n + i] = qdd[i].re;
-                }
-                dy[2 * n] = rdot.re;
+            if !ok {
+                return Flow::Stop(self.el.failure_at(t, &y[..n]));
             }
-            dy[base..base + n].copy_from_slice(&y[base + n..base + 2 * n]);
-            for i in 0..n {
-                dy[base + n + i] = qdd[i].eps;
-            }
+            c += if c + 1 < self.k { 2 } else { 1 };
         }
         Flow::Continue
     }

@@ -188,33 +188,39 @@ impl<C: Chain, T: Task + ?Sized, K: Metric> System for EulerLagrange<'_, C, T, K
 }
 
 /// f(q) in the scalar of q: the value at the real parts, and for dual numbers
-/// the derivative along their ε parts by a central difference (step 1e-6 along
-/// the unit direction). Used for the posture term only.
+/// the derivative along each of their ε parts by a central difference (step
+/// 1e-6 along the unit direction). Used for the posture term only.
 fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; MAX_DOF] {
     let mut re = [0.0; MAX_DOF];
-    let mut d = [0.0; MAX_DOF];
     for i in 0..n {
         re[i] = q[i].re();
-        d[i] = q[i].tangent();
     }
     let v = f(&re[..n]);
-    let norm = d[..n].iter().map(|x| x * x).sum::<f64>().sqrt();
-    let mut out = [T::zero(); MAX_DOF];
-    if norm == 0.0 {
-        for i in 0..MAX_DOF {
-            out[i] = T::from_f64(v[i]);
+    // derivative parts, direction by direction
+    let mut eps = [[0.0; MAX_DOF]; MAX_DOF];
+    for t in 0..T::TANGENTS.min(MAX_DOF) {
+        let mut d = [0.0; MAX_DOF];
+        for i in 0..n {
+            d[i] = q[i].tangent_at(t);
         }
-        return out;
+        let norm = d[..n].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm == 0.0 {
+            continue;
+        }
+        let h = 1e-6 / norm;
+        let (mut qp, mut qm) = (re, re);
+        for i in 0..n {
+            qp[i] += h * d[i];
+            qm[i] -= h * d[i];
+        }
+        let (fp, fm) = (f(&qp[..n]), f(&qm[..n]));
+        for i in 0..MAX_DOF {
+            eps[i][t] = (fp[i] - fm[i]) / (2.0 * h);
+        }
     }
-    let h = 1e-6 / norm;
-    let (mut qp, mut qm) = (re, re);
-    for i in 0..n {
-        qp[i] += h * d[i];
-        qm[i] -= h * d[i];
-    }
-    let (fp, fm) = (f(&qp[..n]), f(&qm[..n]));
+    let mut out = [T::zero(); MAX_DOF];
     for i in 0..MAX_DOF {
-        out[i] = T::with_tangent(v[i], (fp[i] - fm[i]) / (2.0 * h));
+        out[i] = T::with_tangents(v[i], &eps[i][..T::TANGENTS.min(MAX_DOF)]);
     }
     out
 }

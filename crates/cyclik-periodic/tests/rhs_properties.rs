@@ -96,3 +96,71 @@ proptest! {
         check_against_the_book(&arm, &task, &Cost::kinetic(masses), (&q, &qd, t), &j, b, weighted_pinv(&j, &m).unwrap(), mv, ke)?;
     }
 }
+
+/// The variational system's derivative parts with `k` directions in one
+/// state, against each direction alone (k = 1): Variational takes two
+/// directions per evaluation, so this checks those against one `Dual` each.
+fn variational_matches_direction_by_direction<K: cyclik_periodic::Metric>(
+    arm: &PlanarChain,
+    cost: &Cost<K>,
+    (q, qd, t): (&[f64], &[f64], f64),
+    dirs: &[(Vec<f64>, Vec<f64>)],
+) -> Result<(), TestCaseError> {
+    use cyclik_ode::{Flow, System};
+    use cyclik_periodic::Variational;
+    let n = arm.dof();
+    let task = Circle::paper();
+    let state = |dirs: &[(Vec<f64>, Vec<f64>)]| {
+        let mut y: Vec<f64> = q.iter().chain(qd).copied().collect();
+        y.push(0.0);
+        for (a, b) in dirs {
+            y.extend(a);
+            y.extend(b);
+        }
+        y
+    };
+    let y = state(dirs);
+    let mut dy = vec![0.0; y.len()];
+    let all =
+        Variational::new(EulerLagrange::new(arm, &task, cost), dirs.len()).rhs(t, &y, &mut dy);
+    prop_assert!(matches!(all, Flow::Continue));
+    for (c, d) in dirs.iter().enumerate() {
+        let y1 = state(std::slice::from_ref(d));
+        let mut dy1 = vec![0.0; y1.len()];
+        let one = Variational::new(EulerLagrange::new(arm, &task, cost), 1).rhs(t, &y1, &mut dy1);
+        prop_assert!(matches!(one, Flow::Continue));
+        let base = 2 * n + 1 + 2 * n * c;
+        prop_assert_eq!(&dy[..2 * n + 1], &dy1[..2 * n + 1]);
+        prop_assert_eq!(
+            &dy[base..base + 2 * n],
+            &dy1[2 * n + 1..],
+            "direction {}",
+            c
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn several_directions_at_once_are_each_direction_alone(
+        (l, q, qd, t) in state(),
+        seed in prop::collection::vec(-1.0f64..1.0, 6 * MAX_DOF),
+    ) {
+        let arm = PlanarChain::new(&l).unwrap();
+        let n = arm.dof();
+        let j = arm.jacobian(&q);
+        prop_assume!(check_regular(&j).is_ok());
+        let dirs: Vec<(Vec<f64>, Vec<f64>)> = (0..3)
+            .map(|c| (seed[2 * c * MAX_DOF..][..n].to_vec(), seed[(2 * c + 1) * MAX_DOF..][..n].to_vec()))
+            .collect();
+        let masses = PointMasses::new(&arm, &vec![1.0; n]).unwrap();
+        variational_matches_direction_by_direction(&arm, &Cost::velocity(), (&q, &qd, t), &dirs)?;
+        variational_matches_direction_by_direction(&arm, &Cost::kinetic(masses), (&q, &qd, t), &dirs)?;
+        // with a posture term (its gradient differenced along each direction)
+        let posture = Cost::velocity()
+            .with_posture(0.3, std::sync::Arc::new(cyclik_periodic::NegManipulability))
+            .unwrap();
+        variational_matches_direction_by_direction(&arm, &posture, (&q, &qd, t), &dirs)?;
+    }
+}
