@@ -89,29 +89,19 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
         // over contiguous rows, so the inner loops run over the n
         // components; the sums are in the order j = 0, 1, …, and a zero
         // coefficient (past the first) adds nothing
-        let nonzero = arow
-            .iter()
-            .copied()
-            .enumerate()
-            .skip(1)
-            .filter(|&(_, a)| a != 0.0);
         if DIM > 0 {
-            stage_sum::<DIM, _>(
-                target,
-                y,
-                h,
-                std::iter::once((0, arow[0])).chain(nonzero),
-                done,
-            );
+            stage_sum::<DIM>(target, y, h, Row::Dense(arow), done);
         } else {
             let out = &mut target[..n];
             let stage = |j: usize| &done[j * n..(j + 1) * n];
             for (o, &kv) in out.iter_mut().zip(stage(0)) {
                 *o = arow[0] * kv;
             }
-            for (j, a) in nonzero {
-                for (o, &kv) in out.iter_mut().zip(stage(j)) {
-                    *o += a * kv;
+            for (j, &a) in arow.iter().enumerate().skip(1) {
+                if a != 0.0 {
+                    for (o, &kv) in out.iter_mut().zip(stage(j)) {
+                        *o += a * kv;
+                    }
                 }
             }
             for (o, &yv) in out.iter_mut().zip(&y[..n]) {
@@ -123,31 +113,56 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
     Ok(last)
 }
 
-/// out = y + h Σ_j a_j k_j over `terms` (j, a_j), not empty, for a dimension
-/// `N` fixed at compile time: the stages taken as arrays, the whole sum kept
-/// in registers (or one stack array) over the terms, each component's terms
-/// summed in their order, then one store. Not inlined: inlined into a stage
-/// loop the sum was spilled to memory at every term (measured 2.5× the
-/// instructions).
+/// A row of a Runge–Kutta matrix as [`stage_sum`] takes it.
+#[derive(Clone, Copy)]
+pub(crate) enum Row<'a> {
+    /// (j, a_j) for the nonzero a_j (Verner's tables)
+    Sparse(&'a [(usize, f64)]),
+    /// a_0, a_1, …: zeros past the first add nothing (the FSAL pairs' tables)
+    Dense(&'a [f64]),
+}
+
+/// out = y + h Σ_j a_j k_j over the terms of `row` (not empty), for a
+/// dimension `N` fixed at compile time: the stages taken as arrays, the whole
+/// sum kept in registers (or one stack array) over the terms, each
+/// component's terms summed in their order, then one store. Not inlined:
+/// inlined into a stage loop the sum was spilled to memory at every term
+/// (measured 2.5× the instructions).
 #[inline(never)]
-pub(crate) fn stage_sum<const N: usize, I: Iterator<Item = (usize, f64)>>(
+pub(crate) fn stage_sum<const N: usize>(
     out: &mut [f64],
     y: &[f64],
     h: f64,
-    mut terms: I,
+    row: Row<'_>,
     k: &[f64],
 ) {
-    let (ks, _) = k.as_chunks::<N>();
-    let (j0, a0) = terms.next().expect("a stage has a nonzero row");
-    let mut acc = [0.0; N];
-    let k0 = &ks[j0];
-    for l in 0..N {
-        acc[l] = a0 * k0[l];
-    }
-    for (j, a) in terms {
-        let kj = &ks[j];
+    #[inline(always)]
+    fn add<const N: usize>(acc: &mut [f64; N], a: f64, kj: &[f64; N]) {
         for l in 0..N {
             acc[l] += a * kj[l];
+        }
+    }
+    let (ks, _) = k.as_chunks::<N>();
+    let mut acc = [0.0; N];
+    match row {
+        Row::Sparse(terms) => {
+            let (&(j0, a0), rest) = terms.split_first().expect("a stage has a nonzero row");
+            for l in 0..N {
+                acc[l] = a0 * ks[j0][l];
+            }
+            for &(j, a) in rest {
+                add(&mut acc, a, &ks[j]);
+            }
+        }
+        Row::Dense(a) => {
+            for l in 0..N {
+                acc[l] = a[0] * ks[0][l];
+            }
+            for (j, &aj) in a.iter().enumerate().skip(1) {
+                if aj != 0.0 {
+                    add(&mut acc, aj, &ks[j]);
+                }
+            }
         }
     }
     for ((o, &yv), &s) in out[..N].iter_mut().zip(&y[..N]).zip(&acc) {

@@ -80,7 +80,7 @@ fn combine<const DIM: usize>(
     n: usize,
 ) {
     if DIM > 0 {
-        return crate::adaptive::stage_sum::<DIM, _>(out, y, h, row.iter().copied(), k);
+        return crate::adaptive::stage_sum::<DIM>(out, y, h, crate::adaptive::Row::Sparse(row), k);
     }
     let out = &mut out[..n];
     let y = &y[..n];
