@@ -56,6 +56,8 @@ impl<const D: usize> Sub for Duals<D> {
 }
 impl<const D: usize> Mul for Duals<D> {
     type Output = Self;
+    // the product rule: a sum in a product is the point
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
         Self::map(self.re * o.re, |d| self.re * o.eps[d] + self.eps[d] * o.re)
@@ -63,6 +65,8 @@ impl<const D: usize> Mul for Duals<D> {
 }
 impl<const D: usize> Div for Duals<D> {
     type Output = Self;
+    // the quotient rule
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     fn div(self, o: Self) -> Self {
         let inv = 1.0 / o.re;

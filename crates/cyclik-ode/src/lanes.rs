@@ -137,7 +137,10 @@ fn all_finite<const K: usize>(rows: &[[f64; K]]) -> bool {
     let mut acc = [0.0; K];
     for r in rows {
         for l in 0..K {
-            acc[l] += r[l] - r[l];
+            // x − x: the finiteness test, not a zero
+            #[allow(clippy::eq_op)]
+            let d = r[l] - r[l];
+            acc[l] += d;
         }
     }
     acc.iter().all(|&a| a == 0.0)
