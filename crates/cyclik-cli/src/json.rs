@@ -130,6 +130,10 @@ pub struct SolveJson {
     pub trajectory_columns: Option<Vec<String>>,
     /// one period sampled uniformly, one row a time (`--trajectory -`)
     pub trajectory: Option<Vec<Vec<f64>>>,
+    /// warnings of this run: a start posture outside the joint limits that
+    /// `allow_outside_limits` let through (the line stderr shows); empty
+    /// otherwise
+    pub warnings: Vec<String>,
 }
 
 impl SolveJson {
@@ -162,6 +166,7 @@ impl SolveJson {
             seam: None,
             trajectory_columns: None,
             trajectory: None,
+            warnings: vec![],
         }
     }
 }
@@ -196,6 +201,10 @@ pub struct ExtremalsJson {
     pub mu_range: [f64; 2],
     /// samples of Nᵀe over the range
     pub samples: usize,
+    /// warnings of this run: a start posture outside the joint limits that
+    /// `allow_outside_limits` let through (the line stderr shows); empty
+    /// otherwise
+    pub warnings: Vec<String>,
 }
 
 /// `periodic --json`.
@@ -241,6 +250,10 @@ pub struct PeriodicJson {
     pub trajectory_columns: Option<Vec<String>>,
     /// one period sampled uniformly, one row a time (`--trajectory -`)
     pub trajectory: Option<Vec<Vec<f64>>>,
+    /// warnings of this run: a start posture outside the joint limits that
+    /// `allow_outside_limits` let through (the line stderr shows); empty
+    /// otherwise
+    pub warnings: Vec<String>,
 }
 
 /// The seam of a cycle: values at its end minus values at its start.
@@ -274,6 +287,10 @@ pub struct SweepJson {
     pub samples: Vec<SweepSampleJson>,
     /// shots that failed
     pub failed: usize,
+    /// warnings of this run: a start posture outside the joint limits that
+    /// `allow_outside_limits` let through (the line stderr shows); empty
+    /// otherwise
+    pub warnings: Vec<String>,
 }
 
 /// A batch line that could not run.
@@ -298,6 +315,10 @@ pub struct DriftJson {
     pub q0: Vec<f64>,
     /// "given", "seed" or "best": where q0 came from
     pub start_source: &'static str,
+    /// warnings of this run: a start posture outside the joint limits that
+    /// `allow_outside_limits` let through (the line stderr shows); empty
+    /// otherwise
+    pub warnings: Vec<String>,
 }
 
 /// `drift --json` when a shot fails.

@@ -286,6 +286,12 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
         assert!(err.contains(needle), "'{err}' lacks '{needle}'");
     }
     assert_eq!(v["converged"], Value::Bool(true));
+    // the JSON carries the same line (a batch line too, whose stderr has no
+    // line number)
+    assert_eq!(
+        v["warnings"],
+        serde_json::json!([err.trim_end().strip_prefix("cyclik: warning: ").unwrap()])
+    );
     assert_eq!(nums(&v["q0"])[6], 3.0, "the posture as given");
     assert!(v["max_limit_violation"].as_f64().unwrap() >= 3.0 - 2.8973);
     // the problem-file key does the same
@@ -311,4 +317,33 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
         "{err}"
     );
     assert_eq!(nums(&d["drift"]).len(), 1);
+    assert!(d["warnings"][0].as_str().unwrap().contains("panda_joint7"));
+    // in a batch: each line's own warnings, none where there are none
+    let input = tmp("warn-in.jsonl");
+    let output = tmp("warn-out.jsonl");
+    let line = |problem: &str| {
+        format!("{{\"command\":\"sweep\",\"problem\":\"{problem}\",\"samples\":2}}\n")
+    };
+    std::fs::write(&input, line(allowed.to_str().unwrap()) + &line(&file)).unwrap();
+    common::ok(&[
+        "batch",
+        "--in",
+        input.to_str().unwrap(),
+        "--out",
+        output.to_str().unwrap(),
+    ]);
+    let lines: Vec<Value> = std::fs::read_to_string(&output)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert!(
+        lines[0]["warnings"][0]
+            .as_str()
+            .unwrap()
+            .contains("panda_joint7"),
+        "{}",
+        lines[0]
+    );
+    assert_eq!(lines[1]["warnings"], serde_json::json!([]), "{}", lines[1]);
 }

@@ -53,6 +53,7 @@ pub(crate) fn compute(a: &DriftArgs) -> Result<Ran<DriftOut>, Failure> {
             cycles: a.cycles,
             q0: p.start().q0().to_vec(),
             start_source: info.source.name(),
+            warnings: super::warnings(&info),
         }),
         human: o,
         failed: None,

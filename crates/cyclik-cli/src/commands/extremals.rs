@@ -95,6 +95,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             extremals: list,
             mu_range: [lo, hi],
             samples: a.samples,
+            warnings: super::warnings(&info),
         },
         human: o,
         failed,

@@ -53,13 +53,18 @@ pub(crate) fn build(a: &ProblemArgs) -> Result<(SpecProblem, StartInfo), Failure
         )),
         e => e.into(),
     })?;
-    if let Some(o) = &built.1.outside_limits {
-        eprintln!(
-            "cyclik: warning: {}; running anyway (allow_outside_limits)",
-            o.summary()
-        );
+    for w in warnings(&built.1) {
+        eprintln!("cyclik: warning: {w}");
     }
     Ok(built)
+}
+
+/// The warnings of a run (stderr's lines, and the JSON's `warnings`).
+pub(crate) fn warnings(info: &StartInfo) -> Vec<String> {
+    info.outside_limits
+        .iter()
+        .map(|o| format!("{}; running anyway (allow_outside_limits)", o.summary()))
+        .collect()
 }
 
 /// How the human output names where the start posture came from.

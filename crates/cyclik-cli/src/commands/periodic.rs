@@ -71,6 +71,7 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     };
     let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
     let json = PeriodicJson {
+        warnings: super::warnings(&info),
         max_limit_violation,
         converged: s.converged,
         q0: s.shot.q0.clone(),

@@ -81,6 +81,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     )?;
     let mut json = SolveJson::of(&p, &sol);
     json.start_source = info.source.name();
+    json.warnings = super::warnings(&info);
     json.fallback = fallback.as_ref().map(|_| "newton");
     json.max_limit_violation = super::limit_violation(&p, &info, &sol.shot.mu)?;
     json.seam = Some(seam);

@@ -13,8 +13,9 @@ use std::path::{Path, PathBuf};
 /// μ values computed in parallel before their rows are written.
 const CHUNK: usize = 256;
 
-fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64), Failure> {
-    let (p, _) = build(&a.problem)?;
+/// The problem, the μ range, and the run's warnings.
+fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64, Vec<String>), Failure> {
+    let (p, info) = build(&a.problem)?;
     p.require_scalar("a sweep")?;
     let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
     if a.samples < 2 {
@@ -24,7 +25,7 @@ fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64), Failure> {
         }
         .into());
     }
-    Ok((p, lo, hi))
+    Ok((p, lo, hi, super::warnings(&info)))
 }
 
 /// The k-th of `count` equally spaced values from lo to hi ([`cyclik::linspace`]).
@@ -59,7 +60,7 @@ fn status(s: &SweepSample) -> String {
 
 /// The sweep as one JSON object (`--json`, and in a batch).
 pub(crate) fn compute(a: &SweepArgs) -> Result<Ran<SweepJson>, Failure> {
-    let (p, lo, hi) = checked(a)?;
+    let (p, lo, hi, warnings) = checked(a)?;
     let mut samples = Vec::with_capacity(a.samples);
     chunks(&p, lo, hi, a.samples, |c| {
         samples.extend(c.iter().map(|s| SweepSampleJson {
@@ -73,7 +74,11 @@ pub(crate) fn compute(a: &SweepArgs) -> Result<Ran<SweepJson>, Failure> {
     let failed = samples.iter().filter(|s| s.status != "ok").count();
     let why = (failed == samples.len()).then(|| every_failed(failed));
     Ok(Ran {
-        json: SweepJson { samples, failed },
+        json: SweepJson {
+            samples,
+            failed,
+            warnings,
+        },
         human: String::new(),
         failed: why,
     })
@@ -90,7 +95,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<(), Failure> {
     if a.json {
         return compute(&a)?.print(true);
     }
-    let (p, lo, hi) = checked(&a)?;
+    let (p, lo, hi, _) = checked(&a)?;
     // `--out -` is standard output, as with no --out
     let target = a.out.clone().filter(|p| p.as_os_str() != "-");
     let dir = match target.as_deref().and_then(Path::parent) {
