@@ -113,7 +113,8 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
     Ok(last)
 }
 
-/// A row of a Runge–Kutta matrix as [`stage_sum`] takes it.
+/// A row of coefficients (of the Runge–Kutta matrix for [`stage_sum`], of
+/// the error weights for [`rms_errors`]).
 #[derive(Clone, Copy)]
 pub(crate) enum Row<'a> {
     /// (j, a_j) for the nonzero a_j (Verner's tables)
@@ -168,6 +169,38 @@ pub(crate) fn stage_sum<const N: usize>(
     for ((o, &yv), &s) in out[..N].iter_mut().zip(&y[..N]).zip(&acc) {
         *o = yv + h * s;
     }
+}
+
+/// The RMS error norm of K interleaved lanes (one for a single solve):
+/// h Σ_j e_j k_j over the terms of `row`, in the mixed scale `w.scale`, each
+/// lane over its own components `i·K + l` (see [`crate::LaneIntegrator`]).
+/// The norm of Dopri5 and of the Verner pairs.
+#[inline(always)]
+pub(crate) fn rms_errors<const DIM: usize, const K: usize>(
+    w: &Work,
+    h: f64,
+    row: Row<'_>,
+) -> [f64; K] {
+    let n = w.n::<DIM>();
+    let mut sum = [0.0; K];
+    for i in (0..n / K).map(|c| c * K) {
+        let mut e = [0.0; K];
+        let mut add = |j: usize, c: f64| {
+            let k = &w.k[j * n + i..j * n + i + K];
+            for l in 0..K {
+                e[l] += c * k[l];
+            }
+        };
+        match row {
+            Row::Sparse(terms) => terms.iter().for_each(|&(j, c)| add(j, c)),
+            Row::Dense(a) => a.iter().enumerate().for_each(|(j, &c)| add(j, c)),
+        }
+        for l in 0..K {
+            let r = h * e[l] / w.scale[i + l];
+            sum[l] += r * r;
+        }
+    }
+    sum.map(|s| (s / (n / K) as f64).sqrt())
 }
 
 /// Hairer's initial step (Solving ODE I, §II.4); stage 0 holds f(t0, y0),

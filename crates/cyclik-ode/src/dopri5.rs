@@ -120,22 +120,7 @@ impl Pair for Dopri5 {
     }
 
     fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
-        let n = w.n::<DIM>();
-        let mut sum = [0.0; K];
-        for i in (0..n / K).map(|c| c * K) {
-            let mut e = [0.0; K];
-            for (s, &c) in DOPRI5_E.iter().enumerate() {
-                let k = &w.k[s * n + i..s * n + i + K];
-                for l in 0..K {
-                    e[l] += c * k[l];
-                }
-            }
-            for l in 0..K {
-                let r = h * e[l] / w.scale[i + l];
-                sum[l] += r * r;
-            }
-        }
-        sum.map(|s| (s / (n / K) as f64).sqrt())
+        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::adaptive::Row::Dense(&DOPRI5_E))
     }
 
     fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {

@@ -161,22 +161,7 @@ impl<const P: usize> Pair for Verner<P> {
     }
 
     fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
-        let n = w.n::<DIM>();
-        let mut sum = [0.0; K];
-        for i in (0..n / K).map(|c| c * K) {
-            let mut e = [0.0; K];
-            for &(j, c) in self.e {
-                let k = &w.k[j * n + i..j * n + i + K];
-                for l in 0..K {
-                    e[l] += c * k[l];
-                }
-            }
-            for l in 0..K {
-                let r = h * e[l] / w.scale[i + l];
-                sum[l] += r * r;
-            }
-        }
-        sum.map(|s| (s / (n / K) as f64).sqrt())
+        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::adaptive::Row::Sparse(self.e))
     }
 
     fn new_point_finite<const DIM: usize>(&self, _w: &Work) -> bool {

@@ -77,7 +77,8 @@ impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> 
         // two directions per evaluation ([`Duals`]), the odd one alone
         let mut c = 0;
         while c < self.k {
-            let ok = if c + 1 < self.k {
+            let two = c + 1 < self.k;
+            let ok = if two {
                 self.directions::<Duals<2>, 2>(t, y, dy, c)
             } else {
                 self.directions::<Dual, 1>(t, y, dy, c)
@@ -85,7 +86,7 @@ impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> 
             if !ok {
                 return Flow::Stop(self.el.failure_at(t, &y[..n]));
             }
-            c += if c + 1 < self.k { 2 } else { 1 };
+            c += if two { 2 } else { 1 };
         }
         Flow::Continue
     }
