@@ -120,6 +120,16 @@ impl<const D: usize> Real for Duals<D> {
         )
     }
     #[inline(always)]
+    fn sin_cos_each<const N: usize>(x: &[Self; N]) -> ([Self; N], [Self; N]) {
+        let (s, c) = crate::sin_cos_lanes(x.map(|v| v.re));
+        let (mut ds, mut dc) = ([Self::zero(); N], [Self::zero(); N]);
+        for i in 0..N {
+            ds[i] = Self::map(s[i], |d| c[i] * x[i].eps[d]);
+            dc[i] = Self::map(c[i], |d| -s[i] * x[i].eps[d]);
+        }
+        (ds, dc)
+    }
+    #[inline(always)]
     fn sqrt(self) -> Self {
         let r = self.re.sqrt();
         Self::map(r, |d| 0.5 * self.eps[d] / r)

@@ -48,6 +48,7 @@ mod seek;
 mod so3;
 mod spatial;
 mod spatial_chain;
+mod tip;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};

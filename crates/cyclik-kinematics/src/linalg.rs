@@ -40,33 +40,44 @@ pub fn cholesky_in_place<T: Real, const N: usize>(
         }
         let d = d.sqrt();
         a[j][j] = d;
+        // one division per column: the rows below multiply by 1/d
+        let r = T::from_f64(1.0) / d;
         for i in (j + 1)..n {
             let mut s = a[i][j];
             for k in 0..j {
                 s -= a[i][k] * a[j][k];
             }
-            a[i][j] = s / d;
+            a[i][j] = s * r;
         }
     }
     Ok(())
 }
 
 /// Solves LLᵀ x = b in place, with L from [`cholesky_in_place`].
+///
+/// The reciprocals of L's diagonal are taken first, all independent of
+/// each other and of b: the two sweeps then multiply, and no division sits
+/// on their chain of dependent steps.
 #[inline(always)]
 pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usize, b: &mut [T]) {
+    let one = T::from_f64(1.0);
+    let mut inv = [one; N];
+    for i in 0..n {
+        inv[i] = one / l[i][i];
+    }
     for i in 0..n {
         let mut s = b[i];
         for k in 0..i {
             s -= l[i][k] * b[k];
         }
-        b[i] = s / l[i][i];
+        b[i] = s * inv[i];
     }
     for i in (0..n).rev() {
         let mut s = b[i];
         for k in (i + 1)..n {
             s -= l[k][i] * b[k];
         }
-        b[i] = s / l[i][i];
+        b[i] = s * inv[i];
     }
 }
 

@@ -31,6 +31,18 @@ pub trait Real:
     fn re(self) -> f64;
     /// (sin, cos).
     fn sin_cos(self) -> (Self, Self);
+    /// (sin, cos) of every entry, each bit for bit [`Real::sin_cos`]. `f64`
+    /// and the dual numbers reduce and evaluate all entries in one lane-wise
+    /// pass ([`sin_cos_lanes`](crate::sin_cos_lanes)), which the compiler
+    /// vectorises: a chain's joint angles at once.
+    #[inline(always)]
+    fn sin_cos_each<const N: usize>(x: &[Self; N]) -> ([Self; N], [Self; N]) {
+        let (mut s, mut c) = ([Self::zero(); N], [Self::zero(); N]);
+        for i in 0..N {
+            (s[i], c[i]) = x[i].sin_cos();
+        }
+        (s, c)
+    }
     /// Square root.
     fn sqrt(self) -> Self;
     /// The derivative part (0 for `f64`).
@@ -76,6 +88,10 @@ impl Real for f64 {
     #[inline]
     fn re(self) -> f64 {
         self
+    }
+    #[inline(always)]
+    fn sin_cos_each<const N: usize>(x: &[Self; N]) -> ([Self; N], [Self; N]) {
+        crate::sin_cos_lanes(*x)
     }
     #[inline]
     fn sin_cos(self) -> (Self, Self) {
@@ -185,6 +201,16 @@ impl Real for Dual {
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = sin_cos(self.re);
         (Self::new(s, c * self.eps), Self::new(c, -s * self.eps))
+    }
+    #[inline(always)]
+    fn sin_cos_each<const N: usize>(x: &[Self; N]) -> ([Self; N], [Self; N]) {
+        let (s, c) = crate::sin_cos_lanes(x.map(|v| v.re));
+        let (mut ds, mut dc) = ([Self::zero(); N], [Self::zero(); N]);
+        for i in 0..N {
+            ds[i] = Self::new(s[i], c[i] * x[i].eps);
+            dc[i] = Self::new(c[i], -s[i] * x[i].eps);
+        }
+        (ds, dc)
     }
     #[inline]
     fn sqrt(self) -> Self {

@@ -10,6 +10,7 @@
 
 use crate::frames::{Frames, JointKind};
 use crate::so3::log_so3;
+use crate::tip::{Gather, TipRates, Visit};
 use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
 use thiserror::Error;
@@ -158,9 +159,15 @@ fn mul_placement<T: Real>(r: &M3<T>, p: &M3<f64>, code: RotCode) -> M3<T> {
         RotCode::Signed { col, neg } => {
             let mut out = *r;
             for c in 0..3 {
+                // the source column by a match, not an index: every index
+                // stays a constant and R stays in registers
+                let v = match col[c] {
+                    0 => [r[0][0], r[1][0], r[2][0]],
+                    1 => [r[0][1], r[1][1], r[2][1]],
+                    _ => [r[0][2], r[1][2], r[2][2]],
+                };
                 for row in 0..3 {
-                    let v = r[row][col[c]];
-                    out[row][c] = if neg[c] { -v } else { v };
+                    out[row][c] = if neg[c] { -v[row] } else { v[row] };
                 }
             }
             out
@@ -353,8 +360,22 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     #[inline(always)]
     pub fn frames_in<T: Real>(&self, q: &[T]) -> Frames<T> {
         let mut f = Frames::empty(self.dof());
+        self.walk(q, &mut f);
+        f
+    }
+
+    /// The forward pass: hands joint j's kind, axis, origin and body
+    /// rotation in the base frame to `visit`, from the base outwards;
+    /// returns the last body's (R, o).
+    #[inline(always)]
+    fn walk<T: Real>(&self, q: &[T], visit: &mut impl Visit<T>) -> (M3<T>, V3<T>) {
         let mut r_prev: M3<T> = vec3::identity();
         let mut p_prev: V3<T> = vec3::zero();
+        // every joint's sine and cosine in one lane-wise pass (those of
+        // prismatic joints and of the padding are not used)
+        let mut qa = [T::zero(); MAX_DOF];
+        qa[..self.dof()].copy_from_slice(&q[..self.dof()]);
+        let (sn, cs) = T::sin_cos_each(&qa);
         for j in 0..self.dof() {
             let pl = &self.place[j];
             let r0 = mul_placement(&r_prev, &pl.rotation, self.rot_code[j]);
@@ -371,23 +392,20 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
                 AxisCode::General => vec3::mul_mv_c(&r0, &self.axis[j]),
             };
             let (r, p) = match self.kind[j] {
-                JointKind::Revolute => (self.rotate(j, &r0, &a, q[j]), p0),
+                JointKind::Revolute => (self.rotate(j, &r0, &a, sn[j], cs[j]), p0),
                 JointKind::Prismatic => (r0, vec3::add(&p0, &vec3::scale(q[j], &a))),
             };
-            f.kind[j] = self.kind[j];
-            f.axis[j] = a;
-            f.origin[j] = p;
-            f.rot[j] = r;
+            visit.joint(j, self.kind[j], &a, &p, &r);
             r_prev = r;
             p_prev = p;
         }
-        f
+        (r_prev, p_prev)
     }
 
-    /// R0 · Rot(u, q), with a = R0 u the axis in the base frame.
+    /// R0 · Rot(u, q), with a = R0 u the axis in the base frame, from
+    /// (s, c) = (sin q, cos q).
     #[inline(always)]
-    fn rotate<T: Real>(&self, j: usize, r0: &M3<T>, a: &V3<T>, q: T) -> M3<T> {
-        let (s, c) = q.sin_cos();
+    fn rotate<T: Real>(&self, j: usize, r0: &M3<T>, a: &V3<T>, s: T, c: T) -> M3<T> {
         match self.code[j] {
             AxisCode::Aligned(k, sign) => {
                 // about ±e_k: columns (i, l) with (i, l, k) cyclic mix; the
@@ -418,72 +436,26 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     }
 
     /// x, R, J and J̇q̇ of the tip (see [`Tip`]); Position tasks fill only
-    /// the first 3 rows of J and J̇q̇.
+    /// the first 3 rows of J and J̇q̇. One forward pass that keeps no frames.
     #[inline(always)]
     pub fn tip_in<T: Real>(&self, q: &[T], qd: &[T]) -> Tip<T> {
-        let f = self.frames_in(q);
-        self.tip_of(&f, qd)
+        let mut g = Gather::new(self.dof(), self.task_dim(), qd);
+        let last = self.walk(q, &mut g);
+        let joints = (&g.kind[..], &g.axis[..], &g.origin[..]);
+        g.rates.finish((&last.0, &last.1), &self.tip, joints)
     }
 
     /// [`SpatialChain::tip_in`] from frames already computed (shared with the
-    /// dynamics).
+    /// dynamics): the same accumulator, the same bits.
     #[inline(always)]
     pub fn tip_of<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> Tip<T> {
         let n = self.dof();
-        let m = self.task_dim();
-        let (rn, on) = (&f.rot[n - 1], &f.origin[n - 1]);
-        let d_tip = vec3::mul_mv_c(rn, &self.tip.translation);
-        let pt = vec3::add(on, &d_tip);
-        let rt = vec3::mul_mm_c(rn, &self.tip.rotation);
-        let mut jac = Jacobian::zeros(m, n);
-        // classical accelerations at q̈ = 0, from the base outwards
-        let (mut w, mut alpha, mut acc): (V3<T>, V3<T>, V3<T>) =
-            (vec3::zero(), vec3::zero(), vec3::zero());
-        let mut o_prev: V3<T> = vec3::zero();
+        let mut t = TipRates::new(n, self.task_dim());
         for j in 0..n {
-            let (a, o) = (&f.axis[j], &f.origin[j]);
-            let d = vec3::sub(o, &o_prev);
-            let wd = vec3::cross(&w, &d);
-            let mut da = vec3::add(&vec3::cross(&alpha, &d), &vec3::cross(&w, &wd));
-            match f.kind[j] {
-                JointKind::Revolute => {
-                    let col = vec3::cross(a, &vec3::sub(&pt, o));
-                    for k in 0..3 {
-                        jac.a[k][j] = col[k];
-                    }
-                    if m == 6 {
-                        for k in 0..3 {
-                            jac.a[3 + k][j] = a[k];
-                        }
-                    }
-                    acc = vec3::add(&acc, &da);
-                    let aq = vec3::scale(qd[j], a);
-                    alpha = vec3::add(&alpha, &vec3::cross(&w, &aq));
-                    w = vec3::add(&w, &aq);
-                }
-                JointKind::Prismatic => {
-                    for k in 0..3 {
-                        jac.a[k][j] = a[k];
-                    }
-                    let aq = vec3::scale(qd[j], a);
-                    let cor = vec3::cross(&w, &aq);
-                    da = vec3::add(&da, &vec3::add(&cor, &cor));
-                    acc = vec3::add(&acc, &da);
-                }
-            }
-            o_prev = *o;
+            t.push(f.kind[j], &f.axis[j], &f.origin[j], qd[j]);
         }
-        let wd = vec3::cross(&w, &d_tip);
-        let at = vec3::add(
-            &acc,
-            &vec3::add(&vec3::cross(&alpha, &d_tip), &vec3::cross(&w, &wd)),
-        );
-        let mut jdqd = [T::zero(); MAX_TASK];
-        jdqd[..3].copy_from_slice(&at);
-        if m == 6 {
-            jdqd[3..6].copy_from_slice(&alpha);
-        }
-        (pt, rt, jac, jdqd)
+        let joints = (&f.kind[..], &f.axis[..], &f.origin[..]);
+        t.finish((&f.rot[n - 1], &f.origin[n - 1]), &self.tip, joints)
     }
 
     /// Frames in f64.

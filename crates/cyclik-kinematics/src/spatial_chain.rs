@@ -5,7 +5,7 @@ use crate::spatial::Spatial;
 use crate::vec3::{self, V3};
 use crate::{
     Chain, ChainVisitor, Frames, Jacobian, JointKind, LinkFrames, MAX_DOF, MAX_TASK, Real,
-    TaskKinematics, TaskSpace, TaskVector, exp_so3, log_so3,
+    TaskKinematics, TaskSpace, TaskVector, Tip, exp_so3, log_so3,
 };
 
 impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
@@ -38,8 +38,7 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
 
     #[inline(always)]
     fn kinematics_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
-        let f = self.frames_in(q);
-        self.kinematics_with_frames_in(&f, q, qd)
+        self.task_kinematics(self.tip_in(q, qd))
     }
 
     /// x = (p, log R) for a pose task, p for a position task. The rotation
@@ -52,30 +51,14 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
         _q: &[T],
         qd: &[T],
     ) -> TaskKinematics<T> {
-        let (p, r, jac, jdot_qdot) = self.tip_of(f, qd);
-        let mut x = [T::zero(); MAX_TASK];
-        x[..3].copy_from_slice(&p);
-        if self.task_space() == TaskSpace::Pose {
-            let mut re = [[0.0; 3]; 3];
-            for (a, b) in re.iter_mut().zip(&r) {
-                for k in 0..3 {
-                    a[k] = b[k].re();
-                }
-            }
-            let w = log_so3(&re);
-            for k in 0..3 {
-                x[3 + k] = T::from_f64(w[k]);
-            }
-        }
-        TaskKinematics { x, jac, jdot_qdot }
+        self.task_kinematics(self.tip_of(f, qd))
     }
 
     /// J and J̇q̇ with x = (p, 0): the rotation vector (an atan2 and a sine)
-    /// is left out.
+    /// is left out. One forward pass that keeps no frames.
     #[inline(always)]
     fn motion_in<T: Real>(&self, q: &[T], qd: &[T]) -> TaskKinematics<T> {
-        let f = self.frames_in(q);
-        self.motion_with_frames_in(&f, q, qd)
+        motion_of(self.tip_in(q, qd))
     }
 
     #[inline(always)]
@@ -85,10 +68,7 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
         _q: &[T],
         qd: &[T],
     ) -> TaskKinematics<T> {
-        let (p, _, jac, jdot_qdot) = self.tip_of(f, qd);
-        let mut x = [T::zero(); MAX_TASK];
-        x[..3].copy_from_slice(&p);
-        TaskKinematics { x, jac, jdot_qdot }
+        motion_of(self.tip_of(f, qd))
     }
 
     fn body_frames_in<T: Real>(&self, q: &[T]) -> Option<Frames<T>> {
@@ -172,5 +152,35 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
             out.jdot_qdot[i][..3].copy_from_slice(&a);
         }
         out
+    }
+}
+
+/// J and J̇q̇ with x = (p, 0), from the tip.
+#[inline(always)]
+fn motion_of<T: Real>((p, _, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
+    let mut x = [T::zero(); MAX_TASK];
+    x[..3].copy_from_slice(&p);
+    TaskKinematics { x, jac, jdot_qdot }
+}
+
+impl<const N: usize, const M: usize> Spatial<N, M> {
+    /// x = (p, log R) for a pose task, p for a position task, from the tip.
+    #[inline(always)]
+    fn task_kinematics<T: Real>(&self, (p, r, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
+        let mut x = [T::zero(); MAX_TASK];
+        x[..3].copy_from_slice(&p);
+        if self.task_space() == TaskSpace::Pose {
+            let mut re = [[0.0; 3]; 3];
+            for (a, b) in re.iter_mut().zip(&r) {
+                for k in 0..3 {
+                    a[k] = b[k].re();
+                }
+            }
+            let w = log_so3(&re);
+            for k in 0..3 {
+                x[3 + k] = T::from_f64(w[k]);
+            }
+        }
+        TaskKinematics { x, jac, jdot_qdot }
     }
 }

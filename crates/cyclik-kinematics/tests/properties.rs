@@ -289,3 +289,37 @@ fn sin_cos_at_quadrant_boundaries() {
         }
     }
 }
+
+proptest! {
+    /// `Real::sin_cos_each` (one lane-wise pass over a chain's angles) is
+    /// `Real::sin_cos` entry by entry, to the bit, in every scalar.
+    #[test]
+    fn sin_cos_each_is_sin_cos_bit_for_bit(
+        x in prop::collection::vec(prop_oneof![-10.0f64..10.0, -6e5f64..6e5, any::<f64>()], MAX_DOF),
+        e in prop::collection::vec(-2.0f64..2.0, 2 * MAX_DOF),
+    ) {
+        use cyclik_kinematics::{Dual, Duals, Real};
+        let bits = |v: f64| v.to_bits();
+        let xs: [f64; MAX_DOF] = std::array::from_fn(|i| x[i]);
+        let (s, c) = f64::sin_cos_each(&xs);
+        let ds: [Dual; MAX_DOF] = std::array::from_fn(|i| Dual::new(x[i], e[i]));
+        let (s1, c1) = Dual::sin_cos_each(&ds);
+        let dd: [Duals<2>; MAX_DOF] =
+            std::array::from_fn(|i| Duals::new(x[i], [e[i], e[MAX_DOF + i]]));
+        let (s2, c2) = Duals::sin_cos_each(&dd);
+        for i in 0..MAX_DOF {
+            let (si, ci) = Real::sin_cos(xs[i]);
+            prop_assert_eq!((bits(s[i]), bits(c[i])), (bits(si), bits(ci)), "f64 at {}", x[i]);
+            let (a, b) = ds[i].sin_cos();
+            prop_assert_eq!(
+                (bits(s1[i].re), bits(s1[i].eps), bits(c1[i].re), bits(c1[i].eps)),
+                (bits(a.re), bits(a.eps), bits(b.re), bits(b.eps))
+            );
+            let (a, b) = dd[i].sin_cos();
+            prop_assert_eq!(
+                (bits(s2[i].re), s2[i].eps.map(bits), bits(c2[i].re), c2[i].eps.map(bits)),
+                (bits(a.re), a.eps.map(bits), bits(b.re), b.eps.map(bits))
+            );
+        }
+    }
+}

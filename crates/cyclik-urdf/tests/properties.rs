@@ -368,4 +368,18 @@ proptest! {
             let _: Spatial<7, 6> = t;
         }
     }
+
+    #[test]
+    fn the_pass_without_frames_is_the_frames_route((chain, _b, q, qd) in arb_system()) {
+        // tip_in gathers J and J̇q̇ on one pass that keeps no frames; the
+        // dynamics share frames and take tip_of: the same bits
+        use cyclik_kinematics::Chain;
+        let f = chain.frames(&q);
+        let (a, b) = (chain.tip_in(&q, &qd), chain.tip_of(&f, &qd));
+        prop_assert_eq!(a, b);
+        let (ka, kb) = (chain.motion_in(&q, &qd), chain.motion_with_frames_in(&f, &q, &qd));
+        prop_assert_eq!(ka.jac, kb.jac);
+        prop_assert_eq!(ka.jdot_qdot, kb.jdot_qdot);
+        prop_assert_eq!(ka.x, kb.x);
+    }
 }
