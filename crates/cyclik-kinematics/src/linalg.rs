@@ -81,6 +81,72 @@ pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usiz
     }
 }
 
+/// LDLᵀ factorisation of the leading n×n block of a symmetric A, in place:
+/// the strict lower triangle receives the unit lower triangular L, and the
+/// reciprocals of D's diagonal are returned (with D's product, det A). On
+/// failure, the 0-based pivot that was not positive and its value.
+///
+/// Beside [`cholesky_in_place`] it takes no square root: each column's chain
+/// of dependent steps is one division, not a square root and a division (on
+/// the 6×6 Gram matrix of a pose task that is most of the solve's latency).
+#[inline(always)]
+pub fn ldlt_in_place<T: Real, const N: usize>(
+    a: &mut [[T; N]; N],
+    n: usize,
+) -> Result<([T; N], f64), (usize, f64)> {
+    let one = T::from_f64(1.0);
+    let mut d = [one; N];
+    let mut inv = [one; N];
+    let mut det = 1.0;
+    for j in 0..n {
+        // t_k = l_jk d_k
+        let mut t = [T::zero(); N];
+        let mut dj = a[j][j];
+        for k in 0..j {
+            t[k] = a[j][k] * d[k];
+            dj -= a[j][k] * t[k];
+        }
+        if !(dj.re() > 0.0) {
+            return Err((j, dj.re()));
+        }
+        d[j] = dj;
+        inv[j] = one / dj;
+        det *= dj.re();
+        for i in (j + 1)..n {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= a[i][k] * t[k];
+            }
+            a[i][j] = s * inv[j];
+        }
+    }
+    Ok((inv, det))
+}
+
+/// Solves LDLᵀ x = b in place, with L and 1/D from [`ldlt_in_place`].
+#[inline(always)]
+pub fn ldlt_solve_in_place<T: Real, const N: usize>(
+    l: &[[T; N]; N],
+    inv: &[T; N],
+    n: usize,
+    b: &mut [T],
+) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * b[k];
+        }
+        b[i] = s;
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i] * inv[i];
+        for k in (i + 1)..n {
+            s -= l[k][i] * b[k];
+        }
+        b[i] = s;
+    }
+}
+
 /// Determinant of the leading m×m block, m ≤ 3 by cofactors, larger m by an
 /// unpivoted elimination (the callers pass symmetric positive semidefinite
 /// Gram matrices, for which that is stable enough to tell regular from not).

@@ -1,7 +1,8 @@
 //! Manipulability, the regularity test, and the pseudo-inverses J⁺ and J_M⁺.
 
 use crate::linalg::{
-    cholesky_in_place, cholesky_solve_in_place, det_small, regular_det, regular_gram,
+    cholesky_in_place, cholesky_solve_in_place, det_small, ldlt_in_place, ldlt_solve_in_place,
+    regular_det, regular_gram,
 };
 use crate::{Jacobian, KinematicsError, MAX_DOF, MAX_TASK, Real, SINGULAR_RATIO, Square, Vector};
 
@@ -98,7 +99,7 @@ pub fn pinv_apply_sized<T: Real>(
 /// The regularity test of [`regular_gram`] and the solve of
 /// [`solve_gram_in_place`] in one: G y = b in place for a symmetric m×m G,
 /// `None` when G fails the test (or is not positive definite). For m ≥ 3 the
-/// determinant comes from the Cholesky factor (det G = Π Lᵢᵢ²) that the solve
+/// determinant comes from the LDLᵀ factors (det G = Π Dᵢᵢ) that the solve
 /// uses, instead of a separate elimination; m ≤ 2 as the two functions do.
 #[inline(always)]
 pub fn regular_solve_gram_in_place<T: Real>(
@@ -116,16 +117,11 @@ pub fn regular_solve_gram_in_place<T: Real>(
     for i in 0..m {
         trace += g[i][i].re();
     }
-    cholesky_in_place(g, m).ok()?;
-    let mut det = 1.0;
-    for i in 0..m {
-        let d = g[i][i].re();
-        det *= d * d;
-    }
+    let (inv, det) = ldlt_in_place(g, m).ok()?;
     if !regular_det(det, trace, m).0 {
         return None;
     }
-    cholesky_solve_in_place(g, m, b);
+    ldlt_solve_in_place(g, &inv, m, b);
     Some(())
 }
 

@@ -2,7 +2,8 @@
 
 use cyclik_kinematics::MAX_TASK;
 use cyclik_kinematics::linalg::{
-    cholesky_in_place, cholesky_solve_in_place, det_small, regular_gram, solve_dense, wrap_angle,
+    cholesky_in_place, cholesky_solve_in_place, det_small, ldlt_in_place, ldlt_solve_in_place,
+    regular_gram, solve_dense, wrap_angle,
 };
 use proptest::prelude::*;
 
@@ -91,5 +92,51 @@ proptest! {
         let (ok, ratio) = regular_gram(&g, m);
         prop_assert!((ratio - det / (tr / m as f64).powi(m as i32)).abs() < 1e-10 * ratio);
         prop_assert_eq!(ok, ratio > cyclik_kinematics::SINGULAR_RATIO);
+    }
+}
+
+#[test]
+fn ldlt_names_the_failing_pivot_zero_based() {
+    // [[1, 2], [2, 1]]: d = 1, then 1 − 2·1·2 = −3
+    let mut a = [[0.0; 8]; 8];
+    a[0][..2].copy_from_slice(&[1.0, 2.0]);
+    a[1][..2].copy_from_slice(&[2.0, 1.0]);
+    assert_eq!(ldlt_in_place(&mut a, 2).err(), Some((1, -3.0)));
+    let mut c = [[0.0; 8]; 8];
+    c[0][0] = f64::NAN;
+    assert!(matches!(ldlt_in_place(&mut c, 1), Err((0, v)) if v.is_nan()));
+}
+
+proptest! {
+    /// LDLᵀ (no square roots) solves what the Cholesky factor solves, and its
+    /// D gives det A: an SPD A = BBᵀ + I of a random B, n up to 8.
+    #[test]
+    fn ldlt_solves_what_cholesky_solves(
+        n in 1usize..=8,
+        bm in prop::collection::vec(-2.0f64..2.0, 64),
+        rhs in prop::collection::vec(-5.0f64..5.0, 8),
+    ) {
+        let mut a = [[0.0; 8]; 8];
+        for i in 0..n {
+            for j in 0..n {
+                a[i][j] = (0..n).map(|k| bm[8 * i + k] * bm[8 * j + k]).sum::<f64>();
+            }
+            a[i][i] += 1.0;
+        }
+        let (mut l, mut c) = (a, a);
+        let (inv, det) = ldlt_in_place(&mut l, n).unwrap();
+        cholesky_in_place(&mut c, n).unwrap();
+        let det_c: f64 = (0..n).map(|i| c[i][i] * c[i][i]).product();
+        prop_assert!((det - det_c).abs() <= 1e-12 * det_c, "det {det} vs {det_c}");
+        let (mut x, mut y) = (rhs.clone(), rhs.clone());
+        ldlt_solve_in_place(&l, &inv, n, &mut x);
+        cholesky_solve_in_place(&c, n, &mut y);
+        let scale = y[..n].iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        for i in 0..n {
+            prop_assert!((x[i] - y[i]).abs() <= 1e-11 * scale, "x[{i}] {} vs {}", x[i], y[i]);
+            // and A x = b
+            let r: f64 = (0..n).map(|k| a[i][k] * x[k]).sum::<f64>() - rhs[i];
+            prop_assert!(r.abs() <= 1e-10 * (1.0 + rhs[i].abs()) * scale, "residual {r}");
+        }
     }
 }
