@@ -1,6 +1,7 @@
 //! The Euler–Lagrange right-hand side (the paper's eq. 11; eq. 28 for M = I).
 
 use crate::{Cost, Metric, PostureCost, Task};
+use cyclik_kinematics::linalg::ldlt_in_place;
 use cyclik_kinematics::{
     Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_sized,
     regular_solve_gram_in_place,
@@ -25,7 +26,7 @@ pub struct RhsFailure {
 ///
 /// For M = I (V = 0) this is q̈ = J⁺(ẍ − J̇q̇) + (I − J⁺J)ρg_q, computed as
 /// f + J⁺(b − Jf) with one m×m solve. For M = M(q), with f = ρg_q − V,
-/// M = LLᵀ, F = L⁻¹f, Y = L⁻¹Jᵀ: q̈ = L⁻ᵀ(F − Y(YᵀY)⁻¹(YᵀF − b)), the same as
+/// M = LDLᵀ, F = L⁻¹f, Y = L⁻¹Jᵀ: q̈ = L⁻ᵀD⁻¹(F − Y(YᵀD⁻¹Y)⁻¹(YᵀD⁻¹F − b)), the same as
 /// u − W(JW)⁻¹(Ju − b) with u = M⁻¹f, W = M⁻¹Jᵀ. No matrix is inverted
 /// and nothing allocates. A singular posture stops the integration with an
 /// [`RhsFailure`].
@@ -225,12 +226,13 @@ fn lift_vector<T: Real>(q: &[T], n: usize, f: impl Fn(&[f64]) -> Vector) -> [T; 
     out
 }
 
-/// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) with one Cholesky factor M = LLᵀ:
-/// F = L⁻¹f and Y = L⁻¹Jᵀ by one forward sweep, the m×m system
-/// (YᵀY)λ = YᵀF − b ([`solve_gram_in_place`]; closed form for m = 2), and
-/// q̈ = L⁻ᵀ(F − Yλ) by one backward sweep. The reciprocals of L's diagonal are
-/// taken once: the sweeps multiply. n and m come from the chain (compile-time
-/// constants for a fixed-size twin, so the loops unroll), not from `j`.
+/// q̈ = M⁻¹f − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹(JM⁻¹f − b) with one factorisation M = LDLᵀ
+/// ([`ldlt_in_place`]: L unit lower triangular, no square roots): F = L⁻¹f
+/// and Y = L⁻¹Jᵀ by one forward sweep, the m×m system (YᵀD⁻¹Y)λ =
+/// YᵀD⁻¹F − b ([`regular_solve_gram_in_place`]; closed form for m = 2), and
+/// q̈ = L⁻ᵀD⁻¹(F − Yλ) by one backward sweep. n and m come from the chain
+/// (compile-time constants for a fixed-size twin, so the loops unroll), not
+/// from `j`.
 #[inline(always)]
 fn kinetic_accel<R: Real>(
     l: &mut [[R; MAX_DOF]; MAX_DOF],
@@ -241,28 +243,7 @@ fn kinetic_accel<R: Real>(
     m: usize,
 ) -> Option<[R; MAX_DOF]> {
     debug_assert_eq!((j.rows, j.cols), (m, n));
-    let one = R::from_f64(1.0);
-    let mut inv = [R::zero(); MAX_DOF];
-    for c in 0..n {
-        let mut d = l[c][c];
-        for k in 0..c {
-            d -= l[c][k] * l[c][k];
-        }
-        if !(d.re() > 0.0) {
-            return None;
-        }
-        let s = d.sqrt();
-        let r = one / s;
-        l[c][c] = s;
-        inv[c] = r;
-        for i in (c + 1)..n {
-            let mut t = l[i][c];
-            for k in 0..c {
-                t -= l[i][k] * l[c][k];
-            }
-            l[i][c] = t * r;
-        }
-    }
+    let (inv, _) = ldlt_in_place(l, n).ok()?;
     let mut ff = *f;
     // Y = Jᵀ's rows, copied element by element (only the m×n that are used)
     let mut y = [[R::zero(); MAX_DOF]; MAX_TASK];
@@ -278,34 +259,40 @@ fn kinetic_accel<R: Real>(
         for k in 0..i {
             a -= l[i][k] * ff[k];
         }
-        ff[i] = a * inv[i];
+        ff[i] = a;
         for row in y.iter_mut().take(m) {
             let mut p = row[i];
             for k in 0..i {
                 p -= l[i][k] * row[k];
             }
-            row[i] = p * inv[i];
+            row[i] = p;
         }
     }
-    // G = YᵀY (m×m), r = YᵀF − b
+    // G = YᵀD⁻¹Y (m×m), r = YᵀD⁻¹F − b
+    let mut yd = [[R::zero(); MAX_DOF]; MAX_TASK];
+    for r in 0..m {
+        for i in 0..n {
+            yd[r][i] = y[r][i] * inv[i];
+        }
+    }
     let mut gm = [[R::zero(); MAX_TASK]; MAX_TASK];
     let mut lam = [R::zero(); MAX_TASK];
     for r in 0..m {
         for c in 0..=r {
             let mut s = R::zero();
             for i in 0..n {
-                s += y[r][i] * y[c][i];
+                s += yd[r][i] * y[c][i];
             }
             gm[r][c] = s;
             gm[c][r] = s;
         }
         let mut s = R::zero();
         for i in 0..n {
-            s += y[r][i] * ff[i];
+            s += yd[r][i] * ff[i];
         }
         lam[r] = s - b[r];
     }
-    // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀY, and the solve
+    // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀD⁻¹Y, and the solve
     regular_solve_gram_in_place(&mut gm, m, &mut lam)?;
     let mut z = [R::zero(); MAX_DOF];
     for i in 0..n {
@@ -313,14 +300,14 @@ fn kinetic_accel<R: Real>(
         for r in 0..m {
             t -= y[r][i] * lam[r];
         }
-        z[i] = t;
+        z[i] = t * inv[i];
     }
     for i in (0..n).rev() {
         let mut t = z[i];
         for k in (i + 1)..n {
             t -= l[k][i] * z[k];
         }
-        z[i] = t * inv[i];
+        z[i] = t;
     }
     Some(z)
 }
