@@ -83,8 +83,10 @@ pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usiz
 
 /// LDLᵀ factorisation of the leading n×n block of a symmetric A, in place:
 /// the strict lower triangle receives the unit lower triangular L, and the
-/// reciprocals of D's diagonal are returned (with D's product, det A). On
-/// failure, the 0-based pivot that was not positive and its value.
+/// reciprocals of D's diagonal are returned with D's product, det A. On
+/// failure, the 0-based pivot that was not positive and its value. For SIMD
+/// scalars ([`Real::LANES`] > 1) every lane's pivot must be positive, and
+/// det A is lane by lane.
 ///
 /// Beside [`cholesky_in_place`] it takes no square root: each column's chain
 /// of dependent steps is one division, not a square root and a division (on
@@ -93,11 +95,11 @@ pub fn cholesky_solve_in_place<T: Real, const N: usize>(l: &[[T; N]; N], n: usiz
 pub fn ldlt_in_place<T: Real, const N: usize>(
     a: &mut [[T; N]; N],
     n: usize,
-) -> Result<([T; N], f64), (usize, f64)> {
+) -> Result<([T; N], T), (usize, f64)> {
     let one = T::from_f64(1.0);
     let mut d = [one; N];
     let mut inv = [one; N];
-    let mut det = 1.0;
+    let mut det = one;
     for j in 0..n {
         // t_k = l_jk d_k
         let mut t = [T::zero(); N];
@@ -106,12 +108,12 @@ pub fn ldlt_in_place<T: Real, const N: usize>(
             t[k] = a[j][k] * d[k];
             dj -= a[j][k] * t[k];
         }
-        if !(dj.re() > 0.0) {
-            return Err((j, dj.re()));
+        if let Some(l) = (0..T::LANES).find(|&l| !(dj.lane(l) > 0.0)) {
+            return Err((j, dj.lane(l)));
         }
         d[j] = dj;
         inv[j] = one / dj;
-        det *= dj.re();
+        det *= dj;
         for i in (j + 1)..n {
             let mut s = a[i][j];
             for k in 0..j {

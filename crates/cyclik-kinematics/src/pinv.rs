@@ -113,13 +113,16 @@ pub fn regular_solve_gram_in_place<T: Real>(
         }
         return solve_gram_in_place(g, m, b);
     }
-    let mut trace = 0.0;
-    for i in 0..m {
-        trace += g[i][i].re();
-    }
     let (inv, det) = ldlt_in_place(g, m).ok()?;
-    if !regular_det(det, trace, m).0 {
-        return None;
+    // lane by lane for SIMD scalars (LDLᵀ leaves G's diagonal in place)
+    for l in 0..T::LANES {
+        let mut trace = 0.0;
+        for i in 0..m {
+            trace += g[i][i].lane(l);
+        }
+        if !regular_det(det.lane(l), trace, m).0 {
+            return None;
+        }
     }
     ldlt_solve_in_place(g, &inv, m, b);
     Some(())

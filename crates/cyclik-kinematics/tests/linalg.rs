@@ -140,3 +140,36 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn the_gram_solve_tests_every_lane() {
+    // a 3×3 Gram matrix regular in lane 0 and singular in lane 1 (rank 2:
+    // rows 0 and 1 equal), and one indefinite in lane 2: the solve refuses
+    // the batch, as J's regularity test must hold lane by lane
+    use cyclik_kinematics::{Lanes, regular_solve_gram_in_place};
+    let spd = [[4.0, 1.0, 0.5], [1.0, 3.0, 0.2], [0.5, 0.2, 2.0]];
+    let rank2 = [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let indefinite = [[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let solve = |lanes: [[[f64; 3]; 3]; 4]| {
+        let mut g = [[Lanes::<4>::splat(0.0); MAX_TASK]; MAX_TASK];
+        for i in 0..3 {
+            for j in 0..3 {
+                g[i][j] = Lanes(std::array::from_fn(|l| lanes[l][i][j]));
+            }
+        }
+        let mut b = [Lanes::<4>::splat(1.0); MAX_TASK];
+        regular_solve_gram_in_place(&mut g, 3, &mut b).map(|()| b)
+    };
+    let b = solve([spd; 4]).expect("regular in every lane");
+    // every lane the same system, so the same solution, and G b = 1
+    for i in 0..3 {
+        let r: f64 = (0..3).map(|k| spd[i][k] * b[k].0[0]).sum();
+        assert!((r - 1.0).abs() < 1e-14, "row {i}: {r}");
+        assert!(b[i].0.iter().all(|&v| v == b[i].0[0]));
+    }
+    assert!(solve([spd, rank2, spd, spd]).is_none(), "a singular lane 1");
+    assert!(
+        solve([spd, spd, indefinite, spd]).is_none(),
+        "an indefinite lane 2"
+    );
+}
