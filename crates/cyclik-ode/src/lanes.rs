@@ -36,7 +36,9 @@ pub trait LaneSystem<const K: usize> {
     /// Writes f(t, y) of each lane into `dy` (row i: component i of every
     /// lane). Lanes not [`LaneStops::live`] may hold any finite values and
     /// their derivatives are ignored; a lane that cannot be evaluated is
-    /// stopped with [`LaneStops::stop`].
+    /// stopped with [`LaneStops::stop`]. A live lane's state is finite but
+    /// where a stage's state overflowed: its derivative, or the step's new
+    /// state, is then not finite, and the lane is masked.
     fn rhs(
         &mut self,
         t: f64,
@@ -131,19 +133,20 @@ impl<L: LaneSystem<K>, const K: usize> Adapter<'_, L, K> {
 }
 
 /// Whether every value of every row is finite: x − x is 0 for a finite x
-/// and NaN otherwise, summed lane-wise (SIMD, no branch per value).
+/// and NaN otherwise, compared and and-ed lane-wise (SIMD, no branch per
+/// value, and no chain of additions: each row's test is independent).
 #[inline(always)]
 fn all_finite<const K: usize>(rows: &[[f64; K]]) -> bool {
-    let mut acc = [0.0; K];
+    let mut ok = [true; K];
     for r in rows {
         for l in 0..K {
             // x − x: the finiteness test, not a zero
             #[allow(clippy::eq_op)]
             let d = r[l] - r[l];
-            acc[l] += d;
+            ok[l] &= d == 0.0;
         }
     }
-    acc.iter().all(|&a| a == 0.0)
+    ok.iter().all(|&v| v)
 }
 
 impl<L: LaneSystem<K>, const K: usize> System for Adapter<'_, L, K> {
@@ -153,9 +156,14 @@ impl<L: LaneSystem<K>, const K: usize> System for Adapter<'_, L, K> {
         let (yc, _) = y.as_chunks::<K>();
         let (dc, _) = dy.as_chunks_mut::<K>();
         self.stops.t = t;
-        // the common case: every lane live and finite, nothing to substitute
+        // the common case: every lane live, nothing to substitute. The state
+        // is not tested here: the integrator tests each step's new state, and
+        // a stage's state is finite when that state and the derivatives
+        // before it are (tested below), unless it overflows, which makes the
+        // derivative non-finite, masked below, or the new state, masked by
+        // the step
         let all_live = self.stops.live.iter().all(|&v| v);
-        if all_live && all_finite(yc) {
+        if all_live {
             self.sys.rhs(t, yc, dc, &mut self.stops);
             if self.stops.live.iter().all(|&v| v) && all_finite(dc) {
                 return Flow::Continue;
