@@ -1,7 +1,9 @@
 //! Every periodic extremal of a scalar μ (beyond the paper): sample Nᵀe,
-//! bracket its sign changes, refine each by a safeguarded Newton iteration.
+//! bracket its sign changes, refine each inside its bracket by Chandrupatla's
+//! method on plain shots.
 
-use crate::shot::{Shot, ShotOptions, shoot, shoot_sensitive};
+use crate::bracket::Bracket;
+use crate::shot::{Shot, ShotOptions, shoot, shoot_by};
 use crate::{Metric, PeriodicError, Problem, Task, default_h_tol, linspace};
 use cyclik_kinematics::Chain;
 use rayon::prelude::*;
@@ -60,8 +62,10 @@ impl ExtremalOptions {
 }
 
 /// Every periodic extremal for μ in [lo, hi] (redundancy 1): H sampled at
-/// `samples` points, each sign change of Nᵀe bracketed and refined by a
-/// bracket-safeguarded Newton iteration, the refinements with H above `h_tol`
+/// `samples` points (in lanes), each sign change of Nᵀe bracketed and refined
+/// inside its bracket by Chandrupatla's method (inverse quadratic
+/// interpolation, the first step through a neighbouring sample; plain shots,
+/// no sensitivities), the refinements with H above `h_tol`
 /// (maxima of H, not zeros) dropped, duplicates merged, sorted by μ, and the
 /// least cost labelled global.
 pub fn extremals<C: Chain, T: Task, K: Metric>(
@@ -88,23 +92,37 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
     }
     let h_tol = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
     let mus = linspace(lo, hi, samples);
-    // the sampling in lanes, with the sampling method; the refinement below
-    // with the problem's
-    let g: Vec<Option<f64>> = crate::sweep::sample_shots(problem, &mus)
-        .into_iter()
-        .map(|s| s.ok().map(|s| s.nte[0]))
+    // the sampling in lanes; the refinement with the same method
+    let shots = crate::sweep::sample_shots(problem, &mus);
+    let g: Vec<Option<f64>> = shots
+        .iter()
+        .map(|s| s.as_ref().ok().map(|s| s.nte[0]))
         .collect();
+    let at = |i: usize| Some((mus[i], g[i]?));
     let mut brackets = vec![];
     for i in 0..samples - 1 {
-        if let (Some(a), Some(b)) = (g[i], g[i + 1])
-            && (a == 0.0 || a.signum() != b.signum())
-        {
-            brackets.push((mus[i], a, mus[i + 1], b));
+        let (Some(a), Some(b)) = (at(i), at(i + 1)) else {
+            continue;
+        };
+        if a.1 == 0.0 || a.1.signum() != b.1.signum() {
+            // a neighbouring sample beyond a or b, for the first interpolation
+            let outer = i.checked_sub(1).and_then(at).or_else(|| at(i + 2));
+            brackets.push((i, a, b, outer));
         }
     }
     let found: Vec<Shot> = brackets
         .par_iter()
-        .filter_map(|&(a, fa, b, fb)| refine_in_bracket(problem, a, fa, b, fb, h_tol))
+        .filter_map(|&(i, a, b, outer)| {
+            // a sample already at the zero is the extremal
+            for (k, end) in [(i, a), (i + 1, b)] {
+                match &shots[k] {
+                    Ok(s) if s.h <= h_tol => return Some(s.clone()),
+                    _ if end.1 == 0.0 => return None,
+                    _ => {}
+                }
+            }
+            refine_in_bracket(problem, Bracket::new(a, b, outer, 1e-14), h_tol)
+        })
         .collect();
     let mut found = found;
     found.sort_by(|x, y| x.mu[0].total_cmp(&y.mu[0]));
@@ -122,37 +140,30 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
         .collect()
 }
 
+/// The zero of Nᵀe in the bracket (Chandrupatla's method on plain shots with
+/// the sampling method, at most 60), or `None` when a shot fails or the
+/// bracket collapses with H above `h_tol` (a maximum of H or a jump).
 fn refine_in_bracket<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
-    mut a: f64,
-    mut fa: f64,
-    mut b: f64,
-    fb: f64,
+    mut bracket: Bracket,
     h_tol: f64,
 ) -> Option<Shot> {
-    let mut mu = if fa.abs() < fb.abs() { a } else { b };
+    let method = problem.sampling_method();
     for _ in 0..60 {
-        let s = shoot_sensitive(problem, problem.start(), &[mu]).ok()?;
-        if s.shot.h <= h_tol {
-            return Some(s.shot);
+        let mu = bracket.next();
+        let s = shoot_by(
+            problem,
+            problem.start(),
+            &[mu],
+            ShotOptions::default(),
+            method,
+        )
+        .ok()?;
+        if s.h <= h_tol {
+            return Some(s);
         }
-        let f = s.shot.nte[0];
-        // keep the sign change inside [a, b]
-        if f.signum() == fa.signum() {
-            a = mu;
-            fa = f;
-        } else {
-            b = mu;
-        }
-        let slope = problem.start().null().mul_t(&s.dq1[0])[0];
-        let newton = mu - f / slope;
-        mu = if newton.is_finite() && newton > a.min(b) && newton < a.max(b) {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        if (b - a).abs() < 1e-14 * (1.0 + mu.abs()) {
-            break;
+        if !bracket.feed(s.nte[0]) {
+            return None;
         }
     }
     None

@@ -37,6 +37,7 @@
 //! command line.
 #![deny(missing_docs)]
 
+mod bracket;
 mod cost;
 mod display;
 mod drift;

@@ -115,6 +115,28 @@ fn task_1_has_five_extremals_and_the_one_near_zero_is_global() {
 }
 
 #[test]
+fn each_refined_extremal_is_newtons_zero_to_the_h_tolerance() {
+    // the refinement (Chandrupatla's method on plain shots) stops at
+    // H ≤ h_tol = 1e-14, i.e. ‖e‖ ≤ 1.4e-7; with the slope of Nᵀe at these
+    // zeros (1.6 to 2.6 per rad/s) μ is then within 1e-7 of the zero that
+    // Newton reaches at H ≤ 1e-20
+    let p = problem(&A, Cost::velocity());
+    let ex = extremals(&p, ExtremalOptions::default()).unwrap();
+    assert_eq!(ex.len(), 5);
+    for e in &ex {
+        let n = solve_newton(&p, &e.shot.mu, SearchOptions::new(1e-20)).unwrap();
+        assert!(n.converged, "{n:?}");
+        let d = (n.shot.mu[0] - e.shot.mu[0]).abs();
+        assert!(
+            d < 1e-7,
+            "extremal {} vs Newton {}",
+            e.shot.mu[0],
+            n.shot.mu[0]
+        );
+    }
+}
+
+#[test]
 fn the_fully_periodic_optimum_has_no_velocity_jump_and_costs_less() {
     let p = problem(&A, Cost::velocity());
     let a = solve_gradient(&p, &[0.0], SearchOptions::new(default_h_tol(1e-10))).unwrap();
