@@ -26,7 +26,8 @@ pub struct SearchOptions {
     pub max_iterations: usize,
     /// most shots in all (accepted and rejected)
     pub max_shots: usize,
-    /// most halvings of a Newton step before the line search gives up
+    /// the line search gives up when the step is cut below 2^−max_halvings of
+    /// the Newton step (each cut is by a factor in [0.25, 0.5])
     pub max_halvings: usize,
 }
 
