@@ -69,6 +69,7 @@ impl Bracket {
     }
 
     /// The ends of the bracket, in increasing order.
+    #[cfg(test)]
     pub(crate) fn ends(&self) -> (f64, f64) {
         (self.a.min(self.b), self.a.max(self.b))
     }

@@ -136,7 +136,8 @@ fn backtrack(m0: f64, lambda: f64, m: f64) -> f64 {
 }
 
 /// Damped Newton on Nᵀe(μ) = 0 from μ0: the Jacobian Nᵀ∂q(t1)/∂μ from the
-/// variational equations, the step cut ([`backtrack`]) until H falls; stops when
+/// variational equations, the step cut by 2 to 4 (the minimum of the parabola
+/// through the merit) until H falls; stops when
 /// H ≤ h_tol (`opts.sigma` is not used).
 pub fn solve_newton<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
