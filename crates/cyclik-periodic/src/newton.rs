@@ -33,7 +33,8 @@ pub(crate) struct NewtonRun<E> {
 
 /// Damped Newton from z0: the step solves ∂G/∂z · s = −G (faer's LU), and is
 /// cut by a factor in [0.25, 0.5] ([`backtrack`]) until the merit falls, giving
-/// up below 2^−`opts.max_halvings` of the Newton step; stops
+/// up below 2^−`opts.max_halvings` of the Newton step, or sooner when the
+/// merit rises linearly along the step ([`climbs`]); stops
 /// when the merit is at most `tol`, or at the limits of `opts`.
 pub(crate) fn damped_newton<E>(
     z0: Vec<f64>,
@@ -71,6 +72,8 @@ pub(crate) fn damped_newton<E>(
         let mut accepted = None;
         // the line search gives up below the step of max_halvings halvings
         let floor = 0.5f64.powi(opts.max_halvings.min(1000) as i32);
+        // the rise of the merit per unit λ at the last rejected trial
+        let mut last_rise: Option<f64> = None;
         while lambda >= floor {
             let cand: Vec<f64> = run
                 .z
@@ -84,7 +87,16 @@ pub(crate) fn damped_newton<E>(
                     accepted = Some((cand, p));
                     break;
                 }
-                Ok(p) => backtrack(run.point.merit, lambda, p.merit),
+                Ok(p) => {
+                    // the merit rises linearly along the step: the direction
+                    // climbs it, and shorter steps will not descend
+                    let rise = (p.merit - run.point.merit) / lambda;
+                    if last_rise.is_some_and(|r| climbs(r, rise)) {
+                        break;
+                    }
+                    last_rise = Some(rise);
+                    backtrack(run.point.merit, lambda, p.merit)
+                }
                 Err(e) => {
                     run.last_failure = Some(e);
                     0.5
@@ -115,6 +127,15 @@ pub(crate) fn damped_newton<E>(
         }
     }
     Ok(run)
+}
+
+/// Whether two rejected trials, the merit rising by `before` and then `now`
+/// per unit λ (the later trial the shorter), show the step's direction
+/// climbing the merit: both rises positive and within 10 % of each other, so
+/// the merit is linear in λ there with a positive slope, and no shorter step
+/// descends (the rise per unit λ tends to that slope as λ → 0).
+fn climbs(before: f64, now: f64) -> bool {
+    now > 0.0 && before > 0.0 && (now - before).abs() <= 0.1 * now
 }
 
 /// The factor in [0.25, 0.5] to cut a rejected step λ by: the minimum of the
@@ -196,10 +217,10 @@ mod tests {
     }
 
     #[test]
-    fn a_direction_that_never_descends_gives_up_at_the_floor() {
-        // G(z) = 1 + |z|: every trial is worse, the merit rising along the
-        // step as fast as the model has it fall, so each cut is by four:
-        // λ = 1, 1/4, …, 4^-15 = 2^-30, the floor, then the search gives up
+    fn a_direction_that_climbs_the_merit_gives_up_at_once() {
+        // G(z) = 1 + |z|: the merit ½(1 + λ)² rises along the step by 1 + λ/2
+        // per unit λ: 1.5 at λ = 1, 1.125 at 1/4, 1.03 at 1/16, within 10 %
+        // of the one before: the search stops there, not at 2^-30
         let eval = |z: &[f64]| {
             Ok(NewtonPoint {
                 g: vec![1.0 + z[0].abs()],
@@ -210,6 +231,25 @@ mod tests {
         };
         let run = damped_newton(vec![0.0], 1e-12, &SearchOptions::default(), eval).unwrap();
         assert!(matches!(run.stop, Stop::LineSearchFailed { .. }));
-        assert_eq!(run.shots, 1 + 16, "the first point and 16 trials");
+        assert_eq!(run.shots, 1 + 3, "the first point and 3 trials");
+    }
+
+    #[test]
+    fn a_merit_that_never_falls_gives_up_at_the_floor() {
+        // every trial a little worse by the same amount (no linear rise): the
+        // first cut just under a half (the parabola), then halvings: λ = 1,
+        // then just under 1/2, …, 2^-29; the next, just under 2^-30, is below
+        // the floor and the search gives up
+        let eval = |z: &[f64]| {
+            Ok(NewtonPoint {
+                g: vec![1.0],
+                merit: if z[0] == 0.0 { 0.5 } else { 0.5 + 1e-9 },
+                jac: vec![vec![1.0]],
+                data: (),
+            })
+        };
+        let run = damped_newton(vec![0.0], 1e-12, &SearchOptions::default(), eval).unwrap();
+        assert!(matches!(run.stop, Stop::LineSearchFailed { .. }));
+        assert_eq!(run.shots, 1 + 30, "the first point and 30 trials");
     }
 }
