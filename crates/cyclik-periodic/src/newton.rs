@@ -158,8 +158,9 @@ fn backtrack(m0: f64, lambda: f64, m: f64) -> f64 {
 
 /// Damped Newton on Nᵀe(μ) = 0 from μ0: the Jacobian Nᵀ∂q(t1)/∂μ from the
 /// variational equations, the step cut by 2 to 4 (the minimum of the parabola
-/// through the merit) until H falls; stops when
-/// H ≤ h_tol (`opts.sigma` is not used).
+/// through the merit) until H falls, the line search given up when its trials
+/// show H rising linearly along the step; stops when H ≤ h_tol (`opts.sigma`
+/// is not used).
 pub fn solve_newton<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     mu0: &[f64],
@@ -204,15 +205,22 @@ mod tests {
     fn the_cut_is_the_parabolas_minimum_within_its_bounds() {
         // m(λ) = m0 (1 − 2λ) + c λ², least at λ = m0 / c
         let m0 = 0.7;
-        for (best, want) in [(0.3, 0.3), (0.45, 0.45), (0.01, 0.25), (0.9, 0.5)] {
+        for (best, want) in [
+            (0.3, 0.3),
+            (0.45, 0.45),
+            (0.01, 0.25),
+            (0.003, 0.25),
+            (0.9, 0.5),
+        ] {
             let c = m0 / best;
             let m = |l: f64| m0 * (1.0 - 2.0 * l) + c * l * l;
             let cut = backtrack(m0, 1.0, m(1.0));
             assert!((cut - want).abs() < 1e-12, "{cut} for {best}");
-            // and the same relative to a shorter step
+            // from a shorter trial the factor is relative to it: 0.3 for the
+            // parabola least at 0.003, a halving for those least beyond 0.01
             let cut = backtrack(m0, 0.01, m(0.01));
             let rel = (best / 0.01_f64).clamp(0.25, 0.5);
-            assert!((cut - rel).abs() < 1e-9 || best / 0.01 > 0.5, "{cut}");
+            assert!((cut - rel).abs() < 1e-9, "{cut} from 0.01 for {best}");
         }
     }
 

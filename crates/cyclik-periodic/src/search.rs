@@ -27,7 +27,8 @@ pub struct SearchOptions {
     /// most shots in all (accepted and rejected)
     pub max_shots: usize,
     /// the line search gives up when the step is cut below 2^−max_halvings of
-    /// the Newton step (each cut is by a factor in [0.25, 0.5])
+    /// the Newton step (each cut is by a factor in [0.25, 0.5]), or sooner
+    /// when its trials show the merit rising linearly along the step
     pub max_halvings: usize,
 }
 
