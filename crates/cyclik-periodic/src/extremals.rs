@@ -98,7 +98,8 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
         .iter()
         .map(|s| s.as_ref().ok().map(|s| s.nte[0]))
         .collect();
-    let at = |i: usize| Some((mus[i], g[i]?));
+    // sample i with its value; none past either end or for a failed shot
+    let at = |i: usize| Some((*mus.get(i)?, (*g.get(i)?)?));
     let mut brackets = vec![];
     for i in 0..samples - 1 {
         let (Some(a), Some(b)) = (at(i), at(i + 1)) else {

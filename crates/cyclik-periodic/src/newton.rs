@@ -52,6 +52,8 @@ pub(crate) fn damped_newton<E>(
         last_failure: None,
     };
     run.history.push(run.point.merit);
+    // a line search gives up below the step of max_halvings halvings
+    let floor = 0.5f64.powi(opts.max_halvings.min(1000) as i32);
     while run.point.merit > tol {
         if run.iterations >= opts.max_iterations {
             run.stop = Stop::IterationLimit {
@@ -70,8 +72,6 @@ pub(crate) fn damped_newton<E>(
         };
         let mut lambda = 1.0;
         let mut accepted = None;
-        // the line search gives up below the step of max_halvings halvings
-        let floor = 0.5f64.powi(opts.max_halvings.min(1000) as i32);
         // the rise of the merit per unit λ at the last rejected trial
         let mut last_rise: Option<f64> = None;
         while lambda >= floor {
