@@ -10,6 +10,7 @@
 //! [`Pair`]; the driver [`integrate`] does the rest.
 
 use crate::integrator::Work;
+use crate::kernel::{AsCompiled, Kernel, Runner};
 use crate::observer::DenseRef;
 use crate::system::eval;
 use crate::{Observer, OdeError, Options, Stats, StepView, System};
@@ -25,7 +26,8 @@ pub(crate) trait Pair {
     fn factor_bounds(&self) -> (f64, f64);
     /// Computes the stages of a step of size `h` from (t, y) and the candidate
     /// state into `w.y_new`; returns the number of evaluations.
-    fn stages<const DIM: usize, S: System + ?Sized>(
+    /// Its stage sums run through `X`.
+    fn stages<const DIM: usize, S: System + ?Sized, X: Runner>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -67,7 +69,7 @@ pub(crate) trait Pair {
 /// written into `w.y_new`, with its derivative in stage `last`. `row(s)`
 /// gives c_s and the first s entries of row s of A. Returns `last`.
 #[inline(always)]
-pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
+pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized, X: Runner>(
     w: &mut Work,
     sys: &mut S,
     t: f64,
@@ -90,7 +92,7 @@ pub(crate) fn fsal_stages<'r, const DIM: usize, S: System + ?Sized>(
         // components; the sums are in the order j = 0, 1, …, and a zero
         // coefficient (past the first) adds nothing
         if DIM > 0 {
-            stage_sum::<DIM>(target, y, h, Row::Dense(arow), done);
+            X::stage_sum::<DIM>(target, y, h, Row::Dense(arow), done);
         } else {
             let out = &mut target[..n];
             let stage = |j: usize| &done[j * n..(j + 1) * n];
@@ -124,11 +126,8 @@ pub(crate) enum Row<'a> {
 }
 
 /// out = y + h Σ_j a_j k_j over the terms of `row` (not empty), for a
-/// dimension `N` fixed at compile time: the stages taken as arrays, the whole
-/// sum kept in registers (or one stack array) over the terms, each
-/// component's terms summed in their order, then one store. Not inlined:
-/// inlined into a stage loop the sum was spilled to memory at every term
-/// (measured 2.5× the instructions).
+/// dimension `N` fixed at compile time, as compiled, in a function of its
+/// own (the scalar integrator's; see [`stage_sum_in`]).
 #[inline(never)]
 pub(crate) fn stage_sum<const N: usize>(
     out: &mut [f64],
@@ -137,6 +136,57 @@ pub(crate) fn stage_sum<const N: usize>(
     row: Row<'_>,
     k: &[f64],
 ) {
+    stage_sum_in::<N>(out, y, h, row, k);
+}
+
+/// [`stage_sum`] as a [`Kernel`], for a lane system to run under its
+/// instruction set: 8 words, which a kernel call passes in registers.
+pub(crate) struct StageSum<'a, const N: usize> {
+    out: &'a mut [f64; N],
+    y: &'a [f64; N],
+    h: f64,
+    row: Row<'a>,
+    k: &'a [f64],
+}
+
+impl<'a, const N: usize> StageSum<'a, N> {
+    /// The sum's arguments; the state's slices hold at least N values.
+    #[inline(always)]
+    pub(crate) fn new(
+        out: &'a mut [f64],
+        y: &'a [f64],
+        h: f64,
+        row: Row<'a>,
+        k: &'a [f64],
+    ) -> Self {
+        let (Some(out), Some(y)) = (out.first_chunk_mut::<N>(), y.first_chunk::<N>()) else {
+            unreachable!("a stage sum's state has the dimension it is compiled for")
+        };
+        Self { out, y, h, row, k }
+    }
+}
+
+impl<const N: usize> Kernel for StageSum<'_, N> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        stage_sum_in::<N>(self.out, self.y, self.h, self.row, self.k);
+    }
+    #[inline(always)]
+    fn run_as_compiled(self) {
+        stage_sum::<N>(self.out, self.y, self.h, self.row, self.k);
+    }
+}
+
+/// out = y + h Σ_j a_j k_j over the terms of `row` (not empty), for a
+/// dimension `N` fixed at compile time: the stages taken as arrays, the whole
+/// sum kept in registers (or one stack array) over the terms, each
+/// component's terms summed in their order, then one store. Inlined only
+/// into a function of its own ([`stage_sum`], or a lane system's kernel
+/// under its instruction set): inlined into a stage loop the sum was spilled
+/// to memory at every term (measured 2.5× the instructions).
+#[inline(always)]
+fn stage_sum_in<const N: usize>(out: &mut [f64], y: &[f64], h: f64, row: Row<'_>, k: &[f64]) {
     #[inline(always)]
     fn add<const N: usize>(acc: &mut [f64; N], a: f64, kj: &[f64; N]) {
         for l in 0..N {
@@ -354,7 +404,7 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
                 t_new = t1;
             }
             let hh = t_new - t;
-            stats.evaluations += pair.stages::<DIM, S>(w, sys, t, y, hh)?;
+            stats.evaluations += pair.stages::<DIM, S, AsCompiled>(w, sys, t, y, hh)?;
             for i in 0..n {
                 w.scale[i] = opts.atol.get(i) + y[i].abs().max(w.y_new[i].abs()) * opts.rtol;
             }

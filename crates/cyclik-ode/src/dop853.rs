@@ -5,6 +5,7 @@
 use crate::adaptive::{Pair, fsal_stages};
 use crate::dop853_tableau::{A, C, D, E3, E5};
 use crate::integrator::Work;
+use crate::kernel::Runner;
 use crate::observer::DenseRef;
 use crate::system::eval;
 use crate::{OdeError, Stats, System};
@@ -24,7 +25,7 @@ impl Pair for Dop853 {
         (1.0 / 3.0, 6.0)
     }
 
-    fn stages<const DIM: usize, S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized, X: Runner>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -32,7 +33,7 @@ impl Pair for Dop853 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        fsal_stages::<DIM, _>(w, sys, t, y, h, STAGES, |s| (C[s], &A[s][..s]))
+        fsal_stages::<DIM, _, X>(w, sys, t, y, h, STAGES, |s| (C[s], &A[s][..s]))
     }
 
     /// Hairer's combined estimate: err5² / √(err5² + 0.01 err3²), RMS-scaled.

@@ -4,6 +4,7 @@
 use crate::Stats;
 use crate::adaptive::{Pair, fsal_stages};
 use crate::integrator::Work;
+use crate::kernel::Runner;
 use crate::observer::DenseRef;
 use crate::{OdeError, System};
 
@@ -106,7 +107,7 @@ impl Pair for Dopri5 {
         (0.2, 10.0)
     }
 
-    fn stages<const DIM: usize, S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized, X: Runner>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -114,7 +115,7 @@ impl Pair for Dopri5 {
         y: &[f64],
         h: f64,
     ) -> Result<usize, OdeError<S::Stop>> {
-        fsal_stages::<DIM, _>(w, sys, t, y, h, STAGES, |s| {
+        fsal_stages::<DIM, _, X>(w, sys, t, y, h, STAGES, |s| {
             (DOPRI5_C[s], &DOPRI5_A[s][..s])
         })
     }

@@ -23,6 +23,7 @@
 
 use crate::adaptive::{Pair, StepControl, initial_step};
 use crate::integrator::Work;
+use crate::kernel::{ByLanes, Kernel};
 use crate::{Flow, Integrator, Method, OdeError, Options, Stats, System};
 
 /// A system evaluated on K lanes at once.
@@ -46,6 +47,15 @@ pub trait LaneSystem<const K: usize> {
         dy: &mut [[f64; K]],
         stops: &mut LaneStops<Self::Stop, K>,
     );
+    /// Runs `kernel`, a piece of the integrator's arithmetic over the lanes
+    /// (a stage's sum). A system may run it under an instruction set it
+    /// detects at run time, with `kernel.run()` inlined into a function
+    /// compiled for that set; the default runs it as compiled
+    /// ([`Kernel::run_as_compiled`]).
+    #[inline(always)]
+    fn run_kernel<F: Kernel>(kernel: F) -> F::Output {
+        kernel.run_as_compiled()
+    }
 }
 
 /// Which lanes are live, and why the others were stopped.
@@ -367,7 +377,7 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize, const N: usize>(
             let t_new = (t + h).min(t1);
             let hh = t_new - t;
             let flat = y.as_flattened();
-            let used = match pair.stages::<N, _>(w, ad, t, flat, hh) {
+            let used = match pair.stages::<N, _, ByLanes<L, K>>(w, ad, t, flat, hh) {
                 Ok(e) => e,
                 Err(_) => break 'steps,
             };

@@ -59,6 +59,7 @@ mod dop853_tableau;
 mod dopri5;
 mod error;
 mod integrator;
+mod kernel;
 mod lanes;
 mod observer;
 mod options;
@@ -70,6 +71,7 @@ mod verner9_tableau;
 
 pub use error::{OdeError, Stats};
 pub use integrator::Integrator;
+pub use kernel::Kernel;
 pub use lanes::{LaneIntegrator, LaneRun, LaneStops, LaneSystem};
 pub use observer::{NoObserver, Observer, Sampler, StepView};
 pub use options::{Atol, Options};

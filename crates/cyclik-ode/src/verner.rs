@@ -21,6 +21,7 @@
 
 use crate::adaptive::Pair;
 use crate::integrator::Work;
+use crate::kernel::{AsCompiled, Runner};
 use crate::observer::DenseRef;
 use crate::system::eval;
 use crate::{OdeError, Stats, System};
@@ -71,7 +72,7 @@ pub(crate) const VERN9: Verner<9> = Verner {
 /// row's terms (the block's components are adjacent: SIMD), then one store;
 /// each component's terms are summed in the row's order, block or not.
 #[inline(always)]
-fn combine<const DIM: usize>(
+fn combine<const DIM: usize, X: Runner>(
     out: &mut [f64],
     y: &[f64],
     h: f64,
@@ -80,7 +81,7 @@ fn combine<const DIM: usize>(
     n: usize,
 ) {
     if DIM > 0 {
-        return crate::adaptive::stage_sum::<DIM>(out, y, h, crate::adaptive::Row::Sparse(row), k);
+        return X::stage_sum::<DIM>(out, y, h, crate::adaptive::Row::Sparse(row), k);
     }
     let out = &mut out[..n];
     let y = &y[..n];
@@ -141,7 +142,7 @@ impl<const P: usize> Pair for Verner<P> {
         (1.0 / 3.0, 6.0)
     }
 
-    fn stages<const DIM: usize, S: System + ?Sized>(
+    fn stages<const DIM: usize, S: System + ?Sized, X: Runner>(
         &self,
         w: &mut Work,
         sys: &mut S,
@@ -153,10 +154,10 @@ impl<const P: usize> Pair for Verner<P> {
         let s = self.s();
         for st in 1..s {
             let (done, rest) = w.k.split_at_mut(st * n);
-            combine::<DIM>(&mut w.y_tmp, y, h, self.a[st], done, n);
+            combine::<DIM, X>(&mut w.y_tmp, y, h, self.a[st], done, n);
             eval(sys, t + self.c[st] * h, &w.y_tmp, &mut rest[..n])?;
         }
-        combine::<DIM>(&mut w.y_new, y, h, self.b, &w.k, n);
+        combine::<DIM, X>(&mut w.y_new, y, h, self.b, &w.k, n);
         Ok(s - 1)
     }
 
@@ -196,7 +197,7 @@ impl<const P: usize> Pair for Verner<P> {
             for (x, (&c, row)) in self.c_extra.iter().zip(self.a_extra).enumerate() {
                 let st = s + 1 + x;
                 let (done, rest) = w.k.split_at_mut(st * n);
-                combine::<DIM>(&mut w.y_tmp, y, h, row, done, n);
+                combine::<DIM, AsCompiled>(&mut w.y_tmp, y, h, row, done, n);
                 eval(sys, t + c * h, &w.y_tmp, &mut rest[..n])?;
             }
             stats.evaluations += self.c_extra.len();

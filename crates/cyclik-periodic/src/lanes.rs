@@ -14,16 +14,22 @@
 //!
 //! Problems with a posture term in the cost are shot one by one: its gradient
 //! is an `f64` function behind `dyn`, not a lane-wise one.
+//!
+//! The right-hand side and the integrator's stage sums run as kernels under
+//! the instruction set detected at run time (`isa.rs`: AVX2 and FMA where the
+//! CPU has them), with the same bits as compiled.
 
+use crate::isa::Isa;
 use crate::rhs::{EulerLagrange, RhsFailure};
 use crate::shot::{Shot, ShotOptions, measure, shoot_by};
 use crate::{Metric, PeriodicError, Problem, Task};
 use cyclik_kinematics::{Chain, ChainVisitor, Lanes, MAX_DOF};
-use cyclik_ode::{LaneIntegrator, LaneRun, LaneStops, LaneSystem, Method, OdeError};
+use cyclik_ode::{Kernel, LaneIntegrator, LaneRun, LaneStops, LaneSystem, Method, OdeError};
 
 /// Lanes per batch: 8 when the build targets AVX-512 (`-C target-cpu=native`
-/// on such a machine), else 4 (AVX2's width; two SSE2 instructions each on
-/// the baseline x86-64 target).
+/// on such a machine), else 4: AVX2's width, which the default build's
+/// kernels use when the CPU has it ([`crate::lane_instruction_set`]), two
+/// SSE2 instructions each otherwise.
 pub const LANES: usize = if cfg!(target_feature = "avx512f") {
     8
 } else {
@@ -33,6 +39,7 @@ pub const LANES: usize = if cfg!(target_feature = "avx512f") {
 /// The Euler–Lagrange right-hand side on lanes.
 struct LaneEl<'a, C: Chain, T: Task + ?Sized, K: Metric> {
     el: EulerLagrange<'a, C, T, K>,
+    isa: Isa,
 }
 
 impl<C: Chain, T: Task + ?Sized, K: Metric, const L: usize> LaneSystem<L> for LaneEl<'_, C, T, K> {
@@ -45,6 +52,67 @@ impl<C: Chain, T: Task + ?Sized, K: Metric, const L: usize> LaneSystem<L> for La
     };
     #[inline]
     fn rhs(
+        &mut self,
+        t: f64,
+        y: &[[f64; L]],
+        dy: &mut [[f64; L]],
+        stops: &mut LaneStops<RhsFailure, L>,
+    ) {
+        let isa = self.isa;
+        isa.run(RhsKernel {
+            sys: self,
+            t,
+            y,
+            dy,
+            stops,
+        });
+    }
+    #[inline(always)]
+    fn run_kernel<F: Kernel>(kernel: F) -> F::Output {
+        Isa::detect().run(kernel)
+    }
+}
+
+/// One evaluation of [`LaneEl`] as a kernel for [`Isa::run`].
+struct RhsKernel<'s, 'a, C: Chain, T: Task + ?Sized, K: Metric, const L: usize> {
+    sys: &'s mut LaneEl<'a, C, T, K>,
+    t: f64,
+    y: &'s [[f64; L]],
+    dy: &'s mut [[f64; L]],
+    stops: &'s mut LaneStops<RhsFailure, L>,
+}
+
+impl<C: Chain, T: Task + ?Sized, K: Metric, const L: usize> Kernel
+    for RhsKernel<'_, '_, C, T, K, L>
+{
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.sys.rhs_in(self.t, self.y, self.dy, self.stops);
+    }
+    #[inline(always)]
+    fn run_as_compiled(self) {
+        self.sys
+            .rhs_as_compiled(self.t, self.y, self.dy, self.stops);
+    }
+}
+
+impl<C: Chain, T: Task + ?Sized, K: Metric> LaneEl<'_, C, T, K> {
+    /// [`LaneSystem::rhs`] as compiled, in a function of its own.
+    #[inline(never)]
+    fn rhs_as_compiled<const L: usize>(
+        &mut self,
+        t: f64,
+        y: &[[f64; L]],
+        dy: &mut [[f64; L]],
+        stops: &mut LaneStops<RhsFailure, L>,
+    ) {
+        self.rhs_in(t, y, dy, stops);
+    }
+
+    /// [`LaneSystem::rhs`], inlined into the instruction set's kernel.
+    #[inline(always)]
+    fn rhs_in<const L: usize>(
         &mut self,
         t: f64,
         y: &[[f64; L]],
@@ -173,6 +241,7 @@ impl<C: Chain, T: Task, K: Metric, const L: usize> ChainVisitor for Run<'_, C, T
         let p = self.problem;
         let mut sys = LaneEl {
             el: EulerLagrange::new(chain, p.task(), p.cost()),
+            isa: Isa::detect(),
         };
         let mut int = LaneIntegrator::<L>::new(self.method, self.y.len());
         int.integrate(&mut sys, 0.0, self.y, p.task().period(), &p.ode_options())

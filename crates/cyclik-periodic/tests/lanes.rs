@@ -164,3 +164,23 @@ fn bad_mu_in_a_batch_is_its_own_error() {
         Err(PeriodicError::Mismatch { .. })
     ));
 }
+
+#[test]
+fn lane_kernels_run_under_avx2_where_the_cpu_has_it() {
+    // CYCLIK_SIMD=baseline (set by the command-line test that compares the
+    // two) runs them as compiled; this test process does not set it
+    if std::env::var_os("CYCLIK_SIMD").is_some() {
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    let wide =
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+    #[cfg(not(target_arch = "x86_64"))]
+    let wide = false;
+    let want = if wide {
+        InstructionSet::Avx2Fma
+    } else {
+        InstructionSet::Baseline
+    };
+    assert_eq!(lane_instruction_set(), want);
+}
