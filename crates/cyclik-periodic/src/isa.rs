@@ -18,9 +18,9 @@
 use cyclik_ode::Kernel;
 use std::sync::OnceLock;
 
-/// The instruction set the lane kernels (the shots of `sweep`, of the
-/// sampling of `extremals`, of `periodic --global`'s seeds and of `batch`)
-/// run under in this process: detected once, at the first use.
+/// The instruction set the lane kernels (the shots of [`crate::sweep`] and
+/// of the sampling of [`crate::extremals`]) run under in this process:
+/// detected once, at the first use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum InstructionSet {
@@ -61,16 +61,13 @@ impl Isa {
     #[inline(always)]
     pub(crate) fn detect() -> Self {
         static ISA: OnceLock<Isa> = OnceLock::new();
-        *ISA.get_or_init(|| {
-            let baseline = std::env::var_os("CYCLIK_SIMD").is_some_and(|v| v == "baseline");
-            Self {
-                #[cfg(target_arch = "x86_64")]
-                v3: if baseline {
-                    None
-                } else {
-                    pulp::x86::V3::try_new()
-                },
-            }
+        *ISA.get_or_init(|| Self {
+            #[cfg(target_arch = "x86_64")]
+            v3: if std::env::var_os("CYCLIK_SIMD").is_some_and(|v| v == "baseline") {
+                None
+            } else {
+                pulp::x86::V3::try_new()
+            },
         })
     }
 
