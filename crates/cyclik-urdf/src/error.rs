@@ -49,6 +49,53 @@ pub enum UrdfErrorKind {
         /// the operating system's message
         message: String,
     },
+    /// The file is larger than [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES).
+    #[error("{}", match size {
+        Some(s) => format!("the file has {s} bytes, over the limit of {limit} bytes ({} MiB) on a URDF: check the path (a URDF is text of a few MiB at most)", limit >> 20),
+        None => format!("the file has more than {limit} bytes ({} MiB), the limit on a URDF: check the path (a URDF is text of a few MiB at most)", limit >> 20),
+    })]
+    TooLarge {
+        /// the file's size, when the file system tells it
+        size: Option<u64>,
+        /// the limit, [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES)
+        limit: u64,
+    },
+    /// The file is not UTF-8 text.
+    #[error(
+        "the file is not UTF-8 text: byte {offset} (line {line}) is not valid UTF-8; save the file as UTF-8"
+    )]
+    NotUtf8 {
+        /// 0-based offset of the first invalid byte
+        offset: usize,
+        /// 1-based line of that byte
+        line: usize,
+    },
+    /// Elements nested deeper than [`MAX_DEPTH`](crate::MAX_DEPTH).
+    #[error(
+        "elements nest more than {max} deep at line {line}, column {column} (a URDF needs about 5): remove the extra nesting"
+    )]
+    TooDeep {
+        /// the limit, [`MAX_DEPTH`](crate::MAX_DEPTH)
+        max: usize,
+        /// 1-based line of the first element too deep
+        line: u32,
+        /// 1-based column of its `<`
+        column: u32,
+    },
+    /// An element after the root element has closed.
+    #[error(
+        "a second root element <{element}> at line {line}, column {column} follows the root <{root}>: an XML document has one root; remove what follows </{root}>"
+    )]
+    SecondRoot {
+        /// the first root's name
+        root: String,
+        /// the second element's name
+        element: String,
+        /// 1-based line of the second element
+        line: u32,
+        /// 1-based column of its `<`
+        column: u32,
+    },
     /// The text is not well-formed URDF.
     #[error("{}{message}", match (line, column) {
         (Some(l), Some(c)) => format!("not valid URDF at line {l}, column {c}: "),
@@ -169,6 +216,26 @@ pub enum UrdfErrorKind {
         /// the limit
         max: usize,
     },
+    /// A `<mimic>` naming a joint that does not exist.
+    #[error(
+        "joint '{joint}' mimics joint '{mimicked}', which is not a <joint> of the robot: fix the name in its <mimic> or remove the <mimic>"
+    )]
+    UnknownMimic {
+        /// the joint with the `<mimic>`
+        joint: String,
+        /// the joint its `<mimic>` names
+        mimicked: String,
+    },
+    /// A moving joint on the chain that mimics another.
+    #[error(
+        "joint '{joint}' on the chain from base to tip mimics joint '{mimicked}': mimic joints on the chain are not supported yet; choose a tip before it or a base after it"
+    )]
+    MimicOnChain {
+        /// the mimic joint on the chain
+        joint: String,
+        /// the joint it mimics
+        mimicked: String,
+    },
     /// A moving joint with a zero or non-finite axis.
     #[error("joint '{joint}' has axis {axis:?}: it must be a finite non-zero vector")]
     BadAxis {
@@ -229,6 +296,27 @@ pub enum UrdfErrorKind {
         /// the most negative principal minor
         minor: f64,
     },
+    /// A link's inertial overflows once moved into the frame of the chain
+    /// body it belongs to (and merged with the links there).
+    #[error(
+        "the {what} of link '{link}' is not finite once moved into the body of joint '{joint}': a length, mass or inertia is too large; use SI units and realistic values"
+    )]
+    BodyOverflow {
+        /// the link
+        link: String,
+        /// the moving joint whose body the link belongs to
+        joint: String,
+        /// "mass", "centre of mass" or "inertia"
+        what: &'static str,
+    },
+    /// The chain's kinematics or dynamics overflow at the neutral posture.
+    #[error(
+        "the {what} is not finite at the neutral posture: a length, mass or inertia is too large; use SI units and realistic values"
+    )]
+    Overflow {
+        /// "reach", "tip position", "mass matrix" or "gravity torque"
+        what: &'static str,
+    },
     /// The kinematic chain was rejected.
     #[error("{0}")]
     Chain(SpatialError),
@@ -261,21 +349,17 @@ pub(crate) fn line_column(message: &str) -> (Option<u32>, Option<u32>) {
     (grab("Line:"), grab("Column:"))
 }
 
-/// Where a well-formedness error sits, by quick-xml (the parser urdf-rs uses
-/// does not say for mismatched tags): (1-based line, 1-based column, message).
-pub(crate) fn locate_xml_error(text: &str) -> Option<(u32, u32, String)> {
-    let mut reader = quick_xml::Reader::from_str(text);
-    loop {
-        match reader.read_event() {
-            Ok(quick_xml::events::Event::Eof) => return None,
-            Ok(_) => {}
-            Err(e) => {
-                let at = (reader.error_position() as usize).min(text.len());
-                let before = text.get(..at)?;
-                let line = before.matches('\n').count() + 1;
-                let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-                return Some((line as u32, column as u32, e.to_string()));
-            }
-        }
+/// The 1-based line and column of byte offset `at` of `text`.
+pub(crate) fn position(text: &str, at: usize) -> (u32, u32) {
+    let mut at = at.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
     }
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (
+        u32::try_from(line).unwrap_or(u32::MAX),
+        u32::try_from(column).unwrap_or(u32::MAX),
+    )
 }

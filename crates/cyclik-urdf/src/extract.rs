@@ -95,6 +95,16 @@ impl<'a> Tree<'a> {
             parent[c] = Some(j);
             children[p].push((j, c));
         }
+        for joint in &urdf.joints {
+            if let Some(m) = &joint.mimic
+                && !names.contains_key(m.joint.as_str())
+            {
+                return Err(K::UnknownMimic {
+                    joint: joint.name.clone(),
+                    mimicked: m.joint.clone(),
+                });
+            }
+        }
         let roots: Vec<String> = (0..urdf.links.len())
             .filter(|&i| parent[i].is_none())
             .map(|i| urdf.links[i].name.clone())
@@ -345,6 +355,7 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
             JointType::Prismatic => JointKind::Prismatic,
             JointType::Fixed => {
                 acc = acc.then(&origin);
+                composed_finite(&acc, joint)?;
                 continue;
             }
             ref other => {
@@ -354,6 +365,12 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
                 });
             }
         };
+        if let Some(m) = &joint.mimic {
+            return Err(K::MimicOnChain {
+                joint: joint.name.clone(),
+                mimicked: m.joint.clone(),
+            });
+        }
         let a = joint.axis.xyz.0;
         let norm = vec3::dot(&a, &a).sqrt();
         if !(norm.is_finite() && norm > 0.0) {
@@ -369,9 +386,11 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
         };
         limits.push(joint_limits(joint)?);
         body_of_joint.insert(j, specs.len());
+        let placement = acc.then(&origin);
+        composed_finite(&placement, joint)?;
         specs.push(JointSpec {
             kind,
-            placement: acc.then(&origin),
+            placement,
             axis,
         });
         acc = Placement::identity();
@@ -402,15 +421,24 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
             };
         }
         if let Some((b, t)) = &state[l] {
+            // a huge but finite value can overflow here; name the link
+            let overflow = |what| K::BodyOverflow {
+                link: tree.name(l).to_string(),
+                joint: urdf.joints[moving[*b]].name.clone(),
+                what,
+            };
             let part = place(t, inertials[l]);
+            body_finite(&part).map_err(overflow)?;
             bodies[*b] = merge(&bodies[*b], &part);
+            body_finite(&bodies[*b]).map_err(overflow)?;
         }
     }
     let bodies = RigidBodies::new(&bodies).map_err(K::Bodies)?;
-    let neutral = limits
+    let neutral: Vec<f64> = limits
         .iter()
         .map(|l: &Option<JointLimits>| l.map_or(0.0, |l| 0.0f64.clamp(l.lower, l.upper)))
         .collect();
+    neutral_finite(&chain, &bodies, &neutral)?;
     Ok(Robot {
         name: urdf.name.clone(),
         chain,
@@ -425,6 +453,56 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
         neutral,
         locked,
     })
+}
+
+/// A placement composed of finite origins can still overflow.
+fn composed_finite(p: &Placement, joint: &urdf_rs::Joint) -> Result<(), K> {
+    finite(
+        || {
+            format!(
+                "the <origin> of joint '{}' composed with the fixed joints before it",
+                joint.name
+            )
+        },
+        &p.translation,
+    )
+}
+
+/// Which part of a body is not finite.
+fn body_finite(b: &BodySpec) -> Result<(), &'static str> {
+    if !b.mass.is_finite() {
+        Err("mass")
+    } else if !b.com.iter().all(|v| v.is_finite()) {
+        Err("centre of mass")
+    } else if !b.inertia.iter().flatten().all(|v| v.is_finite()) {
+        Err("inertia")
+    } else {
+        Ok(())
+    }
+}
+
+/// Finite inputs near the f64 limit can still overflow in the kinematics and
+/// dynamics: the reach and the neutral posture are checked (values a little
+/// smaller may still overflow at other postures).
+fn neutral_finite(chain: &SpatialChain, bodies: &RigidBodies, q: &[f64]) -> Result<(), K> {
+    let n = q.len();
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    let f = chain.frames(q);
+    let check = |ok: bool, what| {
+        if ok {
+            Ok(())
+        } else {
+            Err(K::Overflow { what })
+        }
+    };
+    check(chain.reach().is_finite(), "reach")?;
+    check(finite(&chain.position(q)), "tip position")?;
+    let m = bodies.mass_matrix_in(&f);
+    check(m[..n].iter().all(|r| finite(&r[..n])), "mass matrix")?;
+    check(
+        finite(&bodies.gravity(&f, crate::GRAVITY)[..n]),
+        "gravity torque",
+    )
 }
 
 fn joint_limits(joint: &urdf_rs::Joint) -> Result<Option<JointLimits>, K> {

@@ -19,6 +19,11 @@
 //!
 //! Every failure is one [`UrdfError`]: the input's path and a typed
 //! [`UrdfErrorKind`] whose message names the value and the way out.
+//! Hostile input is refused before it is parsed: a file over
+//! [`MAX_FILE_BYTES`] (64 MiB) is not read further, and elements nested
+//! deeper than [`MAX_DEPTH`] (32; a URDF needs about 5) or a second root
+//! element are refused by a first, iterative pass over the XML. A leading
+//! UTF-8 byte order mark is skipped.
 //!
 //! ```
 //! use cyclik_urdf::{ChainOptions, Robot};
@@ -44,6 +49,7 @@
 mod error;
 mod extract;
 mod inspect;
+mod scan;
 
 pub use error::{LinkRole, UrdfError, UrdfErrorKind};
 pub use inspect::{GRAVITY, Inspection};
@@ -51,6 +57,14 @@ pub use inspect::{GRAVITY, Inspection};
 use cyclik_dynamics::RigidBodies;
 use cyclik_kinematics::{SpatialChain, TaskSpace};
 use std::path::Path;
+
+/// The deepest element nesting accepted: a URDF needs about 5 (robot > link >
+/// visual > geometry > mesh); the parser under urdf-rs recurses once per level.
+pub const MAX_DEPTH: usize = 32;
+
+/// The largest URDF file read, in bytes (64 MiB): [`Robot::from_file`] reads
+/// at most one byte more and holds at most this much of the file in memory.
+pub const MAX_FILE_BYTES: usize = 64 << 20;
 
 /// How to cut the chain out of the URDF tree.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -100,16 +114,11 @@ pub struct Robot {
 }
 
 impl Robot {
-    /// Reads a URDF file.
+    /// Reads a URDF file (at most [`MAX_FILE_BYTES`] of UTF-8 text).
     pub fn from_file(path: impl AsRef<Path>, options: &ChainOptions) -> Result<Self, UrdfError> {
         let path = path.as_ref();
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            UrdfErrorKind::Io {
-                message: e.to_string(),
-            }
-            .at(&shown)
-        })?;
+        let text = read_capped(path).map_err(|k| k.at(&shown))?;
         Self::from_str_named(&text, &shown, options)
     }
 
@@ -125,15 +134,11 @@ impl Robot {
         name: &str,
         options: &ChainOptions,
     ) -> Result<Self, UrdfError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        scan::scan(text).map_err(|k| k.at(name))?;
         let urdf = urdf_rs::read_from_string(text).map_err(|e| {
-            let mut message = e.to_string();
-            let (mut line, mut column) = error::line_column(&message);
-            if line.is_none()
-                && let Some((l, c, what)) = error::locate_xml_error(text)
-            {
-                (line, column) = (Some(l), Some(c));
-                message = format!("{message} ({what})");
-            }
+            let message = e.to_string();
+            let (line, column) = error::line_column(&message);
             UrdfErrorKind::Parse {
                 message,
                 line,
@@ -209,4 +214,55 @@ impl Robot {
             .map(|(l, &v)| l.map_or(0.0, |l| (l.lower - v).max(v - l.upper).max(0.0)))
             .fold(0.0, f64::max)
     }
+}
+
+/// The file's text, refused beyond [`MAX_FILE_BYTES`] without reading (or
+/// allocating) more than one byte past it, and refused if not UTF-8.
+fn read_capped(path: &Path) -> Result<String, UrdfErrorKind> {
+    use std::io::{ErrorKind, Read};
+    let io = |e: std::io::Error| UrdfErrorKind::Io {
+        message: e.to_string(),
+    };
+    let limit = MAX_FILE_BYTES as u64;
+    let file = std::fs::File::open(path).map_err(io)?;
+    if let Ok(meta) = file.metadata()
+        && meta.is_file()
+        && meta.len() > limit
+    {
+        return Err(UrdfErrorKind::TooLarge {
+            size: Some(meta.len()),
+            limit,
+        });
+    }
+    let mut reader = file.take(limit + 1);
+    let mut bytes = Vec::new();
+    let mut chunk = vec![0u8; 64 << 10];
+    loop {
+        let n = match reader.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+            Err(e) => return Err(io(e)),
+        };
+        if bytes.len() + n > MAX_FILE_BYTES {
+            return Err(UrdfErrorKind::TooLarge { size: None, limit });
+        }
+        if bytes.capacity() < bytes.len() + n {
+            // grow by doubling, but never past the limit
+            let want = (bytes.capacity() * 2)
+                .max(bytes.len() + n)
+                .min(MAX_FILE_BYTES);
+            bytes.reserve_exact(want - bytes.len());
+        }
+        bytes.extend_from_slice(&chunk[..n]);
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        let line = e.as_bytes()[..offset]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1;
+        UrdfErrorKind::NotUtf8 { offset, line }
+    })
 }
