@@ -13,6 +13,9 @@ pub(crate) enum Failure {
     /// a search or shot that failed: exit 1, the output already printed,
     /// this one-line reason goes to stderr
     Search(String),
+    /// the reader of standard output went away (`cyclik sweep | head`): stop
+    /// quietly, exit 0, as ripgrep and the coreutils' filters do
+    Closed,
 }
 
 impl From<Error> for Failure {
@@ -71,8 +74,18 @@ where
             return ExitCode::from(2);
         }
     };
+    if let Some(v) = std::env::var_os("CYCLIK_SIMD")
+        && v != "baseline"
+    {
+        eprintln!(
+            "cyclik: error: CYCLIK_SIMD is '{}': its one value is baseline (the arithmetic as compiled); unset it for run-time detection",
+            v.to_string_lossy()
+        );
+        return ExitCode::from(2);
+    }
+    crate::signals::install();
     match crate::commands::dispatch(cli.cmd) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) | Err(Failure::Closed) => ExitCode::SUCCESS,
         Err(Failure::Search(why)) => {
             eprintln!("cyclik: {}", one_line(&why));
             ExitCode::from(1)

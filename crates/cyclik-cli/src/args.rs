@@ -242,6 +242,12 @@ impl ProblemArgs {
             Some(p) => ProblemSpec::from_file(p)?,
             None => ProblemSpec::default(),
         };
+        if self.links.is_some() && (self.robot.is_some() || s.robot.is_some()) {
+            return Err(Error::BadInput {
+                what: "links",
+                message: "--links is given with a robot (--robot), whose links come from its URDF: drop --links".into(),
+            });
+        }
         if let Some(v) = &self.links {
             s.links = v.clone();
             // a file's posture does not fit another number of links: find one

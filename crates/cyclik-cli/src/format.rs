@@ -1,5 +1,6 @@
 //! Numbers and lines as a person reads them.
 
+use crate::app::Failure;
 use cyclik::SweepSample;
 pub use cyclik::{human, human_vec};
 
@@ -51,22 +52,52 @@ pub fn sweep_csv(samples: &[SweepSample]) -> String {
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
-/// Writes `text` to standard output. A reader that has gone away (`cyclik …
-/// | head`) is not an error of cyclik's: the rest is dropped quietly instead
-/// of the panic `print!` gives on a closed pipe.
-pub fn out(text: &str) {
+/// Writes `text` to standard output and flushes it. A reader that has gone
+/// away (`cyclik … | head`) is [`Failure::Closed`]: the command stops quietly
+/// (exit 0); any other write error (a full disk) is bad output, exit 2,
+/// naming standard output.
+pub(crate) fn out(text: &str) -> Result<(), Failure> {
     use std::io::Write;
     let mut so = std::io::stdout().lock();
-    if let Err(e) = so.write_all(text.as_bytes()).and_then(|()| so.flush())
-        && e.kind() != std::io::ErrorKind::BrokenPipe
-    {
-        eprintln!("cyclik: could not write the output: {e}");
-    }
+    so.write_all(text.as_bytes())
+        .and_then(|()| so.flush())
+        .map_err(stdout_error)
 }
 
 /// [`out`] with a newline.
-pub fn outln(text: &str) {
-    out(&format!("{text}\n"));
+pub(crate) fn outln(text: &str) -> Result<(), Failure> {
+    out(&format!("{text}\n"))
+}
+
+/// What a failed write to standard output means.
+pub(crate) fn stdout_error(e: std::io::Error) -> Failure {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        Failure::Closed
+    } else {
+        Failure::Input(cyclik::Error::Io {
+            path: cyclik::output::STDOUT_NAME.into(),
+            source: e,
+        })
+    }
+}
+
+/// What a failed write to an output means: [`stdout_error`] for standard
+/// output, else an error naming the file.
+pub(crate) fn write_error(out: &cyclik::Output, e: std::io::Error) -> Failure {
+    if out.is_stdout() {
+        stdout_error(e)
+    } else {
+        Failure::Input(out.error(e))
+    }
+}
+
+/// [`cyclik::Output::commit`], a closed standard output stopping quietly.
+pub(crate) fn commit(out: cyclik::Output) -> Result<(), Failure> {
+    let stdout = out.is_stdout();
+    out.commit().map_err(|e| match e {
+        cyclik::Error::Io { source, .. } if stdout => stdout_error(source),
+        e => Failure::Input(e),
+    })
 }
 
 #[cfg(test)]

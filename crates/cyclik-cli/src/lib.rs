@@ -26,6 +26,7 @@ mod commands;
 mod format;
 pub mod json;
 pub mod reproduce;
+mod signals;
 pub mod views;
 
 pub use app::{check_args, run};

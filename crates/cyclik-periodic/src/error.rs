@@ -24,8 +24,9 @@ pub enum PeriodicError {
     /// From the dynamics.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),
-    /// A value out of range.
-    #[error("{what} is {value}, it must be {want}")]
+    /// A value out of range (printed as a person reads it: 1e300, not 300
+    /// digits).
+    #[error("{what} is {}, it must be {want}", crate::human(*.value))]
     BadValue {
         /// which input
         what: &'static str,

@@ -4,7 +4,7 @@
 
 use crate::bracket::Bracket;
 use crate::shot::{Shot, ShotOptions, shoot, shoot_by};
-use crate::{Metric, PeriodicError, Problem, Task, default_h_tol, linspace};
+use crate::{Metric, PeriodicError, Problem, Task, default_h_tol};
 use cyclik_kinematics::Chain;
 use rayon::prelude::*;
 
@@ -76,7 +76,7 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
     let w = problem.start().manipulability();
     let (lo, hi) = (opts.lo.unwrap_or(-w), opts.hi.unwrap_or(w));
     let samples = opts.samples;
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+    if !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite()) {
         return Err(PeriodicError::BadValue {
             what: "extremal range width mu-max − mu-min",
             value: hi - lo,
@@ -91,38 +91,19 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
         });
     }
     let h_tol = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
-    let mus = linspace(lo, hi, samples);
-    // the sampling in lanes; the refinement with the same method
-    let shots = crate::sweep::sample_shots(problem, &mus);
-    let g: Vec<Option<f64>> = shots
-        .iter()
-        .map(|s| s.as_ref().ok().map(|s| s.nte[0]))
-        .collect();
-    // sample i with its value; none past either end or for a failed shot
-    let at = |i: usize| Some((*mus.get(i)?, (*g.get(i)?)?));
-    let mut brackets = vec![];
-    for i in 0..samples - 1 {
-        let (Some(a), Some(b)) = (at(i), at(i + 1)) else {
-            continue;
-        };
-        if a.1 == 0.0 || a.1.signum() != b.1.signum() {
-            // a neighbouring sample beyond a or b, for the first interpolation
-            let outer = i.checked_sub(1).and_then(at).or_else(|| at(i + 2));
-            brackets.push((i, a, b, outer));
-        }
-    }
+    let brackets = brackets(problem, lo, hi, samples, h_tol);
     let found: Vec<Shot> = brackets
         .par_iter()
-        .filter_map(|&(i, a, b, outer)| {
+        .filter_map(|b| {
             // a sample already at the zero is the extremal
-            for (k, end) in [(i, a), (i + 1, b)] {
-                match &shots[k] {
-                    Ok(s) if s.h <= h_tol => return Some(s.clone()),
-                    _ if end.1 == 0.0 => return None,
-                    _ => {}
+            for (zero, g) in &b.ends {
+                match zero {
+                    Some(s) => return Some(s.clone()),
+                    None if *g == 0.0 => return None,
+                    None => {}
                 }
             }
-            refine_in_bracket(problem, Bracket::new(a, b, outer, 1e-14), h_tol)
+            refine_in_bracket(problem, Bracket::new(b.a, b.b, b.outer, 1e-14), h_tol)
         })
         .collect();
     let mut found = found;
@@ -139,6 +120,86 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
             })
         })
         .collect()
+}
+
+/// Samples computed at a time: memory does not grow with `samples` (a
+/// multiple of the lane width, so that the lanes group the samples as one
+/// call over all of them would).
+const SAMPLE_CHUNK: usize = crate::lanes::LANES * 1024;
+
+/// A sampled μ: its Nᵀe (`None` for a failed shot), and its shot when it is
+/// already a zero (H ≤ h_tol).
+struct Sample {
+    mu: f64,
+    g: Option<f64>,
+    zero: Option<Shot>,
+}
+
+/// A sign change of Nᵀe between neighbouring samples a and b, with a
+/// neighbouring sample beyond them for the first interpolation, and each
+/// end's shot when it is already a zero.
+struct Found {
+    a: (f64, f64),
+    b: (f64, f64),
+    outer: Option<(f64, f64)>,
+    ends: [(Option<Shot>, f64); 2],
+}
+
+/// The brackets of the sign changes of Nᵀe over `samples` equally spaced μ
+/// in [lo, hi] ([`crate::linspace`]'s values), sampled in lanes
+/// [`SAMPLE_CHUNK`] at a time and kept only as long as a bracket may need
+/// them.
+fn brackets<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    lo: f64,
+    hi: f64,
+    samples: usize,
+    h_tol: f64,
+) -> Vec<Found> {
+    let mu_at = |k: usize| lo + (hi - lo) * k as f64 / (samples - 1) as f64;
+    let mut found = vec![];
+    // samples base.. of the window; pairs from `next` on not yet examined
+    let (mut window, mut base, mut next): (Vec<Sample>, usize, usize) = (vec![], 0, 0);
+    let mut start = 0;
+    while start < samples {
+        let end = (start + SAMPLE_CHUNK).min(samples);
+        let mus: Vec<f64> = (start..end).map(mu_at).collect();
+        let shots = crate::sweep::sample_shots(problem, &mus);
+        window.extend(mus.iter().zip(shots).map(|(&mu, s)| Sample {
+            mu,
+            g: s.as_ref().ok().map(|s| s.nte[0]),
+            zero: s.ok().filter(|s| s.h <= h_tol),
+        }));
+        start = end;
+        let known = base + window.len();
+        let at = |i: usize| {
+            let s = window.get(i.checked_sub(base)?)?;
+            Some((s.mu, s.g?))
+        };
+        // a pair needs the sample after it, unless it is the last pair
+        while next + 1 < known && (next + 2 < known || known == samples) {
+            let i = next;
+            next += 1;
+            let (Some(a), Some(b)) = (at(i), at(i + 1)) else {
+                continue;
+            };
+            if a.1 == 0.0 || a.1.signum() != b.1.signum() {
+                let outer = i.checked_sub(1).and_then(at).or_else(|| at(i + 2));
+                let zero = |k: usize| window[k - base].zero.clone();
+                found.push(Found {
+                    a,
+                    b,
+                    outer,
+                    ends: [(zero(i), a.1), (zero(i + 1), b.1)],
+                });
+            }
+        }
+        // the next pair may look one sample back
+        let keep = next.saturating_sub(1).max(base);
+        window.drain(..keep - base);
+        base = keep;
+    }
+    found
 }
 
 /// The zero of Nᵀe in the bracket (Chandrupatla's method on plain shots with

@@ -46,6 +46,14 @@ impl<const D: usize> Spline<D> {
         for p in points {
             for c in p {
                 finite("waypoint", *c)?;
+                // the curvature 6 (P₊ − 2P + P₋) and the task's ẍ must stay finite
+                if c.abs() > 1e150 {
+                    return Err(PeriodicError::BadValue {
+                        what: "waypoint coordinate",
+                        value: *c,
+                        want: "at most 1e150 in size (the spline's curvature must stay finite)",
+                    });
+                }
             }
         }
         for i in 0..n {

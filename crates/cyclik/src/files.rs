@@ -1,8 +1,7 @@
-//! Files: waypoint CSV in, atomic writes out.
+//! Files: waypoint CSV in (atomic writes out: `output.rs`).
 
 use crate::Error;
-use std::io::Write;
-use std::path::{Path as FsPath, PathBuf};
+use std::path::Path as FsPath;
 
 /// Reads `x,y` waypoints (a planar arm's) from CSV: see
 /// [`read_waypoints_of`].
@@ -25,10 +24,7 @@ pub fn read_waypoints3(file: &FsPath) -> Result<Vec<[f64; 3]>, Error> {
 /// [`Error::BadInput`] naming the file, the line and the way out; any other
 /// malformed line as [`Error::ProblemFile`] with its line.
 pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>, Error> {
-    let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
-        path: file.to_path_buf(),
-        source,
-    })?;
+    let text = read_capped(file, MAX_WAYPOINT_BYTES, "waypoint file")?;
     let bad = |line: usize, message: String| Error::ProblemFile {
         path: file.to_path_buf(),
         message: format!("line {line}: {message}"),
@@ -86,6 +82,54 @@ pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>,
     Ok(points)
 }
 
+/// The most bytes a waypoint file may have (16 MiB: some 300 000 waypoints).
+pub const MAX_WAYPOINT_BYTES: u64 = 16 << 20;
+
+/// The most bytes a TOML problem file may have (1 MiB).
+pub const MAX_PROBLEM_BYTES: u64 = 1 << 20;
+
+/// Reads a text file of at most `cap` bytes (a UTF-8 byte-order mark
+/// dropped), without reading more than `cap + 1` bytes of it: a larger file,
+/// or an endless one (`/dev/zero`), is bad input naming the cap.
+pub(crate) fn read_capped(path: &FsPath, cap: u64, what: &'static str) -> Result<String, Error> {
+    use std::io::Read;
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let f = std::fs::File::open(path).map_err(io)?;
+    if f.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(Error::BadInput {
+            what,
+            message: format!("{} is a directory: give a file", path.display()),
+        });
+    }
+    let mut bytes = vec![];
+    f.take(cap + 1).read_to_end(&mut bytes).map_err(io)?;
+    if bytes.len() as u64 > cap {
+        return Err(Error::BadInput {
+            what,
+            message: format!(
+                "{} is larger than {} MiB, the most a {what} may hold: give a smaller file",
+                path.display(),
+                cap >> 20
+            ),
+        });
+    }
+    let text = String::from_utf8(bytes).map_err(|e| Error::BadInput {
+        what,
+        message: format!(
+            "{} is not UTF-8 text (byte {} is not): give a text file",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ),
+    })?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
+}
+
 pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -94,36 +138,4 @@ pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
         .map_or(before.len(), |i| before.len() - i - 1)
         + 1;
     (line, col)
-}
-
-/// Writes a file atomically: a temporary file in the same folder, flushed, then
-/// renamed over the target, so a killed run leaves the old file whole.
-pub fn write_atomic(path: &FsPath, bytes: &[u8]) -> Result<(), Error> {
-    let io = |source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path.file_name().ok_or_else(|| Error::BadInput {
-        what: "output path",
-        message: format!("{} names no file", path.display()),
-    })?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
 }

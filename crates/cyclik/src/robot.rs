@@ -72,6 +72,12 @@ impl ProblemSpec {
                 message: "a robot follows a task in space: give circle3 or ellipse3 (and normal) or waypoints (x,y,z), not circle or ellipse".into(),
             });
         }
+        if self.links != crate::spec::PAPER_LINKS {
+            return Err(Error::BadInput {
+                what: "links",
+                message: "a robot's links come from its URDF: omit links (--links)".into(),
+            });
+        }
         if self.masses.is_some() {
             return Err(Error::BadInput {
                 what: "masses",

@@ -77,7 +77,7 @@ impl StartInfo {
 
 /// The paper's posture A: the default start of the paper's arm on its path.
 pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
-const PAPER_LINKS: [f64; 3] = [3.0, 2.5, 2.0];
+pub(crate) const PAPER_LINKS: [f64; 3] = [3.0, 2.5, 2.0];
 
 /// A problem as the command line and problem files give it (README, "The
 /// command line"). Every
@@ -261,10 +261,22 @@ impl ProblemSpec {
     /// Reads a TOML problem file; unknown keys are refused, errors name the line
     /// and column.
     pub fn from_file(path: &FsPath) -> Result<Self, Error> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            crate::files::read_capped(path, crate::files::MAX_PROBLEM_BYTES, "problem file")?;
+        let looks_xml = text.trim_start().starts_with('<')
+            || path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("urdf") || e.eq_ignore_ascii_case("xml"));
+        if looks_xml {
+            return Err(Error::BadInput {
+                what: "problem file",
+                message: format!(
+                    "{} is XML (a URDF?), not a TOML problem file: give a robot as --robot {} (key robot in a problem file)",
+                    path.display(),
+                    path.display()
+                ),
+            });
+        }
         let mut spec = Self::from_toml(&text).map_err(|message| Error::ProblemFile {
             path: path.to_path_buf(),
             message,

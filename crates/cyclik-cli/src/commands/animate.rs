@@ -13,6 +13,19 @@ use cyclik::{
 
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
     use crate::reproduce::motion;
+    if let Some(ext) = a.out.extension()
+        && !ext.eq_ignore_ascii_case("svg")
+    {
+        return Err(Error::BadInput {
+            what: "out",
+            message: format!(
+                "{} names a .{} file, but animate writes SVG: give --out NAME.svg",
+                a.out.display(),
+                ext.to_string_lossy()
+            ),
+        }
+        .into());
+    }
     let spec = a.problem.spec()?;
     if spec.robot.is_some() {
         return run_spatial(a);
@@ -31,7 +44,7 @@ pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
         a.out.display(),
         cycles,
         crate::format::human_vec(&sol.shot.mu)
-    ));
+    ))?;
     Ok(())
 }
 
@@ -56,7 +69,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
         sol.method.name(),
         human(sol.shot.h),
         crate::format::human_vec(&sol.shot.mu)
-    ));
+    ))?;
     Ok(())
 }
 
@@ -94,12 +107,12 @@ fn search<C: Chain, T: Task, K: Metric>(
         Ok(s) if s.converged => Ok(s),
         Ok(s) => {
             let why = format!("the search did not converge ({}): nothing written", s.stop);
-            crate::format::outln(&why);
+            crate::format::outln(&why)?;
             Err(Failure::Search(why))
         }
         Err(e) if e.is_search_failure() => {
             let why = format!("the search failed: {}", one_line(&e.to_string()));
-            crate::format::outln(&why);
+            crate::format::outln(&why)?;
             Err(Failure::Search(why))
         }
         Err(e) => Err(e.into()),

@@ -10,11 +10,44 @@ use cyclik::Error;
 use rayon::prelude::*;
 use serde::Serialize;
 use serde_json::Value;
-use std::io::{BufRead, BufReader, BufWriter, Read, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::path::PathBuf;
 
 /// Lines read, run in parallel and written before the next are read.
 const CHUNK: usize = 64;
+
+/// The longest input line, in bytes (1 MiB); a longer one ends the batch
+/// with an error object for it (exit 2), having read at most this much of it.
+pub(crate) const MAX_LINE: usize = 1 << 20;
+
+/// A JSON object's keys and values in their order, a key given twice refused
+/// (serde_json's own map keeps the last silently).
+struct Keys(Vec<(String, Value)>);
+
+impl<'de> serde::Deserialize<'de> for Keys {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Keys;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut m: A) -> Result<Keys, A::Error> {
+                let mut keys: Vec<(String, Value)> = vec![];
+                while let Some((k, v)) = m.next_entry::<String, Value>()? {
+                    if keys.iter().any(|(seen, _)| *seen == k) {
+                        return Err(serde::de::Error::custom(format!(
+                            "the key \"{k}\" is given twice: give it once"
+                        )));
+                    }
+                    keys.push((k, v));
+                }
+                Ok(Keys(keys))
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
 
 /// One line's result: its JSON text, and whether a search failed.
 struct Outcome {
@@ -25,10 +58,12 @@ struct Outcome {
 /// The command line of a batch line: `cyclik COMMAND --key=value ... --json`.
 fn args_of(text: &str) -> Result<Vec<String>, String> {
     let v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-    let Value::Object(map) = v else {
+    if !v.is_object() {
         return Err("not a JSON object".into());
-    };
-    let command = match map.get("command") {
+    }
+    let Keys(map) = serde_json::from_str(text).map_err(|e| format!("{e}"))?;
+    let get = |key: &str| map.iter().find(|(k, _)| k == key).map(|(_, v)| v);
+    let command = match get("command") {
         Some(Value::String(c)) => c.clone(),
         Some(other) => return Err(format!("command is {other}, not a string")),
         None => {
@@ -46,6 +81,12 @@ fn args_of(text: &str) -> Result<Vec<String>, String> {
     for (key, value) in &map {
         if key == "command" || key == "json" {
             continue;
+        }
+        if key == "out" {
+            return Err(
+                "\"out\" is not a key of a batch line: each line's result is its JSON line of the batch's output"
+                    .into(),
+            );
         }
         let flag = format!("--{}", key.replace('_', "-"));
         let scalar = |v: &Value| match v {
@@ -116,29 +157,88 @@ fn one(n: usize, text: &str) -> Outcome {
         },
         Err(Failure::Input(e)) => error(n, crate::app::input_line(&e), "bad_input"),
         Err(Failure::Search(why)) => error(n, why, "search_failed"),
+        // a batch line writes no standard output of its own
+        Err(Failure::Closed) => error(n, "standard output closed".into(), "bad_input"),
     }
 }
 
-/// Reads up to [`CHUNK`] lines: (line number, text or why it is not text).
-fn read_chunk(
-    r: &mut impl BufRead,
-    next: &mut usize,
-) -> std::io::Result<Vec<(usize, Result<String, String>)>> {
+/// One input line: its text, why it is not text, or that it is longer than
+/// [`MAX_LINE`] (the batch stops there).
+enum Line {
+    Text(String),
+    NotText(String),
+    TooLong,
+}
+
+/// Reads up to [`CHUNK`] lines (line number, line), never holding more than
+/// [`MAX_LINE`] bytes of one; a UTF-8 byte-order mark at the very start is
+/// dropped.
+fn read_chunk(r: &mut impl BufRead, next: &mut usize) -> std::io::Result<Vec<(usize, Line)>> {
     let mut out = vec![];
     let mut buf = vec![];
     while out.len() < CHUNK {
         buf.clear();
-        if r.read_until(b'\n', &mut buf)? == 0 {
+        let (read, too_long) = read_line_capped(r, &mut buf)?;
+        if read == 0 {
             break;
         }
+        let first = *next == 0;
         *next += 1;
-        let text = String::from_utf8(buf.clone()).map_err(|_| "not UTF-8 text".to_string());
-        if matches!(&text, Ok(t) if t.trim().is_empty()) {
-            continue;
+        if too_long {
+            out.push((*next, Line::TooLong));
+            break;
         }
-        out.push((*next, text.map(|t| t.trim().to_string())));
+        let bytes = match (first, buf.strip_prefix("\u{feff}".as_bytes())) {
+            (true, Some(rest)) => rest,
+            _ => &buf[..],
+        };
+        let line = match std::str::from_utf8(bytes) {
+            Ok(t) if t.trim().is_empty() => continue,
+            Ok(t) => Line::Text(t.trim().to_string()),
+            Err(_) => Line::NotText("not UTF-8 text".into()),
+        };
+        out.push((*next, line));
     }
     Ok(out)
+}
+
+/// Appends one line (its newline included) to `buf`, or the first
+/// `MAX_LINE + 1` bytes of a longer one: (bytes read, whether it was longer).
+fn read_line_capped(r: &mut impl BufRead, buf: &mut Vec<u8>) -> std::io::Result<(usize, bool)> {
+    let mut read = 0;
+    loop {
+        let chunk = match r.fill_buf() {
+            Ok(c) => c,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if chunk.is_empty() {
+            return Ok((read, false));
+        }
+        let (take, done) = match chunk.iter().position(|&b| b == b'\n') {
+            Some(i) => (i + 1, true),
+            None => (chunk.len(), false),
+        };
+        let room = MAX_LINE + 1 - buf.len();
+        let take_now = take.min(room);
+        buf.extend_from_slice(&chunk[..take_now]);
+        r.consume(take_now);
+        read += take_now;
+        if buf.len() > MAX_LINE {
+            return Ok((read, true));
+        }
+        if done {
+            return Ok((read, false));
+        }
+    }
+}
+
+/// The trajectory file a line writes (`"trajectory"`, not `-`), as an
+/// absolute path, for the check that no two lines write the same file.
+fn trajectory_of(text: &str) -> Option<PathBuf> {
+    let v: Value = serde_json::from_str(text).ok()?;
+    let t = v.get("trajectory")?.as_str()?;
+    (t != "-").then(|| std::path::absolute(t).unwrap_or_else(|_| PathBuf::from(t)))
 }
 
 pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
@@ -155,60 +255,78 @@ pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
         }
         _ => Box::new(BufReader::new(Box::new(std::io::stdin()) as Box<dyn Read>)),
     };
-    let out_name = a.out.clone().unwrap_or_else(|| PathBuf::from("-"));
-    let out_err = |source| {
-        Failure::Input(Error::Io {
-            path: out_name.clone(),
-            source,
-        })
-    };
-    let tmp = a.out.as_ref().filter(|p| p.as_os_str() != "-").map(|p| {
-        let dir = p
-            .parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .map_or(PathBuf::from("."), |d| d.to_path_buf());
-        let name = p
-            .file_name()
-            .map_or("batch".into(), |n| n.to_string_lossy().into_owned());
-        (
-            dir.join(format!(".{name}.tmp-{}", std::process::id())),
-            p.clone(),
-        )
-    });
-    let mut writer: Box<dyn Write> = match &tmp {
-        Some((t, _)) => Box::new(BufWriter::new(std::fs::File::create(t).map_err(out_err)?)),
-        None => Box::new(BufWriter::new(std::io::stdout())),
+    // opened first: a directory or an unwritable folder fails before the work
+    let mut out = match &a.out {
+        Some(p) => cyclik::Output::create(p)?,
+        None => cyclik::Output::stdout(),
     };
     let (mut next, mut failed) = (a.first_line - 1, 0);
-    let result = (|| -> Result<(), Failure> {
-        loop {
-            let chunk = read_chunk(&mut reader, &mut next).map_err(in_err)?;
-            if chunk.is_empty() {
-                return Ok(());
-            }
-            let outcomes: Vec<Outcome> = chunk
-                .par_iter()
-                .map(|(n, text)| match text {
-                    Ok(t) => one(*n, t),
-                    Err(e) => error(*n, e.clone(), "bad_input"),
-                })
-                .collect();
-            for o in outcomes {
-                failed += usize::from(o.search_failed);
-                writeln!(writer, "{}", o.text).map_err(out_err)?;
-            }
-            writer.flush().map_err(out_err)?;
+    // which line first wrote each trajectory file
+    let mut writers: std::collections::HashMap<PathBuf, usize> = Default::default();
+    let mut too_long = None;
+    loop {
+        let chunk = read_chunk(&mut reader, &mut next).map_err(in_err)?;
+        if chunk.is_empty() {
+            break;
         }
-    })();
-    drop(writer);
-    if let Some((t, target)) = &tmp {
-        if result.is_ok() {
-            std::fs::rename(t, target).map_err(out_err)?;
-        } else {
-            let _ = std::fs::remove_file(t);
+        let outcomes: Vec<Outcome> = chunk
+            .iter()
+            .map(|(n, l)| match l {
+                Line::Text(t) => match trajectory_of(t) {
+                    Some(path) => match writers.get(&path) {
+                        Some(first) => Err(error(
+                            *n,
+                            format!(
+                                "trajectory {} is also written by line {first}: give each line its own file",
+                                path.display()
+                            ),
+                            "bad_input",
+                        )),
+                        None => {
+                            writers.insert(path, *n);
+                            Ok((*n, t))
+                        }
+                    },
+                    None => Ok((*n, t)),
+                },
+                Line::NotText(e) => Err(error(*n, e.clone(), "bad_input")),
+                Line::TooLong => {
+                    too_long = Some(*n);
+                    Err(error(
+                        *n,
+                        format!("the line is longer than {} MiB, the most a batch line may be: the batch stops here", MAX_LINE >> 20),
+                        "bad_input",
+                    ))
+                }
+            })
+            .collect::<Vec<_>>()
+            .into_par_iter()
+            .map(|l| match l {
+                Ok((n, t)) => one(n, t),
+                Err(o) => o,
+            })
+            .collect();
+        for o in outcomes {
+            failed += usize::from(o.search_failed);
+            writeln!(out, "{}", o.text)
+                .and_then(|()| out.flush())
+                .map_err(|e| crate::format::write_error(&out, e))?;
+        }
+        if too_long.is_some() {
+            break;
         }
     }
-    result?;
+    crate::format::commit(out)?;
+    if let Some(n) = too_long {
+        return Err(Failure::Input(Error::BadInput {
+            what: "batch input",
+            message: format!(
+                "{} line {n} is longer than {} MiB: the batch stopped there (results up to it are written)",
+                input_name.display(),
+                MAX_LINE >> 20
+            ),
+        }));
+    }
     if failed > 0 {
         return Err(Failure::Search(format!(
             "{failed} line(s) of the batch had a search that failed (see their results)"

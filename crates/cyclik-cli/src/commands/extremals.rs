@@ -5,7 +5,7 @@ use crate::app::Failure;
 use crate::args::ExtremalsArgs;
 use crate::format::{human, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
-use cyclik::{Error, ExtremalOptions, extremals, linspace, sweep};
+use cyclik::{Error, ExtremalOptions, extremals, sweep};
 use std::fmt::Write;
 
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
@@ -63,24 +63,15 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     }
     // none found is a search that failed: exit 1, and why
     let failed = found.is_empty().then(|| {
-        let samples = sweep(&p, &linspace(lo, hi, a.samples)).unwrap_or_default();
-        let bad: Vec<_> = samples.iter().filter(|s| s.result.is_err()).collect();
-        let why = match bad.first() {
+        let (count, first) = failed_samples(&p, lo, hi, a.samples);
+        let why = match first {
             None => "Nᵀe changes sign nowhere, or every refinement stopped above the H tolerance"
                 .to_string(),
-            Some(first) => format!(
-                "{} of the {} samples failed, the first at mu = {}: {}",
-                bad.len(),
+            Some((mu, e)) => format!(
+                "{count} of the {} samples failed, the first at mu = {}: {}",
                 a.samples,
-                human(first.mu),
-                one_line(
-                    &first
-                        .result
-                        .as_ref()
-                        .err()
-                        .map(|e| e.to_string())
-                        .unwrap_or_default()
-                )
+                human(mu),
+                one_line(&e)
             ),
         };
         format!(
@@ -100,4 +91,30 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         human: o,
         failed,
     })
+}
+
+/// How many of the samples' shots fail, and the first failure (μ, why), in
+/// chunks of 1024 samples: memory does not grow with `samples`.
+fn failed_samples(
+    p: &cyclik::SpecProblem,
+    lo: f64,
+    hi: f64,
+    samples: usize,
+) -> (usize, Option<(f64, String)>) {
+    let (mut count, mut first) = (0, None);
+    let mut start = 0;
+    while start < samples {
+        let end = (start + 1024).min(samples);
+        let mus: Vec<f64> = (start..end)
+            .map(|k| lo + (hi - lo) * k as f64 / (samples - 1) as f64)
+            .collect();
+        for s in sweep(p, &mus).unwrap_or_default() {
+            if let Err(e) = &s.result {
+                count += 1;
+                first.get_or_insert((s.mu, e.to_string()));
+            }
+        }
+        start = end;
+    }
+    (count, first)
 }

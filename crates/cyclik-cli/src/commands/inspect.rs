@@ -53,12 +53,33 @@ pub(super) fn run(a: InspectArgs) -> Result<(), Failure> {
             }
         }
     };
+    let values = json
+        .position
+        .iter()
+        .chain(json.rotation.iter().flatten().flatten())
+        .chain(json.jacobian.iter().flatten())
+        .chain(&json.jdot_qd)
+        .chain(json.mass_matrix.iter().flatten())
+        .chain(&json.coriolis)
+        .chain(&json.gravity)
+        .chain([&json.kinetic_energy]);
+    if values.into_iter().any(|v| !v.is_finite()) {
+        return Err(Error::BadInput {
+            what: "state",
+            message: format!(
+                "at q = {}, qd = {} the kinematics or dynamics overflow (a value is not finite): give smaller q and qd",
+                cyclik::human_vec(&a.q),
+                a.qd.as_deref().map_or("0".into(), cyclik::human_vec)
+            ),
+        }
+        .into());
+    }
     if a.json {
-        crate::format::outln(&line(&json));
+        crate::format::outln(&line(&json))?;
     } else {
         crate::format::outln(
             &serde_json::to_string_pretty(&json).unwrap_or_else(|e| e.to_string()),
-        );
+        )?;
     }
     Ok(())
 }

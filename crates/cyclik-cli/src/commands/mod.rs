@@ -32,9 +32,9 @@ impl<J: Serialize> Ran<J> {
     /// Prints the JSON or the summary; a failed search becomes its failure.
     pub(crate) fn print(self, json: bool) -> Result<(), Failure> {
         if json {
-            crate::format::outln(&crate::json::line(&self.json));
+            crate::format::outln(&crate::json::line(&self.json))?;
         } else {
-            crate::format::out(&self.human);
+            crate::format::out(&self.human)?;
         }
         match self.failed {
             Some(why) => Err(Failure::Search(why)),
@@ -124,10 +124,14 @@ fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::Metric>(
 fn mu_range(p: &SpecProblem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64, f64), Failure> {
     let w = p.start().manipulability();
     let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+    if !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite()) {
         return Err(Error::BadInput {
             what: "mu range",
-            message: format!("[{lo}, {hi}] must be finite with mu-min < mu-max"),
+            message: format!(
+                "[{}, {}] must be finite with mu-min < mu-max and a finite width mu-max − mu-min: give a narrower range",
+                cyclik::human(lo),
+                cyclik::human(hi)
+            ),
         }
         .into());
     }

@@ -23,12 +23,12 @@ pub(super) fn run(a: ReproduceArgs) -> Result<(), Failure> {
     files.push(("table.md", report.table_md()));
     crate::reproduce::write_files(&a.out, &files)?;
     bar.finish_and_clear();
-    crate::format::outln(&report.table_md());
+    crate::format::outln(&report.table_md())?;
     crate::format::outln(&format!(
         "wrote {} files into {} in {:.2} s",
         files.len(),
         a.out.display(),
         started.elapsed().as_secs_f64()
-    ));
+    ))?;
     Ok(())
 }

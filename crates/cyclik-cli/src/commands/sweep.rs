@@ -1,14 +1,13 @@
-//! `cyclik sweep`: H(μ) and r(μ) over a range, as CSV streamed in chunks to a
-//! temporary file renamed at the end, or as JSON.
+//! `cyclik sweep`: H(μ) and r(μ) over a range, as CSV or JSON, computed in
+//! chunks and streamed: memory does not grow with `--samples`.
 
 use super::{Ran, build, mu_range};
 use crate::app::Failure;
 use crate::args::SweepArgs;
 use crate::format::{fmt_num, one_line};
-use crate::json::{SweepJson, SweepSampleJson};
-use cyclik::{Error, SpecProblem, SweepSample, sweep};
-use std::io::{BufRead, BufWriter, Write};
-use std::path::{Path, PathBuf};
+use crate::json::{SweepJson, SweepSampleJson, line};
+use cyclik::{Error, Output, SpecProblem, SweepSample, sweep};
+use std::io::{BufRead, BufWriter, Seek, Write};
 
 /// μ values computed in parallel before their rows are written.
 const CHUNK: usize = 256;
@@ -58,17 +57,36 @@ fn status(s: &SweepSample) -> String {
     }
 }
 
-/// The sweep as one JSON object (`--json`, and in a batch).
+/// Most samples one JSON object may carry in a batch line (the command
+/// line's `--json` streams them and has no such cap).
+pub(crate) const MAX_JSON_SAMPLES: usize = 100_000;
+
+fn sample_json(s: &SweepSample) -> SweepSampleJson {
+    SweepSampleJson {
+        mu: s.mu,
+        h: s.result.as_ref().ok().map(|r| r.0),
+        cost: s.result.as_ref().ok().map(|r| r.1),
+        status: status(s),
+    }
+}
+
+/// The sweep as one JSON object held in memory (a batch line): at most
+/// [`MAX_JSON_SAMPLES`] samples.
 pub(crate) fn compute(a: &SweepArgs) -> Result<Ran<SweepJson>, Failure> {
+    if a.samples > MAX_JSON_SAMPLES {
+        return Err(Error::BadInput {
+            what: "samples",
+            message: format!(
+                "{} samples are more than the {MAX_JSON_SAMPLES} one batch result may hold: split the range over several lines, or run `cyclik sweep` (it streams)",
+                a.samples
+            ),
+        }
+        .into());
+    }
     let (p, lo, hi, warnings) = checked(a)?;
     let mut samples = Vec::with_capacity(a.samples);
     chunks(&p, lo, hi, a.samples, |c| {
-        samples.extend(c.iter().map(|s| SweepSampleJson {
-            mu: s.mu,
-            h: s.result.as_ref().ok().map(|r| r.0),
-            cost: s.result.as_ref().ok().map(|r| r.1),
-            status: status(s),
-        }));
+        samples.extend(c.iter().map(sample_json));
         Ok(())
     })?;
     let failed = samples.iter().filter(|s| s.status != "ok").count();
@@ -88,100 +106,122 @@ fn every_failed(n: usize) -> String {
     format!("every one of the {n} shots of the sweep failed (see the status column)")
 }
 
-/// The sweep as CSV: rows streamed in chunks with a status column into a
-/// temporary file; at the end the status column is dropped when every shot
-/// succeeded, and the file renamed over the output (or copied to stdout).
+/// `--json` on the command line: the same object as [`compute`]'s, streamed
+/// sample by sample to standard output.
+fn stream_json(a: &SweepArgs) -> Result<(), Failure> {
+    let (p, lo, hi, warnings) = checked(a)?;
+    let mut out = Output::stdout();
+    let fail = crate::format::stdout_error;
+    // `{"samples":[` ... `],"failed":…}`, as serde writes SweepJson
+    let open = "{\"samples\":[";
+    out.write_all(open.as_bytes()).map_err(fail)?;
+    let (mut count, mut failed) = (0, 0);
+    chunks(&p, lo, hi, a.samples, |c| {
+        for s in c {
+            if count > 0 {
+                out.write_all(b",").map_err(fail)?;
+            }
+            failed += usize::from(s.result.is_err());
+            out.write_all(line(&sample_json(s)).as_bytes())
+                .map_err(fail)?;
+            count += 1;
+        }
+        Ok(())
+    })?;
+    let tail = line(&SweepJson {
+        samples: vec![],
+        failed,
+        warnings,
+    });
+    out.write_all(tail[open.len()..].as_bytes())
+        .and_then(|()| out.write_all(b"\n"))
+        .map_err(fail)?;
+    crate::format::commit(out)?;
+    if failed == a.samples {
+        return Err(Failure::Search(every_failed(failed)));
+    }
+    Ok(())
+}
+
+/// The sweep as CSV. The rows go, with a status column, into an unnamed
+/// temporary file (no name in any folder: the system removes it however the
+/// run ends); at the end they are copied to the output, the status column
+/// dropped when every shot succeeded (the documented header `mu,h,cost`). A
+/// file output is written atomically ([`Output`]), standard output directly.
 pub(crate) fn run(a: SweepArgs) -> Result<(), Failure> {
     if a.json {
-        return compute(&a)?.print(true);
+        return stream_json(&a);
     }
-    let (p, lo, hi, _) = checked(&a)?;
-    // `--out -` is standard output, as with no --out
-    let target = a.out.clone().filter(|p| p.as_os_str() != "-");
-    let dir = match target.as_deref().and_then(Path::parent) {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        Some(_) => PathBuf::from("."),
-        None => std::env::temp_dir(),
+    // opened first: a path that cannot be written fails before the work
+    let mut out = match &a.out {
+        Some(path) => Output::create(path)?,
+        None => Output::stdout(),
     };
-    let name = target
-        .as_deref()
-        .and_then(Path::file_name)
-        .map_or("sweep.csv".into(), |n| n.to_string_lossy().into_owned());
-    let pid = std::process::id();
-    let raw = dir.join(format!(".{name}.tmp-{pid}"));
-    let done = dir.join(format!(".{name}.tmp2-{pid}"));
-    let shown = target.clone().unwrap_or_else(|| raw.clone());
-    let io = |e: std::io::Error| {
+    let (p, lo, hi, _) = checked(&a)?;
+    let scratch_dir = if out.is_stdout() {
+        std::env::temp_dir()
+    } else {
+        match out.path().parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => ".".into(),
+        }
+    };
+    let scratch_err = |e: std::io::Error| {
         Failure::Input(Error::Io {
-            path: shown.clone(),
+            path: scratch_dir.join("(unnamed temporary file)"),
             source: e,
         })
     };
+    let raw = tempfile::tempfile_in(&scratch_dir)
+        .or_else(|_| tempfile::tempfile())
+        .map_err(scratch_err)?;
     let bar = progress(a.samples as u64);
-    let result = (|| -> Result<usize, Failure> {
-        let mut w = BufWriter::new(std::fs::File::create(&raw).map_err(io)?);
-        writeln!(w, "mu,h,cost,status").map_err(io)?;
-        let mut failed = 0;
-        chunks(&p, lo, hi, a.samples, |c| {
-            for s in c {
-                let mut row = csv::Writer::from_writer(vec![]);
-                let (h, cost) = match &s.result {
-                    Ok((h, c)) => (fmt_num(*h), fmt_num(*c)),
-                    Err(_) => {
-                        failed += 1;
-                        (String::new(), String::new())
-                    }
-                };
-                // writing into a Vec cannot fail
-                let _ = row.write_record([fmt_num(s.mu), h, cost, status(s)]);
-                w.write_all(&row.into_inner().unwrap_or_default())
-                    .map_err(io)?;
-            }
-            bar.inc(c.len() as u64);
-            Ok(())
-        })?;
-        w.flush().map_err(io)?;
-        drop(w);
-        let last = if failed == 0 {
-            // every shot succeeded: the documented header, no status column
-            let r = std::io::BufReader::new(std::fs::File::open(&raw).map_err(io)?);
-            let mut w = BufWriter::new(std::fs::File::create(&done).map_err(io)?);
-            for l in r.lines() {
-                let l = l.map_err(io)?;
-                let cut = l.rfind(',').unwrap_or(l.len());
-                writeln!(w, "{}", &l[..cut]).map_err(io)?;
-            }
-            w.flush().map_err(io)?;
-            let _ = std::fs::remove_file(&raw);
-            &done
-        } else {
-            &raw
-        };
-        match &target {
-            Some(t) => {
-                std::fs::File::open(last)
-                    .and_then(|f| f.sync_all())
-                    .map_err(io)?;
-                std::fs::rename(last, t).map_err(io)?;
-            }
-            None => {
-                let mut f = std::fs::File::open(last).map_err(io)?;
-                // a reader that went away (`| head`) is not an error
-                match std::io::copy(&mut f, &mut std::io::stdout().lock()) {
-                    Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io(e))?,
-                    _ => {}
+    let mut w = BufWriter::new(raw);
+    let mut failed = 0;
+    writeln!(w, "mu,h,cost,status").map_err(scratch_err)?;
+    let computed = chunks(&p, lo, hi, a.samples, |c| {
+        for s in c {
+            let mut row = csv::Writer::from_writer(vec![]);
+            let (h, cost) = match &s.result {
+                Ok((h, c)) => (fmt_num(*h), fmt_num(*c)),
+                Err(_) => {
+                    failed += 1;
+                    (String::new(), String::new())
                 }
-                let _ = std::fs::remove_file(last);
-            }
+            };
+            // writing into a Vec cannot fail
+            let _ = row.write_record([fmt_num(s.mu), h, cost, status(s)]);
+            w.write_all(&row.into_inner().unwrap_or_default())
+                .map_err(scratch_err)?;
         }
-        Ok(failed)
-    })();
+        bar.inc(c.len() as u64);
+        Ok(())
+    });
     bar.finish_and_clear();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&raw);
-        let _ = std::fs::remove_file(&done);
+    computed?;
+    let mut raw = w.into_inner().map_err(|e| scratch_err(e.into_error()))?;
+    raw.rewind().map_err(scratch_err)?;
+    let mut lines = std::io::BufReader::new(raw);
+    let mut l = String::new();
+    loop {
+        l.clear();
+        if lines.read_line(&mut l).map_err(scratch_err)? == 0 {
+            break;
+        }
+        let row = l.trim_end_matches('\n');
+        // every shot succeeded: the documented header, no status column
+        let row = match (failed, row.rfind(',')) {
+            (0, Some(cut)) => &row[..cut],
+            _ => row,
+        };
+        if let Err(e) = out
+            .write_all(row.as_bytes())
+            .and_then(|()| out.write_all(b"\n"))
+        {
+            return Err(crate::format::write_error(&out, e));
+        }
     }
-    let failed = result?;
+    crate::format::commit(out)?;
     if failed == a.samples {
         return Err(Failure::Search(every_failed(failed)));
     }

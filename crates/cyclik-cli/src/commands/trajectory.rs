@@ -4,8 +4,9 @@
 use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, SpecProblem, Task, trajectory, write_atomic};
+use cyclik::{Chain, Error, Output, SpecProblem, Task, trajectory};
 use cyclik_periodic::{EulerLagrange, Shot};
+use std::io::Write;
 use std::path::Path;
 
 /// Most samples of one trajectory.
@@ -19,34 +20,49 @@ pub(crate) struct Trajectory {
     pub(crate) rows: Vec<Vec<f64>>,
 }
 
-/// The sample times for a rate in Hz (`None`: 100 samples a period).
-pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure> {
-    let intervals = match rate {
-        None => 100.0,
+/// Most rows of a trajectory carried inside one JSON object
+/// (`--trajectory -`); a file streams its rows, up to [`MAX_SAMPLES`].
+pub(crate) const MAX_JSON_ROWS: usize = 100_000;
+
+/// Rows computed and written before the next are computed (a file's rows
+/// take memory for this many at a time, not for all).
+const CHUNK: usize = 16_384;
+
+/// The intervals of one period for a rate in Hz (`None`: 100 a period).
+pub(crate) fn intervals(period: f64, rate: Option<f64>) -> Result<usize, Failure> {
+    Ok(match rate {
+        None => 100,
         Some(r) => {
             let k = (r * period).round();
             if !(r > 0.0 && r.is_finite() && k <= MAX_SAMPLES) {
                 return Err(Error::BadInput {
                     what: "rate",
                     message: format!(
-                        "{r} Hz is not a positive rate giving at most {MAX_SAMPLES:e} samples over the period {period}: give a smaller positive --rate"
+                        "{} Hz is not a positive rate giving at most {MAX_SAMPLES:e} samples over the period {}: give a smaller positive --rate",
+                        cyclik::human(r),
+                        cyclik::human(period)
                     ),
                 }
                 .into());
             }
-            k.max(1.0)
+            k.max(1.0) as usize
         }
-    };
-    let k = intervals as usize;
-    Ok((0..=k)
-        .map(|i| {
-            if i == k {
-                period
-            } else {
-                period * i as f64 / k as f64
-            }
-        })
-        .collect())
+    })
+}
+
+/// Time i of `k` equal intervals of the period (t = T exactly at i = k).
+fn time_at(period: f64, k: usize, i: usize) -> f64 {
+    if i == k {
+        period
+    } else {
+        period * i as f64 / k as f64
+    }
+}
+
+/// The sample times for a rate in Hz (`None`: 100 samples a period).
+pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure> {
+    let k = intervals(period, rate)?;
+    Ok((0..=k).map(|i| time_at(period, k, i)).collect())
 }
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
@@ -109,8 +125,11 @@ fn rows_of<'s>(
 
 /// The seam: q, q̇ and q̈ at the end of the cycle minus at its start.
 pub(crate) fn seam(p: &SpecProblem, tr: &Trajectory) -> SeamJson {
-    let n = p.chain().dof();
-    let (first, last) = (&tr.rows[0], &tr.rows[tr.rows.len() - 1]);
+    seam_of(p.chain().dof(), &tr.rows[0], &tr.rows[tr.rows.len() - 1])
+}
+
+/// The seam from the first and last rows (t, q, q̇, q̈, x) of n joints.
+fn seam_of(n: usize, first: &[f64], last: &[f64]) -> SeamJson {
     let jump = |from: usize| (from..from + n).map(|i| last[i] - first[i]).collect();
     SeamJson {
         q: jump(1),
@@ -119,17 +138,45 @@ pub(crate) fn seam(p: &SpecProblem, tr: &Trajectory) -> SeamJson {
     }
 }
 
-/// Writes the trajectory as CSV, atomically.
-pub(crate) fn write_csv(path: &Path, tr: &Trajectory) -> Result<(), Failure> {
-    let mut w = csv::Writer::from_writer(vec![]);
-    // writing into a Vec cannot fail
-    let _ = w.write_record(&tr.columns);
-    for row in &tr.rows {
-        let _ = w.write_record(row.iter().map(|v| fmt_num(*v)));
+/// Writes one period as CSV, atomically, its rows computed and streamed
+/// [`CHUNK`] at a time; returns the seam (from the first and last rows).
+fn write_csv(
+    p: &SpecProblem,
+    mu: &[f64],
+    path: &Path,
+    rate: Option<f64>,
+) -> Result<SeamJson, Failure> {
+    let period = p.task().period();
+    let k = intervals(period, rate)?;
+    let mut out = Output::create(path)?;
+    let (mut first, mut last) = (None, None);
+    let mut start = 0;
+    while start <= k {
+        let end = (start + CHUNK).min(k + 1);
+        let ts: Vec<f64> = (start..end).map(|i| time_at(period, k, i)).collect();
+        let tr = sample(p, mu, &ts)?;
+        let mut w = csv::Writer::from_writer(vec![]);
+        // writing into a Vec cannot fail
+        if start == 0 {
+            let _ = w.write_record(&tr.columns);
+        }
+        for row in &tr.rows {
+            let _ = w.write_record(row.iter().map(|v| fmt_num(*v)));
+        }
+        let bytes = w.into_inner().unwrap_or_default();
+        out.write_all(&bytes)
+            .map_err(|e| crate::format::write_error(&out, e))?;
+        if first.is_none() {
+            first = tr.rows.first().cloned();
+        }
+        last = tr.rows.last().cloned();
+        start = end;
     }
-    let bytes = w.into_inner().unwrap_or_default();
-    write_atomic(path, &bytes)?;
-    Ok(())
+    crate::format::commit(out)?;
+    let (Some(first), Some(last)) = (first, last) else {
+        return Err(Failure::Search("the trajectory has no rows".into()));
+    };
+    Ok(seam_of(p.chain().dof(), &first, &last))
 }
 
 fn search(e: cyclik::PeriodicError) -> Failure {
@@ -175,18 +222,36 @@ pub(crate) fn run(
     rate: Option<f64>,
 ) -> Result<(SeamJson, Option<Trajectory>), Failure> {
     let period = p.task().period();
-    let tr = match (&wanted, shot) {
-        (Wanted::Seam, Some(shot)) => ends(p, shot)?,
-        (Wanted::Seam, None) => sample(p, mu, &[0.0, period])?,
-        _ => sample(p, mu, &times(period, rate)?)?,
-    };
-    let s = seam(p, &tr);
-    match wanted {
-        Wanted::Seam => Ok((s, None)),
-        Wanted::File(path) => {
-            write_csv(path, &tr)?;
-            Ok((s, None))
+    if rate.is_some() && matches!(wanted, Wanted::Seam) {
+        return Err(Error::BadInput {
+            what: "rate",
+            message: "--rate is given without --trajectory, which it is the rate of: give --trajectory FILE.csv (or -), or drop --rate".into(),
         }
-        Wanted::Json => Ok((s, Some(tr))),
+        .into());
+    }
+    match wanted {
+        Wanted::Seam => {
+            let tr = match shot {
+                Some(shot) => ends(p, shot)?,
+                None => sample(p, mu, &[0.0, period])?,
+            };
+            Ok((seam(p, &tr), None))
+        }
+        Wanted::File(path) => Ok((write_csv(p, mu, path, rate)?, None)),
+        Wanted::Json => {
+            let k = intervals(period, rate)?;
+            if k + 1 > MAX_JSON_ROWS {
+                return Err(Error::BadInput {
+                    what: "rate",
+                    message: format!(
+                        "{} rows are more than the {MAX_JSON_ROWS} one JSON object may carry: give a lower --rate, or a file (--trajectory FILE.csv streams its rows)",
+                        k + 1
+                    ),
+                }
+                .into());
+            }
+            let tr = sample(p, mu, &times(period, rate)?)?;
+            Ok((seam(p, &tr), Some(tr)))
+        }
     }
 }
