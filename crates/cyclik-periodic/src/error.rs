@@ -26,7 +26,7 @@ pub enum PeriodicError {
     Dynamics(#[from] DynamicsError),
     /// A value out of range (printed as a person reads it: 1e300, not 300
     /// digits).
-    #[error("{what} is {}, it must be {want}", crate::human(*.value))]
+    #[error("{what} is {}, it must be {want}", shown(*.value))]
     BadValue {
         /// which input
         what: &'static str,
@@ -155,5 +155,15 @@ impl PeriodicError {
                 | PeriodicError::Integration { .. }
                 | PeriodicError::NoPeriodicSolution { .. }
         )
+    }
+}
+
+/// A value in a message: NaN and infinities by name, a finite one as a
+/// person reads it ([`crate::human`]: 1e300, not 300 digits).
+fn shown(v: f64) -> String {
+    if v.is_finite() {
+        crate::human(v)
+    } else {
+        format!("{v}")
     }
 }
