@@ -30,4 +30,5 @@ mod signals;
 pub mod views;
 
 pub use app::{check_args, run};
+pub use commands::batch::check_line as check_batch_line;
 pub use format::{fmt_num, sweep_csv};

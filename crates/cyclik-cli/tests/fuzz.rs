@@ -155,3 +155,90 @@ proptest! {
         let _ = cyclik_cli::check_args(["cyclik", cmd, flag, value.as_str()]);
     }
 }
+
+/// A batch line: a JSON object of problem keys and command options (some
+/// given twice, some of the wrong type), or text that is no object at all.
+fn batch_line() -> impl Strategy<Value = String> {
+    const NAMES: [&str; 13] = [
+        "command",
+        "links",
+        "circle",
+        "q0",
+        "tol",
+        "samples",
+        "mu0",
+        "method",
+        "trajectory",
+        "rate",
+        "out",
+        "robot",
+        "global",
+    ];
+    let key = prop_oneof![
+        3 => prop::sample::select(&NAMES[..]).prop_map(str::to_string),
+        1 => "[a-z_]{1,8}",
+    ];
+    let value = prop_oneof![
+        Just("\"solve\"".to_string()),
+        Just("\"sweep\"".to_string()),
+        Just("\"batch\"".to_string()),
+        Just("true".to_string()),
+        Just("null".to_string()),
+        (-1e3f64..1e3).prop_map(|v| v.to_string()),
+        prop::collection::vec(-10.0f64..10.0, 0..5).prop_map(|v| format!("{v:?}")),
+        Just("{}".to_string()),
+    ];
+    prop_oneof![
+        4 => prop::collection::vec((key, value), 0..6).prop_map(|kv| {
+            let body: Vec<String> = kv.iter().map(|(k, v)| format!("{k:?}:{v}")).collect();
+            format!("{{{}}}", body.join(","))
+        }),
+        1 => "\\PC{0,60}",
+    ]
+}
+
+/// A URDF whose `<robot>` holds elements nested `depth` deep, then
+/// `trailing` after `</robot>`.
+fn nested_urdf() -> impl Strategy<Value = (usize, String)> {
+    (
+        0usize..3000,
+        "[a-z]{1,3}",
+        prop_oneof![
+            Just(String::new()),
+            Just("<!-- after -->".to_string()),
+            Just("<robot name=\"b\"/>".to_string()),
+            Just("<x>".to_string()),
+            "\\PC{0,10}",
+        ],
+    )
+        .prop_map(|(depth, name, trailing)| {
+            let text = format!(
+                "<robot name=\"r\"><link name=\"base\"/>{}{}</robot>{trailing}",
+                format!("<{name}>").repeat(depth),
+                format!("</{name}>").repeat(depth)
+            );
+            (depth, text)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    #[test]
+    fn batch_lines_never_panic(text in batch_line(), bom in any::<bool>()) {
+        let text = if bom { format!("\u{feff}{text}") } else { text };
+        if let Err(e) = cyclik_cli::check_batch_line(&text) {
+            prop_assert!(!e.trim_end().contains('\n'), "errors are one line: {e}");
+        }
+    }
+
+    #[test]
+    fn nested_urdfs_never_overflow_the_loader((depth, text) in nested_urdf()) {
+        let r = cyclik::Robot::from_str(&text, &cyclik::ChainOptions::default());
+        if depth > 40 {
+            prop_assert!(r.is_err(), "nested {depth} deep and accepted");
+        }
+        if let Err(e) = r {
+            prop_assert!(!e.to_string().contains('\n'), "errors are one line: {e}");
+        }
+    }
+}

@@ -110,6 +110,22 @@ fn args_of(text: &str) -> Result<Vec<String>, String> {
     Ok(args)
 }
 
+/// Parses one batch line and checks the problem it describes, without
+/// running it: the one-line reason it would be refused, if any (for the
+/// fuzz tests; [`crate::check_args`] for a command line).
+pub fn check_line(text: &str) -> Result<(), String> {
+    let args = args_of(text)?;
+    let cmd = Cli::try_parse_from(&args).map_err(|e| clap_line(&e))?.cmd;
+    match cmd.problem() {
+        Some(problem) => problem
+            .spec()
+            .and_then(|s| s.build_any())
+            .map(|_| ())
+            .map_err(|e| crate::app::input_line(&e)),
+        None => Ok(()),
+    }
+}
+
 fn json_with_line<J: Serialize>(n: usize, json: &J) -> String {
     let text = line(json);
     format!("{{\"line\":{n},{}", text.strip_prefix('{').unwrap_or("}"))

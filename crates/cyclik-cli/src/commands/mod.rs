@@ -1,7 +1,7 @@
 //! One file per command.
 
 mod animate;
-pub(crate) mod batch;
+pub mod batch;
 pub(crate) mod drift;
 pub(crate) mod extremals;
 mod inspect;
