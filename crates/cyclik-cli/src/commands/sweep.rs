@@ -133,7 +133,7 @@ fn stream_json(a: &SweepArgs) -> Result<(), Failure> {
         failed,
         warnings,
     });
-    out.write_all(tail[open.len()..].as_bytes())
+    out.write_all(&tail.as_bytes()[open.len()..])
         .and_then(|()| out.write_all(b"\n"))
         .map_err(fail)?;
     crate::format::commit(out)?;
