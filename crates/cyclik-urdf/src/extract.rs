@@ -302,12 +302,9 @@ fn merge(a: &BodySpec, b: &BodySpec) -> BodySpec {
 /// Builds the [`Robot`] from a parsed URDF.
 pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<Robot, K> {
     let tree = Tree::new(urdf)?;
-    // every link's inertial must be valid, used or not
-    let inertials = urdf
-        .links
-        .iter()
-        .map(inertial)
-        .collect::<Result<Vec<_>, K>>()?;
+    // only the inertials that enter the chain's bodies must be valid; a bad
+    // one on a dropped link is a warning
+    let inertials: Vec<Result<_, K>> = urdf.links.iter().map(inertial).collect();
     let root = (0..urdf.links.len())
         .find(|&i| tree.parent[i].is_none())
         .unwrap_or(0);
@@ -401,7 +398,8 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
     let mut bodies = vec![BodySpec::point(0.0, [0.0; 3]); specs.len()];
     let mut state: Vec<Option<(usize, Placement)>> = vec![None; urdf.links.len()];
     let mut locked = Vec::new();
-    for (l, _) in tree.below(base)? {
+    let below = tree.below(base)?;
+    for &(l, _) in &below {
         if l != base {
             let (j, p) = tree
                 .parent_link(l)
@@ -427,13 +425,35 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
                 joint: urdf.joints[moving[*b]].name.clone(),
                 what,
             };
-            let part = place(t, inertials[l]);
+            let part = place(t, inertials[l].clone()?);
             body_finite(&part).map_err(overflow)?;
             bodies[*b] = merge(&bodies[*b], &part);
             body_finite(&bodies[*b]).map_err(overflow)?;
         }
     }
     let bodies = RigidBodies::new(&bodies).map_err(K::Bodies)?;
+    let mut is_below = vec![false; urdf.links.len()];
+    for &(l, _) in &below {
+        is_below[l] = true;
+    }
+    let base_name = tree.name(base);
+    let warnings = (0..urdf.links.len())
+        .filter(|&l| state[l].is_none())
+        .filter_map(|l| {
+            let bad = inertials[l].as_ref().err()?;
+            let link = tree.name(l);
+            let why = if l == base {
+                format!("link '{link}' is the base link")
+            } else if is_below[l] {
+                format!("link '{link}' is fixed to base link '{base_name}'")
+            } else {
+                format!("link '{link}' is not below base link '{base_name}'")
+            };
+            Some(format!(
+                "{bad}; ignored: {why} and enters no chain body (fix its <inertial> to use it on a chain)"
+            ))
+        })
+        .collect();
     let neutral: Vec<f64> = limits
         .iter()
         .map(|l: &Option<JointLimits>| l.map_or(0.0, |l| 0.0f64.clamp(l.lower, l.upper)))
@@ -452,6 +472,7 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
         tip: tree.name(tip).to_string(),
         neutral,
         locked,
+        warnings,
     })
 }
 

@@ -10,7 +10,9 @@
 //! Everything off the path — a gripper's fingers, a camera bracket, the links
 //! beyond the tip — is locked at q = 0 and its inertia merged into the chain
 //! body it hangs from; links fixed to the base carry no dynamics and are
-//! dropped. Floating, planar and spherical joints on the path are refused.
+//! dropped (a bad `<inertial>` there is a [`Robot::warnings`] line, not an
+//! error: only what enters the chain's bodies is checked). Floating, planar
+//! and spherical joints on the path are refused.
 //!
 //! The result, a [`Robot`], holds the [`SpatialChain`] (kinematics: tip frame,
 //! Jacobian, J̇q̇) and the [`RigidBodies`] (mass matrix, bias, gravity) built
@@ -111,6 +113,7 @@ pub struct Robot {
     tip: String,
     neutral: Vec<f64>,
     locked: Vec<String>,
+    warnings: Vec<String>,
 }
 
 impl Robot {
@@ -146,7 +149,11 @@ impl Robot {
             }
             .at(name)
         })?;
-        extract::extract(&urdf, options).map_err(|k| k.at(name))
+        let mut robot = extract::extract(&urdf, options).map_err(|k| k.at(name))?;
+        for w in &mut robot.warnings {
+            *w = format!("{name}: {w}");
+        }
+        Ok(robot)
     }
 
     /// The robot's name.
@@ -197,6 +204,13 @@ impl Robot {
     /// Movable joints off the chain, locked at 0 (e.g. gripper fingers).
     pub fn locked_joints(&self) -> &[String] {
         &self.locked
+    }
+
+    /// What was wrong but harmless, one line each, naming the input: a bad
+    /// `<inertial>` on a link that enters no chain body (fixed to the base,
+    /// or not below it) is ignored with a warning rather than refused.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The same robot with another task space.

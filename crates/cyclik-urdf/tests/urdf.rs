@@ -193,6 +193,72 @@ fn bad_inertials_are_named() {
     assert!(Robot::from_str(&nan, &ChainOptions::tip("l4")).is_err());
 }
 
+/// A link with an indefinite inertia (the antennas of TIAGo's stock URDF),
+/// fixed by joint 'mount' to `parent`.
+fn antenna(parent: &str) -> String {
+    format!(
+        r#"<link name="antenna"><inertial><mass value="0.000001"/>
+    <inertia ixx="0.00000002371" ixy="0.00000006119" ixz="0.00000001179" iyy="0.00000002833" iyz="0.00000000774" izz="0.00000003849"/></inertial></link>
+  <joint name="mount" type="fixed"><parent link="{parent}"/><child link="antenna"/><origin xyz="0 0 0.1"/></joint>"#
+    )
+}
+
+#[test]
+fn a_bad_inertial_on_a_dropped_link_is_a_warning_on_the_chain_an_error() {
+    let opts = ChainOptions::tip("l4");
+    // fixed to the base: dropped, loads with one warning naming the link and its inertia
+    let r = Robot::from_str_named(&toy(&antenna("base"), "continuous"), "toy.urdf", &opts).unwrap();
+    let clean = Robot::from_str(&toy("", "continuous"), &opts).unwrap();
+    assert_eq!(r.bodies(), clean.bodies());
+    assert!(clean.warnings().is_empty());
+    let [w] = r.warnings() else {
+        panic!("{:?}", r.warnings())
+    };
+    assert!(!w.contains('\n'), "{w}");
+    for needle in [
+        "toy.urdf: link 'antenna' has inertia ixx 0.00000002371 ixy 0.00000006119",
+        "not positive semidefinite",
+        "ignored: link 'antenna' is fixed to base link 'base'",
+        "fix its <inertial>",
+    ] {
+        assert!(w.contains(needle), "{needle:?} not in {w}");
+    }
+    // merged into a chain body (fixed to l1), or the tip itself: refused
+    let bad = |e: cyclik_urdf::UrdfError| {
+        assert!(
+            matches!(&e.kind, UrdfErrorKind::BadInertia { link, minor, .. } if link == "antenna" && *minor < 0.0),
+            "{e}"
+        )
+    };
+    bad(Robot::from_str(&toy(&antenna("l1"), "continuous"), &opts).unwrap_err());
+    bad(Robot::from_str(
+        &toy(&antenna("l4"), "continuous"),
+        &ChainOptions::tip("antenna"),
+    )
+    .unwrap_err());
+    // above a base given inside the arm: dropped too
+    let mut inside = ChainOptions::tip("l4");
+    inside.base = Some("l2".into());
+    let r = Robot::from_str(&toy(&antenna("l1"), "continuous"), &inside).unwrap();
+    assert_eq!(r.joint_names(), ["j2", "j3"]);
+    let [w] = r.warnings() else {
+        panic!("{:?}", r.warnings())
+    };
+    assert!(
+        w.contains("link 'antenna' is not below base link 'l2'"),
+        "{w}"
+    );
+    // a negative mass fixed to the base is a warning as well
+    let neg = toy(&antenna("base"), "continuous")
+        .replace(r#"<mass value="0.000001"/>"#, r#"<mass value="-1"/>"#);
+    let r = Robot::from_str(&neg, &opts).unwrap();
+    assert!(
+        r.warnings()[0].contains("link 'antenna' has mass -1"),
+        "{:?}",
+        r.warnings()
+    );
+}
+
 #[test]
 fn structural_errors() {
     let dup = toy(r#"<link name="l3"/>"#, "continuous");

@@ -141,6 +141,7 @@ impl ProblemSpec {
                 seed: seed_used,
                 limits,
                 outside_limits,
+                warnings: robot.warnings().to_vec(),
             },
         ))
     }

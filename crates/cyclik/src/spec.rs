@@ -57,6 +57,10 @@ pub struct StartInfo {
     /// the start posture's joint furthest outside its limits, when the spec
     /// allows that (`allow_outside_limits`; without it that is an error)
     pub outside_limits: Option<crate::OutsideLimits>,
+    /// what was wrong with the input but harmless, one line each (e.g. the
+    /// URDF's [`cyclik_urdf::Robot::warnings`]: a bad inertial on a link
+    /// that enters no chain body); empty for planar arms
+    pub warnings: Vec<String>,
 }
 
 impl StartInfo {
@@ -421,6 +425,7 @@ impl ProblemSpec {
                     seed,
                     limits: vec![],
                     outside_limits: None,
+                    warnings: vec![],
                 },
             ));
         }
@@ -442,6 +447,7 @@ impl ProblemSpec {
                 seed,
                 limits: vec![],
                 outside_limits: None,
+                warnings: vec![],
             },
         ))
     }
