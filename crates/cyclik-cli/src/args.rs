@@ -369,9 +369,9 @@ pub(crate) struct SolveArgs {
     /// the paper's step σ in (0, 1)
     #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
     pub(crate) sigma: f64,
-    /// search method
-    #[arg(long, value_enum, default_value_t = MethodArg::Gradient)]
-    pub(crate) method: MethodArg,
+    /// search method [default: the paper's gradient search, closed by Newton to ‖q(T) − q(0)‖ ≤ 10·tol]
+    #[arg(long, value_enum)]
+    pub(crate) method: Option<MethodArg>,
     /// stop when H = ½‖e‖² is at most this [default: 1e6·tol²]
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) h_tol: Option<f64>,

@@ -121,6 +121,12 @@ pub struct SolveJson {
     pub start_source: &'static str,
     /// "newton" when the gradient search stopped short and Newton finished it
     pub fallback: Option<&'static str>,
+    /// "newton" when the gradient search converged and Newton, from its μ,
+    /// closed the motion further (the default `solve`); null otherwise
+    pub closed_by: Option<&'static str>,
+    /// the paper's gradient search's own accepted iterations (the paper's
+    /// count; `iterations` counts Newton's too); null with `--method newton`
+    pub gradient_iterations: Option<usize>,
     /// the most any joint leaves its [lower, upper] limits along the motion
     /// (0 inside; null for an arm without limits)
     pub max_limit_violation: Option<f64>,
@@ -162,6 +168,8 @@ impl SolveJson {
             failure: s.last_failure.as_ref().map(FailureJson::of),
             start_source: "given",
             fallback: None,
+            closed_by: None,
+            gradient_iterations: None,
             max_limit_violation: None,
             seam: None,
             trajectory_columns: None,

@@ -43,9 +43,12 @@ fn solve_default_problem_is_solution_a() {
     assert_eq!(v["converged"], Value::Bool(true));
     assert!((v["mu"][0].as_f64().unwrap() - -0.03451039).abs() < 1e-6);
     assert!((num(&v, "cost") - 2.6339636).abs() < 1e-6);
-    assert!(num(&v, "h") < 1e-12);
-    assert_eq!(v["iterations"].as_u64(), Some(8));
-    assert!(v["shots"].as_u64().unwrap() >= 9);
+    // the paper's 8 iterations, then Newton closes the motion to 10·tol
+    assert!(num(&v, "h") <= 50.0 * 1e-20, "{v}");
+    assert_eq!(v["gradient_iterations"].as_u64(), Some(8));
+    assert_eq!(v["closed_by"], "newton");
+    assert!(v["iterations"].as_u64().unwrap() >= 9);
+    assert!(v["shots"].as_u64().unwrap() >= 10);
     assert_eq!(v["winding"].as_i64(), Some(0));
     let q0: Vec<f64> = v["q0"]
         .as_array()
@@ -105,7 +108,7 @@ fn solve_without_json_prints_a_table() {
     let out = cyclik(&["solve"]);
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("-0.0345103"), "{text}");
+    assert!(text.contains("-0.034510"), "{text}");
     assert!(text.contains("converged         true"));
 }
 

@@ -6,7 +6,7 @@ use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::{
     Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
     SearchOptions, SpecProblem as PlanarProblem, Task, drift, extremals, human, human_vec,
-    linspace, manipulability, solve_gradient, solve_newton, solve_periodic, solve_periodic_global,
+    linspace, manipulability, solve_closed, solve_gradient, solve_newton, solve_periodic, solve_periodic_global,
     sweep, trajectory,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
@@ -182,29 +182,38 @@ impl Problem {
         self.spec.to_toml()
     }
 
-    /// The periodic extremal from μ0 (zeros by default) by the paper's
-    /// gradient search or by Newton's; raises SearchFailed when it does not
-    /// converge.
-    #[pyo3(signature = (mu0 = None, method = "gradient", sigma = 0.5, h_tol = None,
+    /// The periodic extremal from μ0 (zeros by default). By default the
+    /// paper's gradient search closed by Newton, so that the motion returns
+    /// to its start to ‖q(T) − q(0)‖ ≤ 10·tol (`method="gradient"`: the
+    /// paper's search alone; `"newton"`: Newton alone); raises SearchFailed
+    /// when it does not converge.
+    #[pyo3(signature = (mu0 = None, method = None, sigma = 0.5, h_tol = None,
         max_iterations = 200, max_shots = 2000))]
     fn solve(
         &self,
         py: Python<'_>,
         mu0: Option<Floats<'_>>,
-        method: &str,
+        method: Option<&str>,
         sigma: f64,
         h_tol: Option<f64>,
         max_iterations: usize,
         max_shots: usize,
     ) -> PyResult<Solution> {
         let mu0 = mu0_of(&self.inner, mu0)?;
-        let newton = match method {
-            "gradient" => false,
-            "newton" => true,
-            _ => {
+        #[derive(Clone, Copy)]
+        enum Which {
+            Closed,
+            Gradient,
+            Newton,
+        }
+        let which = match method {
+            None => Which::Closed,
+            Some("gradient") => Which::Gradient,
+            Some("newton") => Which::Newton,
+            Some(other) => {
                 return Err(bad_input(
                     "method",
-                    format!("'{method}' is not a search: choose gradient or newton"),
+                    format!("'{other}' is not a search: choose gradient or newton, or leave it out (the gradient search closed by Newton)"),
                 ));
             }
         };
@@ -214,12 +223,10 @@ impl Problem {
             .max_shots(max_shots);
         opts.h_tol = h_tol;
         let p = &self.inner;
-        let result = py.detach(|| {
-            if newton {
-                solve_newton(p, &mu0, opts)
-            } else {
-                solve_gradient(p, &mu0, opts)
-            }
+        let result = py.detach(|| match which {
+            Which::Closed => solve_closed(p, &mu0, opts).map(|c| c.solution),
+            Which::Gradient => solve_gradient(p, &mu0, opts),
+            Which::Newton => solve_newton(p, &mu0, opts),
         });
         let sol = result.map_err(|e| {
             shot_error(

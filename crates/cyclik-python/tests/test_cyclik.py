@@ -20,7 +20,7 @@ def task1():
 
 @pytest.fixture(scope="module")
 def solution_a(task1):
-    return task1.solve()
+    return task1.solve(method="gradient")
 
 
 def test_solution_a(solution_a):
@@ -148,7 +148,7 @@ def test_a_failing_search_raises_search_failed():
 
 def test_a_search_out_of_iterations_carries_its_partial_solution(task1):
     with pytest.raises(cyclik.SearchFailed) as info:
-        task1.solve(mu0=5, max_iterations=2)
+        task1.solve(mu0=5, max_iterations=2, method="gradient")
     e = info.value
     assert "did not converge" in str(e)
     assert "iterations" in e.stop
@@ -411,3 +411,16 @@ def test_a_start_outside_the_joint_limits_raises_unless_allowed():
     with pytest.warns(UserWarning, match="panda_joint7"):
         p = panda(q0=q0, allow_outside_limits=True)
     assert p.solve(method="newton").converged
+
+
+def test_the_default_solve_closes_the_motion(task1):
+    # the paper's search alone stops at |q(T) - q(0)| ~ 1e-7: allclose says open
+    g = task1.solve(method="gradient")
+    s = task1.solve()
+    assert s.method == "newton" and s.converged
+    assert s.iterations == g.iterations + 1 and s.history.shape == (s.iterations + 1,)
+    q = task1.trajectory(s.mu, np.array([0.0, 1.0]))[:, :3]
+    assert np.allclose(q[-1], q[0], rtol=0, atol=1e-9)
+    qg = task1.trajectory(g.mu, np.array([0.0, 1.0]))[:, :3]
+    assert not np.allclose(qg[-1], qg[0], rtol=0, atol=1e-8)
+    assert abs(s.mu[0] - g.mu[0]) < 1e-6

@@ -5,7 +5,9 @@ use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
-use cyclik::{SearchOptions, Solution, SpecProblem, Stop, solve_gradient, solve_newton};
+use cyclik::{
+    SearchOptions, Solution, SpecProblem, Stop, solve_closed, solve_gradient, solve_newton,
+};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -27,11 +29,26 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         .max_iterations(a.max_iterations)
         .max_shots(a.max_shots);
     opts.h_tol = a.h_tol;
-    let result = match a.method {
-        MethodArg::Gradient => solve_gradient(&p, &mu0, opts),
-        MethodArg::Newton => solve_newton(&p, &mu0, opts),
+    // None: the gradient search closed by Newton (fallback included);
+    // gradient: the paper's search, finished by Newton only if it stops short
+    let method = match (a.method, a.no_fallback) {
+        // --no-fallback: the gradient search's result, as it stopped
+        (None, true) => Some(MethodArg::Gradient),
+        (m, _) => m,
     };
-    let mut sol = match result {
+    let result = match method {
+        None => solve_closed(&p, &mu0, opts).map(|c| {
+            let closed = c.closed_by_newton();
+            let gradient_iterations = c.gradient.iterations;
+            (c.solution, closed.then_some(c.gradient), Some(gradient_iterations))
+        }),
+        Some(MethodArg::Gradient) => solve_gradient(&p, &mu0, opts).map(|s| {
+            let it = s.iterations;
+            (s, None, Some(it))
+        }),
+        Some(MethodArg::Newton) => solve_newton(&p, &mu0, opts).map(|s| (s, None, None)),
+    };
+    let (mut sol, before, gradient_iterations) = match result {
         Ok(s) => s,
         Err(e) if e.is_search_failure() => {
             let why = format!(
@@ -54,9 +71,28 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         }
         Err(e) => return Err(e.into()),
     };
-    // the gradient search stopped short: Newton from where it stopped
+    // what Newton did after the gradient search: closed a converged one,
+    // or finished one that stopped short
     let mut fallback = None;
-    if a.method == MethodArg::Gradient
+    let mut closed = None;
+    if let Some(g) = &before {
+        if g.converged {
+            closed = Some(format!(
+                "H {} -> {} by Newton from the gradient search's mu ({} iterations, then {})",
+                human(g.shot.h),
+                human(sol.shot.h),
+                g.iterations,
+                sol.iterations - g.iterations
+            ));
+        } else {
+            fallback = Some(format!(
+                "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
+                g.stop,
+                human(g.shot.h)
+            ));
+        }
+    }
+    if method == Some(MethodArg::Gradient)
         && !sol.converged
         && !a.no_fallback
         && let Ok(n) = solve_newton(&p, &sol.shot.mu, opts)
@@ -83,13 +119,21 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     json.start_source = info.source.name();
     json.warnings = super::warnings(&info);
     json.fallback = fallback.as_ref().map(|_| "newton");
+    json.closed_by = closed.as_ref().map(|_| "newton");
+    json.gradient_iterations = gradient_iterations;
     json.max_limit_violation = super::limit_violation(&p, &info, &sol.shot.mu)?;
     json.seam = Some(seam);
     if let Some(tr) = tr {
         json.trajectory_columns = Some(tr.columns);
         json.trajectory = Some(tr.rows);
     }
-    let text = summary(&p, &sol, &start_note(&p, &info), fallback.as_deref());
+    let text = summary(
+        &p,
+        &sol,
+        &start_note(&p, &info),
+        fallback.as_deref(),
+        closed.as_deref(),
+    );
     let failed = (!sol.converged).then(|| {
         format!(
             "the {} search did not converge: {} (H = {}, mu = {})",
@@ -106,22 +150,31 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     })
 }
 
-fn summary(p: &SpecProblem, s: &Solution, note: &str, fallback: Option<&str>) -> String {
+fn summary(
+    p: &SpecProblem,
+    s: &Solution,
+    note: &str,
+    fallback: Option<&str>,
+    closed: Option<&str>,
+) -> String {
     let shot = &s.shot;
     let mut o = String::new();
     // writing into a String cannot fail
-    let _ = writeln!(
-        o,
-        "cyclik solve: {} cost, {} search",
-        p.cost().name(),
-        s.method.name()
-    );
+    let search = match (closed, fallback) {
+        (Some(_), _) => "gradient search closed by Newton".to_string(),
+        (None, Some(_)) => "gradient search finished by Newton".to_string(),
+        _ => format!("{} search", s.method.name()),
+    };
+    let _ = writeln!(o, "cyclik solve: {} cost, {search}", p.cost().name());
     let _ = writeln!(o, "  converged         {}", s.converged);
     if s.stop != Stop::Converged {
         let _ = writeln!(o, "  stopped because   {}", s.stop);
     }
     if let Some(f) = fallback {
         let _ = writeln!(o, "  fallback          {f}");
+    }
+    if let Some(c) = closed {
+        let _ = writeln!(o, "  closed            {c}");
     }
     let start = p.start();
     let _ = writeln!(o, "  start posture q0  {} rad{note}", human_vec(&shot.q0));

@@ -181,14 +181,16 @@ class Problem:
     def solve(
         self,
         mu0: Optional[Mu] = None,
-        method: str = "gradient",
+        method: Optional[str] = None,
         sigma: float = 0.5,
         h_tol: Optional[float] = None,
         max_iterations: int = 200,
         max_shots: int = 2000,
     ) -> Solution:
-        """The periodic extremal from μ0 (zeros by default), by the paper's
-        gradient search or Newton's; raises SearchFailed when it does not
+        """The periodic extremal from μ0 (zeros by default). By default the
+        paper's gradient search closed by Newton (the motion returns to its
+        start to ‖q(T) − q(0)‖ ≤ 10·tol); method="gradient" runs the paper's
+        search alone, "newton" Newton's; raises SearchFailed when it does not
         converge."""
     def sweep(
         self,
