@@ -91,7 +91,9 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
         });
     }
     let h_tol = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
-    let brackets = brackets(problem, lo, hi, samples, h_tol);
+    // refined as far as a solve closes its motion (never looser than h_tol)
+    let target = crate::closing_h_tol(problem.tol()).min(h_tol);
+    let brackets = brackets(problem, lo, hi, samples, target);
     let found: Vec<Shot> = brackets
         .par_iter()
         .filter_map(|b| {
@@ -103,7 +105,12 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
                     None => {}
                 }
             }
-            refine_in_bracket(problem, Bracket::new(b.a, b.b, b.outer, 1e-14), h_tol)
+            refine_in_bracket(
+                problem,
+                Bracket::new(b.a, b.b, b.outer, 1e-14),
+                h_tol,
+                target,
+            )
         })
         .collect();
     let mut found = found;
@@ -128,7 +135,7 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
 const SAMPLE_CHUNK: usize = crate::lanes::LANES * 1024;
 
 /// A sampled μ: its Nᵀe (`None` for a failed shot), and its shot when it is
-/// already a zero (H ≤ h_tol).
+/// already a zero (H at most the refinement's target).
 struct Sample {
     mu: f64,
     g: Option<f64>,
@@ -154,7 +161,7 @@ fn brackets<C: Chain, T: Task, K: Metric>(
     lo: f64,
     hi: f64,
     samples: usize,
-    h_tol: f64,
+    zero_tol: f64,
 ) -> Vec<Found> {
     let mu_at = |k: usize| lo + (hi - lo) * k as f64 / (samples - 1) as f64;
     let mut found = vec![];
@@ -168,7 +175,7 @@ fn brackets<C: Chain, T: Task, K: Metric>(
         window.extend(mus.iter().zip(shots).map(|(&mu, s)| Sample {
             mu,
             g: s.as_ref().ok().map(|s| s.nte[0]),
-            zero: s.ok().filter(|s| s.h <= h_tol),
+            zero: s.ok().filter(|s| s.h <= zero_tol),
         }));
         start = end;
         let known = base + window.len();
@@ -202,15 +209,20 @@ fn brackets<C: Chain, T: Task, K: Metric>(
     found
 }
 
-/// The zero of Nᵀe in the bracket (Chandrupatla's method on plain shots with
-/// the sampling method, at most 60), or `None` when a shot fails or the
-/// bracket collapses with H above `h_tol` (a maximum of H or a jump).
+/// The zero of Nᵀe in the bracket by Chandrupatla's method on plain shots
+/// with the sampling method (at most 60), refined until H ≤ `target` (the
+/// closing tolerance of [`crate::solve_closed`], so that an extremal is as
+/// closed as a solve's) or until the bracket collapses; the best shot is kept
+/// when its H ≤ `h_tol`. `None` when a shot fails or the bracket collapses
+/// with H above `h_tol` (a maximum of H or a jump).
 fn refine_in_bracket<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     mut bracket: Bracket,
     h_tol: f64,
+    target: f64,
 ) -> Option<Shot> {
     let method = problem.sampling_method();
+    let mut best: Option<Shot> = None;
     for _ in 0..60 {
         let mu = bracket.next();
         let s = shoot_by(
@@ -221,12 +233,16 @@ fn refine_in_bracket<C: Chain, T: Task, K: Metric>(
             method,
         )
         .ok()?;
-        if s.h <= h_tol {
+        if s.h <= target {
             return Some(s);
         }
-        if !bracket.feed(s.nte[0]) {
-            return None;
+        let g = s.nte[0];
+        if s.h <= h_tol && best.as_ref().is_none_or(|b| s.h < b.h) {
+            best = Some(s);
+        }
+        if !bracket.feed(g) {
+            break;
         }
     }
-    None
+    best
 }

@@ -116,22 +116,36 @@ fn task_1_has_five_extremals_and_the_one_near_zero_is_global() {
 
 #[test]
 fn each_refined_extremal_is_newtons_zero_to_the_h_tolerance() {
-    // the refinement (Chandrupatla's method on plain shots) stops at
-    // H ≤ h_tol = 1e-14, i.e. ‖e‖ ≤ 1.4e-7; with the slope of Nᵀe at these
-    // zeros (1.6 to 2.6 per rad/s) μ is then within 1e-7 of the zero that
-    // Newton reaches at H ≤ 1e-20
-    let p = problem(&A, Cost::velocity());
-    let ex = extremals(&p, ExtremalOptions::default()).unwrap();
-    assert_eq!(ex.len(), 5);
+    // the refinement (Chandrupatla's method on plain shots) goes on to the
+    // closing tolerance of a solve, H ≤ 50·tol² = 5e-19, or until its
+    // bracket collapses (2e-14 relative in μ: H up to 2e-17 at |μ| ≈ 15),
+    // i.e. ‖e‖ ≤ 6.4e-9; with the slope of Nᵀe at these zeros (1.6 to 2.6 per
+    // rad/s) μ is then within 4e-9 of the zero that Newton reaches at
+    // H ≤ 1e-20, and the cost, linear in μ there, within 2e-9 relative (the
+    // paper's H ≤ 1e-14 left 6e-8 in μ and 8e-9 in the kinetic cost)
+    closes_like_newton(&problem(&A, Cost::velocity()), 5);
+    closes_like_newton(&problem(&A, Cost::kinetic(PointMasses::unit(&arm()))), 6);
+}
+
+fn closes_like_newton<K: Metric>(p: &P<K>, count: usize) {
+    let ex = extremals(p, ExtremalOptions::default()).unwrap();
+    assert_eq!(ex.len(), count);
     for e in &ex {
-        let n = solve_newton(&p, &e.shot.mu, SearchOptions::new(1e-20)).unwrap();
+        let n = solve_newton(p, &e.shot.mu, SearchOptions::new(1e-20)).unwrap();
         assert!(n.converged, "{n:?}");
         let d = (n.shot.mu[0] - e.shot.mu[0]).abs();
         assert!(
-            d < 1e-7,
+            d < 1e-8,
             "extremal {} vs Newton {}",
             e.shot.mu[0],
             n.shot.mu[0]
+        );
+        let rel = (n.shot.cost - e.shot.cost).abs() / n.shot.cost;
+        assert!(
+            rel < 2e-9,
+            "cost {} vs Newton {}: {rel:e}",
+            e.shot.cost,
+            n.shot.cost
         );
     }
 }
