@@ -57,10 +57,14 @@ pub fn solve_closed<C: Chain, T: Task, K: Metric>(
             newton: None,
         });
     }
-    let newton = solve_newton(problem, &gradient.shot.mu, SearchOptions {
-        h_tol: Some(target),
-        ..opts
-    })
+    let newton = solve_newton(
+        problem,
+        &gradient.shot.mu,
+        SearchOptions {
+            h_tol: Some(target),
+            ..opts
+        },
+    )
     .ok();
     let mut solution = match &newton {
         Some(n) if n.shot.h < gradient.shot.h => {

@@ -40,7 +40,11 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         None => solve_closed(&p, &mu0, opts).map(|c| {
             let closed = c.closed_by_newton();
             let gradient_iterations = c.gradient.iterations;
-            (c.solution, closed.then_some(c.gradient), Some(gradient_iterations))
+            (
+                c.solution,
+                closed.then_some(c.gradient),
+                Some(gradient_iterations),
+            )
         }),
         Some(MethodArg::Gradient) => solve_gradient(&p, &mu0, opts).map(|s| {
             let it = s.iterations;
