@@ -234,6 +234,31 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
             "--circle3",
             "3,0,0.45,0.05",
         ],
-        &[""],
+        &[
+            "cyclik: error: circle3: its farthest point (3.05, 0, 0.45) is 3.052 m from joint 'panda_joint1' at (0, 0, 0.333)",
+            "beyond the 1.09 m the arm can ever reach from there (to tip 'panda_hand_tcp')",
+            "move the path within 1.09 m of (0, 0, 0.333)",
+        ],
+    );
+    // within that bound but out of reach holding the tool down: the seek says how close it got
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &urdf,
+            "--tip",
+            "panda_hand_tcp",
+            "--circle3",
+            "0.9,0,0.4,0.05",
+            "--seed",
+            "0,-0.785398,0,-2.356194,0,1.570796,0.785398",
+        ],
+        &[
+            "cyclik: error: seed: from the seed (0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398) no posture puts the tip on the path's start (0.85, 0, 0.4)",
+            "the closest reached is 0.",
+            " m from it and 0.",
+            " rad from the held orientation",
+            "give another seed (--seed), or move the path within reach",
+        ],
     );
 }

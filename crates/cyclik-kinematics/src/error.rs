@@ -86,13 +86,15 @@ pub enum KinematicsError {
     },
     /// The search for a posture on a task point from a seed stalled.
     #[error(
-        "no posture found on the task point from the seed: the residual stalled at {residual:e} after {iterations} steps; give another seed"
+        "no posture found on the task point from the seed: the closest posture reached is {residual:e} from it (task-space residual) after {iterations} steps; give another seed, or move the task point within reach"
     )]
     SeekStalled {
         /// ‖x ⊖ f(q)‖ reached
         residual: f64,
         /// steps accepted
         iterations: usize,
+        /// the closest posture reached (n entries used)
+        q: crate::Vector,
     },
     /// The SVD of faer failed to converge.
     #[error("the SVD of the Jacobian did not converge")]

@@ -33,7 +33,7 @@ pub const SEEK_MAX_STEP: f64 = 0.5;
 /// on the set (the stretched arm of the zero seed, where Jᵀr = 0) is left by
 /// a fixed small bend of every joint, at most a few times. A residual that
 /// stops falling, or [`SEEK_MAX_TRIALS`] trials, is
-/// [`KinematicsError::SeekStalled`] with the residual reached.
+/// [`KinematicsError::SeekStalled`] with the residual reached and its posture.
 pub fn seek<C: Chain>(
     chain: &C,
     target: &[f64],
@@ -53,9 +53,10 @@ pub fn seek<C: Chain>(
     q[..n].copy_from_slice(seed);
     let (mut r, mut norm) = norm_of(&q);
     let first = norm;
-    let stalled = |residual: f64, iterations: usize| KinematicsError::SeekStalled {
+    let stalled = |residual: f64, iterations: usize, q: Vector| KinematicsError::SeekStalled {
         residual,
         iterations,
+        q,
     };
     // λ² = damping · tr(JJᵀ)/m: scale-free
     let mut damping = 1e-3;
@@ -79,7 +80,7 @@ pub fn seek<C: Chain>(
         if gnorm <= 1e-12 * jnorm.max(1.0) * norm || damping > 1e12 {
             // stationary off the set: bend and go on, a few times at most
             if bends == 4 {
-                return Err(stalled(norm, accepted));
+                return Err(stalled(norm, accepted, q));
             }
             bends += 1;
             for (k, qk) in q[..n].iter_mut().enumerate() {
@@ -104,7 +105,7 @@ pub fn seek<C: Chain>(
         let mut dq = j.mul_t(&y);
         let len = dq[..n].iter().map(|x| x * x).sum::<f64>().sqrt();
         if !len.is_finite() {
-            return Err(stalled(norm, accepted));
+            return Err(stalled(norm, accepted, q));
         }
         if len > SEEK_MAX_STEP {
             for d in dq[..n].iter_mut() {
@@ -124,7 +125,7 @@ pub fn seek<C: Chain>(
             damping *= 4.0;
         }
     }
-    Err(stalled(norm, accepted))
+    Err(stalled(norm, accepted, q))
 }
 
 #[cfg(test)]

@@ -213,6 +213,32 @@ impl Robot {
         &self.warnings
     }
 
+    /// A ball the tip point never leaves, whatever q within the limits:
+    /// (centre, radius) in the base frame. The centre is the origin of the
+    /// first moving joint (fixed for every q); the radius, the reach from
+    /// there, is the sum of the lengths of the later joints' offsets and of
+    /// the tip offset, plus each prismatic joint's longest travel
+    /// (max(|lower|, |upper|)). An upper bound, not the reach itself: joint
+    /// limits and offsets that cannot line up make the true reach shorter.
+    pub fn reach_ball(&self) -> ([f64; 3], f64) {
+        let placements = self.chain.placements();
+        let length = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let offsets: f64 = placements[1..]
+            .iter()
+            .map(|p| length(&p.translation))
+            .sum::<f64>()
+            + length(&self.chain.tip_placement().translation);
+        let travel: f64 = self
+            .chain
+            .kinds()
+            .iter()
+            .zip(&self.limits)
+            .filter(|(k, _)| **k == cyclik_kinematics::JointKind::Prismatic)
+            .map(|(_, l)| l.map_or(f64::INFINITY, |l| l.lower.abs().max(l.upper.abs())))
+            .sum();
+        (placements[0].translation, offsets + travel)
+    }
+
     /// The same robot with another task space.
     pub fn with_task(mut self, task: TaskSpace) -> Self {
         self.chain = self.chain.with_task(task);

@@ -68,6 +68,24 @@ fn the_toy_chain_folds_fixed_joints_and_locks_the_side_joint() {
     // the tip is l4's origin: at q = 0, base → (0 0 .3) → (.4 0 0) → Ry(.5)(0 .2 0)
     let x = r.chain().position(&[0.0, 0.0, 0.0]);
     assert!((x[0] - 0.4).abs() < 1e-15 && (x[1] - 0.2).abs() < 1e-15 && (x[2] - 0.3).abs() < 1e-15);
+    // the tip stays within 0.4 + 0.2 (offsets after j1) + 0.2 (j2's travel) of j1's origin
+    // (an upper bound: the offsets do not line up)
+    let (centre, reach) = r.reach_ball();
+    assert_eq!(centre, [0.0, 0.0, 0.3]);
+    assert!((reach - 0.8).abs() < 1e-15, "{reach}");
+    for q in [
+        [0.5, -0.2, 0.0],
+        [0.7, 0.2, 1.0],
+        [1.0, 0.2, -2.0],
+        [0.6, -0.1, 3.0],
+    ] {
+        let x = r.chain().position(&q);
+        let d = (0..3)
+            .map(|k| (x[k] - centre[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(d <= reach, "{q:?}: {d}");
+    }
 }
 
 #[test]
@@ -88,6 +106,41 @@ fn the_default_tip_is_the_only_leaf_behind_moving_joints() {
             leaves: vec!["l4".into(), "side".into()]
         }
     );
+}
+
+#[test]
+fn the_panda_tip_never_leaves_its_reach_ball() {
+    let r = panda(&ChainOptions::tip("panda_hand_tcp")).unwrap();
+    let (centre, reach) = r.reach_ball();
+    assert_eq!(centre, [0.0, 0.0, 0.333]);
+    assert!((1.0..1.1).contains(&reach), "{reach}");
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut unit = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut farthest: f64 = 0.0;
+    for _ in 0..2000 {
+        let q: Vec<f64> = r
+            .limits()
+            .iter()
+            .map(|l| {
+                let l = l.unwrap();
+                l.lower + (l.upper - l.lower) * unit()
+            })
+            .collect();
+        let x = r.chain().position(&q);
+        let d = (0..3)
+            .map(|k| (x[k] - centre[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(d <= reach, "{q:?}: {d} > {reach}");
+        farthest = farthest.max(d);
+    }
+    // and the bound is not loose by much
+    assert!(farthest > 0.8 * reach, "{farthest} of {reach}");
 }
 
 #[test]

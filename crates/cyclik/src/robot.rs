@@ -3,9 +3,12 @@
 
 use crate::spec::{CostKind, StartInfo, StartSource, TaskSpaceKind};
 use crate::{AnyChain, AnyMetric, Error, Path, ProblemSpec};
-use cyclik_kinematics::{Chain, PROJECTION_TOL, TaskSpace, log_so3, seek};
+use cyclik_kinematics::{
+    Chain, KinematicsError, PROJECTION_TOL, SpatialChain, TaskSpace, log_so3, seek, vec3,
+};
 use cyclik_periodic::{
-    Cost, Kinetic, PeriodicOptions, Problem, Task, VelocityNorm, solve_periodic_global,
+    Cost, Kinetic, PeriodicOptions, Problem, REACH_SAMPLES, Task, VelocityNorm, human_vec,
+    linspace, solve_periodic_global,
 };
 use cyclik_urdf::{ChainOptions, Robot};
 
@@ -101,6 +104,7 @@ impl ProblemSpec {
             _ => None,
         };
         let path = self.space_path(hold)?;
+        self.check_reach(&robot, &path)?;
         let metric = match self.cost {
             CostKind::Velocity => AnyMetric::Velocity(VelocityNorm),
             CostKind::Kinetic => AnyMetric::Rigid(Kinetic(*robot.bodies())),
@@ -116,7 +120,8 @@ impl ProblemSpec {
             (None, _) => {
                 let (x0, _, _) = path.eval(0.0);
                 let m = Chain::task_dim(&chain);
-                let found = seek(&chain, &x0[..m], &seed, PROJECTION_TOL)?;
+                let found = seek(&chain, &x0[..m], &seed, PROJECTION_TOL)
+                    .map_err(|e| stalled(&chain, &x0[..m], &seed, self.seed.is_none(), e))?;
                 (found.q[..n].to_vec(), StartSource::Seed, Some(seed.clone()))
             }
         };
@@ -146,6 +151,51 @@ impl ProblemSpec {
         ))
     }
 
+    /// Which key names the robot's path.
+    fn path_key(&self) -> &'static str {
+        if self.circle3.is_some() {
+            "circle3"
+        } else if self.ellipse3.is_some() {
+            "ellipse3"
+        } else {
+            "waypoints"
+        }
+    }
+
+    /// Refuses a path with a point farther from the first moving joint than
+    /// the chain can ever reach ([`Robot::reach_ball`]), sampled at
+    /// [`REACH_SAMPLES`] times over the period.
+    fn check_reach(&self, robot: &Robot, path: &Path) -> Result<(), Error> {
+        let (centre, reach) = robot.reach_ball();
+        let mut far = (0.0, [0.0; 3]);
+        for t in linspace(0.0, path.period(), REACH_SAMPLES) {
+            let (x, _, _) = path.eval(t);
+            let p = [x[0], x[1], x[2]];
+            let d = length(&vec3::sub(&p, &centre));
+            if d > far.0 {
+                far = (d, p);
+            }
+        }
+        let (d, p) = far;
+        if d <= reach {
+            return Ok(());
+        }
+        Err(Error::BadInput {
+            what: self.path_key(),
+            message: format!(
+                "its farthest point {} is {} m from joint '{}' at {}, beyond the {} m the arm can ever reach from there (to tip '{}'): move the path within {} m of {}",
+                millimetres(&p),
+                mm(d),
+                robot.joint_names()[0],
+                millimetres(&centre),
+                mm(reach),
+                robot.tip(),
+                mm(reach),
+                millimetres(&centre),
+            ),
+        })
+    }
+
     fn finish(
         &self,
         chain: AnyChain,
@@ -161,5 +211,73 @@ impl ProblemSpec {
             b = b.max_steps(m);
         }
         Ok(b.build()?)
+    }
+}
+
+/// A seek that stalled, said as far from the path's start as the closest
+/// posture reached (position in m, and orientation in rad for a pose task).
+fn stalled(
+    chain: &SpatialChain,
+    x0: &[f64],
+    seed: &[f64],
+    neutral: bool,
+    e: KinematicsError,
+) -> Error {
+    let KinematicsError::SeekStalled { q, .. } = e else {
+        return e.into();
+    };
+    let r = Chain::residual(chain, x0, &q[..chain.dof()]);
+    let position = length(&[r[0], r[1], r[2]]);
+    let orientation = match chain.task_space() {
+        TaskSpace::Pose => format!(
+            " and {} rad from the held orientation",
+            distance(length(&[r[3], r[4], r[5]]))
+        ),
+        _ => String::new(),
+    };
+    Error::BadInput {
+        what: "seed",
+        message: format!(
+            "from the seed {}{} no posture puts the tip on the path's start {}: the closest reached is {} m from it{orientation}; give another seed (--seed), or move the path within reach",
+            human_vec(seed),
+            if neutral {
+                " (the URDF's neutral posture)"
+            } else {
+                ""
+            },
+            human_vec(&x0[..3]),
+            distance(position),
+        ),
+    }
+}
+
+fn length(v: &[f64; 3]) -> f64 {
+    vec3::dot(v, v).sqrt()
+}
+
+/// A point in metres to the millimetre: (3.05, 0, 0.45).
+fn millimetres(p: &[f64; 3]) -> String {
+    let parts: Vec<String> = p.iter().map(|&v| mm(v)).collect();
+    format!("({})", parts.join(", "))
+}
+
+/// A length in metres to the millimetre (3.05, 0), huge ones as 1e300.
+fn mm(v: f64) -> String {
+    if !(v.abs() < 1e6) {
+        return cyclik_periodic::human(v);
+    }
+    let s = format!("{v:.3}");
+    match s.trim_end_matches('0').trim_end_matches('.') {
+        "-0" => "0".to_string(),
+        t => t.to_string(),
+    }
+}
+
+/// A distance to 3 decimals, one under 0.001 (but not 0) to 8 digits.
+fn distance(v: f64) -> String {
+    if v != 0.0 && v.abs() < 1e-3 {
+        cyclik_periodic::human(v)
+    } else {
+        mm(v)
     }
 }
