@@ -207,6 +207,9 @@ pub struct ExtremalsJson {
     pub extremals: Vec<ExtremalJson>,
     /// the μ range searched
     pub mu_range: [f64; 2],
+    /// where the range came from: "given", "manipulability" ([−w, w]) or
+    /// "velocity_limits" (every joint within its velocity limit at t0)
+    pub mu_range_source: &'static str,
     /// samples of Nᵀe over the range
     pub samples: usize,
     /// warnings of this run: a start posture outside the joint limits that

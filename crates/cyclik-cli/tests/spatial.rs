@@ -262,3 +262,62 @@ fn bad_spatial_input_is_one_line_and_exit_2() {
         ],
     );
 }
+
+#[test]
+fn extremals_on_a_robot_search_the_velocity_limited_range() {
+    // the manipulability at the Panda's start (w = 0.08) is no scale for μ:
+    // its kinetic extremal lies at 0.31, which [−w, w] missed (exit 1)
+    let problem = root("data/panda-circle.toml");
+    let v = json(&[
+        "extremals",
+        "--problem",
+        &problem,
+        "--cost",
+        "kinetic",
+        "--samples",
+        "101",
+        "--json",
+    ]);
+    assert_eq!(v["mu_range_source"], "velocity_limits");
+    let range = nums(&v["mu_range"]);
+    assert!(range[0] < -1.0 && range[1] > 1.0, "{range:?}");
+    let s = json(&[
+        "solve",
+        "--problem",
+        &problem,
+        "--cost",
+        "kinetic",
+        "--method",
+        "newton",
+        "--json",
+    ]);
+    let mu = s["mu"][0].as_f64().unwrap();
+    let found: Vec<f64> = v["extremals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["mu"][0].as_f64().unwrap())
+        .collect();
+    // Nᵀe is flat there (slope ~1e-4): the two integrators' zeros differ by 4e-8
+    assert!(
+        found.iter().any(|m| (m - mu).abs() < 1e-6),
+        "Newton's {mu} not among {found:?}"
+    );
+    let narrow = common::cyclik(&[
+        "extremals",
+        "--problem",
+        &problem,
+        "--cost",
+        "kinetic",
+        "--mu-min",
+        "-0.0796",
+        "--mu-max",
+        "0.0796",
+        "--samples",
+        "41",
+    ]);
+    assert_eq!(narrow.status.code(), Some(1));
+    // a planar arm keeps the paper's [−w, w]
+    let v = json(&["extremals", "--samples", "21", "--json"]);
+    assert_eq!(v["mu_range_source"], "manipulability");
+}

@@ -27,6 +27,7 @@ mod limits;
 mod metric;
 pub mod output;
 mod path;
+mod range;
 mod robot;
 mod space;
 mod spec;
@@ -41,6 +42,7 @@ pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
 pub use output::{Output, write_atomic};
 pub use path::Path;
+pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
 

@@ -130,6 +130,11 @@ impl ProblemSpec {
             .iter()
             .map(|l| l.map(|l| (l.lower, l.upper)))
             .collect();
+        let velocity_limits = robot
+            .limits()
+            .iter()
+            .map(|l| l.map(|l| l.velocity).filter(|v| *v > 0.0 && v.is_finite()))
+            .collect();
         let mut problem = self.finish(AnyChain::Spatial(chain), path, metric, &q0)?;
         let mut source = source;
         if self.start == Some(StartSource::Best) {
@@ -145,6 +150,7 @@ impl ProblemSpec {
                 source,
                 seed: seed_used,
                 limits,
+                velocity_limits,
                 outside_limits,
                 warnings: robot.warnings().to_vec(),
             },

@@ -54,6 +54,10 @@ pub struct StartInfo {
     /// position limits (lower, upper) of each joint, `None` where it has
     /// none (continuous joints, planar arms)
     pub limits: Vec<Option<(f64, f64)>>,
+    /// velocity limits of each joint (rad/s or m/s; the URDF's `velocity`),
+    /// `None` where it has none or the URDF gives none (0); empty for planar
+    /// arms
+    pub velocity_limits: Vec<Option<f64>>,
     /// the start posture's joint furthest outside its limits, when the spec
     /// allows that (`allow_outside_limits`; without it that is an error)
     pub outside_limits: Option<crate::OutsideLimits>,
@@ -424,6 +428,7 @@ impl ProblemSpec {
                     source,
                     seed,
                     limits: vec![],
+                    velocity_limits: vec![],
                     outside_limits: None,
                     warnings: vec![],
                 },
@@ -446,6 +451,7 @@ impl ProblemSpec {
                 source: StartSource::Best,
                 seed,
                 limits: vec![],
+                velocity_limits: vec![],
                 outside_limits: None,
                 warnings: vec![],
             },

@@ -1,6 +1,6 @@
 //! `cyclik extremals`: every periodic extremal in a μ range.
 
-use super::{Ran, build, mu_range};
+use super::{Ran, build};
 use crate::app::Failure;
 use crate::args::ExtremalsArgs;
 use crate::format::{human, one_line};
@@ -11,7 +11,8 @@ use std::fmt::Write;
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
     let (p, info) = build(&a.problem)?;
     p.require_scalar("extremals")?;
-    let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
+    let range = cyclik::mu_range(&p, &info, a.mu_min, a.mu_max)?;
+    let (lo, hi) = (range.lo, range.hi);
     if a.samples < 3 {
         return Err(Error::BadInput {
             what: "samples",
@@ -39,10 +40,11 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     // writing into a String cannot fail
     let _ = writeln!(
         o,
-        "cyclik extremals: {} periodic extremals for mu in [{}, {}] rad/s",
+        "cyclik extremals: {} periodic extremals for mu in [{}, {}] rad/s ({})",
         found.len(),
         human(lo),
-        human(hi)
+        human(hi),
+        range.source.reason()
     );
     let _ = writeln!(
         o,
@@ -75,9 +77,10 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             ),
         };
         format!(
-            "no periodic extremal found in [{}, {}] with {} samples: {why}",
+            "no periodic extremal found in [{}, {}] ({}) with {} samples: {why}; give a wider --mu-min/--mu-max",
             human(lo),
             human(hi),
+            range.source.reason(),
             a.samples
         )
     });
@@ -85,6 +88,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         json: ExtremalsJson {
             extremals: list,
             mu_range: [lo, hi],
+            mu_range_source: range.source.name(),
             samples: a.samples,
             warnings: super::warnings(&info),
         },

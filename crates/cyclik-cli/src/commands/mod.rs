@@ -64,6 +64,7 @@ pub(crate) fn warnings(info: &StartInfo) -> Vec<String> {
     info.outside_limits
         .iter()
         .map(|o| format!("{}; running anyway (allow_outside_limits)", o.summary()))
+        .chain(info.warnings.iter().cloned())
         .collect()
 }
 
@@ -118,24 +119,6 @@ fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::Metric>(
         .into());
     }
     Ok(mu0)
-}
-
-/// The μ range [lo, hi], by default [−w, w] with w the manipulability at q0.
-fn mu_range(p: &SpecProblem, lo: Option<f64>, hi: Option<f64>) -> Result<(f64, f64), Failure> {
-    let w = p.start().manipulability();
-    let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
-    if !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite()) {
-        return Err(Error::BadInput {
-            what: "mu range",
-            message: format!(
-                "[{}, {}] must be finite with mu-min < mu-max and a finite width mu-max − mu-min: give a narrower range",
-                cyclik::human(lo),
-                cyclik::human(hi)
-            ),
-        }
-        .into());
-    }
-    Ok((lo, hi))
 }
 
 /// The most any joint leaves its limits along the motion from μ (201

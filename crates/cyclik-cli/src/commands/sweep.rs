@@ -1,7 +1,7 @@
 //! `cyclik sweep`: H(μ) and r(μ) over a range, as CSV or JSON, computed in
 //! chunks and streamed: memory does not grow with `--samples`.
 
-use super::{Ran, build, mu_range};
+use super::{Ran, build};
 use crate::app::Failure;
 use crate::args::SweepArgs;
 use crate::format::{fmt_num, one_line};
@@ -16,7 +16,8 @@ const CHUNK: usize = 256;
 fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64, Vec<String>), Failure> {
     let (p, info) = build(&a.problem)?;
     p.require_scalar("a sweep")?;
-    let (lo, hi) = mu_range(&p, a.mu_min, a.mu_max)?;
+    let range = cyclik::manipulability_range(&p, a.mu_min, a.mu_max)?;
+    let (lo, hi) = (range.lo, range.hi);
     if a.samples < 2 {
         return Err(Error::BadInput {
             what: "samples",
