@@ -45,23 +45,6 @@ pub(crate) fn mu0_of(p: &PlanarProblem, given: Option<Floats<'_>>) -> PyResult<V
     Ok(mu0)
 }
 
-/// The μ range [lo, hi], by default [−w, w] with w the manipulability at q0.
-pub(crate) fn mu_range(
-    p: &PlanarProblem,
-    lo: Option<f64>,
-    hi: Option<f64>,
-) -> PyResult<(f64, f64)> {
-    let w = p.start().manipulability();
-    let (lo, hi) = (lo.unwrap_or(-w), hi.unwrap_or(w));
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-        return Err(bad_input(
-            "mu range",
-            format!("[{lo}, {hi}] must be finite with mu-min < mu-max"),
-        ));
-    }
-    Ok((lo, hi))
-}
-
 /// At least `min` samples.
 pub(crate) fn check_samples(samples: usize, min: usize) -> PyResult<()> {
     if samples < min {

@@ -1,13 +1,13 @@
 //! `cyclik.Problem`: a checked problem, with the commands as methods.
 
-use crate::args::{Floats, check_samples, cost_kind, cost_name, mu_range, mu0_of, vec_of};
+use crate::args::{Floats, check_samples, cost_kind, cost_name, mu0_of, vec_of};
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::{
     Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
     SearchOptions, SpecProblem as PlanarProblem, Task, drift, extremals, human, human_vec,
-    linspace, manipulability, solve_closed, solve_gradient, solve_newton, solve_periodic, solve_periodic_global,
-    sweep, trajectory,
+    linspace, manipulability, solve_closed, solve_gradient, solve_newton, solve_periodic,
+    solve_periodic_global, sweep, trajectory,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -28,6 +28,7 @@ use std::path::PathBuf;
 pub struct Problem {
     spec: ProblemSpec,
     inner: PlanarProblem,
+    info: ::cyclik::StartInfo,
 }
 
 impl Problem {
@@ -45,7 +46,7 @@ impl Problem {
                 PyErr::warn(py, category.as_any(), &message, 2)
             })?;
         }
-        Ok(Self { spec, inner })
+        Ok(Self { spec, inner, info })
     }
 
     /// The point masses of `inspect`: the given ones, else unit masses.
@@ -213,7 +214,9 @@ impl Problem {
             Some(other) => {
                 return Err(bad_input(
                     "method",
-                    format!("'{other}' is not a search: choose gradient or newton, or leave it out (the gradient search closed by Newton)"),
+                    format!(
+                        "'{other}' is not a search: choose gradient or newton, or leave it out (the gradient search closed by Newton)"
+                    ),
                 ));
             }
         };
@@ -273,7 +276,8 @@ impl Problem {
         samples: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.inner.require_scalar("a sweep").map_err(value_error)?;
-        let (lo, hi) = mu_range(&self.inner, mu_min, mu_max)?;
+        let r = ::cyclik::manipulability_range(&self.inner, mu_min, mu_max).map_err(value_error)?;
+        let (lo, hi) = (r.lo, r.hi);
         check_samples(samples, 2)?;
         let p = &self.inner;
         let out = py
@@ -307,8 +311,10 @@ impl Problem {
     }
 
     /// Every periodic extremal (root of Nᵀe) for μ in [mu_min, mu_max]
-    /// (default ±manipulability at q0), sorted by μ, redundancy 1; an empty
-    /// list when there is none.
+    /// (default ±manipulability at q0 for a planar arm; for a robot with
+    /// velocity limits the μ keeping every joint within its limit at t0,
+    /// widened by 5 %), sorted by μ, redundancy 1; an empty list when there
+    /// is none.
     #[pyo3(signature = (samples = 401, mu_min = None, mu_max = None, h_tol = None))]
     fn extremals(
         &self,
@@ -321,7 +327,8 @@ impl Problem {
         self.inner
             .require_scalar("extremals")
             .map_err(value_error)?;
-        let (lo, hi) = mu_range(&self.inner, mu_min, mu_max)?;
+        let r = ::cyclik::mu_range(&self.inner, &self.info, mu_min, mu_max).map_err(value_error)?;
+        let (lo, hi) = (r.lo, r.hi);
         check_samples(samples, 3)?;
         let mut opts = ExtremalOptions::default().range(lo, hi).samples(samples);
         opts.h_tol = h_tol;

@@ -424,3 +424,11 @@ def test_the_default_solve_closes_the_motion(task1):
     qg = task1.trajectory(g.mu, np.array([0.0, 1.0]))[:, :3]
     assert not np.allclose(qg[-1], qg[0], rtol=0, atol=1e-8)
     assert abs(s.mu[0] - g.mu[0]) < 1e-6
+
+
+def test_extremals_of_a_robot_search_its_velocity_limited_range():
+    # the kinetic extremal of the Panda's circle lies at mu = 0.314, far
+    # outside +-manipulability (0.08)
+    p = panda(cost="kinetic")
+    found = [float(e.mu[0]) for e in p.extremals(samples=101)]
+    assert any(abs(m - 0.3141404) < 1e-5 for m in found), found

@@ -209,7 +209,9 @@ class Problem:
         h_tol: Optional[float] = None,
     ) -> List[Extremal]:
         """Every periodic extremal in the μ range, sorted by μ (empty when
-        there is none)."""
+        there is none). The default range: ±manipulability at q0 for a planar
+        arm; for a robot with velocity limits the μ keeping every joint within
+        its limit at t0, widened by 5 %."""
     def periodic(
         self,
         mu0: Optional[Mu] = None,
