@@ -99,6 +99,38 @@ fn a_fifo_is_written_in_place() {
 }
 
 #[test]
+fn dev_stdout_shares_the_redirection_and_dev_shm_is_a_folder() {
+    // `(echo first; cyclik … --out /dev/stdout; echo last) > file`: the
+    // lines in order, none overwritten (an open of its own would start at 0)
+    let d = dir("redirect");
+    let f = d.join("all.txt");
+    let status = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "(echo first; '{}' sweep --samples 3 --out /dev/stdout; echo last) > '{}'",
+            bin(),
+            f.display()
+        ))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let text = std::fs::read_to_string(&f).unwrap();
+    assert!(
+        text.starts_with("first\nmu,h,cost\n") && text.ends_with("last\n"),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 6, "{text}");
+    // a regular file under /dev (a tmpfs) is a file like any other
+    if Path::new("/dev/shm").is_dir() {
+        let shm = format!("/dev/shm/cyclik-robust-{}.csv", std::process::id());
+        ok(&["sweep", "--samples", "3", "--out", &shm]);
+        let text = std::fs::read_to_string(&shm).unwrap();
+        let _ = std::fs::remove_file(&shm);
+        assert!(text.starts_with("mu,h,cost\n"), "{text}");
+    }
+}
+
+#[test]
 fn dev_stdout_is_standard_output() {
     let out = ok(&["sweep", "--samples", "5", "--out", "/dev/stdout"]);
     let text = String::from_utf8_lossy(&out.stdout);

@@ -13,9 +13,11 @@
 //!   as any program's.
 //! - A symbolic link is followed: the file it points to is replaced, the link
 //!   stays.
-//! - A device, a FIFO or a socket (`/dev/null`, `/dev/stdout`, a named pipe),
-//!   and any path under `/dev` or `/proc`, is opened and written in place:
-//!   renaming over it would replace the device with a regular file.
+//! - A device, a FIFO or a socket (`/dev/null`, a named pipe), and a path
+//!   that names a file descriptor (`/dev/stdout`, `/dev/fd/N`,
+//!   `/proc/self/fd/N`, even when it leads to a regular file) is opened and
+//!   written in place: renaming over it would replace the device with a
+//!   regular file, or miss the file the descriptor holds.
 //! - A directory is refused before anything is computed.
 //!
 //! Temporary files not yet renamed are listed while they live, so that a
@@ -84,7 +86,9 @@ impl Output {
     /// Fails on a directory, on a folder that does not exist or cannot be
     /// written, and on a device that cannot be opened.
     pub fn create(path: &FsPath) -> Result<Self, Error> {
-        if path.as_os_str() == "-" {
+        // `/dev/stdout` is this process's own standard output (sharing its
+        // offset with the shell's redirection, as `-` does)
+        if path.as_os_str() == "-" || path.as_os_str() == "/dev/stdout" {
             return Ok(Self::stdout());
         }
         let io = |source| Error::Io {
@@ -100,9 +104,7 @@ impl Output {
             });
         }
         let special = meta.as_ref().is_some_and(|m| !m.is_file())
-            || [path, &target]
-                .iter()
-                .any(|p| p.starts_with("/dev") || p.starts_with("/proc"));
+            || [path, &target].iter().any(|p| names_descriptor(p));
         if special {
             // a device, a FIFO, /dev/stdout: in place (append for a regular
             // file behind /dev/stdout, as the shell's redirection left it)
@@ -244,6 +246,15 @@ fn list(p: PathBuf) -> Listed {
         l.push(p.clone());
     }
     Listed(p)
+}
+
+/// Whether a path names a file descriptor of a process (`/dev/stdout`,
+/// `/dev/stderr`, `/dev/fd/N`, `/proc/<pid>/fd/N`).
+fn names_descriptor(p: &FsPath) -> bool {
+    let s = p.to_string_lossy();
+    ["/dev/stdout", "/dev/stderr", "/dev/stdin"].contains(&s.as_ref())
+        || s.starts_with("/dev/fd/")
+        || (s.starts_with("/proc/") && s.contains("/fd/"))
 }
 
 /// The file a chain of symbolic links ends at (the path itself when it is
