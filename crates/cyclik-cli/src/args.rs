@@ -57,13 +57,13 @@ pub(crate) struct ExtremalsArgs {
     #[arg(long, default_value_t = 401)]
     pub(crate) samples: usize,
     /// lower end of the μ range [default: −w]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_min: Option<f64>,
     /// upper end of the μ range [default: +w]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_max: Option<f64>,
     /// an extremal is a zero with H at most this [default: 1e6·tol²]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) h_tol: Option<f64>,
     /// print one JSON object
     #[arg(long)]
@@ -86,7 +86,7 @@ pub(crate) struct PeriodicArgs {
     #[arg(long)]
     pub(crate) global: bool,
     /// stop when ½‖G‖² is at most this [default: 50·tol²]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) g_tol: Option<f64>,
     /// most shots of the search
     #[arg(long, default_value_t = 400)]
@@ -95,7 +95,7 @@ pub(crate) struct PeriodicArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
@@ -107,7 +107,7 @@ pub(crate) struct DriftArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
     /// cycles to run (a positive whole number)
-    #[arg(long, default_value_t = 10, allow_negative_numbers = true, value_parser = positive_count)]
+    #[arg(long, default_value_t = 10, allow_hyphen_values = true, value_parser = positive_count)]
     pub(crate) cycles: usize,
     /// print one JSON object
     #[arg(long)]
@@ -178,10 +178,10 @@ pub(crate) struct ProblemArgs {
     #[arg(long, value_enum)]
     pub(crate) cost: Option<CostArg>,
     /// integrator tolerance [default: 1e-10]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) tol: Option<f64>,
     /// period T [default: 1]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) period: Option<f64>,
     /// most integrator steps per shot [default: 100000]
     #[arg(long)]
@@ -367,13 +367,13 @@ pub(crate) struct SolveArgs {
     )]
     pub(crate) mu0: Option<Vec<f64>>,
     /// the paper's step σ in (0, 1)
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub(crate) sigma: f64,
     /// search method [default: the paper's gradient search, closed by Newton to ‖q(T) − q(0)‖ ≤ 10·tol]
     #[arg(long, value_enum)]
     pub(crate) method: Option<MethodArg>,
     /// stop when H = ½‖e‖² is at most this [default: 1e6·tol²]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) h_tol: Option<f64>,
     /// most iterations of the search
     #[arg(long, default_value_t = 200)]
@@ -388,7 +388,7 @@ pub(crate) struct SolveArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) rate: Option<f64>,
     /// print one JSON object
     #[arg(long)]
@@ -400,10 +400,10 @@ pub(crate) struct SweepArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
     /// lower end of the μ range [default: −w, the manipulability at the start]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_min: Option<f64>,
     /// upper end of the μ range [default: +w]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_max: Option<f64>,
     /// number of samples
     #[arg(long, default_value_t = 2001)]
@@ -460,7 +460,7 @@ pub(crate) struct AnimateArgs {
     #[arg(long, value_name = "FILE.svg", default_value = "cyclik-motion.svg")]
     pub(crate) out: PathBuf,
     /// cycles to play [default: 1, or 10 with --compare]
-    #[arg(long, allow_negative_numbers = true, value_parser = positive_count)]
+    #[arg(long, allow_hyphen_values = true, value_parser = positive_count)]
     pub(crate) cycles: Option<usize>,
     /// play another method beside the solution (for a robot: overlaid in each view)
     #[arg(long, value_enum)]

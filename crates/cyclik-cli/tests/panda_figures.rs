@@ -112,10 +112,22 @@ fn the_sampled_zeros_of_h_are_the_extremals_of_the_table() {
         // the vertex of the local parabola is within a tenth of the spacing
         assert!((z - e).abs() < 0.1 * d, "zero {z} against extremal {e}");
     }
-    // and the table is `cyclik extremals` (same range, same samples)
+    // and the table is `cyclik extremals` over the same range ([−w, w], which
+    // a robot's extremals only search when told: their default is the
+    // velocity-limited range), same samples
     let f = file();
-    let v: Value =
-        serde_json::from_str(&cyclik(&["extremals", "--problem", &f, "--json"])).unwrap();
+    let (lo, hi) = (format!("{:e}", r.range.0), format!("{:e}", r.range.1));
+    let v: Value = serde_json::from_str(&cyclik(&[
+        "extremals",
+        "--problem",
+        &f,
+        "--mu-min",
+        &lo,
+        "--mu-max",
+        &hi,
+        "--json",
+    ]))
+    .unwrap();
     let list = v["extremals"].as_array().unwrap();
     assert_eq!(list.len(), r.extremals.len());
     let table = r.table_md();

@@ -456,7 +456,14 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
         .collect();
     let neutral: Vec<f64> = limits
         .iter()
-        .map(|l: &Option<JointLimits>| l.map_or(0.0, |l| 0.0f64.clamp(l.lower, l.upper)))
+        .map(|l: &Option<JointLimits>| {
+            // 5 % of the range inside each limit: a seed on a limit lets the
+            // seek's first steps leave it (TIAGo's arm_1_joint on [0, 2.75])
+            l.map_or(0.0, |l| {
+                let pad = 0.05 * (l.upper - l.lower).max(0.0);
+                0.0f64.clamp(l.lower + pad, (l.upper - pad).max(l.lower + pad))
+            })
+        })
         .collect();
     neutral_finite(&chain, &bodies, &neutral)?;
     Ok(Robot {

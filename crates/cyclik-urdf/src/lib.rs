@@ -196,7 +196,8 @@ impl Robot {
         &self.tip
     }
 
-    /// q = 0 clamped into the limits.
+    /// q = 0 clamped into the limits, 5 % of each joint's range inside them
+    /// (the default seed of the search for a start posture).
     pub fn neutral(&self) -> &[f64] {
         &self.neutral
     }

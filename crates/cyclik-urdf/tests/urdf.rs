@@ -57,7 +57,8 @@ fn the_toy_chain_folds_fixed_joints_and_locks_the_side_joint() {
     // the axis (0 0 2) is normalised; continuous joints have no limits
     assert_eq!(r.chain().axes()[0], [0.0, 0.0, 1.0]);
     assert!(r.limits()[2].is_none());
-    assert_eq!(r.neutral(), [0.5, 0.0, 0.0]);
+    // 0 clamped 5 % of the range inside [0.5, 1]
+    assert_eq!(r.neutral(), [0.525, 0.0, 0.0]);
     assert_eq!(r.limit_violation(&[0.0, 0.3, 7.0]), 0.5);
     // the fixed joint's origin is part of j2's placement
     let p = r.chain().placements()[1].translation;
