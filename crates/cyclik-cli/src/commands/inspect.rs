@@ -12,6 +12,9 @@ pub(super) fn run(a: InspectArgs) -> Result<(), Failure> {
     let spec = a.problem.spec()?;
     let json = match spec.robot()? {
         Some(robot) => {
+            for w in robot.warnings() {
+                eprintln!("cyclik: warning: {w}");
+            }
             let n = robot.dof();
             let qd = a.qd.clone().unwrap_or_else(|| vec![0.0; n]);
             let i = robot.inspect(&a.q, &qd).map_err(Error::from)?;
