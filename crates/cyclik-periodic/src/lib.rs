@@ -58,6 +58,7 @@ mod search;
 mod shot;
 mod spline;
 mod start;
+mod stationary;
 mod sweep;
 mod task;
 mod task3;
@@ -82,6 +83,10 @@ pub use search::{SearchMethod, SearchOptions, Solution, Stop, default_h_tol};
 pub use shot::{SensitiveShot, Shot, ShotOptions, shoot, shoot_from, shoot_sensitive};
 pub use spline::{MAX_WAYPOINTS, Spline, Spline3, solve_cyclic_tridiagonal};
 pub use start::{Basis, Start};
+pub use stationary::{
+    FIRST_WALK_STEP, MAX_WALK_STEP, Stationary, StationaryKind, classify_periodic, difference_step,
+    resolution,
+};
 pub use sweep::{SweepSample, linspace, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};

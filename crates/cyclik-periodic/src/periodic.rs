@@ -8,6 +8,7 @@ use crate::newton::{NewtonPoint, damped_newton};
 use crate::search::{SearchOptions, Stop};
 use crate::shot::{Shot, ShotOptions, measure, shoot};
 use crate::start::{Basis, Start};
+use crate::stationary::{Stationary, settle};
 use crate::{Metric, PeriodicError, Problem, Task};
 use cyclik_kinematics::{Chain, MAX_DOF, Vector, wrap_angle};
 use rayon::prelude::*;
@@ -22,15 +23,19 @@ pub struct PeriodicOptions {
     pub max_shots: usize,
     /// seeds along the manifold for [`solve_periodic_global`]
     pub seeds: usize,
+    /// the most descents from a converged solution that is not a minimum of
+    /// r* along the self-motion set (0: classify only)
+    pub descents: usize,
 }
 
 impl Default for PeriodicOptions {
-    /// ½‖G‖² ≤ 50·tol², 200 shots, 16 seeds.
+    /// ½‖G‖² ≤ 50·tol², 200 shots, 16 seeds, 3 descents.
     fn default() -> Self {
         Self {
             g_tol: None,
             max_shots: 200,
             seeds: 16,
+            descents: 3,
         }
     }
 }
@@ -51,7 +56,12 @@ impl PeriodicOptions {
         self.seeds = n;
         self
     }
-    fn checked_g_tol(&self, tol: f64) -> Result<f64, PeriodicError> {
+    /// With at most this many descents (0: classify the result only).
+    pub fn descents(mut self, n: usize) -> Self {
+        self.descents = n;
+        self
+    }
+    pub(crate) fn checked_g_tol(&self, tol: f64) -> Result<f64, PeriodicError> {
         let g = self.g_tol.unwrap_or(50.0 * tol * tol);
         if !(g > 0.0 && g.is_finite()) {
             return Err(PeriodicError::BadValue {
@@ -69,7 +79,10 @@ impl PeriodicOptions {
 pub struct PeriodicSolution {
     /// ½‖G‖² ≤ g_tol, with G = (Nᵀe, Nᵀ(q̇(t1) − q̇(t0)))
     pub converged: bool,
-    /// coordinates of the start posture along the manifold, from the given one
+    /// coordinates of the start posture along the manifold, from the given
+    /// one (after a descent, the sum of the legs' coordinates, each along the
+    /// basis continued from the one before; for the global search, from the
+    /// seed that won)
     pub alpha: Vec<f64>,
     /// the periodic start (its q0 is the periodic start posture)
     pub start: Start,
@@ -77,12 +90,21 @@ pub struct PeriodicSolution {
     pub shot: Shot,
     /// ½‖G‖²
     pub residual: f64,
-    /// accepted Newton iterations
+    /// accepted Newton iterations (of every leg, after a descent)
     pub iterations: usize,
-    /// shots made (each with its sensitivities)
+    /// shots the periodic Newton made (each with its sensitivities; of every
+    /// leg, after a descent; not the fixed-start solves of the check and the
+    /// descents)
     pub shots: usize,
     /// why it stopped
     pub stop: Stop,
+    /// the second-order condition along the self-motion set
+    /// ([`crate::classify_periodic`]); `None` when the search did not
+    /// converge or a fixed-start solve of the check did not
+    pub stationary: Option<Stationary>,
+    /// how many times the search walked down r* from a maximum or a saddle
+    /// and converged again, lower ([`PeriodicOptions::descents`] at most)
+    pub descents: usize,
 }
 
 /// Newton on (α, μ) for the fully periodic optimum, from the problem's start
@@ -91,12 +113,29 @@ pub struct PeriodicSolution {
 /// (∂q0/∂α, ∂q̇0/∂α) by central differences at t0 (no whole shot is
 /// differenced). The start at α is q_ref + N_ref α projected back onto x(t0),
 /// its basis continued from N_ref.
+///
+/// Its zeros are the stationary points of r*(α), the cost of the fixed-start
+/// extremal from the start at α: minima, maxima and saddles alike. A
+/// converged solution is classified ([`crate::classify_periodic`]), and one
+/// that is a maximum or a saddle is left downhill and solved again, at most
+/// `opts.descents` times (`stationary` and `descents` say what came of it).
 pub fn solve_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     mu0: &[f64],
     opts: PeriodicOptions,
 ) -> Result<PeriodicSolution, PeriodicError> {
     let g_tol = opts.checked_g_tol(problem.tol())?;
+    let sol = periodic_newton(problem, mu0, opts, g_tol)?;
+    settle(problem, sol, opts, g_tol)
+}
+
+/// [`solve_periodic`]'s Newton alone: no classification, no descent.
+pub(crate) fn periodic_newton<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
+    problem: &Problem<C, T, K>,
+    mu0: &[f64],
+    opts: PeriodicOptions,
+    g_tol: f64,
+) -> Result<PeriodicSolution, PeriodicError> {
     problem.check_mu(mu0)?;
     let k = problem.redundancy();
     let n = problem.chain().dof();
@@ -187,19 +226,23 @@ pub fn solve_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
         iterations: run.iterations,
         shots: run.shots,
         stop: run.stop,
+        stationary: None,
+        descents: 0,
     })
 }
 
 /// The least-cost fully periodic optimum over the whole self-motion manifold of
 /// x(t0) (redundancy 1): the manifold is walked from the start posture along N
 /// (steps of 0.2 rad, re-projected) until it closes, `opts.seeds` postures along
-/// it start [`solve_periodic`], and the converged solution of least cost wins.
+/// it start the periodic Newton, and the converged solution of least cost
+/// wins. It is classified like [`solve_periodic`]'s (and, should it be no
+/// minimum, left downhill: it can only get lower).
 pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     opts: PeriodicOptions,
 ) -> Result<PeriodicSolution, PeriodicError> {
     problem.require_scalar("the global periodic search")?;
-    opts.checked_g_tol(problem.tol())?;
+    let g_tol = opts.checked_g_tol(problem.tol())?;
     let n = problem.chain().dof();
     // walk the loop: a step along the continued basis, re-projected, each time
     let mut loop_pts = vec![];
@@ -234,7 +277,7 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
         .par_iter()
         .map(|s| {
             let p = problem.with_start(s.q0())?;
-            solve_periodic(&p, &[0.0], opts)
+            periodic_newton(&p, &[0.0], opts, g_tol)
         })
         .collect();
     let best = results
@@ -242,12 +285,13 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
         .filter_map(|r| r.as_ref().ok())
         .map(|s| s.residual)
         .fold(f64::INFINITY, f64::min);
-    results
+    let winner = results
         .into_iter()
         .filter_map(|r| r.ok().filter(|s| s.converged))
         .min_by(|a, b| a.shot.cost.total_cmp(&b.shot.cost))
         .ok_or(PeriodicError::NoPeriodicSolution {
             seeds: candidates.len(),
             best,
-        })
+        })?;
+    settle(problem, winner, opts, g_tol)
 }

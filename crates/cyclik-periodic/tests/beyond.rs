@@ -177,6 +177,97 @@ fn the_fully_periodic_optimum_has_no_velocity_jump_and_costs_less() {
     // the global search over the manifold finds no worse
     let g = solve_periodic_global(&p, opts.seeds(16)).unwrap();
     assert!(g.converged && g.shot.cost <= s.shot.cost + 1e-9);
+    assert_eq!(
+        g.stationary.map(|st| st.kind),
+        Some(StationaryKind::Minimum)
+    );
+}
+
+/// r* at q0 + NΔ projected: fixed-start Newton from the μ of `s`, in the
+/// fresh basis there (q̇0 = J⁺ẋ − Nμ with J⁺ẋ ⟂ N: μ = −Nᵀq̇0).
+fn r_star(p: &P, s: &PeriodicSolution, delta: f64) -> f64 {
+    let shift = s.start.null().mul(&[delta]);
+    let q: Vec<f64> = (0..3).map(|i| s.start.q0()[i] + shift[i]).collect();
+    let pq = p.with_start(&q).unwrap();
+    let mu0 = [-pq.start().null().mul_t(&s.shot.qd0)[0]];
+    let n = solve_newton(&pq, &mu0, SearchOptions::new(50.0 * 1e-20)).unwrap();
+    assert!(n.converged && n.shot.winding == Some(0), "{n:?}");
+    n.shot.cost
+}
+
+#[test]
+fn task_1s_fully_periodic_optimum_is_a_minimum_along_the_self_motion_set() {
+    let p = problem(&A, Cost::velocity());
+    let s = solve_periodic(&p, &[0.0], PeriodicOptions::default()).unwrap();
+    let st = s.stationary.clone().expect("checked");
+    assert_eq!((st.kind, s.descents), (StationaryKind::Minimum, 0));
+    assert_eq!(st.step, difference_step(1e-10));
+    assert_eq!(st.step, 0.02);
+    assert_eq!(st.curvature.len(), 1);
+    let c = st.curvature[0];
+    assert!(c > 100.0 * resolution(1e-10, s.shot.cost, st.step), "{c}");
+    // a direct second difference at five times the step: its truncation
+    // error is Δ²/12·|r*⁗| ≤ 1e-3 for |r*⁗| ≤ 1.2 (about 0.3 here), its
+    // noise 4ε/Δ² with ε = tol·r* ≈ 2.6e-10 is 1e-7
+    let big = 0.1;
+    let fd = (r_star(&p, &s, big) - 2.0 * r_star(&p, &s, 0.0) + r_star(&p, &s, -big)) / (big * big);
+    assert!(
+        (fd - c).abs() < big * big / 12.0 * 1.2 + 1e-7,
+        "{fd} vs {c}"
+    );
+    assert!((c - 0.75874).abs() < 1e-4, "{c}");
+    assert_eq!(
+        classify_periodic(&p, &s, PeriodicOptions::default()).unwrap(),
+        Some(st)
+    );
+}
+
+/// On Task 1's self-motion loop of x(t0) r* (the winding-0 extremal,
+/// continued) has two minima, the optimum from A and its mirror image, cost
+/// 2.6261745, and two maxima between them, cost 5.6372639 (sampled every
+/// 0.1 rad along the loop); this posture is 0.07 rad from one of the maxima.
+const NEAR_MAX: [f64; 3] = [0.455, -1.769, 1.896];
+
+#[test]
+fn a_maximum_of_r_star_is_left_downhill_to_a_minimum_of_lower_cost() {
+    let p = problem(&NEAR_MAX, Cost::velocity());
+    let fixed = solve_newton(&p, &[0.0], SearchOptions::new(1e-20)).unwrap();
+    assert_eq!(fixed.shot.winding, Some(0));
+    let mu0 = fixed.shot.mu.clone();
+    // without the descent Newton converges to the maximum
+    let top = solve_periodic(&p, &mu0, PeriodicOptions::default().descents(0)).unwrap();
+    assert!(top.converged);
+    let st = top.stationary.clone().expect("checked");
+    assert_eq!((st.kind, top.descents), (StationaryKind::Maximum, 0));
+    assert!((st.curvature[0] + 2.942).abs() < 1e-2, "{:?}", st.curvature);
+    assert!(
+        (top.shot.cost - 5.6372639).abs() < 1e-6,
+        "{}",
+        top.shot.cost
+    );
+    // with it, down to a minimum: the mirror image of the optimum from A
+    let s = solve_periodic(&p, &mu0, PeriodicOptions::default()).unwrap();
+    assert!(s.converged && s.residual <= 50.0 * 1e-20, "{s:?}");
+    let st = s.stationary.clone().expect("checked");
+    assert_eq!((st.kind, s.descents), (StationaryKind::Minimum, 1));
+    assert!(
+        (st.curvature[0] - 0.75874).abs() < 1e-4,
+        "{:?}",
+        st.curvature
+    );
+    assert!((s.shot.cost - 2.6261745).abs() < 1e-6, "{}", s.shot.cost);
+    let mirror = [-0.82973018, 0.93961711, 1.2134649];
+    assert!(
+        (0..3).all(|i| (s.shot.q0[i] - mirror[i]).abs() < 1e-6),
+        "{:?}",
+        s.shot.q0
+    );
+    let mism = s.shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!(mism < 1e-8, "velocity mismatch {mism}");
+    // α: the first leg, the walk and the second leg, about the arc from the
+    // maximum to that minimum (3.4 rad)
+    assert!((s.alpha[0].abs() - 3.4).abs() < 0.2, "{:?}", s.alpha);
+    assert!(s.iterations > top.iterations && s.shots > top.shots);
 }
 
 #[test]
@@ -262,6 +353,21 @@ fn newton_from(p: &P, start: &Start, h_tol: f64) -> Shot {
         }
     }
     panic!("no convergence: H = {}", s.shot.h);
+}
+
+#[test]
+fn a_four_link_arms_periodic_optimum_is_a_minimum_in_both_directions() {
+    // redundancy 2: the 2×2 Hessian of r* from 9 fixed-start solves
+    let p = four_link();
+    let s = solve_periodic(&p, &[0.0, 0.0], PeriodicOptions::default()).unwrap();
+    let st = s.stationary.expect("checked");
+    assert_eq!((st.kind, s.descents), (StationaryKind::Minimum, 0));
+    let c = &st.curvature;
+    assert!(c.len() == 2 && c[0] <= c[1], "{c:?}");
+    assert!(
+        (c[0] - 0.2547).abs() < 1e-3 && (c[1] - 0.4204).abs() < 1e-3,
+        "{c:?}"
+    );
 }
 
 #[test]
