@@ -251,6 +251,14 @@ pub struct PeriodicJson {
     pub global_search: bool,
     /// why the search stopped, when it did not converge
     pub stop: Option<String>,
+    /// "minimum", "maximum", "saddle" or "flat": the stationary point of r*
+    /// along the self-motion set (null: not converged, or not checked)
+    pub kind: Option<&'static str>,
+    /// the Hessian of r* along the self-motion set, its eigenvalues
+    /// ascending (empty when `kind` is null)
+    pub curvature: Vec<f64>,
+    /// descents from a maximum or a saddle that converged again, lower
+    pub descents: usize,
     /// the most any joint leaves its limits along the motion (null: no limits)
     pub max_limit_violation: Option<f64>,
     /// "given", "seed" or "best": where the posture the search started from came from

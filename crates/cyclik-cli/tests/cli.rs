@@ -223,6 +223,67 @@ fn periodic_json_has_no_velocity_jump() {
 }
 
 #[test]
+fn periodic_says_what_kind_of_stationary_point_it_reached() {
+    // Task 1 from A: a minimum of r* along the self-motion set
+    let out = cyclik(&["periodic"]);
+    ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("  stationary kind    minimum (curvature 0.758739"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("descents") && out.stderr.is_empty(),
+        "{text}"
+    );
+    // from beside a maximum of r* Newton reaches the maximum; the search
+    // walks down from it and ends at the mirror image of A's optimum
+    let out = cyclik(&[
+        "periodic",
+        "--q0",
+        "0.455,-1.769,1.896",
+        "--mu0",
+        "0.2288",
+        "--json",
+    ]);
+    ok(&out);
+    let v = json(&out);
+    assert_eq!(v["kind"], "minimum");
+    assert_eq!(v["descents"].as_u64(), Some(1));
+    let c = v["curvature"].as_array().unwrap();
+    assert!(
+        c.len() == 1 && (c[0].as_f64().unwrap() - 0.75874).abs() < 1e-4,
+        "{c:?}"
+    );
+    assert!((num(&v, "cost") - 2.6261745).abs() < 1e-6);
+    assert!(num(&v, "qd_mismatch_norm") < 1e-8);
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0));
+    // the Panda's circle: a minimum with the velocity norm; with the kinetic
+    // energy Newton stops at a maximum (curvature -0.029, cost 0.37999) and
+    // the descent goes on to the minimum of cost 0.21613
+    let panda = data("panda-circle.toml");
+    let v = json(&cyclik(&["periodic", "--problem", &panda, "--json"]));
+    assert_eq!(
+        (&v["kind"], v["descents"].as_u64()),
+        (&Value::from("minimum"), Some(0))
+    );
+    let c = v["curvature"][0].as_f64().unwrap();
+    assert!((c - 0.29614).abs() < 1e-4, "{c}");
+    let out = cyclik(&["periodic", "--problem", &panda, "--cost", "kinetic"]);
+    ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("  stationary kind    minimum (curvature 0.2026"),
+        "{text}"
+    );
+    assert!(
+        text.contains("  descents           1  (downhill from"),
+        "{text}"
+    );
+    assert!(text.contains("  cost r             0.2161327"), "{text}");
+}
+
+#[test]
 fn drift_json_grows_per_cycle() {
     let out = cyclik(&["drift", "--cycles", "4", "--json"]);
     assert_eq!(out.status.code(), Some(0));

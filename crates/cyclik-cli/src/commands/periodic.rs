@@ -1,4 +1,5 @@
-//! `cyclik periodic`: the fully periodic optimum.
+//! `cyclik periodic`: the fully periodic optimum, and what kind of
+//! stationary point of r* along the self-motion set it is.
 
 use super::{Ran, build, mu0_of, start_note, trajectory};
 use crate::app::Failure;
@@ -6,6 +7,7 @@ use crate::args::PeriodicArgs;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
 use cyclik::{PeriodicOptions, solve_periodic, solve_periodic_global};
+use cyclik_periodic::StationaryKind;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -70,8 +72,14 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         None => (None, None),
     };
     let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
+    let mut warnings = super::warnings(&info);
+    let (kind_line, not_minimum) = stationary_lines(&s);
+    if let Some(w) = not_minimum {
+        eprintln!("cyclik: warning: {w}");
+        warnings.push(w);
+    }
     let json = PeriodicJson {
-        warnings: super::warnings(&info),
+        warnings,
         max_limit_violation,
         converged: s.converged,
         q0: s.shot.q0.clone(),
@@ -88,6 +96,13 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         shots: s.shots,
         global_search: a.global,
         stop: (!s.converged).then(|| s.stop.to_string()),
+        kind: s.stationary.as_ref().map(|st| st.kind.name()),
+        curvature: s
+            .stationary
+            .as_ref()
+            .map(|st| st.curvature.clone())
+            .unwrap_or_default(),
+        descents: s.descents,
         start_source: info.source.name(),
         seam: Some(seam),
         trajectory_columns: columns,
@@ -97,7 +112,7 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     // writing into a String cannot fail
     let _ = writeln!(
         o,
-        "cyclik periodic: fully periodic optimum ({} cost{})",
+        "cyclik periodic: fully periodic motion ({} cost{})",
         p.cost().name(),
         if a.global { ", whole manifold" } else { "" }
     );
@@ -126,6 +141,16 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         "  (the velocity jumps at the cycle boundary)"
     };
     let _ = writeln!(o, "  |qd(t1) - qd(t0)|  {} rad/s{remark}", human(mism));
+    if let Some(line) = kind_line {
+        let _ = writeln!(o, "  stationary kind    {line}");
+    }
+    if s.descents > 0 {
+        let _ = writeln!(
+            o,
+            "  descents           {}  (downhill from a stationary point that was no minimum, then solved again)",
+            s.descents
+        );
+    }
     let _ = writeln!(
         o,
         "  iterations         {}  ({} shots)",
@@ -143,4 +168,80 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         human: o,
         failed,
     })
+}
+
+/// The human line of the second-order check (none when the search did not
+/// converge), and the warning when the result is not a minimum of r* along
+/// the self-motion set.
+fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<String>) {
+    if !s.converged {
+        return (None, None);
+    }
+    let Some(st) = &s.stationary else {
+        return (
+            Some("not checked (a fixed-start solve of the check did not converge)".into()),
+            None,
+        );
+    };
+    let curv = match st.curvature.as_slice() {
+        [c] => format!("curvature {}", human(*c)),
+        cs => format!("curvatures {}", human_vec(cs)),
+    };
+    let line = format!("{} ({curv} along the self-motion set)", st.kind.name());
+    let (what, why) = match st.kind {
+        StationaryKind::Minimum => return (Some(line), None),
+        StationaryKind::Flat => ("flat", "too small to resolve: not shown to be a minimum"),
+        StationaryKind::Maximum => ("a maximum", "not a minimum: r* falls on every side"),
+        _ => ("a saddle", "not a minimum: r* falls along some direction"),
+    };
+    let after = match s.descents {
+        0 => String::new(),
+        1 => ", after 1 descent".into(),
+        d => format!(", after {d} descents"),
+    };
+    (
+        Some(format!("{line}, {why}")),
+        Some(format!(
+            "the periodic solution is {what} of the fixed-start cost r* along the self-motion set ({curv}{after}): {why}; --global searches the whole set"
+        )),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::stationary_lines;
+    use cyclik::{PeriodicOptions, ProblemSpec, solve_newton, solve_periodic};
+
+    #[test]
+    fn a_maximum_left_as_it_is_says_so_in_one_warning_line() {
+        // beside a maximum of Task 1's r*, without the descent
+        let (p, _) = ProblemSpec::default()
+            .q0(&[0.455, -1.769, 1.896])
+            .build_any()
+            .unwrap();
+        let mu = solve_newton(&p, &[0.0], Default::default())
+            .unwrap()
+            .shot
+            .mu;
+        let s = solve_periodic(&p, &mu, PeriodicOptions::default().descents(0)).unwrap();
+        let (line, warning) = stationary_lines(&s);
+        let line = line.unwrap();
+        assert!(
+            line.starts_with("maximum (curvature -2.94")
+                && line
+                    .ends_with("along the self-motion set), not a minimum: r* falls on every side"),
+            "{line}"
+        );
+        let warning = warning.unwrap();
+        assert!(!warning.contains('\n'), "{warning}");
+        assert!(
+            warning.starts_with("the periodic solution is a maximum of the fixed-start cost r*"),
+            "{warning}"
+        );
+        // converged to the minimum: a line, no warning
+        let s = solve_periodic(&p, &mu, PeriodicOptions::default()).unwrap();
+        let (line, warning) = stationary_lines(&s);
+        assert!(line.unwrap().starts_with("minimum (curvature 0.7587"));
+        assert_eq!(warning, None);
+    }
 }
