@@ -219,6 +219,9 @@ pub struct PeriodicSolution {
     shots: usize,
     stop: String,
     global_search: bool,
+    kind: Option<&'static str>,
+    curvature: Vec<f64>,
+    descents: usize,
 }
 
 impl PeriodicSolution {
@@ -233,6 +236,12 @@ impl PeriodicSolution {
             shots: s.shots,
             stop: s.stop.to_string(),
             global_search,
+            kind: s.stationary.as_ref().map(|st| st.kind.name()),
+            curvature: s
+                .stationary
+                .as_ref()
+                .map_or_else(Vec::new, |st| st.curvature.clone()),
+            descents: s.descents,
         }
     }
 }
@@ -262,6 +271,24 @@ shot_class!(PeriodicSolution {
     #[getter]
     fn shots(&self) -> usize {
         self.shots
+    }
+    /// What the least fixed-start cost r* has at the start posture along the
+    /// self-motion set: "minimum", "maximum", "saddle" or "flat" (None when
+    /// the search did not converge).
+    #[getter]
+    fn kind(&self) -> Option<&'static str> {
+        self.kind
+    }
+    /// The eigenvalues of r*'s Hessian along the self-motion set, ascending
+    /// (numpy array; empty when the search did not converge).
+    #[getter]
+    fn curvature<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.curvature)
+    }
+    /// Walks downhill from a maximum or saddle before the minimum (int).
+    #[getter]
+    fn descents(&self) -> usize {
+        self.descents
     }
     /// "periodic", or "periodic-global" for the search over the whole manifold.
     #[getter]

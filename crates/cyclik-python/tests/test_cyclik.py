@@ -432,3 +432,9 @@ def test_extremals_of_a_robot_search_its_velocity_limited_range():
     p = panda(cost="kinetic")
     found = [float(e.mu[0]) for e in p.extremals(samples=101)]
     assert any(abs(m - 0.3141404) < 1e-5 for m in found), found
+
+
+def test_the_periodic_optimum_is_a_minimum_along_the_self_motion_set(task1):
+    s = task1.periodic()
+    assert s.converged and s.kind == "minimum" and s.descents == 0
+    assert s.curvature.shape == (1,) and s.curvature[0] > 0

@@ -6,8 +6,8 @@ use crate::app::Failure;
 use crate::args::PeriodicArgs;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
+use cyclik::StationaryKind;
 use cyclik::{PeriodicOptions, solve_periodic, solve_periodic_global};
-use cyclik_periodic::StationaryKind;
 use serde::Serialize;
 use std::fmt::Write;
 

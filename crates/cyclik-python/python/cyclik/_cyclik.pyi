@@ -118,6 +118,17 @@ class PeriodicSolution(_Shot):
     def shots(self) -> int:
         """Shots made."""
     @property
+    def kind(self) -> Optional[str]:
+        """What r* (the least fixed-start cost) has at the start posture along
+        the self-motion set: "minimum", "maximum", "saddle" or "flat"; None
+        when the search did not converge."""
+    @property
+    def curvature(self) -> FloatArray:
+        """The eigenvalues of r*'s Hessian along the self-motion set, ascending."""
+    @property
+    def descents(self) -> int:
+        """Walks downhill from a maximum or saddle before the minimum."""
+    @property
     def method(self) -> str:
         """"periodic" or "periodic-global"."""
     @property
