@@ -1,0 +1,345 @@
+//! The corpus of issue 24 (docs/corpus.md): arms of example-robot-data,
+//! stripped in data/robots/corpus/, with Pinocchio's numbers in
+//! data/robots/corpus/fixtures.json (scripts/corpus.py). On each chain:
+//! `inspect` against Pinocchio to 1e-12, `solve --method newton` on a 5 cm
+//! circle for both costs closing the cycle to ‖e‖ ≤ 1e-9, `extremals`
+//! (default range) containing Newton's μ, and `periodic` converging (to a
+//! minimum, once its JSON says so).
+//!
+//! What fails today is listed in `EXPECTED`, each with the open item: such a
+//! check is run and must still fail (so that a fix shows up here and the
+//! entry is removed), unless it is `Slow`, which is not run.
+
+mod common;
+
+use common::{nums, root};
+use serde_json::Value;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A check that fails today: chain, check, and why (the open item).
+enum Expected {
+    /// run, and it must fail
+    Fails(&'static str, &'static str, &'static str),
+    /// passes in the release table (docs/corpus.md) but takes a minute in a
+    /// debug build: not run here
+    Slow(&'static str, &'static str, &'static str),
+}
+use Expected::{Fails, Slow};
+
+/// The checks: "solve velocity", "solve kinetic", "extremals velocity",
+/// "extremals kinetic", "periodic".
+const EXPECTED: &[Expected] = &[
+    // `solve --method newton` stops at the paper's H ≤ 1e6·tol² (3e-15 at the
+    // default tol 1e-10), which leaves ‖e‖ ≈ 8e-8; with --tol 1e-12 these
+    // close to 2e-13 (the default solve closes to H ≤ 50 tol², close.rs).
+    Fails(
+        "pr2",
+        "solve velocity",
+        "newton stops at H 3.5e-15 with ‖e‖ 8.4e-8 (paper's stop)",
+    ),
+    Fails(
+        "romeo",
+        "solve kinetic",
+        "newton stops at H 3.1e-15 with ‖e‖ 7.9e-8 (paper's stop)",
+    ),
+    Fails(
+        "human",
+        "solve velocity",
+        "newton stops at H 2.0e-15 with ‖e‖ 6.3e-8 (paper's stop)",
+    ),
+    Fails(
+        "ur5",
+        "solve velocity",
+        "newton stops at H 3.9e-15 with ‖e‖ 8.8e-8 (paper's stop)",
+    ),
+    // Newton stalls at ‖e‖ 1.1e-9, at --tol 1e-12 too.
+    Fails(
+        "human",
+        "solve kinetic",
+        "newton stalls at ‖e‖ 1.1e-9 (n = 8, redundancy 2)",
+    ),
+    // extremals is for redundancy 1 only (a scalar μ).
+    Fails(
+        "human",
+        "extremals velocity",
+        "redundancy 2: extremals needs redundancy 1",
+    ),
+    Fails(
+        "human",
+        "extremals kinetic",
+        "redundancy 2: extremals needs redundancy 1",
+    ),
+    Fails(
+        "ur5",
+        "extremals velocity",
+        "redundancy 3: extremals needs redundancy 1",
+    ),
+    Fails(
+        "ur5",
+        "extremals kinetic",
+        "redundancy 3: extremals needs redundancy 1",
+    ),
+    Fails(
+        "so101",
+        "extremals velocity",
+        "redundancy 2: extremals needs redundancy 1",
+    ),
+    Fails(
+        "so101",
+        "extremals kinetic",
+        "redundancy 2: extremals needs redundancy 1",
+    ),
+    // The UR5's wrist_3 does not move the tool0 point: a position task leaves
+    // it free, and the periodic search's Newton matrix is singular.
+    Fails(
+        "ur5",
+        "periodic",
+        "Newton matrix singular: wrist_3 does not move the position",
+    ),
+];
+
+/// How long one debug run may take before it counts as a failure.
+const DEADLINE: Duration = Duration::from_secs(60);
+
+fn expected(chain: &str, check: &str) -> Option<&'static str> {
+    EXPECTED.iter().find_map(|e| match e {
+        Fails(c, k, why) if *c == chain && *k == check => Some(*why),
+        _ => None,
+    })
+}
+
+fn slow(chain: &str, check: &str) -> bool {
+    EXPECTED
+        .iter()
+        .any(|e| matches!(e, Slow(c, k, _) if *c == chain && *k == check))
+}
+
+fn fixtures() -> Value {
+    let text = std::fs::read_to_string(root("data/robots/corpus/fixtures.json")).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn chain(name: &str) -> Value {
+    fixtures()["chains"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("{name} not in fixtures.json"))
+        .clone()
+}
+
+fn join(v: &Value) -> String {
+    nums(v)
+        .iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Runs cyclik with a deadline: Ok(JSON) on exit 0, Err(last stderr line).
+fn run(args: &[String]) -> Result<Value, String> {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cyclik"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run cyclik");
+    let start = Instant::now();
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if start.elapsed() > DEADLINE {
+            child.kill().ok();
+            child.wait().ok();
+            return Err(format!("no answer within {DEADLINE:?}"));
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let out = child.wait_with_output().unwrap();
+    if out.status.success() {
+        Ok(serde_json::from_slice(&out.stdout).unwrap())
+    } else {
+        let err = String::from_utf8_lossy(&out.stderr);
+        Err(err.trim_end().lines().last().unwrap_or("").to_string())
+    }
+}
+
+fn problem(c: &Value) -> Vec<String> {
+    [
+        "--robot",
+        &root(c["urdf"].as_str().unwrap()),
+        "--base",
+        c["base"].as_str().unwrap(),
+        "--tip",
+        c["tip"].as_str().unwrap(),
+        "--task-space",
+        c["task_space"].as_str().unwrap(),
+        "--circle3",
+        &join(&c["circle3"]),
+        "--q0",
+        &join(&c["q0"]),
+        "--json",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+fn with(cmd: &str, c: &Value, more: &[&str]) -> Vec<String> {
+    let mut a = vec![cmd.to_string()];
+    a.extend(problem(c));
+    a.extend(more.iter().map(|s| s.to_string()));
+    a
+}
+
+/// Pinocchio's numbers at each state, to 1e-12 times max(1, |reference|).
+fn inspect_agrees(c: &Value) {
+    let urdf = root(c["urdf"].as_str().unwrap());
+    let (base, tip) = (c["base"].as_str().unwrap(), c["tip"].as_str().unwrap());
+    for (i, s) in c["states"].as_array().unwrap().iter().enumerate() {
+        let (q, qd) = (join(&s["q"]), join(&s["qd"]));
+        let v = common::json(&[
+            "inspect", "--robot", &urdf, "--base", base, "--tip", tip, "--q", &q, "--qd", &qd,
+            "--json",
+        ]);
+        let close = |key: &str, a: &[f64], b: &[f64]| {
+            assert_eq!(a.len(), b.len(), "{}, state {i}, {key}", c["name"]);
+            for (x, y) in a.iter().zip(b) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * y.abs().max(1.0),
+                    "{}, state {i}, {key}: {x} vs {y}",
+                    c["name"]
+                );
+            }
+        };
+        for key in ["rotation", "jacobian", "mass_matrix"] {
+            let (a, b) = (v[key].as_array().unwrap(), s[key].as_array().unwrap());
+            assert_eq!(a.len(), b.len(), "{}, {key} rows", c["name"]);
+            for (ra, rb) in a.iter().zip(b) {
+                close(key, &nums(ra), &nums(rb));
+            }
+        }
+        for key in ["position", "jdot_qd", "coriolis", "gravity"] {
+            close(key, &nums(&v[key]), &nums(&s[key]));
+        }
+    }
+}
+
+/// One check's outcome against what is expected of it.
+fn verdict(name: &str, check: &str, outcome: Result<(), String>) {
+    match (expected(name, check), outcome) {
+        _ if slow(name, check) => {}
+        (None, Ok(())) => {}
+        (None, Err(e)) => panic!("{name}, {check}: {e}"),
+        (Some(why), Ok(())) => panic!(
+            "{name}, {check} passes now (it was expected to fail: {why}): remove it from EXPECTED and docs/corpus.md"
+        ),
+        (Some(_), Err(_)) => {}
+    }
+}
+
+fn closure(v: &Value) -> f64 {
+    nums(&v["e"]).iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn check(name: &str) {
+    let c = chain(name);
+    inspect_agrees(&c);
+    for cost in ["velocity", "kinetic"] {
+        let solved = run(&with("solve", &c, &["--method", "newton", "--cost", cost]));
+        // Newton's μ, to look for among the extremals, once it has converged
+        let mu = match &solved {
+            Ok(v) if v["converged"] == Value::Bool(true) => Some(nums(&v["mu"])),
+            _ => None,
+        };
+        let closed = solved.and_then(|v| {
+            let e = closure(&v);
+            if v["converged"] != Value::Bool(true) {
+                Err(format!("not converged: {}", v["failure"]))
+            } else if e > 1e-9 {
+                Err(format!("closure ‖e‖ = {e:e} > 1e-9"))
+            } else {
+                Ok(())
+            }
+        });
+        verdict(name, &format!("solve {cost}"), closed);
+        let check = format!("extremals {cost}");
+        if expected(name, &check).is_none() && mu.is_none() {
+            panic!("{name}, {check}: no μ from solve {cost} to look for");
+        }
+        // the default range, a quarter of the default 401 samples (debug time)
+        let found = run(&with(
+            "extremals",
+            &c,
+            &["--cost", cost, "--samples", "101"],
+        ))
+        .and_then(|v| {
+            let mus: Vec<f64> = v["extremals"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|e| nums(&e["mu"])[0])
+                .collect();
+            match &mu {
+                Some(m) if mus.iter().any(|x| (x - m[0]).abs() <= 1e-6) => Ok(()),
+                Some(m) => Err(format!("Newton's μ {} not among {mus:?}", m[0])),
+                None => Err("no μ from solve".to_string()),
+            }
+        });
+        verdict(name, &check, found);
+    }
+    if slow(name, "periodic") {
+        return;
+    }
+    let periodic = run(&with("periodic", &c, &[])).and_then(|v| {
+        if v["converged"] != Value::Bool(true) {
+            return Err(format!("not converged: {}", v["stop"]));
+        }
+        match v.get("kind") {
+            None => Ok(()),
+            Some(k) if k == "minimum" => Ok(()),
+            Some(k) => Err(format!("kind {k}, not a minimum")),
+        }
+    });
+    verdict(name, "periodic", periodic);
+}
+
+macro_rules! corpus {
+    ($($name:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $name() {
+                check(stringify!($name));
+            }
+        )*
+    };
+}
+
+corpus!(
+    panda, xarm7, tiago, talos, baxter, pr2, romeo, g1, human, ur5, so101
+);
+
+#[test]
+fn every_chain_of_the_fixtures_is_tested() {
+    let names: Vec<String> = fixtures()["chains"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap().to_string())
+        .collect();
+    let tested = [
+        "panda", "xarm7", "tiago", "talos", "baxter", "pr2", "romeo", "g1", "human", "ur5", "so101",
+    ];
+    assert_eq!(names, tested);
+    for c in fixtures()["chains"].as_array().unwrap() {
+        let n = c["n"].as_u64().unwrap();
+        assert!((4..=8).contains(&n), "{}: n = {n}", c["name"]);
+        let len = std::fs::metadata(root(c["urdf"].as_str().unwrap()))
+            .unwrap()
+            .len();
+        assert!(len < 100_000, "{}: {len} bytes", c["name"]);
+    }
+}
