@@ -40,6 +40,7 @@ import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
+import zlib
 
 import numpy as np
 import pinocchio as pin
@@ -227,6 +228,17 @@ def strip(name, rel, base, tip):
             [sys.executable, "scripts/strip_urdf.py", pruned, dst, header], check=True
         )
     return dst
+
+
+RESTRICTIVE = re.compile(r"NoDerivs|NonCommercial|by-nc|by-nd", re.I)
+
+
+def restrictive_notice(rel):
+    """A licence line in the file itself that forbids derivatives or commerce."""
+    for line in open(os.path.join(ROBOTS, rel), errors="replace"):
+        if RESTRICTIVE.search(line):
+            return line.strip()
+    return None
 
 
 # ------------------------------------------------------------ Pinocchio
@@ -461,7 +473,7 @@ OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN ANY WAY OUT OF THE USE
 OF THIS SOFTWARE, EVEN IF ADVISED OF THE POSSIBILITY OF SUCH DAMAGE."""
 
 
-def write_licences(chains):
+def write_licences(chains, refused):
     lines = [
         "# The corpus: origin and licences",
         "",
@@ -486,9 +498,27 @@ def write_licences(chains):
         lic = licence_of(c["source"])
         used.add(lic)
         lines.append(f"| `{c['name']}.urdf` | `{c['source']}` | {lic} |")
+    if refused:
+        lines += [
+            "",
+            "Left out although the package's README gives a free licence, because the",
+            "file itself carries a notice that forbids derivatives (a stripped file is",
+            "one) or commercial use:",
+            "",
+        ]
+        for name, rel, _, _, notice in refused:
+            lines.append(f"- `{rel}` (README: {licence_of(rel)}): “{notice}”")
     lines += ["", "Licence terms:", ""]
     for lic in sorted(used):
         lines.append(f"- {lic}: {LICENCE_TEXT.get(lic, 'see the upstream package')}")
+    for folder in sorted({c["source"].split("/")[0] for c in chains}):
+        path = os.path.join(ROBOTS, folder, "LICENSE")
+        if os.path.exists(path):
+            text = open(path).read().strip()
+            if len(text) < 4000:
+                lines += ["", f"`{folder}/LICENSE`, as the package ships it:", "", "```", text, "```"]
+            else:
+                lines += ["", f"`{folder}/LICENSE` ships with the package ({len(text)} characters; the licence named above)."]
     lines += [
         "",
         "The BSD 3-Clause licence (example-robot-data, and the robots marked",
@@ -510,7 +540,7 @@ def tree_state():
     return f"commit {head}" + (" with uncommitted changes (other work under way)" if dirty else "")
 
 
-def write_doc(chains, results, found):
+def write_doc(chains, results, found, refused):
     lines = [
         "# The corpus: arms of example-robot-data",
         "",
@@ -535,7 +565,10 @@ def write_doc(chains, results, found):
         "for both costs closing the cycle to ‖e‖ ≤ 1e-9, `extremals` (default range)",
         "containing Newton's μ (to 1e-6) for both costs, and `periodic` converging",
         "to a minimum.",
-        "What fails today is marked there as an expected failure and below.",
+        "What fails today is marked there as an expected failure and below. Two",
+        "checks that pass here in about a second take over a minute in a debug",
+        "build and are not run by the test (its `SLOW`): g1's kinetic extremals and",
+        "so101's periodic.",
         "",
         "Each cell: whether the check passes, and the wall-clock time of one run of",
         "the release binary (this machine: 2 cores, shared); `solve` is `solve",
@@ -573,10 +606,10 @@ def write_doc(chains, results, found):
         "`solve --method newton` stops at the paper's H ≤ 1e6·tol² (1e-14 at the",
         "default tol 1e-10), which can leave ‖e‖ ≈ 1e-7; the default `solve` (gradient",
         "closed by Newton) closes to H ≤ 50 tol² instead (close.rs). At `--tol 1e-12`",
-        "Newton closes these to ~2e-13, except the 8-joint human arm's kinetic cost,",
-        "which stalls at 1.1e-9. `extremals` refuses redundancy > 1 (n = 8 pose, n = 5",
-        "and 6 position). The UR5's wrist_3 does not move the tool0 point, so with a",
-        "position task the periodic search's Newton matrix is singular.",
+        "Newton closes each of them to ≤ 2.2e-12. `extremals` refuses redundancy > 1",
+        "(n = 8 pose, n = 5 and 6 position). The UR5's wrist_3 does not move the tool0",
+        "point, so with a position task the periodic search's Newton matrix is",
+        "singular.",
         "",
     ]
     lines += notes or ["Nothing."]
@@ -585,8 +618,8 @@ def write_doc(chains, results, found):
         "## Not in the corpus",
         "",
         "Every URDF of the package, with the chains of ≥ 4 moving joints the scan",
-        "finds from a branch point to a leaf (`base → leaf: n`, `m` = mimic joints",
-        "on it); a chain of the corpus is in bold.",
+        "finds from a branch point to a leaf (`base → leaf: n`, and how many of",
+        "them are mimic joints); a chain of the corpus is in bold.",
         "",
         "| file | chains (n ≥ 4) | why not (more) in the corpus |",
         "|---|---|---|",
@@ -598,11 +631,15 @@ def write_doc(chains, results, found):
             continue
         cells = []
         for base, leaf, n, mim in ch:
-            s = f"{base} → {leaf}: {n}" + (f" ({mim} m)" if mim else "")
+            s = f"{base} → {leaf}: {n}" + (f" ({mim} mimic)" if mim else "")
             cells.append(f"**{s}**" if (rel, leaf) in taken else s)
         shown = ", ".join(cells[:6]) + (f", … ({len(cells)} chains)" if len(cells) > 6 else "")
         here = any((rel, c["tip"]) in taken for c in chains)
         reason = NOT_TAKEN.get(rel)
+        for name, rrel, base, tip, notice in refused:
+            if rrel == rel:
+                reason = (f"{base} → {tip} ({name}) left out: the file carries the notice “{notice}”, "
+                          f"though the package's README says {licence_of(rel)}; a stripped file is a derivative")
         if reason is None and ch and not here:
             reason = NOT_TAKEN.get(rel.split("/")[0])
         if reason is None:
@@ -622,13 +659,23 @@ def write_doc(chains, results, found):
 
 def main():
     os.makedirs(OUT, exist_ok=True)
-    rng = np.random.default_rng(SEED)
     found = scan()
     chains = []
+    refused = []
     for name, rel, base, tip, task, srdf in CHAINS:
+        notice = restrictive_notice(rel)
+        if notice:
+            # the package's README may say otherwise; the file's own notice wins
+            refused.append((name, rel, base, tip, notice))
+            stale = os.path.join(OUT, name + ".urdf")
+            if os.path.exists(stale):
+                os.remove(stale)
+            continue
         path = strip(name, rel, base, tip)
         size = os.path.getsize(path)
         assert size < 100_000, f"{path}: {size} bytes"
+        # each chain its own stream: adding or leaving out one changes no other
+        rng = np.random.default_rng([SEED, zlib.crc32(name.encode())])
         chain = Chain(path, tip, task)
         assert 4 <= chain.n <= 8, (name, chain.n)
         q0, source, smin = start_posture(chain, srdf, rng)
@@ -673,13 +720,13 @@ def main():
             body = ",\n".join("   " + json.dumps(st) for st in c["states"])
             parts.append("  " + head[:-1] + ', "states": [\n' + body + "\n  ]}")
         f.write(text + "[\n" + ",\n".join(parts) + "\n ]\n}\n")
-    write_licences(chains)
+    write_licences(chains, refused)
     results = {}
     if os.path.exists(BIN):
         for c in chains:
             results[c["name"]] = outcomes(c)
             print(c["name"], {k: (v[0], round(v[1], 2), v[2]) for k, v in results[c["name"]].items()})
-    write_doc(chains, results, found)
+    write_doc(chains, results, found, refused)
     print("wrote", OUT, DOC)
 
 

@@ -8,7 +8,7 @@
 //!
 //! What fails today is listed in `EXPECTED`, each with the open item: such a
 //! check is run and must still fail (so that a fix shows up here and the
-//! entry is removed), unless it is `Slow`, which is not run.
+//! entry is removed). `SLOW` checks are not run (debug time).
 
 mod common;
 
@@ -21,43 +21,34 @@ use std::time::{Duration, Instant};
 enum Expected {
     /// run, and it must fail
     Fails(&'static str, &'static str, &'static str),
-    /// passes in the release table (docs/corpus.md) but takes a minute in a
-    /// debug build: not run here
-    Slow(&'static str, &'static str, &'static str),
 }
-use Expected::{Fails, Slow};
+use Expected::Fails;
 
 /// The checks: "solve velocity", "solve kinetic", "extremals velocity",
 /// "extremals kinetic", "periodic".
 const EXPECTED: &[Expected] = &[
-    // `solve --method newton` stops at the paper's H ≤ 1e6·tol² (3e-15 at the
-    // default tol 1e-10), which leaves ‖e‖ ≈ 8e-8; with --tol 1e-12 these
-    // close to 2e-13 (the default solve closes to H ≤ 50 tol², close.rs).
+    // `solve --method newton` stops at the paper's H ≤ 1e6·tol² (1e-14 at the
+    // default tol 1e-10), which leaves ‖e‖ up to 7e-8; with --tol 1e-12 these
+    // close to ≤ 2.2e-12 (the default solve closes to H ≤ 50 tol², close.rs).
     Fails(
-        "pr2",
-        "solve velocity",
-        "newton stops at H 3.5e-15 with ‖e‖ 8.4e-8 (paper's stop)",
-    ),
-    Fails(
-        "romeo",
+        "panda",
         "solve kinetic",
-        "newton stops at H 3.1e-15 with ‖e‖ 7.9e-8 (paper's stop)",
+        "newton stops at H 2.0e-16 with ‖e‖ 2.0e-8 (paper's stop)",
     ),
     Fails(
         "human",
-        "solve velocity",
-        "newton stops at H 2.0e-15 with ‖e‖ 6.3e-8 (paper's stop)",
-    ),
-    Fails(
-        "ur5",
-        "solve velocity",
-        "newton stops at H 3.9e-15 with ‖e‖ 8.8e-8 (paper's stop)",
-    ),
-    // Newton stalls at ‖e‖ 1.1e-9, at --tol 1e-12 too.
-    Fails(
-        "human",
         "solve kinetic",
-        "newton stalls at ‖e‖ 1.1e-9 (n = 8, redundancy 2)",
+        "newton stops at H 5.1e-18 with ‖e‖ 3.2e-9 (paper's stop)",
+    ),
+    Fails(
+        "so101",
+        "solve velocity",
+        "newton stops at H 6.9e-16 with ‖e‖ 3.7e-8 (paper's stop)",
+    ),
+    Fails(
+        "so101",
+        "solve kinetic",
+        "newton stops at H 2.3e-15 with ‖e‖ 6.8e-8 (paper's stop)",
     ),
     // extremals is for redundancy 1 only (a scalar μ).
     Fails(
@@ -99,20 +90,22 @@ const EXPECTED: &[Expected] = &[
     ),
 ];
 
+/// Checks that pass in the release table (docs/corpus.md, about a second
+/// each) but take over a minute in a debug build: not run here.
+const SLOW: &[(&str, &str)] = &[("g1", "extremals kinetic"), ("so101", "periodic")];
+
+fn slow(chain: &str, check: &str) -> bool {
+    SLOW.contains(&(chain, check))
+}
+
 /// How long one debug run may take before it counts as a failure.
 const DEADLINE: Duration = Duration::from_secs(60);
 
 fn expected(chain: &str, check: &str) -> Option<&'static str> {
     EXPECTED.iter().find_map(|e| match e {
         Fails(c, k, why) if *c == chain && *k == check => Some(*why),
-        _ => None,
+        Fails(..) => None,
     })
-}
-
-fn slow(chain: &str, check: &str) -> bool {
-    EXPECTED
-        .iter()
-        .any(|e| matches!(e, Slow(c, k, _) if *c == chain && *k == check))
 }
 
 fn fixtures() -> Value {
@@ -231,7 +224,6 @@ fn inspect_agrees(c: &Value) {
 /// One check's outcome against what is expected of it.
 fn verdict(name: &str, check: &str, outcome: Result<(), String>) {
     match (expected(name, check), outcome) {
-        _ if slow(name, check) => {}
         (None, Ok(())) => {}
         (None, Err(e)) => panic!("{name}, {check}: {e}"),
         (Some(why), Ok(())) => panic!(
@@ -267,6 +259,9 @@ fn check(name: &str) {
         });
         verdict(name, &format!("solve {cost}"), closed);
         let check = format!("extremals {cost}");
+        if slow(name, &check) {
+            continue;
+        }
         if expected(name, &check).is_none() && mu.is_none() {
             panic!("{name}, {check}: no μ from solve {cost} to look for");
         }
@@ -318,9 +313,7 @@ macro_rules! corpus {
     };
 }
 
-corpus!(
-    panda, xarm7, tiago, talos, baxter, pr2, romeo, g1, human, ur5, so101
-);
+corpus!(panda, xarm7, baxter, pr2, romeo, g1, human, ur5, so101);
 
 #[test]
 fn every_chain_of_the_fixtures_is_tested() {
@@ -331,7 +324,7 @@ fn every_chain_of_the_fixtures_is_tested() {
         .map(|c| c["name"].as_str().unwrap().to_string())
         .collect();
     let tested = [
-        "panda", "xarm7", "tiago", "talos", "baxter", "pr2", "romeo", "g1", "human", "ur5", "so101",
+        "panda", "xarm7", "baxter", "pr2", "romeo", "g1", "human", "ur5", "so101",
     ];
     assert_eq!(names, tested);
     for c in fixtures()["chains"].as_array().unwrap() {
