@@ -372,7 +372,7 @@ pub(crate) struct SolveArgs {
     /// search method [default: the paper's gradient search, closed by Newton to ‖q(T) − q(0)‖ ≤ 10·tol]
     #[arg(long, value_enum)]
     pub(crate) method: Option<MethodArg>,
-    /// stop when H = ½‖e‖² is at most this [default: 1e6·tol²]
+    /// stop when H = ½‖e‖² is at most this [default: 1e6·tol² for the gradient search, closed (and Newton's) to 50·tol²]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) h_tol: Option<f64>,
     /// most iterations of the search

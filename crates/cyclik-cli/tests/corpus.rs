@@ -27,29 +27,6 @@ use Expected::Fails;
 /// The checks: "solve velocity", "solve kinetic", "extremals velocity",
 /// "extremals kinetic", "periodic".
 const EXPECTED: &[Expected] = &[
-    // `solve --method newton` stops at the paper's H ≤ 1e6·tol² (1e-14 at the
-    // default tol 1e-10), which leaves ‖e‖ up to 7e-8; with --tol 1e-12 these
-    // close to ≤ 2.2e-12 (the default solve closes to H ≤ 50 tol², close.rs).
-    Fails(
-        "panda",
-        "solve kinetic",
-        "newton stops at H 2.0e-16 with ‖e‖ 2.0e-8 (paper's stop)",
-    ),
-    Fails(
-        "human",
-        "solve kinetic",
-        "newton stops at H 5.1e-18 with ‖e‖ 3.2e-9 (paper's stop)",
-    ),
-    Fails(
-        "so101",
-        "solve velocity",
-        "newton stops at H 6.9e-16 with ‖e‖ 3.7e-8 (paper's stop)",
-    ),
-    Fails(
-        "so101",
-        "solve kinetic",
-        "newton stops at H 2.3e-15 with ‖e‖ 6.8e-8 (paper's stop)",
-    ),
     // extremals is for redundancy 1 only (a scalar μ).
     Fails(
         "human",

@@ -229,7 +229,12 @@ impl Problem {
         let result = py.detach(|| match which {
             Which::Closed => solve_closed(p, &mu0, opts).map(|c| c.solution),
             Which::Gradient => solve_gradient(p, &mu0, opts),
-            Which::Newton => solve_newton(p, &mu0, opts),
+            // Newton alone closes the cycle as far as the default does
+            Which::Newton => {
+                let mut o = opts;
+                o.h_tol = Some(h_tol.unwrap_or(::cyclik::closing_h_tol(p.tol())));
+                solve_newton(p, &mu0, o)
+            }
         });
         let sol = result.map_err(|e| {
             shot_error(
