@@ -84,3 +84,30 @@ pub fn solve_closed<C: Chain, T: Task, K: Metric>(
         newton,
     })
 }
+
+/// Damped Newton from μ0 to `opts.h_tol` (default [`closing_h_tol`]),
+/// counted converged when H ≤ the paper's [`default_h_tol`] even where the
+/// line search stalls above the closing tolerance (at the integrator's floor:
+/// a waypoint spline's kinks at tol 1e-12, say). An explicit `opts.h_tol` is
+/// the one tolerance.
+pub fn solve_newton_closed<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    mu0: &[f64],
+    opts: SearchOptions,
+) -> Result<Solution, PeriodicError> {
+    let target = opts.h_tol.unwrap_or(closing_h_tol(problem.tol()));
+    let accept = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
+    let mut s = solve_newton(
+        problem,
+        mu0,
+        SearchOptions {
+            h_tol: Some(target),
+            ..opts
+        },
+    )?;
+    if !s.converged && s.shot.h <= accept {
+        s.converged = true;
+        s.stop = crate::Stop::Converged;
+    }
+    Ok(s)
+}

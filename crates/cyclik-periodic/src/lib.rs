@@ -63,7 +63,7 @@ mod sweep;
 mod task;
 mod task3;
 
-pub use close::{Closed, closing_h_tol, solve_closed};
+pub use close::{Closed, closing_h_tol, solve_closed, solve_newton_closed};
 pub use cost::{Cost, Kinetic, Metric, VelocityNorm};
 pub use display::{human, human_vec};
 pub use drift::{drift, local_motion, repeat_solution};

@@ -75,3 +75,29 @@ pub(crate) fn cost_name(c: CostKind) -> &'static str {
         CostKind::Kinetic => "kinetic",
     }
 }
+
+/// Which search `solve(method=…)` runs.
+#[derive(Clone, Copy)]
+pub(crate) enum Search {
+    /// the default: the gradient search closed by Newton
+    Closed,
+    /// the paper's search alone
+    Gradient,
+    /// Newton alone
+    Newton,
+}
+
+/// `method`: None, "gradient" or "newton".
+pub(crate) fn search_of(method: Option<&str>) -> PyResult<Search> {
+    match method {
+        None => Ok(Search::Closed),
+        Some("gradient") => Ok(Search::Gradient),
+        Some("newton") => Ok(Search::Newton),
+        Some(other) => Err(bad_input(
+            "method",
+            format!(
+                "'{other}' is not a search: choose gradient or newton, or leave it out (the gradient search closed by Newton)"
+            ),
+        )),
+    }
+}

@@ -1,13 +1,13 @@
 //! `cyclik.Problem`: a checked problem, with the commands as methods.
 
-use crate::args::{Floats, check_samples, cost_kind, cost_name, mu0_of, vec_of};
+use crate::args::{Floats, Search, check_samples, cost_kind, cost_name, mu0_of, search_of, vec_of};
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::{
     Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
     SearchOptions, SpecProblem as PlanarProblem, Task, drift, extremals, human, human_vec,
-    linspace, manipulability, solve_closed, solve_gradient, solve_newton, solve_periodic,
-    solve_periodic_global, sweep, trajectory,
+    linspace, manipulability, solve_closed, solve_gradient, solve_periodic, solve_periodic_global,
+    sweep, trajectory,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -201,25 +201,7 @@ impl Problem {
         max_shots: usize,
     ) -> PyResult<Solution> {
         let mu0 = mu0_of(&self.inner, mu0)?;
-        #[derive(Clone, Copy)]
-        enum Which {
-            Closed,
-            Gradient,
-            Newton,
-        }
-        let which = match method {
-            None => Which::Closed,
-            Some("gradient") => Which::Gradient,
-            Some("newton") => Which::Newton,
-            Some(other) => {
-                return Err(bad_input(
-                    "method",
-                    format!(
-                        "'{other}' is not a search: choose gradient or newton, or leave it out (the gradient search closed by Newton)"
-                    ),
-                ));
-            }
-        };
+        let which = search_of(method)?;
         let mut opts = SearchOptions::default()
             .sigma(sigma)
             .max_iterations(max_iterations)
@@ -227,14 +209,10 @@ impl Problem {
         opts.h_tol = h_tol;
         let p = &self.inner;
         let result = py.detach(|| match which {
-            Which::Closed => solve_closed(p, &mu0, opts).map(|c| c.solution),
-            Which::Gradient => solve_gradient(p, &mu0, opts),
+            Search::Closed => solve_closed(p, &mu0, opts).map(|c| c.solution),
+            Search::Gradient => solve_gradient(p, &mu0, opts),
             // Newton alone closes the cycle as far as the default does
-            Which::Newton => {
-                let mut o = opts;
-                o.h_tol = Some(h_tol.unwrap_or(::cyclik::closing_h_tol(p.tol())));
-                solve_newton(p, &mu0, o)
-            }
+            Search::Newton => ::cyclik::solve_newton_closed(p, &mu0, opts),
         });
         let sol = result.map_err(|e| {
             shot_error(

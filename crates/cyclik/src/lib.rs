@@ -60,7 +60,8 @@ pub use cyclik_periodic::{
     Spline, Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm,
     closing_h_tol, default_h_tol, drift, extremals, human, human_vec, lane_instruction_set,
     linspace, path_integral, repeat_solution, shoot, shoot_from, shoot_sensitive, solve_closed,
-    solve_gradient, solve_newton, solve_periodic, solve_periodic_global, sweep, trajectory,
+    solve_gradient, solve_newton, solve_newton_closed, solve_periodic, solve_periodic_global,
+    sweep, trajectory,
 };
 
 use std::path::PathBuf;

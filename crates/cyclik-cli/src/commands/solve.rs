@@ -52,9 +52,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         }),
         // Newton alone closes the cycle as far as the default does
         Some(MethodArg::Newton) => {
-            let mut o = opts;
-            o.h_tol = Some(a.h_tol.unwrap_or(cyclik::closing_h_tol(p.tol())));
-            solve_newton(&p, &mu0, o).map(|s| (s, None, None))
+            cyclik::solve_newton_closed(&p, &mu0, opts).map(|s| (s, None, None))
         }
     };
     let (mut sol, before, gradient_iterations) = match result {
