@@ -162,7 +162,9 @@ fn a_link_is_followed_and_a_file_keeps_its_mode() {
     let fresh = d.join("fresh.csv");
     ok(&["sweep", "--samples", "5", "--out", fresh.to_str().unwrap()]);
     let mode = std::fs::metadata(&fresh).unwrap().permissions().mode() & 0o777;
-    assert!(mode & 0o044 != 0 || mode == 0o600, "mode {mode:o}");
+    let umask = Command::new("sh").args(["-c", "umask"]).output().unwrap();
+    let umask = u32::from_str_radix(String::from_utf8_lossy(&umask.stdout).trim(), 8).unwrap();
+    assert_eq!(mode, 0o666 & !umask, "mode {mode:o} with umask {umask:o}");
     assert!(leftovers(&d, "cyclik-tmp").is_empty());
 }
 
@@ -300,7 +302,10 @@ fn no_input_of_the_documented_ranges_aborts_under_a_memory_limit() {
         text.contains("\"kind\":\"bad_input\"") && text.contains("100000"),
         "{text}"
     );
-    // streamed: still running within the limit after two seconds
+    // streamed: still running within the limit after two seconds, its peak
+    // resident memory that of a few chunks (about 20 MB; holding the samples
+    // or rows took 80 MB at once for the trajectory's times, 800 MB within
+    // two seconds for the extremals' shots, and aborted the sweep's JSON)
     for args in [
         "sweep --json --samples 100000000".to_string(),
         "extremals --samples 100000000".to_string(),
@@ -309,12 +314,24 @@ fn no_input_of_the_documented_ranges_aborts_under_a_memory_limit() {
         let mut child = limited(&args);
         std::thread::sleep(std::time::Duration::from_secs(2));
         let status = child.try_wait().unwrap();
+        // `sh -c 'ulimit …; exec cyclik …'`: the child's pid is cyclik's
+        let peak_kb = std::fs::read_to_string(format!("/proc/{}/status", child.id()))
+            .ok()
+            .and_then(|t| {
+                let l = t.lines().find(|l| l.starts_with("VmHWM:"))?.to_string();
+                l.split_whitespace().nth(1)?.parse::<u64>().ok()
+            });
         let _ = child.kill();
         let out = child.wait_with_output().unwrap();
         assert!(
             status.is_none(),
             "{args} ended under the limit: {status:?}: {}",
             String::from_utf8_lossy(&out.stderr)
+        );
+        let peak_kb = peak_kb.expect("/proc/PID/status with VmHWM (Linux)");
+        assert!(
+            peak_kb < 64 << 10,
+            "{args}: peak resident memory {peak_kb} kB"
         );
     }
 }

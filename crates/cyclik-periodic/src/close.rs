@@ -17,10 +17,9 @@ pub fn closing_h_tol(tol: f64) -> f64 {
 /// The gradient search and, where it ran, the Newton search that closed it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Closed {
-    /// the result: Newton's shot where it ran and reached a lower H (then
-    /// `method` is Newton, and `iterations`, `shots` and `history` cover both
-    /// searches), else the gradient search's; `converged` when H is within
-    /// the gradient search's tolerance
+    /// the result: Newton's ([`solve_newton_closed`]) where it ran and
+    /// reached a lower H (then `method` is Newton, and `iterations`, `shots`
+    /// and `history` cover both searches), else the gradient search's
     pub solution: Solution,
     /// the gradient search as it stopped
     pub gradient: Solution,
@@ -38,35 +37,26 @@ impl Closed {
 }
 
 /// The paper's search from μ0 ([`solve_gradient`]), then, when its H is above
-/// `opts.h_tol` (default [`closing_h_tol`]), damped Newton from where it
-/// stopped with that tolerance: the closing step of a converged search, and
-/// the finish of one that stopped short. With an explicit `opts.h_tol` the
-/// gradient search stops there and Newton runs only if it stopped short.
+/// `opts.h_tol` (default [`closing_h_tol`]), [`solve_newton_closed`] from
+/// where it stopped: the closing step of a converged search, and the finish
+/// of one that stopped short. With an explicit `opts.h_tol` the gradient
+/// search stops there and Newton runs only if it stopped short (the
+/// paper's search with its fallback: `h_tol` = [`default_h_tol`]).
 pub fn solve_closed<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     mu0: &[f64],
     opts: SearchOptions,
 ) -> Result<Closed, PeriodicError> {
     let gradient = solve_gradient(problem, mu0, opts)?;
-    let target = opts.h_tol.unwrap_or(closing_h_tol(problem.tol()));
-    let accept = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
-    if gradient.shot.h <= target {
+    if gradient.shot.h <= opts.h_tol.unwrap_or(closing_h_tol(problem.tol())) {
         return Ok(Closed {
             solution: gradient.clone(),
             gradient,
             newton: None,
         });
     }
-    let newton = solve_newton(
-        problem,
-        &gradient.shot.mu,
-        SearchOptions {
-            h_tol: Some(target),
-            ..opts
-        },
-    )
-    .ok();
-    let mut solution = match &newton {
+    let newton = solve_newton_closed(problem, &gradient.shot.mu, opts).ok();
+    let solution = match &newton {
         Some(n) if n.shot.h < gradient.shot.h => {
             let mut both = n.clone();
             both.iterations += gradient.iterations;
@@ -77,7 +67,6 @@ pub fn solve_closed<C: Chain, T: Task, K: Metric>(
         }
         _ => gradient.clone(),
     };
-    solution.converged = solution.shot.h <= accept;
     Ok(Closed {
         solution,
         gradient,

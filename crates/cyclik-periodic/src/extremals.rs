@@ -163,7 +163,7 @@ fn brackets<C: Chain, T: Task, K: Metric>(
     samples: usize,
     zero_tol: f64,
 ) -> Vec<Found> {
-    let mu_at = |k: usize| lo + (hi - lo) * k as f64 / (samples - 1) as f64;
+    let mu_at = |k: usize| crate::linspace_at(lo, hi, samples, k);
     let mut found = vec![];
     // samples base.. of the window; pairs from `next` on not yet examined
     let (mut window, mut base, mut next): (Vec<Sample>, usize, usize) = (vec![], 0, 0);

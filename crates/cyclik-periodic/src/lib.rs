@@ -87,6 +87,6 @@ pub use stationary::{
     FIRST_WALK_STEP, MAX_WALK_STEP, Stationary, StationaryKind, classify_periodic, difference_step,
     resolution,
 };
-pub use sweep::{SweepSample, linspace, sweep};
+pub use sweep::{SweepSample, linspace, linspace_at, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};

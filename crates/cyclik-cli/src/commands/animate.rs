@@ -7,8 +7,8 @@ use crate::app::Failure;
 use crate::args::{AnimateArgs, CompareWith};
 use crate::format::{human, one_line};
 use cyclik::{
-    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, solve_gradient, solve_newton,
-    write_atomic,
+    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, default_h_tol, solve_closed,
+    solve_gradient, write_atomic,
 };
 
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
@@ -93,16 +93,12 @@ fn search<C: Chain, T: Task, K: Metric>(
     mu0: &[f64],
     fallback: bool,
 ) -> Result<Solution, Failure> {
-    let opts = SearchOptions::default();
-    let mut result = solve_gradient(p, mu0, opts);
-    if fallback
-        && let Ok(s) = &result
-        && !s.converged
-        && let Ok(n) = solve_newton(p, &s.shot.mu, opts)
-        && n.converged
-    {
-        result = Ok(n);
-    }
+    let result = if fallback {
+        // the paper's search, finished by Newton where it stops short
+        solve_closed(p, mu0, SearchOptions::new(default_h_tol(p.tol()))).map(|c| c.solution)
+    } else {
+        solve_gradient(p, mu0, SearchOptions::default())
+    };
     match result {
         Ok(s) if s.converged => Ok(s),
         Ok(s) => {

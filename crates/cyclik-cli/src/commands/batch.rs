@@ -49,6 +49,31 @@ impl<'de> serde::Deserialize<'de> for Keys {
     }
 }
 
+impl Keys {
+    /// A batch line's keys: one line saying why when it is not JSON, not an
+    /// object, or gives a key twice.
+    fn parse(text: &str) -> Result<Self, String> {
+        serde_json::from_str(text).map_err(|e| {
+            if e.is_syntax() || e.is_eof() {
+                format!("not JSON: {e}")
+            } else {
+                e.to_string()
+            }
+        })
+    }
+
+    fn get(&self, key: &str) -> Option<&Value> {
+        self.0.iter().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+
+    /// The trajectory file the line writes (`"trajectory"`, not `-`), as an
+    /// absolute path, for the check that no two lines write the same file.
+    fn trajectory(&self) -> Option<PathBuf> {
+        let t = self.get("trajectory")?.as_str()?;
+        (t != "-").then(|| std::path::absolute(t).unwrap_or_else(|_| PathBuf::from(t)))
+    }
+}
+
 /// One line's result: its JSON text, and whether a search failed.
 struct Outcome {
     text: String,
@@ -56,14 +81,8 @@ struct Outcome {
 }
 
 /// The command line of a batch line: `cyclik COMMAND --key=value ... --json`.
-fn args_of(text: &str) -> Result<Vec<String>, String> {
-    let v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-    if !v.is_object() {
-        return Err("not a JSON object".into());
-    }
-    let Keys(map) = serde_json::from_str(text).map_err(|e| format!("{e}"))?;
-    let get = |key: &str| map.iter().find(|(k, _)| k == key).map(|(_, v)| v);
-    let command = match get("command") {
+fn args_of(keys: &Keys) -> Result<Vec<String>, String> {
+    let command = match keys.get("command") {
         Some(Value::String(c)) => c.clone(),
         Some(other) => return Err(format!("command is {other}, not a string")),
         None => {
@@ -78,7 +97,7 @@ fn args_of(text: &str) -> Result<Vec<String>, String> {
         ));
     }
     let mut args = vec!["cyclik".to_string(), command];
-    for (key, value) in &map {
+    for (key, value) in &keys.0 {
         if key == "command" || key == "json" {
             continue;
         }
@@ -114,7 +133,7 @@ fn args_of(text: &str) -> Result<Vec<String>, String> {
 /// running it: the one-line reason it would be refused, if any (for the
 /// fuzz tests; [`crate::check_args`] for a command line).
 pub fn check_line(text: &str) -> Result<(), String> {
-    let args = args_of(text)?;
+    let args = args_of(&Keys::parse(text)?)?;
     let cmd = Cli::try_parse_from(&args).map_err(|e| clap_line(&e))?.cmd;
     match cmd.problem() {
         Some(problem) => problem
@@ -143,8 +162,8 @@ fn error(n: usize, error: String, kind: &'static str) -> Outcome {
 }
 
 /// Runs one line (1-based number `n`).
-fn one(n: usize, text: &str) -> Outcome {
-    let args = match args_of(text) {
+fn one(n: usize, keys: &Keys) -> Outcome {
+    let args = match args_of(keys) {
         Ok(a) => a,
         Err(e) => return error(n, e, "bad_input"),
     };
@@ -249,14 +268,6 @@ fn read_line_capped(r: &mut impl BufRead, buf: &mut Vec<u8>) -> std::io::Result<
     }
 }
 
-/// The trajectory file a line writes (`"trajectory"`, not `-`), as an
-/// absolute path, for the check that no two lines write the same file.
-fn trajectory_of(text: &str) -> Option<PathBuf> {
-    let v: Value = serde_json::from_str(text).ok()?;
-    let t = v.get("trajectory")?.as_str()?;
-    (t != "-").then(|| std::path::absolute(t).unwrap_or_else(|_| PathBuf::from(t)))
-}
-
 pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
     let input_name = a.input.clone().unwrap_or_else(|| PathBuf::from("-"));
     let in_err = |source| {
@@ -288,23 +299,26 @@ pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
         let outcomes: Vec<Outcome> = chunk
             .iter()
             .map(|(n, l)| match l {
-                Line::Text(t) => match trajectory_of(t) {
-                    Some(path) => match writers.get(&path) {
-                        Some(first) => Err(error(
-                            *n,
-                            format!(
-                                "trajectory {} is also written by line {first}: give each line its own file",
-                                path.display()
-                            ),
-                            "bad_input",
-                        )),
-                        None => {
-                            writers.insert(path, *n);
-                            Ok((*n, t))
-                        }
-                    },
-                    None => Ok((*n, t)),
-                },
+                Line::Text(t) => {
+                    let keys = Keys::parse(t).map_err(|e| error(*n, e, "bad_input"))?;
+                    match keys.trajectory() {
+                        Some(path) => match writers.get(&path) {
+                            Some(first) => Err(error(
+                                *n,
+                                format!(
+                                    "trajectory {} is also written by line {first}: give each line its own file",
+                                    path.display()
+                                ),
+                                "bad_input",
+                            )),
+                            None => {
+                                writers.insert(path, *n);
+                                Ok((*n, keys))
+                            }
+                        },
+                        None => Ok((*n, keys)),
+                    }
+                }
                 Line::NotText(e) => Err(error(*n, e.clone(), "bad_input")),
                 Line::TooLong => {
                     too_long = Some(*n);
@@ -318,16 +332,16 @@ pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
             .collect::<Vec<_>>()
             .into_par_iter()
             .map(|l| match l {
-                Ok((n, t)) => one(n, t),
+                Ok((n, keys)) => one(n, &keys),
                 Err(o) => o,
             })
             .collect();
         for o in outcomes {
             failed += usize::from(o.search_failed);
-            writeln!(out, "{}", o.text)
-                .and_then(|()| out.flush())
-                .map_err(|e| crate::format::write_error(&out, e))?;
+            writeln!(out, "{}", o.text).map_err(|e| crate::format::write_error(&out, e))?;
         }
+        out.flush()
+            .map_err(|e| crate::format::write_error(&out, e))?;
         if too_long.is_some() {
             break;
         }

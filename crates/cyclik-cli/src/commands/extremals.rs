@@ -66,18 +66,23 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     // none found is a search that failed: exit 1, and why
     let failed = found.is_empty().then(|| {
         let (count, first) = failed_samples(&p, lo, hi, a.samples);
-        let why = match first {
+        let why = match &first {
             None => "Nᵀe changes sign nowhere, or every refinement stopped above the H tolerance"
                 .to_string(),
             Some((mu, e)) => format!(
                 "{count} of the {} samples failed, the first at mu = {}: {}",
                 a.samples,
-                human(mu),
-                one_line(&e)
+                human(*mu),
+                one_line(e)
             ),
         };
+        let way_out = if first.is_none() {
+            "; give a wider --mu-min/--mu-max"
+        } else {
+            ""
+        };
         format!(
-            "no periodic extremal found in [{}, {}] ({}) with {} samples: {why}; give a wider --mu-min/--mu-max",
+            "no periodic extremal found in [{}, {}] ({}) with {} samples: {why}{way_out}",
             human(lo),
             human(hi),
             range.source.reason(),
@@ -110,7 +115,7 @@ fn failed_samples(
     while start < samples {
         let end = (start + 1024).min(samples);
         let mus: Vec<f64> = (start..end)
-            .map(|k| lo + (hi - lo) * k as f64 / (samples - 1) as f64)
+            .map(|k| cyclik::linspace_at(lo, hi, samples, k))
             .collect();
         for s in sweep(p, &mus).unwrap_or_default() {
             if let Err(e) = &s.result {

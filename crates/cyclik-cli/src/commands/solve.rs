@@ -6,7 +6,8 @@ use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
 use cyclik::{
-    SearchOptions, Solution, SpecProblem, Stop, solve_closed, solve_gradient, solve_newton,
+    SearchOptions, Solution, SpecProblem, Stop, default_h_tol, solve_closed, solve_gradient,
+    solve_newton_closed,
 };
 use serde::Serialize;
 use std::fmt::Write;
@@ -29,33 +30,33 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         .max_iterations(a.max_iterations)
         .max_shots(a.max_shots);
     opts.h_tol = a.h_tol;
-    // None: the gradient search closed by Newton (fallback included);
-    // gradient: the paper's search, finished by Newton only if it stops short
-    let method = match (a.method, a.no_fallback) {
-        // --no-fallback: the gradient search's result, as it stopped
-        (None, true) => Some(MethodArg::Gradient),
-        (m, _) => m,
+    // the gradient search is closed by Newton (without --method), finished
+    // by Newton only where it stops short (--method gradient: the paper's
+    // search with its fallback, h_tol its own), or left as it stopped
+    // (--no-fallback); Newton alone closes as far as the default
+    let closed_with = |opts: SearchOptions| {
+        solve_closed(&p, &mu0, opts).map(|c| {
+            let gradient_iterations = Some(c.gradient.iterations);
+            let before = c.closed_by_newton().then_some(c.gradient);
+            (c.solution, before, gradient_iterations)
+        })
     };
-    let result = match method {
-        None => solve_closed(&p, &mu0, opts).map(|c| {
-            let closed = c.closed_by_newton();
-            let gradient_iterations = c.gradient.iterations;
-            (
-                c.solution,
-                closed.then_some(c.gradient),
-                Some(gradient_iterations),
-            )
-        }),
-        Some(MethodArg::Gradient) => solve_gradient(&p, &mu0, opts).map(|s| {
+    let result = match (a.method, a.no_fallback) {
+        (None | Some(MethodArg::Gradient), true) => solve_gradient(&p, &mu0, opts).map(|s| {
             let it = s.iterations;
             (s, None, Some(it))
         }),
-        // Newton alone closes the cycle as far as the default does
-        Some(MethodArg::Newton) => {
-            cyclik::solve_newton_closed(&p, &mu0, opts).map(|s| (s, None, None))
+        (None, false) => closed_with(opts),
+        (Some(MethodArg::Gradient), false) => {
+            let mut paper = opts;
+            paper.h_tol = Some(opts.h_tol.unwrap_or(default_h_tol(p.tol())));
+            closed_with(paper)
+        }
+        (Some(MethodArg::Newton), _) => {
+            solve_newton_closed(&p, &mu0, opts).map(|s| (s, None, None))
         }
     };
-    let (mut sol, before, gradient_iterations) = match result {
+    let (sol, before, gradient_iterations) = match result {
         Ok(s) => s,
         Err(e) if e.is_search_failure() => {
             let why = format!(
@@ -80,8 +81,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     };
     // what Newton did after the gradient search: closed a converged one,
     // or finished one that stopped short
-    let mut fallback = None;
-    let mut closed = None;
+    let (mut fallback, mut closed) = (None, None);
     if let Some(g) = &before {
         if g.converged {
             closed = Some(format!(
@@ -93,27 +93,16 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             ));
         } else {
             fallback = Some(format!(
-                "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
+                "the gradient search stopped ({}, H = {}); Newton from its last mu {}",
                 g.stop,
-                human(g.shot.h)
+                human(g.shot.h),
+                if sol.converged {
+                    "converged".to_string()
+                } else {
+                    format!("reached H = {}", human(sol.shot.h))
+                }
             ));
         }
-    }
-    if method == Some(MethodArg::Gradient)
-        && !sol.converged
-        && !a.no_fallback
-        && let Ok(n) = solve_newton(&p, &sol.shot.mu, opts)
-        && n.converged
-    {
-        fallback = Some(format!(
-            "the gradient search stopped ({}, H = {}); Newton from its last mu converged",
-            sol.stop,
-            human(sol.shot.h)
-        ));
-        let (it, shots) = (sol.iterations, sol.shots);
-        sol = n;
-        sol.iterations += it;
-        sol.shots += shots;
     }
     let (seam, tr) = trajectory::run(
         &p,

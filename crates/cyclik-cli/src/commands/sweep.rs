@@ -28,11 +28,6 @@ fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64, Vec<String>), Failur
     Ok((p, lo, hi, super::warnings(&info)))
 }
 
-/// The k-th of `count` equally spaced values from lo to hi ([`cyclik::linspace`]).
-fn mu_at(lo: f64, hi: f64, count: usize, k: usize) -> f64 {
-    lo + (hi - lo) * k as f64 / (count - 1) as f64
-}
-
 /// The samples, chunk by chunk, each handed to `each` before the next is computed.
 fn chunks(
     p: &SpecProblem,
@@ -44,7 +39,9 @@ fn chunks(
     let mut start = 0;
     while start < count {
         let end = (start + CHUNK).min(count);
-        let mus: Vec<f64> = (start..end).map(|k| mu_at(lo, hi, count, k)).collect();
+        let mus: Vec<f64> = (start..end)
+            .map(|k| cyclik::linspace_at(lo, hi, count, k))
+            .collect();
         each(&sweep(p, &mus)?)?;
         start = end;
     }
