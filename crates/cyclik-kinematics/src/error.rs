@@ -51,7 +51,8 @@ pub enum KinematicsError {
         "the Jacobian is singular: det(JJᵀ) ratio {ratio:e} is below {limit:e} (manipulability {w:e})"
     )]
     Singular {
-        /// det(JJᵀ) / (tr(JJᵀ)/m)^m
+        /// det Ĝ, the determinant of JJᵀ equilibrated unit by unit
+        /// ([`crate::SINGULAR_RATIO`]; det(JJᵀ)/(tr(JJᵀ)/m)^m in one unit)
         ratio: f64,
         /// [`crate::SINGULAR_RATIO`]
         limit: f64,

@@ -57,7 +57,7 @@ pub use error::{KinematicsError, check_len};
 pub use frames::{Frames, JointKind};
 pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};
 pub use lanes::{Lanes, sin_cos_lanes};
-pub use linalg::{SINGULAR_RATIO, Square, wrap_angle};
+pub use linalg::{RowUnits, SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{
     check_regular, manipulability, manipulability_in, pinv, pinv_apply, pinv_apply_in,

@@ -2,9 +2,11 @@
 
 use crate::linalg::{
     cholesky_in_place, cholesky_solve_in_place, det_small, ldlt_in_place, ldlt_solve_in_place,
-    regular_det, regular_gram,
+    regular_gram, regular_ldlt, regular_solve_2x2,
 };
-use crate::{Jacobian, KinematicsError, MAX_DOF, MAX_TASK, Real, SINGULAR_RATIO, Square, Vector};
+use crate::{
+    Jacobian, KinematicsError, MAX_DOF, MAX_TASK, Real, RowUnits, SINGULAR_RATIO, Square, Vector,
+};
 
 /// Manipulability w = √det(JJᵀ) (Yoshikawa), in any scalar.
 #[inline]
@@ -19,9 +21,11 @@ pub fn manipulability(j: &Jacobian) -> f64 {
 }
 
 /// Fails with [`KinematicsError::Singular`] when J is numerically singular
-/// (see [`SINGULAR_RATIO`]).
+/// (see [`SINGULAR_RATIO`]). The test reads JJᵀ of J equilibrated unit by
+/// unit ([`equilibrated`]), so that no product of tiny or huge entries under-
+/// or overflows on the way.
 pub fn check_regular(j: &Jacobian) -> Result<(), KinematicsError> {
-    let (ok, ratio) = regular_gram(&j.gram(), j.rows);
+    let (ok, ratio) = regularity(j);
     if !ok {
         return Err(KinematicsError::Singular {
             ratio,
@@ -40,10 +44,54 @@ pub fn pinv_apply(j: &Jacobian, u: &[f64]) -> Result<Vector, KinematicsError> {
     check_regular(j)?;
     // regular by the test above, so the solve succeeds
     pinv_apply_in(j, u).ok_or_else(|| KinematicsError::Singular {
-        ratio: regular_gram(&j.gram(), j.rows).1,
+        ratio: regularity(j).1,
         limit: SINGULAR_RATIO,
         w: manipulability(j),
     })
+}
+
+/// The regularity test of J ([`regular_gram`] of the equilibrated J's JJᵀ).
+fn regularity(j: &Jacobian) -> (bool, f64) {
+    regular_gram(&equilibrated(j).0.gram(), j.rows, RowUnits::of_task(j.rows))
+}
+
+/// J with the rows of each unit group ([`RowUnits::of_task`]) multiplied by the
+/// power of two that brings the group's largest entry (over all lanes) into
+/// [1, 2), and those factors row by row. Exact, and the regularity ratio is
+/// unchanged (a change of units); JJᵀ then neither under- nor overflows
+/// unless the rows of one group differ by ~1e150.
+fn equilibrated<T: Real>(j: &Jacobian<T>) -> (Jacobian<T>, [f64; MAX_TASK]) {
+    let mut out = *j;
+    let mut factor = [1.0; MAX_TASK];
+    let units = RowUnits::of_task(j.rows);
+    let mut start = 0;
+    for k in 1..=j.rows {
+        if k < j.rows && !units.begins(k) {
+            continue;
+        }
+        let mut big = 0.0f64;
+        for row in &j.a[start..k] {
+            for v in &row[..j.cols] {
+                for l in 0..T::LANES {
+                    big = big.max(v.lane(l).abs());
+                }
+            }
+        }
+        if big > 0.0 && big.is_finite() {
+            // 2^-e with big in [2^e, 2^(e+1)), kept within the normal range
+            let e = (big.log2().floor() as i32).clamp(-1000, 1000);
+            let f = 2f64.powi(-e);
+            let ft = T::from_f64(f);
+            for r in start..k {
+                factor[r] = f;
+                for v in &mut out.a[r][..j.cols] {
+                    *v *= ft;
+                }
+            }
+        }
+        start = k;
+    }
+    (out, factor)
 }
 
 /// [`pinv_apply`] in any [`Real`] scalar; `None` when J fails the regularity
@@ -75,14 +123,13 @@ pub fn pinv_apply_sized<T: Real>(
             g01 += a[k] * b[k];
             g11 += b[k] * b[k];
         }
-        let det = g00 * g11 - g01 * g01;
-        let tr = g00 + g11;
         // lane by lane for SIMD scalars (one lane, the value, otherwise)
-        if !(0..T::LANES).all(|l| regular_det(det.lane(l), tr.lane(l), 2).0) {
-            return None;
-        }
-        let y0 = (g11 * u[0] - g01 * u[1]) / det;
-        let y1 = (g00 * u[1] - g01 * u[0]) / det;
+        let shared = RowUnits::of_task(m).first_two_shared();
+        let Some((y0, y1)) = regular_solve_2x2(g00, g01, g11, (u[0], u[1]), shared) else {
+            let mut uu = [T::zero(); MAX_TASK];
+            uu[..2].copy_from_slice(&u[..2]);
+            return pinv_apply_equilibrated(*j, uu, m, n);
+        };
         let mut out = [T::zero(); MAX_DOF];
         for k in 0..n {
             out[k] = a[k] * y0 + b[k] * y1;
@@ -92,37 +139,66 @@ pub fn pinv_apply_sized<T: Real>(
     let mut g = j.gram_sized(m, n);
     let mut y = [T::zero(); MAX_TASK];
     y[..m].copy_from_slice(&u[..m]);
-    regular_solve_gram_in_place(&mut g, m, &mut y)?;
+    let uu = y;
+    if regular_solve_gram_in_place(&mut g, m, RowUnits::of_task(m), &mut y).is_none() {
+        return pinv_apply_equilibrated(*j, uu, m, n);
+    }
     Some(j.mul_t_sized(&y, m, n))
 }
 
+/// [`pinv_apply_sized`] once its test failed: again on J equilibrated unit by
+/// unit ([`equilibrated`]), for the J whose JJᵀ under- or overflowed (entries
+/// beyond ~1e±150). J⁺u = J'ᵀ(J'J'ᵀ)⁻¹Su for J' = SJ. A singular J fails
+/// again: this runs once per stop, off the hot path. (J and u by value: a
+/// reference would keep the hot path from holding them in registers.)
+#[cold]
+#[inline(never)]
+fn pinv_apply_equilibrated<T: Real>(
+    j: Jacobian<T>,
+    u: [T; MAX_TASK],
+    m: usize,
+    n: usize,
+) -> Option<[T; MAX_DOF]> {
+    let (js, factor) = equilibrated(&j);
+    let mut y = [T::zero(); MAX_TASK];
+    for r in 0..m {
+        y[r] = u[r] * T::from_f64(factor[r]);
+    }
+    let mut g = js.gram_sized(m, n);
+    regular_solve_gram_in_place(&mut g, m, RowUnits::of_task(m), &mut y)?;
+    Some(js.mul_t_sized(&y, m, n))
+}
+
 /// The regularity test of [`regular_gram`] and the solve of
-/// [`solve_gram_in_place`] in one: G y = b in place for a symmetric m×m G,
-/// `None` when G fails the test (or is not positive definite). For m ≥ 3 the
-/// determinant comes from the LDLᵀ factors (det G = Π Dᵢᵢ) that the solve
-/// uses, instead of a separate elimination; m ≤ 2 as the two functions do.
+/// [`solve_gram_in_place`] in one: G y = b in place for a symmetric m×m G
+/// whose rows are grouped by `units`, `None` when G fails the test (or is not
+/// positive definite). For m ≥ 3 the test reads the LDLᵀ factors that the
+/// solve uses ([`regular_ldlt`]: m multiplications), m = 2 is
+/// [`regular_solve_2x2`], m = 1 as the two functions do.
 #[inline(always)]
 pub fn regular_solve_gram_in_place<T: Real>(
     g: &mut [[T; MAX_TASK]; MAX_TASK],
     m: usize,
+    units: RowUnits,
     b: &mut [T; MAX_TASK],
 ) -> Option<()> {
-    if m <= 2 {
-        if !regular_gram(g, m).0 {
+    if m == 2 {
+        let shared = units.first_two_shared();
+        let (y0, y1) = regular_solve_2x2(g[0][0], g[0][1], g[1][1], (b[0], b[1]), shared)?;
+        b[0] = y0;
+        b[1] = y1;
+        return Some(());
+    }
+    if m < 2 {
+        if !regular_gram(g, m, units).0 {
             return None;
         }
         return solve_gram_in_place(g, m, b);
     }
-    let (inv, det) = ldlt_in_place(g, m).ok()?;
+    let (inv, _) = ldlt_in_place(g, m).ok()?;
     // lane by lane for SIMD scalars (LDLᵀ leaves G's diagonal in place)
-    for l in 0..T::LANES {
-        let mut trace = 0.0;
-        for i in 0..m {
-            trace += g[i][i].lane(l);
-        }
-        if !regular_det(det.lane(l), trace, m).0 {
-            return None;
-        }
+    if !regular_ldlt(g, &inv, m, units) {
+        return None;
     }
     ldlt_solve_in_place(g, &inv, m, b);
     Some(())
@@ -191,7 +267,7 @@ pub fn weighted_pinv(j: &Jacobian, m: &Square) -> Result<[Vector; MAX_TASK], Kin
             a[r][c] = (0..n).map(|k| j.a[r][k] * w[c][k]).sum();
         }
     }
-    let (ok, ratio) = regular_gram(&a, j.rows);
+    let (ok, ratio) = regular_gram(&a, j.rows, RowUnits::of_task(j.rows));
     if !ok || cholesky_in_place(&mut a, j.rows).is_err() {
         return Err(KinematicsError::Singular {
             ratio,

@@ -1,10 +1,10 @@
 //! The small dense linear algebra of `cyclik_kinematics::linalg`.
 
-use cyclik_kinematics::MAX_TASK;
 use cyclik_kinematics::linalg::{
     cholesky_in_place, cholesky_solve_in_place, det_small, ldlt_in_place, ldlt_solve_in_place,
     regular_gram, solve_dense, wrap_angle,
 };
+use cyclik_kinematics::{MAX_TASK, RowUnits};
 use proptest::prelude::*;
 
 #[test]
@@ -89,8 +89,13 @@ proptest! {
         let d = det_small(&g, m);
         prop_assert!((d - det).abs() < 1e-10 * det, "{d} vs {det}");
         let tr: f64 = (0..m).map(|i| g[i][i]).sum();
-        let (ok, ratio) = regular_gram(&g, m);
+        // one unit: det G/(tr G/m)^m; a unit per row: det G/Π G_kk
+        let (ok, ratio) = regular_gram(&g, m, RowUnits::SHARED);
         prop_assert!((ratio - det / (tr / m as f64).powi(m as i32)).abs() < 1e-10 * ratio);
+        prop_assert_eq!(ok, ratio > cyclik_kinematics::SINGULAR_RATIO);
+        let diag: f64 = (0..m).map(|i| g[i][i]).product();
+        let (ok, ratio) = regular_gram(&g, m, RowUnits::EACH);
+        prop_assert!((ratio - det / diag).abs() < 1e-10 * ratio);
         prop_assert_eq!(ok, ratio > cyclik_kinematics::SINGULAR_RATIO);
     }
 }
@@ -158,7 +163,7 @@ fn the_gram_solve_tests_every_lane() {
             }
         }
         let mut b = [Lanes::<4>::splat(1.0); MAX_TASK];
-        regular_solve_gram_in_place(&mut g, 3, &mut b).map(|()| b)
+        regular_solve_gram_in_place(&mut g, 3, RowUnits::SHARED, &mut b).map(|()| b)
     };
     let b = solve([spd; 4]).expect("regular in every lane");
     // every lane the same system, so the same solution, and G b = 1

@@ -2,10 +2,11 @@
 //! non-singular postures).
 
 use cyclik_kinematics::{
-    Chain, Jacobian, MAX_DOF, PlanarChain, Square, check_regular, null_basis, null_basis_svd, pinv,
-    weighted_pinv,
+    Chain, Jacobian, MAX_DOF, MAX_TASK, PlanarChain, RowUnits, Square, check_regular, null_basis,
+    null_basis_svd, pinv, pinv_apply_in, weighted_pinv,
 };
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 
 fn chain_and_posture() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
     (2usize..=8).prop_flat_map(|n| {
@@ -321,5 +322,270 @@ proptest! {
                 (bits(a.re), a.eps.map(bits), bits(b.re), b.eps.map(bits))
             );
         }
+    }
+}
+
+// The regularity test (`SINGULAR_RATIO`): singular postures stay singular in
+// any units, regular ones stay regular in any units of the task's quantities
+// and of mass (issue 24).
+
+/// J with row r times 10^k[r].
+fn rows_scaled(j: &Jacobian, k: &[i32]) -> Jacobian {
+    let mut s = *j;
+    for r in 0..j.rows {
+        let f = 10f64.powi(k[r]);
+        for c in 0..j.cols {
+            s.a[r][c] *= f;
+        }
+    }
+    s
+}
+
+/// Every form of the test calls J singular: the check and J⁺ (the closed
+/// 2×2 form for m = 2) in the units of an m-row task, the Gram solve of the
+/// kinetic right-hand side for every grouping of the rows into units, and
+/// each of them in SIMD lanes beside regular lanes.
+fn every_test_says_singular(j: &Jacobian) -> Result<(), TestCaseError> {
+    use cyclik_kinematics::{
+        Lanes, linalg::regular_gram, pinv_apply_in, regular_solve_gram_in_place,
+    };
+    let (m, n) = (j.rows, j.cols);
+    // a regular companion for the other lanes: J's rows replaced by unit rows
+    let mut reg = Jacobian::zeros(m, n);
+    for r in 0..m {
+        reg.a[r][r] = 1.0;
+    }
+    let u = [1.0; MAX_TASK];
+    prop_assert!(
+        check_regular(j).is_err(),
+        "{:?}",
+        regular_gram(&j.gram(), m, RowUnits::of_task(m))
+    );
+    prop_assert!(pinv_apply_in(j, &u).is_none());
+    prop_assert!(pinv_apply_in(&reg, &u).is_some());
+    // lane 2 singular, the others regular: the batch is refused
+    let mut jl = Jacobian::<Lanes<4>>::zeros(m, n);
+    for r in 0..m {
+        for c in 0..n {
+            jl.a[r][c] = Lanes(std::array::from_fn(|l| {
+                if l == 2 { j.a[r][c] } else { reg.a[r][c] }
+            }));
+        }
+    }
+    let ul = [Lanes::<4>::splat(1.0); MAX_TASK];
+    prop_assert!(pinv_apply_in(&jl, &ul).is_none(), "lanes");
+    for units in [
+        RowUnits::SHARED,
+        RowUnits::EACH,
+        RowUnits::split_at(1),
+        RowUnits::split_at(m / 2),
+    ] {
+        let (ok, ratio) = regular_gram(&j.gram(), m, units);
+        prop_assert!(!ok, "{units:?}: {ratio}");
+        let (mut g, mut b) = (j.gram(), u);
+        prop_assert!(
+            regular_solve_gram_in_place(&mut g, m, units, &mut b).is_none(),
+            "{units:?}"
+        );
+        let (mut g, mut b) = (jl.gram(), ul);
+        prop_assert!(
+            regular_solve_gram_in_place(&mut g, m, units, &mut b).is_none(),
+            "lanes {units:?}"
+        );
+    }
+    Ok(())
+}
+
+/// An m×n matrix (2 ≤ m ≤ 6, m < n ≤ 8) of entries ±0.1..2, a choice of a
+/// rank defect (0: row `b` equals row `a`, 1: row `a` is zero), and a
+/// power of ten per row.
+fn defective() -> impl Strategy<Value = (Vec<Vec<f64>>, usize, usize, usize, Vec<i32>)> {
+    (2usize..=6).prop_flat_map(|m| {
+        ((m + 1)..=MAX_DOF).prop_flat_map(move |n| {
+            (
+                prop::collection::vec(
+                    prop::collection::vec(prop_oneof![0.1f64..2.0, -2.0f64..-0.1], n),
+                    m,
+                ),
+                0usize..2,
+                0..m,
+                0..m,
+                prop::collection::vec(-150i32..=150, m),
+            )
+        })
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    #[test]
+    fn a_rank_deficient_jacobian_is_singular_whatever_the_row_scaling(
+        (rows, kind, a, b, k) in defective(),
+    ) {
+        let (m, n) = (rows.len(), rows[0].len());
+        let mut j = Jacobian::zeros(m, n);
+        for r in 0..m {
+            j.a[r][..n].copy_from_slice(&rows[r]);
+        }
+        match kind {
+            0 => {
+                let b = if b == a { (a + 1) % m } else { b };
+                j.a[b] = j.a[a];
+            }
+            _ => j.a[a] = [0.0; MAX_DOF],
+        }
+        every_test_says_singular(&rows_scaled(&j, &k))?;
+    }
+
+    #[test]
+    fn the_stretched_planar_arm_is_singular_whatever_the_row_scaling(
+        l in prop::collection::vec(0.1f64..5.0, 3..=8),
+        theta1 in prop_oneof![Just(0.0), Just(std::f64::consts::FRAC_PI_2), -3.2f64..3.2],
+        k in prop::collection::vec(-150i32..=150, 2),
+    ) {
+        // θ2 = θ3 = … = 0: every column of J along the arm's normal, or
+        // one row zero when the arm lies along a base axis
+        let arm = PlanarChain::new(&l).unwrap();
+        let mut q = vec![0.0; l.len()];
+        q[0] = theta1;
+        every_test_says_singular(&rows_scaled(&arm.jacobian(&q), &k))?;
+    }
+
+    #[test]
+    fn a_regular_posture_is_regular_in_any_units(
+        (l, q, _qd) in chain_and_posture(),
+        k in -150i32..=150,
+        kr in prop::collection::vec(-150i32..=150, 2),
+        phi in -3.2f64..3.2,
+    ) {
+        use cyclik_kinematics::linalg::regular_gram;
+        let arm = PlanarChain::new(&l).unwrap();
+        let j = arm.jacobian(&q);
+        prop_assume!(well_conditioned(&j));
+        let ratio = |j: &Jacobian, units: RowUnits| regular_gram(&j.gram(), 2, units).1;
+        // the ratio's rounding error is a few ε absolute (det Ĝ of a Ĝ whose
+        // entries are O(1))
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b + 1e-14;
+        let (shared, each) = (ratio(&j, RowUnits::SHARED), ratio(&j, RowUnits::EACH));
+        // millimetres or metres (every row times 10^k): the same ratio, regular
+        let ju = rows_scaled(&j, &[k, k]);
+        prop_assert!(check_regular(&ju).is_ok());
+        prop_assert!(pinv_apply_in(&ju, &[1.0; MAX_TASK]).is_some());
+        prop_assert!(close(ratio(&ju, RowUnits::SHARED), shared), "{} vs {shared}", ratio(&ju, RowUnits::SHARED));
+        // the base frame rotated by φ: the same ratio in one unit
+        let (s, c) = phi.sin_cos();
+        let mut jr = j;
+        for col in 0..j.cols {
+            jr.a[0][col] = c * j.a[0][col] - s * j.a[1][col];
+            jr.a[1][col] = s * j.a[0][col] + c * j.a[1][col];
+        }
+        prop_assert!(close(ratio(&jr, RowUnits::SHARED), shared), "rotated {} vs {shared}", ratio(&jr, RowUnits::SHARED));
+        // a unit per row: any positive diagonal scaling of the rows
+        let je = rows_scaled(&j, &kr);
+        prop_assert!(close(ratio(&je, RowUnits::EACH), each), "{} vs {each}", ratio(&je, RowUnits::EACH));
+        // never below the test of one unit
+        prop_assert!(each >= shared * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn a_pose_is_regular_whatever_the_units_of_position_and_orientation(
+        rows in prop::collection::vec(prop::collection::vec(-1.0f64..1.0, 7), 6),
+        kp in -150i32..=150,
+        ko in -150i32..=150,
+    ) {
+        use cyclik_kinematics::{linalg::regular_gram, regular_solve_gram_in_place};
+        // a pose: position rows, then orientation rows
+        let units = RowUnits::of_task(6);
+        prop_assert_eq!(units, RowUnits::split_at(3));
+        let mut j = Jacobian::zeros(6, 7);
+        for r in 0..6 {
+            j.a[r][..7].copy_from_slice(&rows[r]);
+        }
+        let (ok, ratio) = regular_gram(&j.gram(), 6, units);
+        prop_assume!(ok && ratio > 1e-6);
+        // position in 10^kp metres, orientation in 10^ko radians
+        let js = rows_scaled(&j, &[kp, kp, kp, ko, ko, ko]);
+        let (ok, r) = regular_gram(&js.gram(), 6, units);
+        prop_assert!(ok && (r - ratio).abs() <= 1e-10 * ratio, "{r} vs {ratio}");
+        prop_assert!(check_regular(&js).is_ok());
+        let (mut g, mut b) = (js.gram(), [1.0; MAX_TASK]);
+        prop_assert!(regular_solve_gram_in_place(&mut g, 6, units, &mut b).is_some());
+        prop_assert!(pinv_apply_in(&js, &[1.0; MAX_TASK]).is_some());
+    }
+}
+
+#[test]
+fn the_light_wrist_of_an_xarm7_is_regular_in_its_own_units() {
+    // J M⁻¹Jᵀ of the xArm7 pose task (docs/corpus.md) at its start posture
+    // (2.574, −0.809, 2.777, 1.634, −2.601, 1.761, −2.097): M(q) has
+    // eigenvalues 1.4e-4 … 1.9 (light wrist links), this G 0.14 … 7.2e3
+    // (κ 5e4), and it is perfectly solvable. In one unit for metres and
+    // radians its ratio is 8.3e-13: the test before issue 24 refused it.
+    use cyclik_kinematics::{linalg::regular_gram, regular_solve_gram_in_place};
+    let rows = [
+        [
+            1.5314474317531774,
+            0.19561716710031865,
+            -0.3171622824795326,
+            0.9150901371799574,
+            7.260348466008196,
+            16.807018893508374,
+        ],
+        [
+            0.19561716710031865,
+            0.6586825696916518,
+            0.41486757871464386,
+            -6.609685216738873,
+            0.5960195967055311,
+            1.7776232417847808,
+        ],
+        [
+            -0.3171622824795326,
+            0.41486757871464386,
+            1.1081581364026443,
+            -9.323102413611988,
+            -2.654596784262321,
+            -4.46435997727247,
+        ],
+        [
+            0.9150901371799574,
+            -6.609685216738873,
+            -9.323102413611988,
+            145.86393545174127,
+            -218.40794088528196,
+            392.108423045653,
+        ],
+        [
+            7.260348466008196,
+            0.5960195967055311,
+            -2.654596784262321,
+            -218.40794088528196,
+            1836.6876280992144,
+            -2980.2627317940874,
+        ],
+        [
+            16.807018893508374,
+            1.7776232417847808,
+            -4.46435997727247,
+            392.108423045653,
+            -2980.2627317940874,
+            5552.885646731476,
+        ],
+    ];
+    let g: [[f64; MAX_TASK]; MAX_TASK] = rows;
+    let (ok, ratio) = regular_gram(&g, 6, RowUnits::split_at(3));
+    assert!(
+        ok && (ratio - 1.5431e-4).abs() < 1e-3 * 1.5431e-4,
+        "{ratio}"
+    );
+    let (ok, ratio) = regular_gram(&g, 6, RowUnits::SHARED);
+    assert!(!ok && (ratio - 8.26e-13).abs() < 1e-2 * 8.26e-13, "{ratio}");
+    let mut f = g;
+    let mut y = [1.0; MAX_TASK];
+    regular_solve_gram_in_place(&mut f, 6, RowUnits::split_at(3), &mut y).unwrap();
+    for r in 0..6 {
+        let gy: f64 = (0..6).map(|c| g[r][c] * y[c]).sum();
+        assert!((gy - 1.0).abs() < 1e-10, "row {r}: {gy}");
     }
 }

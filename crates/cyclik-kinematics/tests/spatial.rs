@@ -140,3 +140,44 @@ fn the_orientation_error_is_the_rotation_vector_to_the_target() {
     let err = chain.task_error(&[p[0] + 0.01, p[1], p[2]], &r, &q);
     assert!((err[0] - 0.01).abs() < 1e-15 && err[3..6].iter().all(|v| v.abs() < 1e-15));
 }
+
+#[test]
+fn a_pose_is_metres_then_radians_and_regular_in_any_unit_of_length() {
+    use cyclik_kinematics::{RowUnits, check_regular};
+    // seven joints about z, y, z, y, z, y, z with offsets, in metres or millimetres
+    let arm = |unit: f64, task: TaskSpace| {
+        let axes = [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]];
+        let joints: Vec<JointSpec> = (0..7)
+            .map(|i| JointSpec {
+                kind: JointKind::Revolute,
+                placement: Placement::from_xyz_rpy(
+                    [0.0, 0.0, if i == 0 { 0.0 } else { 0.3 * unit }],
+                    [0.0; 3],
+                ),
+                axis: axes[i % 2],
+            })
+            .collect();
+        let tip = Placement::from_xyz_rpy([0.1 * unit, 0.0, 0.1 * unit], [0.0; 3]);
+        SpatialChain::new(&joints, tip, task).unwrap()
+    };
+    let q = [0.3, 0.7, -0.4, 1.1, 0.5, -0.6, 0.2];
+    let pose = arm(1.0, TaskSpace::Pose);
+    let j = pose.jacobian(&q);
+    // a pose: metres, then radians; a position: one unit
+    assert_eq!(RowUnits::of_task(pose.task_dim()), RowUnits::split_at(3));
+    let position = arm(1.0, TaskSpace::Position);
+    assert_eq!(RowUnits::of_task(position.task_dim()), RowUnits::SHARED);
+    // millimetres scale the position rows alone: the same ratio
+    let ratio = |j: &cyclik_kinematics::Jacobian| {
+        let units = RowUnits::of_task(j.rows);
+        cyclik_kinematics::linalg::regular_gram(&j.gram(), j.rows, units).1
+    };
+    let jm = arm(1000.0, TaskSpace::Pose).jacobian(&q);
+    assert!(check_regular(&j).is_ok() && check_regular(&jm).is_ok());
+    assert!(
+        (ratio(&jm) - ratio(&j)).abs() < 1e-12 * ratio(&j),
+        "{} vs {}",
+        ratio(&jm),
+        ratio(&j)
+    );
+}

@@ -3,7 +3,7 @@
 use crate::{Cost, Metric, PostureCost, Task};
 use cyclik_kinematics::linalg::ldlt_in_place;
 use cyclik_kinematics::{
-    Chain, MAX_DOF, MAX_TASK, Real, Vector, manipulability, pinv_apply_sized,
+    Chain, MAX_DOF, MAX_TASK, Real, RowUnits, Vector, manipulability, pinv_apply_sized,
     regular_solve_gram_in_place,
 };
 use cyclik_ode::{Flow, System};
@@ -293,7 +293,7 @@ fn kinetic_accel<R: Real>(
         lam[r] = s - b[r];
     }
     // the same regularity test as J's, on JM⁻¹Jᵀ = YᵀD⁻¹Y, and the solve
-    regular_solve_gram_in_place(&mut gm, m, &mut lam)?;
+    regular_solve_gram_in_place(&mut gm, m, RowUnits::of_task(m), &mut lam)?;
     let mut z = [R::zero(); MAX_DOF];
     for i in 0..n {
         let mut t = ff[i];
