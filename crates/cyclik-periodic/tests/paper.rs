@@ -393,3 +393,73 @@ fn sweep_matches_single_shots_and_keeps_going_past_failures() {
         assert!((h - single.h).abs() <= e * de + de * de);
     }
 }
+
+/// Task 1 from A with the kinetic cost, masses of 10^k each and lengths in
+/// metres or millimetres (links and circle ×1000): Newton from μ0 = 0 at tol
+/// 1e-12 to H ≤ 50 tol² (`closing_h_tol`). (At the default tol 1e-10 the μ of other units differ
+/// by up to 5e-10 relative: the absolute tolerance of the running cost
+/// weighs its error differently when r is 1e-148 or 35, so the steps differ;
+/// at 1e-12 by 2e-12.)
+fn kinetic_in_units(k: i32, mm: bool) -> Result<Solution, PeriodicError> {
+    let unit = if mm { 1000.0 } else { 1.0 };
+    let arm = PlanarChain::new(&[3.0 * unit, 2.5 * unit, 2.0 * unit]).unwrap();
+    let circle = Circle::new([6.0 * unit, 0.0], unit, 1.0).unwrap();
+    let masses = PointMasses::new(&arm, &[10f64.powi(k); 3]).unwrap();
+    let p = Problem::builder(arm, circle)
+        .cost(Cost::kinetic(masses))
+        .start(&A)
+        .tol(1e-12)
+        .build()?;
+    solve_newton(&p, &[0.0], SearchOptions::new(closing_h_tol(1e-12)))
+}
+
+fn kinetic_in_si() -> &'static Solution {
+    static S: std::sync::OnceLock<Solution> = std::sync::OnceLock::new();
+    S.get_or_init(|| kinetic_in_units(0, false).unwrap())
+}
+
+/// The same optimum: μ (rad/s) to 1e-9 relative, the cost scaled with the
+/// units (kg·m²/s²: 10^k, and 10^6 in millimetres).
+fn same_optimum(k: i32, mm: bool) {
+    let si = kinetic_in_si();
+    assert!(si.converged);
+    let s = match kinetic_in_units(k, mm) {
+        Ok(s) => s,
+        Err(e) => panic!("masses 1e{k}, mm {mm}: {e}"),
+    };
+    assert!(s.converged, "masses 1e{k}, mm {mm}: {s:?}");
+    let (mu, want) = (s.shot.mu[0], si.shot.mu[0]);
+    assert!(
+        (mu - want).abs() <= 1e-9 * want.abs(),
+        "masses 1e{k}, mm {mm}: mu {mu} vs {want}"
+    );
+    let unit = 10f64.powi(k) * if mm { 1e6 } else { 1.0 };
+    assert!(
+        (s.shot.cost / unit - si.shot.cost).abs() <= 1e-8 * si.shot.cost,
+        "masses 1e{k}, mm {mm}: cost {} vs {}",
+        s.shot.cost / unit,
+        si.shot.cost
+    );
+}
+
+#[test]
+fn the_kinetic_optimum_is_the_same_for_the_extreme_units_of_mass() {
+    // 1e∓150 kg: G = JM⁻¹Jᵀ ~ 1e±150, its determinant and trace² ~ 1e±300
+    for k in [-150, 150] {
+        for mm in [false, true] {
+            same_optimum(k, mm);
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(6))]
+
+    #[test]
+    fn the_kinetic_optimum_is_the_same_in_any_unit_of_mass_and_length(
+        k in -150i32..=150,
+        mm in proptest::prelude::any::<bool>(),
+    ) {
+        same_optimum(k, mm);
+    }
+}

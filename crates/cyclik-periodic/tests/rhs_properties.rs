@@ -164,3 +164,69 @@ proptest! {
         variational_matches_direction_by_direction(&arm, &posture, (&q, &qd, t), &dirs)?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The units of mass and length change nothing in the motion (issue 24):
+    /// with masses ×10^k (|k| ≤ 150: JM⁻¹Jᵀ ~ 1e∓150) and lengths in
+    /// millimetres (J ×1000, M ×1e6), a regular posture stays regular, in
+    /// `f64` and in dual numbers (the Newton search's variational
+    /// equations), and q̈ and its derivative are the same.
+    #[test]
+    fn the_rhs_is_the_same_in_any_unit_of_mass_and_length(
+        (l, q, qd, t) in state(),
+        base in prop::collection::vec(0.5f64..2.0, MAX_DOF),
+        dir in prop::collection::vec(-1.0f64..1.0, 2 * MAX_DOF),
+        k in -150i32..=150,
+        mm in any::<bool>(),
+    ) {
+        use cyclik_kinematics::{Dual, Real};
+        let n = l.len();
+        let arm = PlanarChain::new(&l).unwrap();
+        prop_assume!(check_regular(&arm.jacobian(&q)).is_ok());
+        let unit = if mm { 1000.0 } else { 1.0 };
+        let scaled_l: Vec<f64> = l.iter().map(|v| v * unit).collect();
+        let arm_s = PlanarChain::new(&scaled_l).unwrap();
+        let (task, task_s) = (Circle::paper(), Circle::new([6.0 * unit, 0.0], unit, 1.0).unwrap());
+        let masses = PointMasses::new(&arm, &base[..n]).unwrap();
+        let f = 10f64.powi(k);
+        let scaled_m: Vec<f64> = base[..n].iter().map(|v| v * f).collect();
+        let masses_s = PointMasses::new(&arm_s, &scaled_m).unwrap();
+        let (cost, cost_s) = (Cost::kinetic(masses), Cost::kinetic(masses_s));
+        let el = EulerLagrange::new(&arm, &task, &cost);
+        let el_s = EulerLagrange::new(&arm_s, &task_s, &cost_s);
+        let (qdd, rdot) = el.accel(t, &q, &qd).unwrap();
+        let Some((qdd_s, rdot_s)) = el_s.accel(t, &q, &qd) else {
+            return Err(TestCaseError::fail(format!("masses ×1e{k}, mm {mm}: called singular")));
+        };
+        let scale = 1.0 + qdd[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+        for i in 0..n {
+            prop_assert!((qdd_s[i] - qdd[i]).abs() < 1e-9 * scale, "q̈[{i}] {} vs {}", qdd_s[i], qdd[i]);
+        }
+        let energy = f * unit * unit;
+        prop_assert!((rdot_s / energy - rdot).abs() < 1e-12 * rdot.abs().max(1e-300), "ṙ");
+        // along a direction (δq, δq̇): the derivative of q̈ too
+        let qq: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dir[i])).collect();
+        let qqd: Vec<Dual> = (0..n).map(|i| Dual::new(qd[i], dir[MAX_DOF + i])).collect();
+        let (dd, _) = el.accel_in(t, &qq, &qqd).unwrap();
+        let Some((dd_s, _)) = el_s.accel_in(t, &qq, &qqd) else {
+            return Err(TestCaseError::fail(format!("dual: masses ×1e{k}, mm {mm}: called singular")));
+        };
+        let dscale = 1.0 + dd[..n].iter().map(|v| v.tangent().abs()).fold(0.0, f64::max);
+        for i in 0..n {
+            prop_assert!((dd_s[i].re() - qdd[i]).abs() < 1e-9 * scale);
+            prop_assert!((dd_s[i].tangent() - dd[i].tangent()).abs() < 1e-8 * dscale, "∂q̈[{i}] {} vs {}", dd_s[i].tangent(), dd[i].tangent());
+        }
+        // and the velocity cost (M = I) in millimetres: JJᵀ ×1e6
+        let v = Cost::velocity();
+        let (a, b) = (EulerLagrange::new(&arm, &task, &v), EulerLagrange::new(&arm_s, &task_s, &v));
+        let ((qa, _), Some((qb, _))) = (a.accel(t, &q, &qd).unwrap(), b.accel(t, &q, &qd)) else {
+            return Err(TestCaseError::fail("velocity cost in mm: called singular"));
+        };
+        for i in 0..n {
+            let s = 1.0 + qa[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+            prop_assert!((qb[i] - qa[i]).abs() < 1e-9 * s);
+        }
+    }
+}
