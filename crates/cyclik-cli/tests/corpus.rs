@@ -27,19 +27,6 @@ use Expected::Fails;
 /// The checks: "solve velocity", "solve kinetic", "extremals velocity",
 /// "extremals kinetic", "periodic".
 const EXPECTED: &[Expected] = &[
-    // the regularity test of J M⁻¹ Jᵀ is not invariant to the units of the
-    // task rows and the scale of M yet (issue 24, first bullet): the xarm7's
-    // light wrist is refused as singular at t = 0 with the kinetic cost
-    Fails(
-        "xarm7",
-        "solve kinetic",
-        "refused as singular at t = 0 (manipulability 0.086): the regularity test's scale",
-    ),
-    Fails(
-        "xarm7",
-        "extremals kinetic",
-        "no solve to compare with (solve kinetic refused as singular)",
-    ),
     // extremals is for redundancy 1 only (a scalar μ).
     Fails(
         "human",
