@@ -603,15 +603,17 @@ def write_doc(chains, results, found, refused):
     lines += ["", f"Measured with the release binary built from the work tree at {tree_state()}."]
     lines += ["", "## What fails", ""]
     lines += [
-        "`solve --method newton` stops at the paper's H ≤ 1e6·tol² (1e-14 at the",
-        "default tol 1e-10), which can leave ‖e‖ ≈ 1e-7; the default `solve` (gradient",
-        "closed by Newton) closes to H ≤ 50 tol² instead (close.rs). At `--tol 1e-12`",
-        "Newton closes each of them to ≤ 2.2e-12. `extremals` refuses redundancy > 1",
-        "(n = 8 pose, n = 5 and 6 position). The UR5's wrist_3 does not move the tool0",
-        "point, so with a position task the periodic search's Newton matrix is",
-        "singular.",
+        "`solve --method newton` closes to H ≤ 50·tol² (‖e‖ ≤ 10·tol), as the",
+        "default `solve` does (close.rs); a solve cell passes when ‖e‖ ≤ 1e-9.",
+        "`extremals` is for redundancy 1 (a scalar μ): it refuses the others.",
         "",
     ]
+    if not results.get("ur5", {}).get("periodic", (True,))[0]:
+        lines += [
+            "The UR5's wrist_3 does not move the tool0 point, so with a position",
+            "task the periodic search's Newton matrix is singular.",
+            "",
+        ]
     lines += notes or ["Nothing."]
     lines += [
         "",
