@@ -349,7 +349,7 @@ const INV_SINGULAR_RATIO: f64 = 1.0 / SINGULAR_RATIO;
 /// [`SINGULAR_RATIO`]: the one test of "singular" in cyclik.
 ///
 /// For SIMD scalars ([`Real::LANES`] > 1) every lane must pass, and the ratio
-/// returned is the smallest. Not the hot path's: [`regular_solve_gram_in_place`]
+/// returned is the smallest. Not the hot path's: [`regular_solve_gram_in_place`](crate::regular_solve_gram_in_place)
 /// and [`regular_solve_2x2`] apply the same test to the factors they solve
 /// with.
 pub fn regular_gram<T: Real>(

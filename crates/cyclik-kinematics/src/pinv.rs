@@ -22,7 +22,7 @@ pub fn manipulability(j: &Jacobian) -> f64 {
 
 /// Fails with [`KinematicsError::Singular`] when J is numerically singular
 /// (see [`SINGULAR_RATIO`]). The test reads JJᵀ of J equilibrated unit by
-/// unit ([`equilibrated`]), so that no product of tiny or huge entries under-
+/// unit (`equilibrated`), so that no product of tiny or huge entries under-
 /// or overflows on the way.
 pub fn check_regular(j: &Jacobian) -> Result<(), KinematicsError> {
     let (ok, ratio) = regularity(j);
