@@ -11,12 +11,12 @@
 //! writes the CSV into `data/figures/` and the SVG into `docs/figures/`.
 
 use crate::fmt_num;
+use cyclik::Algorithms;
 use cyclik::{AnyMetric, Error, Kinetic, Path, PlanarProblem as Problem, VelocityNorm};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::{Chain, PlanarChain};
 use cyclik_periodic::{
-    Circle, Cost, SearchOptions, Solution, SweepSample, Task, default_h_tol, drift, linspace,
-    path_integral, repeat_solution, solve_gradient, sweep, trajectory,
+    Circle, Cost, SearchOptions, Solution, SweepSample, Task, default_h_tol, linspace,
 };
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
@@ -84,7 +84,7 @@ fn problem(q0: &[f64], metric: AnyMetric) -> Result<Problem, Error> {
 }
 
 fn solve(p: &Problem, mu0: f64) -> Result<Solution, Error> {
-    let s = solve_gradient(p, &[mu0], SearchOptions::new(default_h_tol(p.tol())))?;
+    let s = p.solve_gradient(&[mu0], SearchOptions::new(default_h_tol(p.tol())))?;
     if !s.converged {
         return Err(Error::BadInput {
             what: "reproduce",
@@ -109,15 +109,15 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     let masses = PointMasses::unit(&chain);
     let problem_k = problem(&POSTURE_A, AnyMetric::Kinetic(Kinetic(masses)))?;
     let k = solve(&problem_k, 0.0)?;
-    let kinetic_of_a = path_integral(&problem_a, &a.shot.mu, |_t, q, qd| {
+    let kinetic_of_a = problem_a.path_integral(&a.shot.mu, &mut |_t, q, qd| {
         masses.kinetic_energy(&chain, q, qd)
     })?;
     progress("Fig. 2 sweep");
     let w = problem_a.start().manipulability();
-    let sweep = sweep(&problem_a, &linspace(-w, w, sweep_samples))?;
+    let sweep = problem_a.sweep(&linspace(-w, w, sweep_samples))?;
     progress("drift of the local method");
-    let drift_local = drift(&problem_a, DRIFT_CYCLES)?;
-    let drift_global = repeat_solution(&problem_a, &a.shot.mu, DRIFT_CYCLES, 1e-20)?;
+    let drift_local = problem_a.drift(DRIFT_CYCLES)?;
+    let drift_global = problem_a.repeat_solution(&a.shot.mu, DRIFT_CYCLES, 1e-20)?;
     progress("the Panda: sweep, extremals, drift");
     let panda = panda::compute_panda(panda::PANDA_SWEEP_SAMPLES)?;
     progress("trajectories");
@@ -132,7 +132,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
         trajectories.push((
             label.to_string(),
             times.clone(),
-            trajectory(p, &s.shot.mu, &times)?,
+            p.trajectory(&s.shot.mu, &times)?,
         ));
     }
     Ok(Report {

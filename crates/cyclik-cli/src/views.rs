@@ -3,7 +3,8 @@
 //! point), a periodic solution replayed over K cycles, the local method
 //! q̇ = J⁺ẋ over the same cycles, and both as three orthographic views.
 
-use cyclik::{Chain, Error, Metric, Problem, Task, linspace, local_motion, trajectory};
+use cyclik::Algorithms;
+use cyclik::{Chain, Error, Metric, Problem, Task, linspace};
 use cyclik_figures::{AnimatedSvg, PALETTE, SpatialTrack, ViewsAnimation, animate_views};
 
 /// Frames per period of a one-arm animation.
@@ -77,9 +78,12 @@ pub fn periodic_postures<C: Chain, T: Task, K: Metric>(
     mu: &[f64],
     cycles: usize,
     per_period: usize,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error> {
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error>
+where
+    Problem<C, T, K>: Algorithms,
+{
     let per_period = per_period.max(2);
-    let one = trajectory(p, mu, &linspace(0.0, p.task().period(), per_period + 1))?;
+    let one = p.trajectory(mu, &linspace(0.0, p.task().period(), per_period + 1))?;
     let (mut times, mut qs) = (vec![], vec![]);
     for k in 0..cycles.max(1) {
         for (i, y) in one.iter().enumerate() {
@@ -123,7 +127,10 @@ pub fn motion_views<C: Chain, T: Task, K: Metric>(
     mu: &[f64],
     cycles: usize,
     label: &str,
-) -> Result<AnimatedSvg, Error> {
+) -> Result<AnimatedSvg, Error>
+where
+    Problem<C, T, K>: Algorithms,
+{
     let (times, qs) = periodic_postures(p, mu, cycles, FRAMES_PER_PERIOD)?;
     let title = if cycles > 1 {
         format!("cyclik: {label}, {cycles} cycles")
@@ -150,12 +157,15 @@ pub fn compare_views<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     mu: &[f64],
     cycles: usize,
-) -> Result<AnimatedSvg, Error> {
+) -> Result<AnimatedSvg, Error>
+where
+    Problem<C, T, K>: Algorithms,
+{
     let cycles = cycles.max(1);
     let (times, global) = periodic_postures(p, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
     let period = p.task().period();
     let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
-    let local = local_motion(p, &abs)?;
+    let local = p.local_motion(&abs)?;
     let q0 = p.start().q0();
     let drift = local
         .last()

@@ -3,11 +3,10 @@
 use crate::args::{Floats, Search, check_samples, cost_kind, cost_name, mu0_of, search_of, vec_of};
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
 use crate::results::{Extremal, PeriodicSolution, Solution};
+use ::cyclik::Algorithms;
 use ::cyclik::{
     Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
-    SearchOptions, SpecProblem as PlanarProblem, Task, drift, extremals, human, human_vec,
-    linspace, manipulability, solve_closed, solve_gradient, solve_periodic, solve_periodic_global,
-    sweep, trajectory,
+    SearchOptions, SpecProblem as PlanarProblem, Task, human, human_vec, linspace, manipulability,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -209,10 +208,10 @@ impl Problem {
         opts.h_tol = h_tol;
         let p = &self.inner;
         let result = py.detach(|| match which {
-            Search::Closed => solve_closed(p, &mu0, opts).map(|c| c.solution),
-            Search::Gradient => solve_gradient(p, &mu0, opts),
+            Search::Closed => p.solve_closed(&mu0, opts).map(|c| c.solution),
+            Search::Gradient => p.solve_gradient(&mu0, opts),
             // Newton alone closes the cycle as far as the default does
-            Search::Newton => ::cyclik::solve_newton_closed(p, &mu0, opts),
+            Search::Newton => p.solve_newton_closed(&mu0, opts),
         });
         let sol = result.map_err(|e| {
             shot_error(
@@ -264,7 +263,7 @@ impl Problem {
         check_samples(samples, 2)?;
         let p = &self.inner;
         let out = py
-            .detach(|| sweep(p, &linspace(lo, hi, samples)))
+            .detach(|| p.sweep(&linspace(lo, hi, samples)))
             .map_err(value_error)?;
         let mut mu = Vec::with_capacity(out.len());
         let mut h = Vec::with_capacity(out.len());
@@ -316,7 +315,7 @@ impl Problem {
         let mut opts = ExtremalOptions::default().range(lo, hi).samples(samples);
         opts.h_tol = h_tol;
         let p = &self.inner;
-        let found = py.detach(|| extremals(p, opts)).map_err(value_error)?;
+        let found = py.detach(|| p.extremals(opts)).map_err(value_error)?;
         Ok(found.iter().map(Extremal::from).collect())
     }
 
@@ -343,9 +342,9 @@ impl Problem {
         let p = &self.inner;
         let result = py.detach(|| {
             if global_search {
-                solve_periodic_global(p, opts)
+                p.solve_periodic_global(opts)
             } else {
-                solve_periodic(p, &mu0, opts)
+                p.solve_periodic(&mu0, opts)
             }
         });
         let s = result.map_err(|e| {
@@ -383,7 +382,7 @@ impl Problem {
     #[pyo3(signature = (cycles = 10))]
     fn drift<'py>(&self, py: Python<'py>, cycles: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let p = &self.inner;
-        let d = py.detach(|| drift(p, cycles)).map_err(|e| {
+        let d = py.detach(|| p.drift(cycles)).map_err(|e| {
             shot_error(
                 py,
                 e,
@@ -418,7 +417,7 @@ impl Problem {
         }
         self.inner.check_mu(&mu).map_err(value_error)?;
         let p = &self.inner;
-        let rows = py.detach(|| trajectory(p, &mu, &times)).map_err(|e| {
+        let rows = py.detach(|| p.trajectory(&mu, &times)).map_err(|e| {
             shot_error(
                 py,
                 e,

@@ -21,6 +21,7 @@
 //! numerics of its own beyond assembling the crates below it.
 #![deny(missing_docs)]
 
+mod algorithms;
 mod chain;
 mod files;
 mod limits;
@@ -32,6 +33,7 @@ mod robot;
 mod space;
 mod spec;
 
+pub use algorithms::Algorithms;
 pub use chain::AnyChain;
 pub use cyclik_dynamics::RigidBodies;
 pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};

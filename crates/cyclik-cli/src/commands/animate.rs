@@ -6,9 +6,9 @@ use super::mu0_of;
 use crate::app::Failure;
 use crate::args::{AnimateArgs, CompareWith};
 use crate::format::{human, one_line};
+use cyclik::Algorithms;
 use cyclik::{
-    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, default_h_tol, solve_closed,
-    solve_gradient, write_atomic,
+    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, default_h_tol, write_atomic,
 };
 
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
@@ -92,12 +92,16 @@ fn search<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     mu0: &[f64],
     fallback: bool,
-) -> Result<Solution, Failure> {
+) -> Result<Solution, Failure>
+where
+    Problem<C, T, K>: Algorithms,
+{
     let result = if fallback {
         // the paper's search, finished by Newton where it stops short
-        solve_closed(p, mu0, SearchOptions::new(default_h_tol(p.tol()))).map(|c| c.solution)
+        p.solve_closed(mu0, SearchOptions::new(default_h_tol(p.tol())))
+            .map(|c| c.solution)
     } else {
-        solve_gradient(p, mu0, SearchOptions::default())
+        p.solve_gradient(mu0, SearchOptions::default())
     };
     match result {
         Ok(s) if s.converged => Ok(s),

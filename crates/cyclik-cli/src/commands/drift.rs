@@ -5,6 +5,7 @@ use crate::app::Failure;
 use crate::args::DriftArgs;
 use crate::format::{human, one_line};
 use crate::json::{DriftFailedJson, DriftJson, FailureJson};
+use cyclik::Algorithms;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -20,7 +21,7 @@ pub(crate) enum DriftOut {
 
 pub(crate) fn compute(a: &DriftArgs) -> Result<Ran<DriftOut>, Failure> {
     let (p, info) = build(&a.problem)?;
-    let d = match cyclik::drift(&p, a.cycles) {
+    let d = match p.drift(a.cycles) {
         Ok(d) => d,
         Err(e) if e.is_search_failure() => {
             return Ok(Ran {

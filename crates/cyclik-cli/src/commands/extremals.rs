@@ -5,7 +5,8 @@ use crate::app::Failure;
 use crate::args::ExtremalsArgs;
 use crate::format::{human, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
-use cyclik::{Error, ExtremalOptions, extremals, sweep};
+use cyclik::Algorithms;
+use cyclik::{Error, ExtremalOptions};
 use std::fmt::Write;
 
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
@@ -22,7 +23,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     }
     let mut opts = ExtremalOptions::default().range(lo, hi).samples(a.samples);
     opts.h_tol = a.h_tol;
-    let found = extremals(&p, opts)?;
+    let found = p.extremals(opts)?;
     let list = found
         .iter()
         .map(|e| ExtremalJson {
@@ -117,7 +118,7 @@ fn failed_samples(
         let mus: Vec<f64> = (start..end)
             .map(|k| cyclik::linspace_at(lo, hi, samples, k))
             .collect();
-        for s in sweep(p, &mus).unwrap_or_default() {
+        for s in p.sweep(&mus).unwrap_or_default() {
             if let Err(e) = &s.result {
                 count += 1;
                 first.get_or_insert((s.mu, e.to_string()));

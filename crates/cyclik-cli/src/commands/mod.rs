@@ -13,6 +13,7 @@ mod trajectory;
 
 use crate::app::Failure;
 use crate::args::{Cmd, ProblemArgs};
+use cyclik::Algorithms;
 use cyclik::{Error, SpecProblem, StartInfo};
 use serde::Serialize;
 
@@ -129,6 +130,6 @@ fn limit_violation(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Opti
     }
     let times = cyclik::linspace(0.0, cyclik::Task::period(p.task()), 201);
     let n = cyclik::Chain::dof(p.chain());
-    let states = cyclik::trajectory(p, mu, &times)?;
+    let states = p.trajectory(mu, &times)?;
     Ok(Some(info.limit_violation(states.iter().map(|y| &y[..n]))))
 }

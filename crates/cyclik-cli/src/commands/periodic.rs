@@ -6,8 +6,9 @@ use crate::app::Failure;
 use crate::args::PeriodicArgs;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
+use cyclik::Algorithms;
+use cyclik::PeriodicOptions;
 use cyclik::StationaryKind;
-use cyclik::{PeriodicOptions, solve_periodic, solve_periodic_global};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -31,9 +32,9 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let mut opts = PeriodicOptions::default().max_shots(a.max_shots);
     opts.g_tol = a.g_tol;
     let result = if a.global {
-        solve_periodic_global(&p, opts)
+        p.solve_periodic_global(opts)
     } else {
-        solve_periodic(&p, &mu0, opts)
+        p.solve_periodic(&mu0, opts)
     };
     let s = match result {
         Ok(s) => s,
@@ -210,7 +211,7 @@ fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<Str
 #[cfg(test)]
 mod tests {
     use super::stationary_lines;
-    use cyclik::{PeriodicOptions, ProblemSpec, solve_newton, solve_periodic};
+    use cyclik::{Algorithms, PeriodicOptions, ProblemSpec};
 
     #[test]
     fn a_maximum_left_as_it_is_says_so_in_one_warning_line() {
@@ -219,11 +220,10 @@ mod tests {
             .q0(&[0.455, -1.769, 1.896])
             .build_any()
             .unwrap();
-        let mu = solve_newton(&p, &[0.0], Default::default())
-            .unwrap()
-            .shot
-            .mu;
-        let s = solve_periodic(&p, &mu, PeriodicOptions::default().descents(0)).unwrap();
+        let mu = p.solve_newton(&[0.0], Default::default()).unwrap().shot.mu;
+        let s = p
+            .solve_periodic(&mu, PeriodicOptions::default().descents(0))
+            .unwrap();
         let (line, warning) = stationary_lines(&s);
         let line = line.unwrap();
         assert!(
@@ -239,7 +239,7 @@ mod tests {
             "{warning}"
         );
         // converged to the minimum: a line, no warning
-        let s = solve_periodic(&p, &mu, PeriodicOptions::default()).unwrap();
+        let s = p.solve_periodic(&mu, PeriodicOptions::default()).unwrap();
         let (line, warning) = stationary_lines(&s);
         assert!(line.unwrap().starts_with("minimum (curvature 0.7587"));
         assert_eq!(warning, None);

@@ -5,10 +5,8 @@ use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
-use cyclik::{
-    SearchOptions, Solution, SpecProblem, Stop, default_h_tol, solve_closed, solve_gradient,
-    solve_newton_closed,
-};
+use cyclik::Algorithms;
+use cyclik::{SearchOptions, Solution, SpecProblem, Stop, default_h_tol};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -35,14 +33,14 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     // search with its fallback, h_tol its own), or left as it stopped
     // (--no-fallback); Newton alone closes as far as the default
     let closed_with = |opts: SearchOptions| {
-        solve_closed(&p, &mu0, opts).map(|c| {
+        p.solve_closed(&mu0, opts).map(|c| {
             let gradient_iterations = Some(c.gradient.iterations);
             let before = c.closed_by_newton().then_some(c.gradient);
             (c.solution, before, gradient_iterations)
         })
     };
     let result = match (a.method, a.no_fallback) {
-        (None | Some(MethodArg::Gradient), true) => solve_gradient(&p, &mu0, opts).map(|s| {
+        (None | Some(MethodArg::Gradient), true) => p.solve_gradient(&mu0, opts).map(|s| {
             let it = s.iterations;
             (s, None, Some(it))
         }),
@@ -52,9 +50,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             paper.h_tol = Some(opts.h_tol.unwrap_or(default_h_tol(p.tol())));
             closed_with(paper)
         }
-        (Some(MethodArg::Newton), _) => {
-            solve_newton_closed(&p, &mu0, opts).map(|s| (s, None, None))
-        }
+        (Some(MethodArg::Newton), _) => p.solve_newton_closed(&mu0, opts).map(|s| (s, None, None)),
     };
     let (sol, before, gradient_iterations) = match result {
         Ok(s) => s,

@@ -6,7 +6,8 @@ use crate::app::Failure;
 use crate::args::SweepArgs;
 use crate::format::{fmt_num, one_line};
 use crate::json::{SweepJson, SweepSampleJson, line};
-use cyclik::{Error, Output, SpecProblem, SweepSample, sweep};
+use cyclik::Algorithms;
+use cyclik::{Error, Output, SpecProblem, SweepSample};
 use std::io::{BufRead, BufWriter, Seek, Write};
 
 /// μ values computed in parallel before their rows are written.
@@ -42,7 +43,7 @@ fn chunks(
         let mus: Vec<f64> = (start..end)
             .map(|k| cyclik::linspace_at(lo, hi, count, k))
             .collect();
-        each(&sweep(p, &mus)?)?;
+        each(&p.sweep(&mus)?)?;
         start = end;
     }
     Ok(())

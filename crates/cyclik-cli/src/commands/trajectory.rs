@@ -4,8 +4,9 @@
 use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, Output, SpecProblem, Task, trajectory};
-use cyclik_periodic::{EulerLagrange, Shot};
+use cyclik::Algorithms;
+use cyclik::{Chain, Error, Output, SpecProblem, Task};
+use cyclik_periodic::Shot;
 use std::io::Write;
 use std::path::Path;
 
@@ -68,7 +69,7 @@ pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure>
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
 pub(crate) fn sample(p: &SpecProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
     let n = p.chain().dof();
-    let states = trajectory(p, mu, ts).map_err(search)?;
+    let states = p.trajectory(mu, ts).map_err(search)?;
     rows_of(
         p,
         ts.iter()
@@ -97,10 +98,9 @@ fn rows_of<'s>(
     states: impl Iterator<Item = (f64, &'s [f64], &'s [f64])>,
 ) -> Result<Trajectory, Failure> {
     let (n, m) = (p.chain().dof(), p.chain().task_dim());
-    let rhs = EulerLagrange::new(p.chain(), p.task(), p.cost());
     let mut rows = Vec::with_capacity(states.size_hint().0);
     for (t, q, qd) in states {
-        let (qdd, _) = rhs.accel(t, q, qd).ok_or_else(|| {
+        let (qdd, _) = p.acceleration(t, q, qd).ok_or_else(|| {
             Failure::Search(format!(
                 "the motion is singular at t = {} of the trajectory",
                 cyclik::human(t)

@@ -3,11 +3,12 @@
 //! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
 
 use super::plots::plot_err;
+use cyclik::Algorithms;
+use cyclik::Error;
 use cyclik::PlanarProblem as Problem;
-use cyclik::{Error, local_motion};
 use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
 use cyclik_kinematics::{Chain, PlanarChain};
-use cyclik_periodic::{Task, linspace, trajectory};
+use cyclik_periodic::{Task, linspace};
 
 /// Frames per period of a one-arm animation.
 pub const FRAMES_PER_PERIOD: usize = 96;
@@ -38,7 +39,7 @@ pub fn periodic_frames(
     let period = problem.task().period();
     let per_period = per_period.max(2);
     let times = linspace(0.0, period, per_period + 1);
-    let qs = trajectory(problem, mu, &times)?;
+    let qs = problem.trajectory(mu, &times)?;
     let mut t = vec![];
     let mut frames = vec![];
     for k in 0..cycles {
@@ -101,7 +102,8 @@ pub fn compare_svg(problem: &Problem, mu: &[f64], cycles: usize) -> Result<Anima
     let (times, global) = periodic_frames(problem, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
     let period = problem.task().period();
     let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
-    let local = local_motion(problem, &abs)?
+    let local = problem
+        .local_motion(&abs)?
         .iter()
         .map(|q| arm_points(problem.chain(), q))
         .collect();

@@ -12,9 +12,10 @@ use super::{
     plots::{drift_figure, plot_err},
 };
 use crate::fmt_num;
+use cyclik::Algorithms;
 use cyclik::{
     Error, Extremal, ExtremalOptions, ProblemSpec, Robot, SpecProblem, StartInfo, SweepSample,
-    Task, drift, extremals, linspace, repeat_solution, sweep, trajectory,
+    Task, linspace,
 };
 use cyclik_figures::{Axis, Figure, Panel, Rendered, Series, render};
 use std::fmt::Write as _;
@@ -81,9 +82,8 @@ pub fn compute_panda(samples: usize) -> Result<PandaReport, Error> {
     let (problem, info) = panda_problem()?;
     let w = problem.start().manipulability();
     let range = (-w, w);
-    let sweep = sweep(&problem, &linspace(-w, w, samples))?;
-    let found = extremals(
-        &problem,
+    let sweep = problem.sweep(&linspace(-w, w, samples))?;
+    let found = problem.extremals(
         ExtremalOptions::default()
             .range(-w, w)
             .samples(PANDA_SWEEP_SAMPLES),
@@ -92,7 +92,7 @@ pub fn compute_panda(samples: usize) -> Result<PandaReport, Error> {
     let n = cyclik::Chain::dof(problem.chain());
     let mut labelled = vec![];
     for (k, e) in found.into_iter().enumerate() {
-        let states = trajectory(&problem, &e.shot.mu, &times)?;
+        let states = problem.trajectory(&e.shot.mu, &times)?;
         labelled.push(PandaExtremal {
             label: format!("E{}", k + 1),
             max_limit_violation: info.limit_violation(states.iter().map(|y| &y[..n])),
@@ -109,13 +109,9 @@ pub fn compute_panda(samples: usize) -> Result<PandaReport, Error> {
                 -w, w
             ),
         })?;
-    let drift_local = drift(&problem, PANDA_DRIFT_CYCLES)?;
-    let drift_closed = repeat_solution(
-        &problem,
-        &global.extremal.shot.mu,
-        PANDA_DRIFT_CYCLES,
-        CLOSE_H,
-    )?;
+    let drift_local = problem.drift(PANDA_DRIFT_CYCLES)?;
+    let drift_closed =
+        problem.repeat_solution(&global.extremal.shot.mu, PANDA_DRIFT_CYCLES, CLOSE_H)?;
     Ok(PandaReport {
         problem,
         range,
