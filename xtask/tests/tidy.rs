@@ -196,3 +196,108 @@ fn docs_cite_nothing_outside_the_repository() {
         }
     }
 }
+
+/// The algorithms the facade's `Algorithms` compiles once, by their free
+/// functions' names.
+const COMPILED_ONCE: &[&str] = &[
+    "solve_gradient",
+    "solve_newton",
+    "solve_closed",
+    "solve_newton_closed",
+    "solve_periodic",
+    "solve_periodic_global",
+    "sweep",
+    "extremals",
+    "trajectory",
+    "local_motion",
+    "drift",
+    "repeat_solution",
+    "path_integral",
+];
+
+#[test]
+fn the_command_line_and_python_call_the_algorithms_compiled_in_the_facade() {
+    // a call of the generic free function compiles the integrator's twins
+    // again in the calling crate (about five minutes of release code
+    // generation); the methods of cyclik::Algorithms are compiled once
+    let mut files = vec![];
+    rust_files(&root().join("crates/cyclik-cli/src"), &mut files);
+    rust_files(&root().join("crates/cyclik-python/src"), &mut files);
+    let mut found = vec![];
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for name in COMPILED_ONCE {
+                let call = format!("{name}(");
+                let mut from = 0;
+                while let Some(at) = code[from..].find(&call) {
+                    let at = from + at;
+                    let before = code[..at].chars().next_back();
+                    let word_start = !before.is_some_and(|c| c.is_alphanumeric() || c == '_');
+                    let method = before == Some('.') || code[..at].ends_with("fn ");
+                    if word_start && !method {
+                        found.push(format!("{}:{}: {}", f.display(), i + 1, line.trim()));
+                    }
+                    from = at + call.len();
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "call the facade's compiled methods (`use cyclik::Algorithms;` and `p.solve_closed(…)`), not the generic free functions: {found:#?}"
+    );
+}
+
+/// Each package of `cargo tree` over the selection `packages` (and
+/// `edges`), with the set of feature lists it is built with.
+fn features_of(packages: &[&str], edges: &str) -> BTreeMap<String, BTreeSet<String>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.current_dir(root()).args([
+        "tree", "--locked", "--prefix", "none", "-f", "{p}|{f}", "-e", edges,
+    ]);
+    for p in packages {
+        cmd.args(["-p", p]);
+    }
+    let out = cmd.output().expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "cargo tree {packages:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut all: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let line = line.trim_end_matches(" (*)");
+        if let Some((p, f)) = line.split_once('|') {
+            all.entry(p.to_string()).or_default().insert(f.to_string());
+        }
+    }
+    all
+}
+
+#[test]
+fn the_wheel_shares_the_command_line_build() {
+    // the README's `cargo run --release -p cyclik-cli`, .ci/run's release
+    // build with the facade's examples, and maturin's `-p cyclik-python`:
+    // a package they share built with other features is built twice, and
+    // everything above it too
+    let cli = features_of(&["cyclik-cli"], "normal,build");
+    let ci = features_of(&["cyclik-cli", "cyclik"], "normal,build,dev");
+    let wheel = features_of(&["cyclik-python"], "normal,build");
+    let mut differ = vec![];
+    for (name, other) in [("the CI release build", &ci), ("the wheel", &wheel)] {
+        for (p, f) in other {
+            if let Some(g) = cli.get(p)
+                && g != f
+            {
+                differ.push(format!("{p}: {f:?} in {name}, {g:?} in the command line"));
+            }
+        }
+    }
+    assert!(
+        differ.is_empty(),
+        "ask for the union of these features in crates/workspace-hack/Cargo.toml: {differ:#?}"
+    );
+}

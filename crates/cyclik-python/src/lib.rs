@@ -2,7 +2,7 @@
 //! built by maturin into one abi3 wheel for every CPython ≥ 3.9).
 //!
 //! The Python names follow the command line and problem files: a
-//! [`Problem`](problem::Problem) takes the keys of a problem file, its methods
+//! `Problem` takes the keys of a problem file, its methods
 //! are the commands (`solve`, `sweep`, `extremals`, `periodic`, `drift`) plus
 //! `trajectory` and `inspect`, and results are small classes whose vector
 //! attributes are numpy arrays. Bad input raises `ValueError` with the one line
@@ -13,7 +13,7 @@
 //! ```python
 //! import cyclik
 //! sol = cyclik.Problem().solve()          # the paper's Task 1 from posture A
-//! assert abs(sol.mu[0] + 0.03451039) < 1e-6 and sol.iterations == 8
+//! assert abs(sol.mu[0] + 0.03451039) < 1e-6 and sol.iterations == 9
 //! ```
 //!
 //! Architecture invariant: this crate converts and checks arguments and

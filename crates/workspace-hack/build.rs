@@ -1,0 +1,3 @@
+//! Empty: a crate's build-dependencies take part in feature resolution
+//! only when it has a build script.
+fn main() {}
