@@ -128,7 +128,7 @@ pub fn pinv_apply_sized<T: Real>(
         let Some((y0, y1)) = regular_solve_2x2(g00, g01, g11, (u[0], u[1]), shared) else {
             let mut uu = [T::zero(); MAX_TASK];
             uu[..2].copy_from_slice(&u[..2]);
-            return pinv_apply_equilibrated(*j, uu, m, n);
+            return pinv_apply_equilibrated(used_block(j, m, n), uu, m, n);
         };
         let mut out = [T::zero(); MAX_DOF];
         for k in 0..n {
@@ -141,9 +141,26 @@ pub fn pinv_apply_sized<T: Real>(
     y[..m].copy_from_slice(&u[..m]);
     let uu = y;
     if regular_solve_gram_in_place(&mut g, m, RowUnits::of_task(m), &mut y).is_none() {
-        return pinv_apply_equilibrated(*j, uu, m, n);
+        return pinv_apply_equilibrated(used_block(j, m, n), uu, m, n);
     }
     Some(j.mul_t_sized(&y, m, n))
+}
+
+/// A copy of J's used m×n block (zeros beyond), made only where the cold
+/// path needs J by value: passing `*j` there made the hot path keep the whole
+/// J in memory (a 1.5 kB zeroing per evaluation in lanes: 10 % of a sweep),
+/// where otherwise only the entries it reads are ever written.
+#[inline(always)]
+fn used_block<T: Real>(j: &Jacobian<T>, m: usize, n: usize) -> Jacobian<T> {
+    let mut out = Jacobian {
+        rows: m,
+        cols: n,
+        a: [[T::zero(); MAX_DOF]; MAX_TASK],
+    };
+    for r in 0..m {
+        out.a[r][..n].copy_from_slice(&j.a[r][..n]);
+    }
+    out
 }
 
 /// [`pinv_apply_sized`] once its test failed: again on J equilibrated unit by
