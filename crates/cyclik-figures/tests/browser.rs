@@ -167,10 +167,24 @@ fn play(test: &str, docs: Vec<(&str, f64, AnimatedSvg)>) -> Vec<(f64, Image, Ani
     shots
 }
 
+/// Whether Chromium is there to play the animations. Without it the tests
+/// skip, saying so, except under `CI=true`, where a missing prerequisite is
+/// a failure (.ci/run installs it).
+fn chromium_present() -> bool {
+    if Path::new(CHROMIUM).exists() {
+        return true;
+    }
+    assert!(
+        std::env::var("CI").as_deref() != Ok("true"),
+        "CI=true and {CHROMIUM} is not installed: .ci/run installs it (apt-get install chromium)"
+    );
+    println!("skipped: {CHROMIUM} is not installed (apt-get install chromium)");
+    false
+}
+
 #[test]
 fn chromium_plays_the_arm() {
-    if !Path::new(CHROMIUM).exists() {
-        println!("skipped: {CHROMIUM} is not installed (apt-get install chromium)");
+    if !chromium_present() {
         return;
     }
     let docs = [("early", 0.1), ("late", 0.6)]
@@ -293,8 +307,7 @@ fn views_animation(start_at: f64) -> ViewsAnimation {
 
 #[test]
 fn chromium_plays_the_spatial_arm_in_three_views() {
-    if !Path::new(CHROMIUM).exists() {
-        println!("skipped: {CHROMIUM} is not installed (apt-get install chromium)");
+    if !chromium_present() {
         return;
     }
     // the forward kinematics of the test arm hold: the tip is on its circle
