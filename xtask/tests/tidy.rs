@@ -197,23 +197,21 @@ fn docs_cite_nothing_outside_the_repository() {
     }
 }
 
-/// The algorithms the facade's `Algorithms` compiles once, by their free
-/// functions' names.
-const COMPILED_ONCE: &[&str] = &[
-    "solve_gradient",
-    "solve_newton",
-    "solve_closed",
-    "solve_newton_closed",
-    "solve_periodic",
-    "solve_periodic_global",
-    "sweep",
-    "extremals",
-    "trajectory",
-    "local_motion",
-    "drift",
-    "repeat_solution",
-    "path_integral",
-];
+/// The algorithms the facade's `Algorithms` compiles once: its methods'
+/// names, which are the free functions' names, read from the trait.
+fn compiled_once() -> Vec<String> {
+    let text = std::fs::read_to_string(root().join("crates/cyclik/src/algorithms.rs")).unwrap();
+    let body = &text[text.find("pub trait Algorithms").expect("the trait")..];
+    let body = &body[..body.find("\n}").expect("its end")];
+    let names: Vec<String> = body
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("fn "))
+        .filter_map(|l| l.split('(').next())
+        .map(str::to_string)
+        .collect();
+    assert!(names.len() >= 10, "the methods of Algorithms: {names:?}");
+    names
+}
 
 #[test]
 fn the_command_line_and_python_call_the_algorithms_compiled_in_the_facade() {
@@ -223,12 +221,13 @@ fn the_command_line_and_python_call_the_algorithms_compiled_in_the_facade() {
     let mut files = vec![];
     rust_files(&root().join("crates/cyclik-cli/src"), &mut files);
     rust_files(&root().join("crates/cyclik-python/src"), &mut files);
+    let names = compiled_once();
     let mut found = vec![];
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();
         for (i, line) in text.lines().enumerate() {
             let code = line.split("//").next().unwrap_or("");
-            for name in COMPILED_ONCE {
+            for name in &names {
                 let call = format!("{name}(");
                 let mut from = 0;
                 while let Some(at) = code[from..].find(&call) {

@@ -146,10 +146,10 @@ pub fn pinv_apply_sized<T: Real>(
     Some(j.mul_t_sized(&y, m, n))
 }
 
-/// A copy of J's used m×n block (zeros beyond), made only where the cold
-/// path needs J by value: passing `*j` there made the hot path keep the whole
-/// J in memory (a 1.5 kB zeroing per evaluation in lanes: 10 % of a sweep),
-/// where otherwise only the entries it reads are ever written.
+/// A copy of J's used m×n block (zeros beyond), made only on the cold path
+/// that takes J by value: so the hot path never holds the whole J in memory
+/// (a 1.5 kB zeroing per evaluation in lanes, 10 % of a sweep), only the
+/// entries it reads.
 #[inline(always)]
 fn used_block<T: Real>(j: &Jacobian<T>, m: usize, n: usize) -> Jacobian<T> {
     let mut out = Jacobian {

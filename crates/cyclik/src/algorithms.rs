@@ -5,10 +5,9 @@
 //! Generic code is compiled where it is used with concrete types. Called as
 //! the free functions (`solve_closed(&p, …)`), every one of the integrator's
 //! twins (a fixed-size chain per common size, in plain, lane and dual
-//! arithmetic) was compiled again in the command line's crate and again in
-//! the Python package's: five minutes of optimised code generation each, on
-//! two cores. These methods are not generic: the command line and the
-//! Python package call them and compile none of it.
+//! arithmetic) is compiled again in the calling crate: about five minutes of
+//! optimised code generation on two cores. These methods are not generic:
+//! the command line and the Python package call them and compile none of it.
 //!
 //! Architecture invariant: each method is the free function of the same
 //! name (or [`EulerLagrange::accel`]), nothing else; a library user's own
