@@ -37,7 +37,13 @@ fn crates() -> BTreeMap<String, (PathBuf, BTreeSet<String>)> {
                 in_deps = line == "[dependencies]";
                 continue;
             }
-            if in_deps && !line.is_empty() && !line.starts_with('#') {
+            // an optional dependency is not compiled unless a crate above
+            // asks for it (the facade's `clap`, for the command line)
+            if in_deps
+                && !line.is_empty()
+                && !line.starts_with('#')
+                && !line.contains("optional = true")
+            {
                 let dep = line.split(['.', '=', ' ']).next().unwrap().to_string();
                 deps.insert(dep);
             }
@@ -298,5 +304,56 @@ fn the_wheel_shares_the_command_line_build() {
     assert!(
         differ.is_empty(),
         "ask for the union of these features in crates/workspace-hack/Cargo.toml: {differ:#?}"
+    );
+}
+
+/// The `pub` fields of the struct `name` in a Rust file, in order.
+fn pub_fields(text: &str, name: &str) -> Vec<String> {
+    let start = text
+        .find(&format!("pub struct {name} {{"))
+        .unwrap_or_else(|| panic!("no struct {name}"));
+    let body = &text[start..];
+    let body = &body[..body.find("\n}").unwrap()];
+    body.lines()
+        .filter_map(|l| l.trim().strip_prefix("pub "))
+        .filter_map(|l| l.split_once(':').map(|(f, _)| f.to_string()))
+        .collect()
+}
+
+/// The keyword parameters of `def name(` in the Python stub, after `*`.
+fn stub_keywords(text: &str, name: &str) -> Vec<String> {
+    let start = text
+        .find(&format!("def {name}("))
+        .unwrap_or_else(|| panic!("no def {name} in the stub"));
+    let body = &text[start..];
+    let body = &body[..body.find(") ->").unwrap()];
+    let after_star = body.split_once("*,").map_or("", |(_, b)| b);
+    after_star
+        .lines()
+        .filter_map(|l| l.trim().split_once(':').map(|(k, _)| k.to_string()))
+        .collect()
+}
+
+#[test]
+fn python_takes_every_key_of_the_problem_description() {
+    let spec = std::fs::read_to_string(root().join("crates/cyclik/src/spec.rs")).unwrap();
+    let stub =
+        std::fs::read_to_string(root().join("crates/cyclik-python/python/cyclik/_cyclik.pyi"))
+            .unwrap();
+    let fields = pub_fields(&spec, "ProblemSpec");
+    assert!(fields.len() >= 20, "{fields:?}");
+    let init = stub_keywords(&stub, "__init__");
+    assert_eq!(
+        init, fields,
+        "Problem.__init__ in crates/cyclik-python/python/cyclik/_cyclik.pyi lists the keyword arguments Python takes, which are ProblemSpec's fields (crates/cyclik/src/spec.rs): give them in the same order"
+    );
+    let mut urdf = stub_keywords(&stub, "from_urdf");
+    urdf.extend(["robot".to_string(), "circle3".to_string()]);
+    urdf.sort();
+    let mut want = fields.clone();
+    want.sort();
+    assert_eq!(
+        urdf, want,
+        "Problem.from_urdf in the stub takes robot, circle3 and, after `*`, every other field of ProblemSpec"
     );
 }

@@ -2,7 +2,7 @@
 //! shares, and each command's own.
 
 use clap::{Args, Parser, Subcommand};
-use cyclik::{CostKind, Error, ProblemSpec, StartSource};
+use cyclik::{Error, ProblemSpec};
 use std::path::PathBuf;
 
 /// A positive whole number, or a one-line reason.
@@ -114,237 +114,27 @@ pub(crate) struct DriftArgs {
     pub(crate) json: bool,
 }
 
-/// The problem options shared by every command (README, "The command line").
+/// The problem options shared by every command: a problem file and the
+/// flags of [`ProblemSpec`], the one description of a problem (its fields,
+/// `--key` for `key`), laid over the file.
 #[derive(Args, Clone, Debug)]
 pub(crate) struct ProblemArgs {
     /// TOML file with the same keys as these options (flags override it)
     #[arg(long, value_name = "FILE.toml")]
     pub(crate) problem: Option<PathBuf>,
-    /// link lengths [default: 3,2.5,2]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "L1,L2,..."
-    )]
-    pub(crate) links: Option<Vec<f64>>,
-    /// point masses at the link ends (kinetic cost) [default: 1 each]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "M1,M2,..."
-    )]
-    pub(crate) masses: Option<Vec<f64>>,
-    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T) [default: 6,0,1]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,R"
-    )]
-    pub(crate) circle: Option<Vec<f64>>,
-    /// an ellipse instead: x(t) = (CX − A cos 2πt/T, CY − B sin 2πt/T)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,A,B"
-    )]
-    pub(crate) ellipse: Option<Vec<f64>>,
-    /// a closed periodic cubic spline through the waypoints of a CSV file instead: x,y columns for a planar arm, x,y,z (metres) for --robot
-    #[arg(long, value_name = "FILE.csv")]
-    pub(crate) waypoints: Option<PathBuf>,
-    /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from --seed]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "Q1,Q2,..."
-    )]
-    pub(crate) q0: Option<Vec<f64>>,
-    /// where the search for a start posture on x(t0) begins when --q0 is not given, in rad [default: 0,...,0]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "Q1,Q2,..."
-    )]
-    pub(crate) seed: Option<Vec<f64>>,
-    /// how the start posture is chosen: given (--q0), seed (found from --seed), best (least-cost periodic start on x(t0)'s self-motion loop, redundancy 1) [default: given if --q0, else seed]
-    #[arg(long, value_enum)]
-    pub(crate) start: Option<StartArg>,
-    /// the cost [default: velocity]
-    #[arg(long, value_enum)]
-    pub(crate) cost: Option<CostArg>,
-    /// integrator tolerance [default: 1e-10]
-    #[arg(long, allow_hyphen_values = true)]
-    pub(crate) tol: Option<f64>,
-    /// period T [default: 1]
-    #[arg(long, allow_hyphen_values = true)]
-    pub(crate) period: Option<f64>,
-    /// most integrator steps per shot [default: 100000]
-    #[arg(long)]
-    pub(crate) max_steps: Option<usize>,
-    /// a URDF file: the arm is its serial chain from --base to --tip (instead of --links)
-    #[arg(long, value_name = "FILE.urdf")]
-    pub(crate) robot: Option<PathBuf>,
-    /// the chain's base link [default: the URDF's root link]
-    #[arg(long, value_name = "LINK")]
-    pub(crate) base: Option<String>,
-    /// the chain's tip link [default: the only leaf reached through moving joints]
-    #[arg(long, value_name = "LINK")]
-    pub(crate) tip: Option<String>,
-    /// pose (position and held orientation, m = 6) or position (m = 3) [default: pose]
-    #[arg(long, value_enum)]
-    pub(crate) task_space: Option<TaskSpaceArg>,
-    /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of --normal (metres)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,CZ,R"
-    )]
-    pub(crate) circle3: Option<Vec<f64>>,
-    /// the normal of the --circle3 or --ellipse3 plane [default: 0,0,1]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "NX,NY,NZ"
-    )]
-    pub(crate) normal: Option<Vec<f64>>,
-    /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of --normal (metres)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,CZ,A,B"
-    )]
-    pub(crate) ellipse3: Option<Vec<f64>>,
-    /// run from a start posture outside the URDF's joint limits (a warning on stderr) instead of refusing it
-    #[arg(long)]
-    pub(crate) allow_outside_limits: bool,
-}
-
-/// The task space of a spatial arm, as the command line names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub(crate) enum TaskSpaceArg {
-    /// position and orientation (m = 6): the orientation is held
-    Pose,
-    /// position only (m = 3)
-    Position,
+    #[command(flatten)]
+    pub(crate) flags: ProblemSpec,
 }
 
 impl ProblemArgs {
+    /// The problem file's description with the flags laid over it
+    /// ([`ProblemSpec::overlay`]).
     pub(crate) fn spec(&self) -> Result<ProblemSpec, Error> {
-        let mut s = match &self.problem {
-            Some(p) => ProblemSpec::from_file(p)?,
-            None => ProblemSpec::default(),
-        };
-        if self.links.is_some() && (self.robot.is_some() || s.robot.is_some()) {
-            return Err(Error::BadInput {
-                what: "links",
-                message: "--links is given with a robot (--robot), whose links come from its URDF: drop --links".into(),
-            });
+        match &self.problem {
+            Some(p) => ProblemSpec::from_file(p)?.overlay(&self.flags),
+            None => Ok(self.flags.clone()),
         }
-        if let Some(v) = &self.links {
-            s.links = v.clone();
-            // a file's posture does not fit another number of links: find one
-            if self.q0.is_none() && s.q0.as_ref().is_some_and(|q| q.len() != v.len()) {
-                s.q0 = None;
-            }
-        }
-        if let Some(v) = &self.masses {
-            s.masses = Some(v.clone());
-        }
-        // a task given by flag replaces the file's task
-        if self.circle.is_some()
-            || self.ellipse.is_some()
-            || self.waypoints.is_some()
-            || self.circle3.is_some()
-            || self.ellipse3.is_some()
-        {
-            s.circle = self.circle.clone();
-            s.ellipse = self.ellipse.clone();
-            s.waypoints = self.waypoints.clone();
-            s.circle3 = self.circle3.clone();
-            s.ellipse3 = self.ellipse3.clone();
-        }
-        if let Some(v) = &self.q0 {
-            s.q0 = Some(v.clone());
-        }
-        if let Some(v) = &self.seed {
-            s.seed = Some(v.clone());
-            if self.q0.is_none() {
-                s.q0 = None;
-            }
-        }
-        if let Some(v) = self.start {
-            s.start = Some(match v {
-                StartArg::Given => StartSource::Given,
-                StartArg::Seed => StartSource::Seed,
-                StartArg::Best => StartSource::Best,
-            });
-        }
-        if let Some(v) = self.cost {
-            s.cost = match v {
-                CostArg::Velocity => CostKind::Velocity,
-                CostArg::Kinetic => CostKind::Kinetic,
-            };
-        }
-        if let Some(v) = self.tol {
-            s.tol = v;
-        }
-        if let Some(v) = self.period {
-            s.period = v;
-        }
-        if let Some(v) = &self.robot {
-            s.robot = Some(v.clone());
-        }
-        if self.base.is_some() {
-            s.base = self.base.clone();
-        }
-        if self.tip.is_some() {
-            s.tip = self.tip.clone();
-        }
-        if let Some(v) = self.task_space {
-            s.task_space = Some(match v {
-                TaskSpaceArg::Pose => cyclik::TaskSpaceKind::Pose,
-                TaskSpaceArg::Position => cyclik::TaskSpaceKind::Position,
-            });
-        }
-        if self.allow_outside_limits {
-            s.allow_outside_limits = true;
-        }
-        if self.normal.is_some() {
-            s.normal = self.normal.clone();
-        }
-        if let Some(v) = self.max_steps {
-            s.max_steps = Some(v);
-        }
-        Ok(s)
     }
-}
-
-/// The cost, as the command line names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub(crate) enum CostArg {
-    /// ½‖q̇‖²: the joint-velocity norm
-    Velocity,
-    /// ½q̇ᵀM(q)q̇ with point masses at the link ends
-    Kinetic,
-}
-
-/// How the start posture is chosen, as the command line names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub(crate) enum StartArg {
-    /// --q0 as given
-    Given,
-    /// found on x(t0) from --seed
-    Seed,
-    /// the start of the least-cost fully periodic optimum (redundancy 1)
-    Best,
 }
 
 /// The search method, as the command line names it.
@@ -491,4 +281,110 @@ pub(crate) struct InspectArgs {
     /// print one JSON object (the human output is the same object, indented)
     #[arg(long)]
     pub(crate) json: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+    use cyclik::{CostKind, StartSource, TaskSpaceKind};
+
+    /// A description that gives every key: a struct literal without
+    /// `..Default::default()`, so a new field fails to compile here until it
+    /// is given, and so is tested.
+    fn every_key() -> ProblemSpec {
+        ProblemSpec {
+            links: Some(vec![1.5, -2.0]),
+            masses: Some(vec![1.0, 3.0]),
+            circle: Some(vec![1.0, 2.0, 0.5]),
+            ellipse: Some(vec![1.0, 2.0, 0.5, 0.25]),
+            waypoints: Some("w.csv".into()),
+            q0: Some(vec![0.1, -0.2]),
+            seed: Some(vec![-0.3, 0.4]),
+            start: Some(StartSource::Best),
+            cost: Some(CostKind::Kinetic),
+            tol: Some(1e-9),
+            period: Some(2.5),
+            max_steps: Some(1234),
+            robot: Some("arm.urdf".into()),
+            base: Some("b".into()),
+            tip: Some("t".into()),
+            task_space: Some(TaskSpaceKind::Position),
+            circle3: Some(vec![0.1, 0.2, 0.3, 0.05]),
+            normal: Some(vec![0.0, 1.0, 0.0]),
+            ellipse3: Some(vec![0.1, 0.2, 0.3, 0.05, 0.02]),
+            allow_outside_limits: true,
+        }
+    }
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        problem: ProblemArgs,
+    }
+
+    #[test]
+    fn every_key_of_the_description_is_a_flag_and_a_toml_key() {
+        let spec = every_key();
+        // a batch line's keys (serde) as flags, as `batch` turns them
+        let serde_json::Value::Object(keys) = serde_json::to_value(&spec).unwrap() else {
+            panic!("a description serialises to an object");
+        };
+        assert_eq!(keys.len(), 20, "every key given is written: {keys:?}");
+        let mut args = vec!["cyclik".to_string()];
+        for (k, v) in &keys {
+            let flag = format!("--{}", k.replace('_', "-"));
+            let plain = |v: &serde_json::Value| match v {
+                serde_json::Value::String(s) => s.clone(),
+                other => other.to_string(),
+            };
+            match v {
+                serde_json::Value::Bool(true) => args.push(flag),
+                serde_json::Value::Array(items) => {
+                    let parts: Vec<String> = items.iter().map(plain).collect();
+                    args.push(format!("{flag}={}", parts.join(",")));
+                }
+                other => args.push(format!("{flag}={}", plain(other))),
+            }
+        }
+        let parsed = Flags::try_parse_from(&args).unwrap();
+        assert_eq!(parsed.problem.flags, spec, "{args:?}");
+        assert_eq!(parsed.problem.spec().unwrap(), spec);
+        // and a problem file's
+        let text = spec.to_toml().unwrap();
+        assert_eq!(ProblemSpec::from_toml(&text).unwrap(), spec, "{text}");
+    }
+
+    #[test]
+    fn the_flags_lie_over_the_problem_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("p.toml");
+        std::fs::write(
+            &file,
+            "circle = [6, 0, 1]\nq0 = [0.8, -0.8, -1.3]\ncost = \"kinetic\"\n",
+        )
+        .unwrap();
+        let spec = |flags: &[&str]| {
+            let mut args = vec!["cyclik", "--problem", file.to_str().unwrap()];
+            args.extend(flags);
+            Flags::try_parse_from(args).unwrap().problem.spec().unwrap()
+        };
+        let s = spec(&[]);
+        assert_eq!(
+            (s.cost, s.q0.map(|q| q.len())),
+            (Some(CostKind::Kinetic), Some(3))
+        );
+        // a flag replaces the file's value; what it does not give stays
+        let s = spec(&["--cost", "velocity", "--tol", "1e-8"]);
+        assert_eq!((s.cost, s.tol), (Some(CostKind::Velocity), Some(1e-8)));
+        assert_eq!(s.circle, Some(vec![6.0, 0.0, 1.0]));
+        // a path by flag replaces the file's, whichever key names it
+        let s = spec(&["--ellipse", "6,0,1,0.5"]);
+        assert_eq!((s.circle, s.ellipse.is_some()), (None, true));
+        // a seed without q0 drops the file's q0; so do links of another length
+        assert_eq!(spec(&["--seed", "0,0,0"]).q0, None);
+        assert_eq!(spec(&["--links", "3,2.5,2,1"]).q0, None);
+        assert!(spec(&["--links", "3,2.5,1"]).q0.is_some());
+        assert!(spec(&["--seed", "0,0,0", "--q0", "1,2,3"]).q0.is_some());
+    }
 }

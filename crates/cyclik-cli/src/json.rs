@@ -361,26 +361,3 @@ pub fn line<T: Serialize>(v: &T) -> String {
     // the structs above hold nothing serde_json cannot write
     serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
-
-/// `inspect --json`: the arm at one state (q, q̇).
-#[derive(Serialize, Debug, Clone, PartialEq)]
-pub struct InspectJson {
-    /// the moving joints' names
-    pub joints: Vec<String>,
-    /// the tip position (3 for a robot, 2 for a planar arm)
-    pub position: Vec<f64>,
-    /// the tip rotation, 3 rows of 3 (null for a planar arm)
-    pub rotation: Option<Vec<Vec<f64>>>,
-    /// J, m rows of n (linear, then angular velocity rows, base frame)
-    pub jacobian: Vec<Vec<f64>>,
-    /// J̇q̇ (m)
-    pub jdot_qd: Vec<f64>,
-    /// M(q), n rows of n
-    pub mass_matrix: Vec<Vec<f64>>,
-    /// C(q, q̇)q̇ (n)
-    pub coriolis: Vec<f64>,
-    /// the gravity torque g(q) (n)
-    pub gravity: Vec<f64>,
-    /// ½q̇ᵀM(q)q̇
-    pub kinetic_energy: f64,
-}

@@ -77,7 +77,9 @@ pub use newton::solve_newton;
 pub use observe::{PathIntegral, WindingCounter, path_integral, trajectory};
 pub use periodic::{PeriodicOptions, PeriodicSolution, solve_periodic, solve_periodic_global};
 pub use posture::{JointLimits, NegManipulability, PostureCost};
-pub use problem::{DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES};
+pub use problem::{
+    DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES, check_reach,
+};
 pub use rhs::{EulerLagrange, RhsFailure};
 pub use search::{SearchMethod, SearchOptions, Solution, Stop, default_h_tol};
 pub use shot::{SensitiveShot, Shot, ShotOptions, shoot, shoot_from, shoot_sensitive};

@@ -157,8 +157,12 @@ impl<C: Chain, T: Task, K: Metric> ProblemBuilder<C, T, K> {
     }
 }
 
-/// Every sampled point of the path must be reachable, when the chain knows.
-fn check_reach<C: Chain, T: Task>(chain: &C, task: &T) -> Result<(), PeriodicError> {
+/// Every point of the path sampled at [`REACH_SAMPLES`] times must be
+/// reachable, when the chain knows ([`Chain::reaches`]): else
+/// [`PeriodicError::Unreachable`] at the first time out of reach. The
+/// builder checks it; a search for a start posture on the path checks it
+/// first, so that a path out of reach is said as such.
+pub fn check_reach<C: Chain, T: Task>(chain: &C, task: &T) -> Result<(), PeriodicError> {
     let m = chain.task_dim();
     for t in linspace(0.0, task.period(), REACH_SAMPLES) {
         let (x, _, _) = task.eval(t);

@@ -56,18 +56,6 @@ pub(crate) fn check_samples(samples: usize, min: usize) -> PyResult<()> {
     Ok(())
 }
 
-/// "velocity" or "kinetic".
-pub(crate) fn cost_kind(name: &str) -> PyResult<CostKind> {
-    match name {
-        "velocity" => Ok(CostKind::Velocity),
-        "kinetic" => Ok(CostKind::Kinetic),
-        _ => Err(bad_input(
-            "cost",
-            format!("'{name}' is not a cost: choose velocity or kinetic"),
-        )),
-    }
-}
-
 /// The name of a cost kind.
 pub(crate) fn cost_name(c: CostKind) -> &'static str {
     match c {

@@ -1,12 +1,12 @@
 //! `cyclik.Problem`: a checked problem, with the commands as methods.
 
-use crate::args::{Floats, Search, check_samples, cost_kind, cost_name, mu0_of, search_of, vec_of};
+use crate::args::{Floats, Search, check_samples, cost_name, mu0_of, search_of, vec_of};
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::Algorithms;
 use ::cyclik::{
-    Chain, ExtremalOptions, PeriodicError, PeriodicOptions, PointMasses, ProblemSpec,
-    SearchOptions, SpecProblem as PlanarProblem, Task, human, human_vec, linspace, manipulability,
+    Chain, CostKind, ExtremalOptions, PeriodicOptions, ProblemSpec, Robot, SearchOptions,
+    SpecProblem as PlanarProblem, Task, human, human_vec, linspace,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -15,24 +15,31 @@ use std::path::PathBuf;
 
 /// A cyclic-task problem: the keys of a problem file, checked once.
 ///
-/// `Problem(links, masses, circle, ellipse, waypoints, q0, cost, tol, period,
-/// max_steps)`: link lengths; point masses at the link ends (default unit);
-/// the task, one of `circle` (cx, cy, r), `ellipse` (cx, cy, a, b) or
-/// `waypoints` (a CSV file of x,y); the start posture `q0` (projected onto
-/// the path start); `cost` "velocity" or "kinetic"; the integrator tolerance;
-/// the period; the step budget of one shot. The defaults are the paper's
-/// Task 1 (circle (6, 0, 1), period 1) from posture A with the joint-velocity
-/// cost. Bad input raises ValueError with the command line's one line.
+/// `Problem(**keys)` takes the keys of a problem file as keyword arguments
+/// (`cyclik::ProblemSpec`, the one description the command line's flags
+/// and problem files also give): a planar arm's `links`, `masses`,
+/// `circle`, `ellipse` or `waypoints`; a robot's `robot`, `base`, `tip`,
+/// `task_space`, `circle3`, `ellipse3`, `normal`; `q0`, `seed`, `start`,
+/// `cost`, `tol`, `period`, `max_steps`, `allow_outside_limits`. Every key
+/// is optional; the defaults are the paper's Task 1 (circle (6, 0, 1),
+/// period 1) from posture A with the joint-velocity cost. Bad input raises
+/// ValueError with the command line's one line.
 #[pyclass(frozen, module = "cyclik")]
 pub struct Problem {
     spec: ProblemSpec,
+    robot: Option<Robot>,
     inner: PlanarProblem,
     info: ::cyclik::StartInfo,
 }
 
 impl Problem {
     fn of_spec(spec: ProblemSpec) -> PyResult<Self> {
-        let (inner, info) = spec.build_any().map_err(value_error)?;
+        let robot = spec.robot().map_err(value_error)?;
+        let built = match &robot {
+            Some(r) => spec.build_robot(r.clone()),
+            None => spec.build_any(),
+        };
+        let (inner, info) = built.map_err(value_error)?;
         if let Some(o) = &info.outside_limits {
             // allowed: a UserWarning, as the command line's warning line
             Python::attach(|py| -> PyResult<()> {
@@ -45,16 +52,12 @@ impl Problem {
                 PyErr::warn(py, category.as_any(), &message, 2)
             })?;
         }
-        Ok(Self { spec, inner, info })
-    }
-
-    /// The point masses of `inspect`: the given ones, else unit masses.
-    fn masses(&self) -> PyResult<PointMasses> {
-        let chain = self.inner.chain();
-        match &self.spec.masses {
-            Some(m) => PointMasses::new(chain, m).map_err(value_error),
-            None => Ok(PointMasses::unit(chain)),
-        }
+        Ok(Self {
+            spec,
+            robot,
+            inner,
+            info,
+        })
     }
 }
 
@@ -73,101 +76,40 @@ fn matrix<'py>(
 
 #[pymethods]
 impl Problem {
-    /// A problem with the keys of a problem file; the defaults are the
-    /// paper's Task 1 (circle (6, 0, 1), period 1) from posture A with the
-    /// joint-velocity cost.
+    /// A problem with the keys of a problem file as keyword arguments;
+    /// the defaults are the paper's Task 1 (circle (6, 0, 1), period 1)
+    /// from posture A with the joint-velocity cost.
     #[new]
-    #[pyo3(signature = (links = vec![3.0, 2.5, 2.0], masses = None, circle = None, ellipse = None,
-        waypoints = None, q0 = vec![0.7854, -0.8488, -1.3143], cost = "velocity", tol = 1e-10,
-        period = 1.0, max_steps = None),
-        text_signature = "(links=(3.0, 2.5, 2.0), masses=None, circle=None, ellipse=None, waypoints=None, q0=(0.7854, -0.8488, -1.3143), cost='velocity', tol=1e-10, period=1.0, max_steps=None)")]
-    fn new(
-        links: Vec<f64>,
-        masses: Option<Vec<f64>>,
-        circle: Option<Vec<f64>>,
-        ellipse: Option<Vec<f64>>,
-        waypoints: Option<PathBuf>,
-        q0: Vec<f64>,
-        cost: &str,
-        tol: f64,
-        period: f64,
-        max_steps: Option<usize>,
-    ) -> PyResult<Self> {
-        Self::of_spec(ProblemSpec {
-            links,
-            masses,
-            circle,
-            ellipse,
-            waypoints,
-            q0: Some(q0),
-            cost: cost_kind(cost)?,
-            tol,
-            period,
-            max_steps,
-            ..ProblemSpec::default()
-        })
+    #[pyo3(signature = (**keys), text_signature = "(**keys)")]
+    fn new(keys: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        Self::of_spec(spec_of(keys)?)
     }
 
-    /// A problem for a URDF arm: the serial chain from `base` (default: the
-    /// root link) to `tip` (default: the only leaf reached through moving
-    /// joints), following one path in space: the circle `circle3` (cx, cy,
-    /// cz, r) or the ellipse `ellipse3` (cx, cy, cz, a, b) in the plane of
-    /// `normal`, or the spline through the x,y,z `waypoints` of a CSV file;
-    /// as a pose (`task_space="pose"`: the orientation of the start posture
-    /// held) or a position task. Without `q0` the start posture is found on
-    /// the path's start from `seed` (default: the URDF's neutral posture).
-    /// A start posture outside the joint limits raises ValueError, unless
-    /// `allow_outside_limits` (then a UserWarning). The kinetic cost uses
-    /// the URDF's inertials.
+    /// A problem for a URDF arm: `Problem(robot=robot, circle3=circle3,
+    /// **keys)`. The serial chain runs from `base` (default: the root link)
+    /// to `tip` (default: the only leaf reached through moving joints) and
+    /// follows one path in space: the circle `circle3` (cx, cy, cz, r) or
+    /// the ellipse `ellipse3` (cx, cy, cz, a, b) in the plane of `normal`,
+    /// or the spline through the x,y,z `waypoints` of a CSV file; as a pose
+    /// (`task_space="pose"`, the default: the orientation of the start
+    /// posture held) or a position task. Without `q0` the start posture is
+    /// found on the path's start from `seed` (default: the URDF's neutral
+    /// posture). A start posture outside the joint limits raises
+    /// ValueError, unless `allow_outside_limits` (then a UserWarning). The
+    /// kinetic cost uses the URDF's inertials.
     #[staticmethod]
-    #[pyo3(signature = (robot, circle3 = None, tip = None, base = None, task_space = "pose",
-        normal = None, q0 = None, seed = None, cost = "velocity", tol = 1e-10, period = 1.0,
-        max_steps = None, ellipse3 = None, waypoints = None, allow_outside_limits = false))]
+    #[pyo3(signature = (robot, circle3 = None, **keys))]
     fn from_urdf(
         robot: PathBuf,
         circle3: Option<Vec<f64>>,
-        tip: Option<String>,
-        base: Option<String>,
-        task_space: &str,
-        normal: Option<Vec<f64>>,
-        q0: Option<Vec<f64>>,
-        seed: Option<Vec<f64>>,
-        cost: &str,
-        tol: f64,
-        period: f64,
-        max_steps: Option<usize>,
-        ellipse3: Option<Vec<f64>>,
-        waypoints: Option<PathBuf>,
-        allow_outside_limits: bool,
+        keys: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let task_space = match task_space {
-            "pose" => ::cyclik::TaskSpaceKind::Pose,
-            "position" => ::cyclik::TaskSpaceKind::Position,
-            other => {
-                return Err(bad_input(
-                    "task_space",
-                    format!("'{other}' is neither 'pose' nor 'position'"),
-                ));
-            }
-        };
-        Self::of_spec(ProblemSpec {
-            robot: Some(robot),
-            circle3,
-            ellipse3,
-            waypoints,
-            allow_outside_limits,
-            tip,
-            base,
-            task_space: Some(task_space),
-            normal,
-            q0,
-            seed,
-            cost: cost_kind(cost)?,
-            tol,
-            period,
-            max_steps,
-            ..ProblemSpec::default()
-        })
+        let mut spec = spec_of(keys)?;
+        spec.robot = Some(robot);
+        if circle3.is_some() {
+            spec.circle3 = circle3;
+        }
+        Self::of_spec(spec)
     }
 
     /// Reads a TOML problem file (the command line's `--problem`); unknown
@@ -178,8 +120,8 @@ impl Problem {
     }
 
     /// The problem as a TOML problem file.
-    fn to_toml(&self) -> String {
-        self.spec.to_toml()
+    fn to_toml(&self) -> PyResult<String> {
+        self.spec.to_toml().map_err(value_error)
     }
 
     /// The periodic extremal from μ0 (zeros by default). By default the
@@ -430,11 +372,14 @@ impl Problem {
         matrix(py, rows.len(), width, |r, c| rows[r][c])
     }
 
-    /// The kinematics and point-mass dynamics at posture `q` (and velocity
-    /// `qd`, zeros by default): a dict of `position` (x = f(q)), `jacobian`
-    /// (m×n), `jdot_qd` (J̇q̇), `manipulability`, `mass_matrix` M(q) (n×n),
-    /// `coriolis` V(q, q̇), `gravity` G(q) for g = (0, −9.81), and
-    /// `kinetic_energy` ½q̇ᵀMq̇; masses as given, else unit.
+    /// The kinematics and dynamics at posture `q` (and velocity `qd`,
+    /// zeros by default), as the command line's `inspect`: a dict of
+    /// `joints` (names), `position` (the tip, x = f(q)), `rotation` (3×3,
+    /// None for a planar arm), `jacobian` (m×n), `jdot_qd` (J̇q̇),
+    /// `manipulability`, `mass_matrix` M(q) (n×n), `coriolis` C(q, q̇)q̇,
+    /// `gravity` g(q) (along −z for a robot, −y for a planar arm), and
+    /// `kinetic_energy` ½q̇ᵀMq̇. A robot's dynamics are its URDF inertials, a
+    /// planar arm's its point masses (as given, else unit).
     #[pyo3(signature = (q, qd = None))]
     fn inspect<'py>(
         &self,
@@ -442,64 +387,30 @@ impl Problem {
         q: PyArrayLike1<'py, f64, AllowTypeChange>,
         qd: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        if let Some(robot) = self.spec.robot().map_err(value_error)? {
-            let n = robot.dof();
-            let q = vec_of(&q);
-            let qd = qd.map_or_else(|| vec![0.0; n], |v| vec_of(&v));
-            let i = robot.inspect(&q, &qd).map_err(value_error)?;
-            let (m, rows) = (i.jacobian.len(), |v: &Vec<Vec<f64>>, r: usize, c: usize| {
-                v[r][c]
-            });
-            let d = PyDict::new(py);
-            d.set_item("joints", i.joints.clone())?;
-            d.set_item("position", PyArray1::from_slice(py, &i.position))?;
-            d.set_item("rotation", matrix(py, 3, 3, |r, c| i.rotation[r][c])?)?;
-            d.set_item(
-                "jacobian",
-                matrix(py, m, n, |r, c| rows(&i.jacobian, r, c))?,
-            )?;
-            d.set_item("jdot_qd", PyArray1::from_slice(py, &i.jdot_qd))?;
-            d.set_item(
-                "mass_matrix",
-                matrix(py, n, n, |r, c| rows(&i.mass_matrix, r, c))?,
-            )?;
-            d.set_item("coriolis", PyArray1::from_slice(py, &i.coriolis))?;
-            d.set_item("gravity", PyArray1::from_slice(py, &i.gravity))?;
-            d.set_item("kinetic_energy", i.kinetic_energy)?;
-            return Ok(d);
-        }
-        let chain = self.inner.chain();
-        let (n, m) = (chain.dof(), chain.task_dim());
         let q = vec_of(&q);
-        let qd = qd.map_or_else(|| vec![0.0; n], |v| vec_of(&v));
-        for (what, v) in [("q", &q), ("qd", &qd)] {
-            if v.len() != n {
-                return Err(value_error(PeriodicError::Mismatch {
-                    what,
-                    expected: n,
-                    got: v.len(),
-                }));
-            }
-            if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
-                return Err(bad_input(what, format!("{bad} is not a finite number")));
-            }
-        }
-        let masses = self.masses()?;
-        let x = chain.forward(&q);
-        let j = chain.jacobian(&q);
-        let jdot = chain.jdot_qdot(&q, &qd);
-        let mm = masses.inertia(chain, &q);
+        let qd = qd.map(|v| vec_of(&v));
+        let i = self
+            .spec
+            .inspect_with(self.robot.as_ref(), &q, qd.as_deref())
+            .map_err(value_error)?;
+        let rows = |v: &Vec<Vec<f64>>| -> PyResult<Bound<'py, PyArray2<f64>>> {
+            let cols = v.first().map_or(0, Vec::len);
+            matrix(py, v.len(), cols, |r, c| v[r][c])
+        };
         let d = PyDict::new(py);
-        d.set_item("position", PyArray1::from_slice(py, &x[..m]))?;
-        d.set_item("jacobian", matrix(py, m, n, |r, c| j.a[r][c])?)?;
-        d.set_item("jdot_qd", PyArray1::from_slice(py, &jdot[..m]))?;
-        d.set_item("manipulability", manipulability(&j))?;
-        d.set_item("mass_matrix", matrix(py, n, n, |r, c| mm[r][c])?)?;
-        let v = masses.coriolis(chain, &q, &qd);
-        d.set_item("coriolis", PyArray1::from_slice(py, &v[..n]))?;
-        let g = masses.gravity(chain, &q, &[0.0, -9.81]);
-        d.set_item("gravity", PyArray1::from_slice(py, &g[..n]))?;
-        d.set_item("kinetic_energy", masses.kinetic_energy(chain, &q, &qd))?;
+        d.set_item("joints", i.joints.clone())?;
+        d.set_item("position", PyArray1::from_slice(py, &i.position))?;
+        match &i.rotation {
+            Some(r) => d.set_item("rotation", matrix(py, 3, 3, |a, b| r[a][b])?)?,
+            None => d.set_item("rotation", py.None())?,
+        }
+        d.set_item("jacobian", rows(&i.jacobian)?)?;
+        d.set_item("jdot_qd", PyArray1::from_slice(py, &i.jdot_qd))?;
+        d.set_item("manipulability", i.manipulability)?;
+        d.set_item("mass_matrix", rows(&i.mass_matrix)?)?;
+        d.set_item("coriolis", PyArray1::from_slice(py, &i.coriolis))?;
+        d.set_item("gravity", PyArray1::from_slice(py, &i.gravity))?;
+        d.set_item("kinetic_energy", i.kinetic_energy)?;
         Ok(d)
     }
 
@@ -547,16 +458,18 @@ impl Problem {
         self.inner.chain().dof()
     }
 
-    /// The link lengths (numpy array).
+    /// The link lengths of a planar arm (numpy array); None for a robot.
     #[getter]
-    fn links<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.spec.links)
+    fn links<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        let resolved = self.spec.resolved();
+        let links = resolved.links.filter(|_| self.robot.is_none())?;
+        Some(PyArray1::from_slice(py, &links))
     }
 
     /// "velocity" or "kinetic".
     #[getter]
     fn cost(&self) -> &'static str {
-        cost_name(self.spec.cost)
+        cost_name(self.spec.resolved().cost.unwrap_or(CostKind::Velocity))
     }
 
     /// The integrator tolerance (float).
@@ -572,13 +485,45 @@ impl Problem {
     }
 
     fn __repr__(&self) -> String {
+        let arm = match (&self.robot, &self.spec.resolved().links) {
+            (Some(r), _) => format!("robot='{}', tip='{}'", r.name(), r.tip()),
+            (None, links) => format!("links={:?}", links.as_deref().unwrap_or_default()),
+        };
         format!(
-            "Problem(links={:?}, cost='{}', q0={:?}, tol={:e}, period={})",
-            self.spec.links,
-            cost_name(self.spec.cost),
+            "Problem({arm}, cost='{}', q0={:?}, tol={:e}, period={})",
+            self.cost(),
             self.inner.start().q0(),
             self.inner.tol(),
             self.inner.task().period()
         )
     }
+}
+
+/// The problem keys of Python keyword arguments: numpy arrays as lists, paths
+/// as strings, then the one description of a problem (unknown keys refused;
+/// pythonize reads it, serde_path_to_error names the key that is wrong).
+fn spec_of(keys: Option<&Bound<'_, PyDict>>) -> PyResult<ProblemSpec> {
+    let Some(keys) = keys else {
+        return Ok(ProblemSpec::default());
+    };
+    let py = keys.py();
+    let os = py.import("os")?;
+    let plain = PyDict::new(py);
+    for (k, v) in keys.iter() {
+        let v = if v.hasattr("tolist")? {
+            v.call_method0("tolist")?
+        } else if v.hasattr("__fspath__")? {
+            os.call_method1("fspath", (v,))?
+        } else {
+            v
+        };
+        plain.set_item(k, v)?;
+    }
+    // the key in the message: "cost: unknown variant `potential`, …"
+    let mut keys = pythonize::Depythonizer::from_object(plain.as_any());
+    serde_path_to_error::deserialize::<_, ProblemSpec>(&mut keys).map_err(|e| {
+        let key = e.path().to_string();
+        let key = if key == "." { "problem" } else { &key };
+        pyo3::exceptions::PyValueError::new_err(one_line(&format!("{key}: {}", e.inner())))
+    })
 }

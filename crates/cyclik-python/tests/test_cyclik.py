@@ -438,3 +438,42 @@ def test_the_periodic_optimum_is_a_minimum_along_the_self_motion_set(task1):
     s = task1.periodic()
     assert s.converged and s.kind == "minimum" and s.descents == 0
     assert s.curvature.shape == (1,) and s.curvature[0] > 0
+
+
+# --- the one description of a problem: the keys of a problem file ---
+
+
+def test_a_problem_takes_the_keys_of_a_problem_file():
+    # no q0: found from the seed, as `cyclik solve --links 3,2.5,2,1` does
+    four = cyclik.Problem(links=[3, 2.5, 2, 1])
+    assert four.dof == 4 and four.solve().converged
+    # numpy arrays and paths are taken as lists and strings
+    a = cyclik.Problem(links=np.array([3.0, 2.5, 2.0]), start="given",
+                       q0=np.array([0.7854, -0.8488, -1.3143]))
+    assert (a.start_posture == cyclik.Problem().start_posture).all()
+    p = cyclik.Problem(robot=Path(PANDA), circle3=[0.40, 0.0, 0.45, 0.05],
+                       tip="panda_hand_tcp", seed=READY)
+    q = panda()
+    assert (p.start_posture == q.start_posture).all()
+    # a robot says so, and has no planar links
+    assert p.links is None and "robot='panda'" in repr(p) and "panda_hand_tcp" in repr(p)
+    assert list(cyclik.Problem().links) == [3.0, 2.5, 2.0]
+
+
+def test_a_wrong_key_is_named():
+    with pytest.raises(ValueError, match="unknown field `link`"):
+        cyclik.Problem(link=[3, 2, 1])
+    with pytest.raises(ValueError, match="^cost: unknown variant `potential`"):
+        cyclik.Problem(cost="potential")
+    with pytest.raises(ValueError, match="^start: "):
+        cyclik.Problem(start="anywhere")
+
+
+def test_to_toml_round_trips_every_key(tmp_path):
+    f = tmp_path / "p.toml"
+    p = cyclik.Problem(links=[3, 2.5, 2, 1], masses=[1, 2, 3, 4], cost="kinetic",
+                       tol=1e-9, period=2.0, max_steps=5000, seed=[0.1, 0.2, 0.3, 0.4])
+    f.write_text(p.to_toml())
+    back = cyclik.Problem.from_file(f)
+    assert back.to_toml() == p.to_toml()
+    assert (back.start_posture == p.start_posture).all() and back.period == 2.0

@@ -24,10 +24,12 @@
 mod algorithms;
 mod chain;
 mod files;
+mod inspect;
 mod limits;
 mod metric;
 pub mod output;
 mod path;
+mod problem_file;
 mod range;
 mod robot;
 mod space;
@@ -40,6 +42,7 @@ pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, 
 pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3, local_motion};
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
 pub use files::{read_waypoints, read_waypoints_of, read_waypoints3};
+pub use inspect::Inspection;
 pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
 pub use output::{Output, write_atomic};

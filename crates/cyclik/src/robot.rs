@@ -75,7 +75,7 @@ impl ProblemSpec {
                 message: "a robot follows a task in space: give circle3 or ellipse3 (and normal) or waypoints (x,y,z), not circle or ellipse".into(),
             });
         }
-        if self.links != crate::spec::PAPER_LINKS {
+        if self.links.is_some() {
             return Err(Error::BadInput {
                 what: "links",
                 message: "a robot's links come from its URDF: omit links (--links)".into(),
@@ -105,7 +105,7 @@ impl ProblemSpec {
         };
         let path = self.space_path(hold)?;
         self.check_reach(&robot, &path)?;
-        let metric = match self.cost {
+        let metric = match self.cost_kind() {
             CostKind::Velocity => AnyMetric::Velocity(VelocityNorm),
             CostKind::Kinetic => AnyMetric::Rigid(Kinetic(*robot.bodies())),
         };
@@ -212,7 +212,7 @@ impl ProblemSpec {
         let mut b = Problem::builder(chain, path)
             .cost(Cost::new(metric))
             .start(q0)
-            .tol(self.tol);
+            .tol(self.tolerance());
         if let Some(m) = self.max_steps {
             b = b.max_steps(m);
         }

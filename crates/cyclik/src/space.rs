@@ -52,7 +52,7 @@ impl ProblemSpec {
                     [c[0], c[1], c[2]],
                     c[3],
                     normal()?,
-                    self.period,
+                    self.period_s(),
                 )?)
             }
             (None, Some(e), None) => {
@@ -62,7 +62,7 @@ impl ProblemSpec {
                     e[3],
                     e[4],
                     normal()?,
-                    self.period,
+                    self.period_s(),
                 )?)
             }
             (None, None, Some(file)) => {
@@ -72,7 +72,7 @@ impl ProblemSpec {
                         message: "is the plane of circle3 or ellipse3; waypoints carry their own z: omit normal".into(),
                     });
                 }
-                Position::Spline(Spline3::new(&read_waypoints3(file)?, self.period)?)
+                Position::Spline(Spline3::new(&read_waypoints3(file)?, self.period_s())?)
             }
             (None, None, None) => {
                 return Err(Error::BadInput {

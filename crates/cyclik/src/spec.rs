@@ -1,34 +1,36 @@
 //! Problem files and the builder of planar problems: [`ProblemSpec`].
 
-use crate::files::{line_col, read_waypoints};
+use crate::files::read_waypoints;
 use crate::{AnyMetric, Error, Path, PlanarProblem};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::{Chain, PROJECTION_TOL, PlanarChain, seek};
 use cyclik_periodic::{Circle, Cost, Ellipse, Kinetic, Problem, Spline, VelocityNorm};
 use cyclik_periodic::{PeriodicOptions, solve_periodic_global};
 use serde::{Deserialize, Serialize};
-use std::path::{Path as FsPath, PathBuf};
+use std::path::PathBuf;
 
 /// Which cost the problem minimises.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum CostKind {
     /// ½‖q̇‖²: the joint-velocity norm
     Velocity,
-    /// ½q̇ᵀM(q)q̇ with point masses at the link ends
+    /// ½q̇ᵀM(q)q̇: point masses at the link ends, or a robot's URDF inertials
     Kinetic,
 }
 
-/// Where the start posture of a problem came from.
+/// Where the start posture of a problem came from, or is to come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum StartSource {
     /// q0 as given (or, for the paper's arm and path, its posture A by default)
     Given,
-    /// found on x(t0) from the seed by damped least squares ([`seek`])
+    /// found on x(t0) from the seed by damped least squares
     Seed,
-    /// the start posture of the least-cost fully periodic optimum on the
-    /// self-motion manifold of x(t0) ([`solve_periodic_global`], redundancy 1)
+    /// the start of the least-cost fully periodic optimum on x(t0)'s
+    /// self-motion loop (redundancy 1)
     Best,
 }
 
@@ -87,66 +89,155 @@ impl StartInfo {
 pub const POSTURE_A: [f64; 3] = [0.7854, -0.8488, -1.3143];
 pub(crate) const PAPER_LINKS: [f64; 3] = [3.0, 2.5, 2.0];
 
-/// A problem as the command line and problem files give it (README, "The
-/// command line"). Every
-/// key is optional in a file; missing keys take the paper's Task 1 values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// The default integrator tolerance (rtol = atol).
+pub(crate) const DEFAULT_TOL: f64 = 1e-10;
+
+/// The one description of a problem: a TOML problem file's keys, a batch
+/// line's keys, the command line's problem flags (`--key`, `_` spelled
+/// `-`; clap derives them from this struct) and the Python package's
+/// keyword arguments are its fields (the flags with the feature `clap`).
+/// Every field is optional; what is not
+/// given takes its default when the problem is built (the paper's Task 1
+/// from posture A). [`ProblemSpec::build_any`] checks it, once.
+///
+/// Adding an option is its field here (its doc line is its help on the
+/// command line and its documentation here), its check where the problem
+/// is built, and its keyword in the Python stub (`_cyclik.pyi`; a tidy
+/// test compares the two).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
 #[serde(deny_unknown_fields, default)]
 pub struct ProblemSpec {
-    /// link lengths
-    pub links: Vec<f64>,
-    /// point masses at the link ends (default: one per link, unit)
+    /// link lengths of a planar arm [default: 3,2.5,2]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "L1,L2,..."
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub links: Option<Vec<f64>>,
+    /// point masses at the link ends of a planar arm (kinetic cost) [default: 1 each]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "M1,M2,..."
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub masses: Option<Vec<f64>>,
-    /// circle centre x, centre y, radius (the default task: the paper's (6, 0, 1))
+    /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T) [default: 6,0,1]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,R"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub circle: Option<Vec<f64>>,
-    /// ellipse centre x, centre y, semi-axes a, b (instead of the circle)
+    /// an ellipse instead: x(t) = (CX − A cos 2πt/T, CY − B sin 2πt/T)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,A,B"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse: Option<Vec<f64>>,
-    /// CSV file of closed-path waypoints `x,y` (instead of the circle; `x,y,z`
-    /// for a robot), relative to the problem file's folder when read from one
+    /// a closed periodic cubic spline through the waypoints of a CSV file instead: x,y columns for a planar arm, x,y,z (metres) for a robot; relative to a problem file's folder when a problem file names it
+    #[cfg_attr(feature = "clap", arg(long, value_name = "FILE.csv"))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub waypoints: Option<PathBuf>,
-    /// start posture (projected onto the path before use); `None`: found
-    /// from the seed (the paper's posture A for the paper's arm on a path
-    /// that starts at its tip)
+    /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from the seed]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub q0: Option<Vec<f64>>,
-    /// where the search for a start posture begins when q0 is not given
-    /// (`None`: the zero posture)
+    /// where the search for a start posture on x(t0) begins when q0 is not given, in rad [default: 0,...,0; a robot's neutral posture]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "Q1,Q2,..."
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<Vec<f64>>,
-    /// how the start posture is chosen (`None`: given when q0 is, else from
-    /// the seed)
+    /// how the start posture is chosen: given (q0), seed (found from the seed), best (least-cost periodic start on x(t0)'s self-motion loop, redundancy 1) [default: given if q0, else seed]
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub start: Option<StartSource>,
-    /// the cost
-    pub cost: CostKind,
-    /// integrator tolerance (rtol = atol)
-    pub tol: f64,
-    /// period T
-    pub period: f64,
-    /// most integrator steps per shot (default 100000)
+    /// the cost [default: velocity]
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost: Option<CostKind>,
+    /// integrator tolerance, rtol = atol [default: 1e-10]
+    #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tol: Option<f64>,
+    /// period T in seconds [default: 1]
+    #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub period: Option<f64>,
+    /// most integrator steps per shot [default: 100000]
+    #[cfg_attr(feature = "clap", arg(long))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub max_steps: Option<usize>,
-    /// a URDF file (instead of `links`), relative to the problem file's
-    /// folder when read from one
+    /// a URDF file: the arm is its serial chain from base to tip (instead of links); relative to a problem file's folder when a problem file names it
+    #[cfg_attr(feature = "clap", arg(long, value_name = "FILE.urdf"))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub robot: Option<PathBuf>,
-    /// the base link of the chain (default: the URDF's root link)
+    /// the chain's base link [default: the URDF's root link]
+    #[cfg_attr(feature = "clap", arg(long, value_name = "LINK"))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub base: Option<String>,
-    /// the tip link of the chain (default: the only leaf reached through
-    /// moving joints)
+    /// the chain's tip link [default: the only leaf reached through moving joints]
+    #[cfg_attr(feature = "clap", arg(long, value_name = "LINK"))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tip: Option<String>,
-    /// `pose` (position and orientation, m = 6; the default) or `position` (m = 3)
+    /// pose (position and held orientation, m = 6) or position (m = 3) [default: pose]
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub task_space: Option<TaskSpaceKind>,
-    /// a circle in space: centre x, y, z, radius
+    /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of the normal (metres)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,CZ,R"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub circle3: Option<Vec<f64>>,
-    /// the normal of the circle3's or ellipse3's plane (default 0, 0, 1)
+    /// the normal of the circle3's or ellipse3's plane [default: 0,0,1]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "NX,NY,NZ"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub normal: Option<Vec<f64>>,
-    /// an ellipse in space: centre x, y, z, semi-axes a (along u), b (along
-    /// v) in the plane of `normal` (instead of circle3)
+    /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of the normal (metres)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "CX,CY,CZ,A,B"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse3: Option<Vec<f64>>,
-    /// run from a start posture outside the URDF's joint limits (a warning)
-    /// instead of refusing it (default false)
+    /// run from a start posture outside the URDF's joint limits (a warning) instead of refusing it
+    #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub allow_outside_limits: bool,
 }
 
-/// The task space of a spatial arm, as a problem file names it.
+/// The task space of a spatial arm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum TaskSpaceKind {
     /// position and orientation (m = 6): the orientation is held
@@ -155,29 +246,40 @@ pub enum TaskSpaceKind {
     Position,
 }
 
-impl Default for ProblemSpec {
-    fn default() -> Self {
-        Self {
-            links: vec![3.0, 2.5, 2.0],
-            masses: None,
-            circle: None,
-            ellipse: None,
-            waypoints: None,
-            q0: None,
-            seed: None,
-            start: None,
-            cost: CostKind::Velocity,
-            tol: 1e-10,
-            period: 1.0,
-            max_steps: None,
-            robot: None,
-            base: None,
-            tip: None,
-            task_space: None,
-            circle3: None,
-            normal: None,
-            ellipse3: None,
-            allow_outside_limits: false,
+impl ProblemSpec {
+    /// The link lengths of a planar arm: `links`, or the paper's.
+    pub(crate) fn lengths(&self) -> &[f64] {
+        self.links.as_deref().unwrap_or(&PAPER_LINKS)
+    }
+
+    /// The cost: `cost`, or the joint-velocity norm.
+    pub(crate) fn cost_kind(&self) -> CostKind {
+        self.cost.unwrap_or(CostKind::Velocity)
+    }
+
+    /// The integrator tolerance: `tol`, or [`DEFAULT_TOL`].
+    pub(crate) fn tolerance(&self) -> f64 {
+        self.tol.unwrap_or(DEFAULT_TOL)
+    }
+
+    /// The period: `period`, or 1.
+    pub(crate) fn period_s(&self) -> f64 {
+        self.period.unwrap_or(1.0)
+    }
+
+    /// The spec with the defaults of what it leaves out written in (the
+    /// links of a planar arm, the cost, the tolerance and the period): the
+    /// same problem, said in full.
+    pub fn resolved(&self) -> ProblemSpec {
+        ProblemSpec {
+            links: match self.robot {
+                None => Some(self.lengths().to_vec()),
+                Some(_) => self.links.clone(),
+            },
+            cost: Some(self.cost_kind()),
+            tol: Some(self.tolerance()),
+            period: Some(self.period_s()),
+            ..self.clone()
         }
     }
 }
@@ -200,7 +302,7 @@ impl Default for ProblemSpec {
 impl ProblemSpec {
     /// Link lengths.
     pub fn links(mut self, l: &[f64]) -> Self {
-        self.links = l.to_vec();
+        self.links = Some(l.to_vec());
         self
     }
     /// Point masses at the link ends.
@@ -240,17 +342,17 @@ impl ProblemSpec {
     }
     /// The cost.
     pub fn cost(mut self, c: CostKind) -> Self {
-        self.cost = c;
+        self.cost = Some(c);
         self
     }
     /// The integrator tolerance.
     pub fn tol(mut self, tol: f64) -> Self {
-        self.tol = tol;
+        self.tol = Some(tol);
         self
     }
     /// The period.
     pub fn period(mut self, t: f64) -> Self {
-        self.period = t;
+        self.period = Some(t);
         self
     }
     /// The step budget of one shot.
@@ -266,63 +368,6 @@ impl ProblemSpec {
 }
 
 impl ProblemSpec {
-    /// Reads a TOML problem file; unknown keys are refused, errors name the line
-    /// and column.
-    pub fn from_file(path: &FsPath) -> Result<Self, Error> {
-        let text =
-            crate::files::read_capped(path, crate::files::MAX_PROBLEM_BYTES, "problem file")?;
-        let looks_xml = text.trim_start().starts_with('<')
-            || path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("urdf") || e.eq_ignore_ascii_case("xml"));
-        if looks_xml {
-            return Err(Error::BadInput {
-                what: "problem file",
-                message: format!(
-                    "{} is XML (a URDF?), not a TOML problem file: give a robot as --robot {} (key robot in a problem file)",
-                    path.display(),
-                    path.display()
-                ),
-            });
-        }
-        let mut spec = Self::from_toml(&text).map_err(|message| Error::ProblemFile {
-            path: path.to_path_buf(),
-            message,
-        })?;
-        if let Some(w) = &spec.waypoints
-            && w.is_relative()
-            && let Some(dir) = path.parent()
-        {
-            spec.waypoints = Some(dir.join(w));
-        }
-        if let Some(r) = &spec.robot
-            && r.is_relative()
-            && let Some(dir) = path.parent()
-        {
-            spec.robot = Some(dir.join(r));
-        }
-        Ok(spec)
-    }
-
-    /// Parses TOML text; the error is one line with the line and column.
-    pub fn from_toml(text: &str) -> Result<Self, String> {
-        toml::from_str::<Self>(text).map_err(|e| {
-            let msg = e.message().replace('\n', " ");
-            match e.span() {
-                Some(span) => {
-                    let (line, col) = line_col(text, span.start);
-                    format!("line {line}, column {col}: {msg}")
-                }
-                None => msg,
-            }
-        })
-    }
-
-    /// The TOML text of this spec.
-    pub fn to_toml(&self) -> String {
-        toml::to_string(self).unwrap_or_default()
-    }
-
     /// The task path of the spec: the circle (default), an ellipse or a
     /// waypoint spline; at most one may be given.
     pub fn path(&self) -> Result<Path, Error> {
@@ -352,16 +397,20 @@ impl ProblemSpec {
                 [e[0], e[1]],
                 e[2],
                 e[3],
-                self.period,
+                self.period_s(),
             )?));
         }
         if let Some(file) = &self.waypoints {
             let points = read_waypoints(file)?;
-            return Ok(Path::Spline(Spline::new(&points, self.period)?));
+            return Ok(Path::Spline(Spline::new(&points, self.period_s())?));
         }
         let c = self.circle.clone().unwrap_or_else(|| vec![6.0, 0.0, 1.0]);
         count("circle", &c, 3, "CX,CY,R")?;
-        Ok(Path::Circle(Circle::new([c[0], c[1]], c[2], self.period)?))
+        Ok(Path::Circle(Circle::new(
+            [c[0], c[1]],
+            c[2],
+            self.period_s(),
+        )?))
     }
 
     /// Checks the spec and builds the problem (the start posture projected).
@@ -372,10 +421,10 @@ impl ProblemSpec {
     /// Whether the spec is the paper's arm and its posture A lies on the
     /// path's start (then q0 defaults to posture A, as it always has).
     fn posture_a_fits(&self) -> bool {
-        if self.links != PAPER_LINKS {
+        if self.lengths() != PAPER_LINKS {
             return false;
         }
-        let (Ok(chain), Ok(path)) = (PlanarChain::new(&self.links), self.path()) else {
+        let (Ok(chain), Ok(path)) = (PlanarChain::new(self.lengths()), self.path()) else {
             return false;
         };
         let (x0, _, _) = cyclik_periodic::Task::eval(&path, 0.0);
@@ -389,7 +438,7 @@ impl ProblemSpec {
     /// the start of the least-cost fully periodic optimum on the self-motion
     /// manifold of x(t0) (redundancy 1 only).
     pub fn build_with_start(&self) -> Result<(PlanarProblem, StartInfo), Error> {
-        let n = self.links.len();
+        let n = self.lengths().len();
         let q0 = match (&self.q0, self.start) {
             (Some(q), None | Some(StartSource::Given) | Some(StartSource::Best)) => Some(q.clone()),
             (None, None | Some(StartSource::Best))
@@ -409,8 +458,9 @@ impl ProblemSpec {
             Some(q) => (self.build_from(&q)?, StartSource::Given, None),
             None => {
                 let seed = self.seed.clone().unwrap_or_else(|| vec![0.0; n]);
-                let chain = PlanarChain::new(&self.links)?;
+                let chain = PlanarChain::new(self.lengths())?;
                 let path = self.path()?;
+                cyclik_periodic::check_reach(&chain, &path)?;
                 let (x0, _, _) = cyclik_periodic::Task::eval(&path, 0.0);
                 let m = chain.task_dim();
                 let found = seek(&chain, &x0[..m], &seed, PROJECTION_TOL)?;
@@ -459,9 +509,9 @@ impl ProblemSpec {
     }
 
     fn build_from(&self, q0: &[f64]) -> Result<PlanarProblem, Error> {
-        let chain = PlanarChain::new(&self.links)?;
+        let chain = PlanarChain::new(self.lengths())?;
         let path = self.path()?;
-        let metric = match self.cost {
+        let metric = match self.cost_kind() {
             CostKind::Velocity => {
                 if let Some(m) = &self.masses {
                     // validated even when unused, so a typo is not silent
@@ -477,7 +527,7 @@ impl ProblemSpec {
         let mut b = Problem::builder(chain, path)
             .cost(Cost::new(metric))
             .start(q0)
-            .tol(self.tol);
+            .tol(self.tolerance());
         if let Some(m) = self.max_steps {
             b = b.max_steps(m);
         }

@@ -1,7 +1,7 @@
 """Type stubs of the extension module cyclik._cyclik (re-exported by cyclik)."""
 
 from os import PathLike
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Dict, List, Literal, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -154,33 +154,52 @@ class Problem:
 
     def __init__(
         self,
-        links: ArrayLike = (3.0, 2.5, 2.0),
+        *,
+        links: Optional[ArrayLike] = None,
         masses: Optional[ArrayLike] = None,
         circle: Optional[ArrayLike] = None,
         ellipse: Optional[ArrayLike] = None,
         waypoints: Optional[Union[str, "PathLike[str]"]] = None,
-        q0: ArrayLike = (0.7854, -0.8488, -1.3143),
-        cost: str = "velocity",
-        tol: float = 1e-10,
-        period: float = 1.0,
+        q0: Optional[ArrayLike] = None,
+        seed: Optional[ArrayLike] = None,
+        start: Optional[Literal["given", "seed", "best"]] = None,
+        cost: Optional[Literal["velocity", "kinetic"]] = None,
+        tol: Optional[float] = None,
+        period: Optional[float] = None,
         max_steps: Optional[int] = None,
-    ) -> None: ...
+        robot: Optional[Union[str, "PathLike[str]"]] = None,
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        task_space: Optional[Literal["pose", "position"]] = None,
+        circle3: Optional[ArrayLike] = None,
+        normal: Optional[ArrayLike] = None,
+        ellipse3: Optional[ArrayLike] = None,
+        allow_outside_limits: bool = False,
+    ) -> None:
+        """The keys of a problem file (cyclik::ProblemSpec), each optional;
+        the defaults are the paper's Task 1 from posture A."""
     @staticmethod
     def from_urdf(
         robot: Union[str, "PathLike[str]"],
         circle3: Optional[ArrayLike] = None,
-        tip: Optional[str] = None,
-        base: Optional[str] = None,
-        task_space: str = "pose",
-        normal: Optional[ArrayLike] = None,
+        *,
+        links: Optional[ArrayLike] = None,
+        masses: Optional[ArrayLike] = None,
+        circle: Optional[ArrayLike] = None,
+        ellipse: Optional[ArrayLike] = None,
+        waypoints: Optional[Union[str, "PathLike[str]"]] = None,
         q0: Optional[ArrayLike] = None,
         seed: Optional[ArrayLike] = None,
-        cost: str = "velocity",
-        tol: float = 1e-10,
-        period: float = 1.0,
+        start: Optional[Literal["given", "seed", "best"]] = None,
+        cost: Optional[Literal["velocity", "kinetic"]] = None,
+        tol: Optional[float] = None,
+        period: Optional[float] = None,
         max_steps: Optional[int] = None,
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        task_space: Optional[Literal["pose", "position"]] = None,
+        normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
-        waypoints: Optional[Union[str, "PathLike[str]"]] = None,
         allow_outside_limits: bool = False,
     ) -> "Problem":
         """A problem for a URDF arm following a circle, an ellipse or x,y,z waypoints in space (pose or position task)."""
@@ -238,8 +257,9 @@ class Problem:
         """The state (q, q̇, r) at the times (ascending, in [0, period]):
         shape (len(times), 2n + 1)."""
     def inspect(self, q: ArrayLike, qd: Optional[ArrayLike] = None) -> Dict[str, Any]:
-        """position, jacobian (m×n), jdot_qd, manipulability, mass_matrix
-        (n×n), coriolis, gravity (g = (0, −9.81)), kinetic_energy."""
+        """joints, position, rotation (3×3; None for a planar arm), jacobian
+        (m×n), jdot_qd, manipulability, mass_matrix (n×n), coriolis, gravity
+        (along −z for a robot, −y for a planar arm), kinetic_energy."""
     @property
     def start_posture(self) -> FloatArray:
         """q0 projected onto the path start."""
@@ -262,8 +282,8 @@ class Problem:
     def dof(self) -> int:
         """The number of joints n."""
     @property
-    def links(self) -> FloatArray:
-        """The link lengths."""
+    def links(self) -> Optional[FloatArray]:
+        """The link lengths of a planar arm; None for a robot."""
     @property
     def cost(self) -> str:
         """"velocity" or "kinetic"."""
