@@ -347,3 +347,85 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
     );
     assert_eq!(lines[1]["warnings"], serde_json::json!([]), "{}", lines[1]);
 }
+
+/// The torch of issue 27 on the Panda's hand, tilted: `--tcp` (origin and
+/// rotation vector) against the same tool as a URDF link on a fixed joint.
+#[test]
+fn a_tool_frame_solves_as_the_same_tool_written_into_the_urdf() {
+    let (xyz, rpy) = ([0.01, -0.02, 0.15], [0.1, 0.5, -0.2]);
+    let r = cyclik_kinematics::Placement::from_xyz_rpy(xyz, rpy).rotation;
+    let w = cyclik_kinematics::log_so3(&r);
+    let tcp = format!(
+        "{},{},{},{},{},{}",
+        xyz[0], xyz[1], xyz[2], w[0], w[1], w[2]
+    );
+    let panda = std::fs::read_to_string(root("data/robots/panda.urdf")).unwrap();
+    let mount = format!(
+        r#"<link name="torch"/><joint name="torch_mount" type="fixed"><parent link="panda_hand"/><child link="torch"/><origin xyz="{} {} {}" rpy="{} {} {}"/></joint></robot>"#,
+        xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]
+    );
+    let urdf = tmp("panda-torch.urdf");
+    std::fs::write(&urdf, panda.replace("</robot>", &mount)).unwrap();
+    let common = [
+        "--problem",
+        &root("data/panda-circle.toml"),
+        "--circle3",
+        "0.45,0,0.35,0.05",
+        "--method",
+        "newton",
+        "--trajectory",
+        "-",
+        "--json",
+    ];
+    let run = |extra: &[&str]| {
+        let mut args = vec!["solve"];
+        args.extend(common);
+        args.extend(extra);
+        json(&args)
+    };
+    let by_tcp = run(&["--tip", "panda_hand", "--tcp", &tcp]);
+    let by_link = run(&["--robot", urdf.to_str().unwrap(), "--tip", "torch"]);
+    let bare = run(&["--tip", "panda_hand"]);
+    for v in [&by_tcp, &by_link, &bare] {
+        assert_eq!(v["converged"], true, "{v}");
+    }
+    // the same motion to a few integrator tolerances; another without the tool
+    let (a, b) = (
+        by_tcp["cost"].as_f64().unwrap(),
+        by_link["cost"].as_f64().unwrap(),
+    );
+    assert!(
+        (a - b).abs() <= 100.0 * TOL * a,
+        "cost {a} by --tcp, {b} by the URDF"
+    );
+    let (ma, mb) = (nums(&by_tcp["mu"])[0], nums(&by_link["mu"])[0]);
+    assert!(
+        (ma - mb).abs() <= 100.0 * TOL * ma.abs().max(1.0),
+        "mu {ma} against {mb}"
+    );
+    assert!((bare["cost"].as_f64().unwrap() - a).abs() > 1e-3 * a);
+    // the trajectory's task columns are the tool point's: on the circle
+    let c = [0.45, 0.0, 0.35];
+    follows(
+        &by_tcp,
+        |t| {
+            let phase = TAU * t;
+            [c[0] - 0.05 * phase.cos(), c[1] - 0.05 * phase.sin(), c[2]]
+        },
+        tip_tolerance(&by_tcp, TOL),
+    );
+}
+
+#[test]
+fn a_tool_frame_of_other_than_six_finite_numbers_is_refused() {
+    let panda = root("data/panda-circle.toml");
+    refused(
+        &["solve", "--problem", &panda, "--tcp", "0,0,0.1"],
+        &["tcp", "six finite numbers"],
+    );
+    refused(
+        &["solve", "--problem", &panda, "--tcp", "0,0,0.1,0,0,inf"],
+        &["tcp", "not finite"],
+    );
+    refused(&["solve", "--tcp", "0,0,0.1,0,0,0"], &["tcp need a robot"]);
+}

@@ -392,7 +392,9 @@ pub(crate) fn extract(urdf: &urdf_rs::Robot, options: &ChainOptions) -> Result<R
         });
         acc = Placement::identity();
     }
-    let chain = SpatialChain::new(&specs, acc, options.task).map_err(K::Chain)?;
+    // the tool frame, when one is given, is one more fixed placement
+    let tool = acc.then(&options.tcp);
+    let chain = SpatialChain::new(&specs, tool, options.task).map_err(K::Chain)?;
     // bodies: every link below the base goes to the chain body it is fixed to
     // (joints off the path locked at 0); links fixed to the base are dropped
     let mut bodies = vec![BodySpec::point(0.0, [0.0; 3]); specs.len()];

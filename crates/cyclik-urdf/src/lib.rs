@@ -57,7 +57,7 @@ pub use error::{LinkRole, UrdfError, UrdfErrorKind};
 pub use inspect::{GRAVITY, Inspection};
 
 use cyclik_dynamics::RigidBodies;
-use cyclik_kinematics::{SpatialChain, TaskSpace};
+use cyclik_kinematics::{Placement, SpatialChain, TaskSpace};
 use std::path::Path;
 
 /// The deepest element nesting accepted: a URDF needs about 5 (robot > link >
@@ -69,7 +69,7 @@ pub const MAX_DEPTH: usize = 32;
 pub const MAX_FILE_BYTES: usize = 64 << 20;
 
 /// How to cut the chain out of the URDF tree.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ChainOptions {
     /// the base link (`--base`); default the root link
     pub base: Option<String>,
@@ -77,6 +77,10 @@ pub struct ChainOptions {
     pub tip: Option<String>,
     /// pose (m = 6, default) or position (m = 3)
     pub task: TaskSpace,
+    /// the tool frame in the tip link's frame (`--tcp`); the task point, the
+    /// held orientation and the Jacobian are the tool frame's. Default: the
+    /// identity, the tip link's frame itself
+    pub tcp: Placement,
 }
 
 impl ChainOptions {

@@ -439,3 +439,43 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_tool_frame_is_a_fixed_joint_below_the_tip() {
+    // the torch of issue 27, tilted: as a URDF link on a fixed joint below
+    // panda_hand, and as ChainOptions::tcp on panda_hand
+    let (xyz, rpy) = ([0.01, -0.02, 0.15], [0.1, 0.7, -0.3]);
+    let mount = format!(
+        r#"<link name="torch"/><joint name="torch_mount" type="fixed"><parent link="panda_hand"/><child link="torch"/><origin xyz="{} {} {}" rpy="{} {} {}"/></joint></robot>"#,
+        xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]
+    );
+    let text = PANDA.replace("</robot>", &mount);
+    assert_ne!(text, PANDA);
+    let link = Robot::from_str(&text, &ChainOptions::tip("torch")).unwrap();
+    let tcp = ChainOptions {
+        tcp: cyclik_kinematics::Placement::from_xyz_rpy(xyz, rpy),
+        ..ChainOptions::tip("panda_hand")
+    };
+    let tool = Robot::from_str(PANDA, &tcp).unwrap();
+    let bare = Robot::from_str(PANDA, &ChainOptions::tip("panda_hand")).unwrap();
+    let q = [0.3, -0.5, 0.2, -2.0, 0.4, 1.6, 0.9];
+    let qd = [0.5, -0.3, 0.8, 0.2, -0.7, 0.4, 1.1];
+    let (a, b, c) = (
+        link.chain().tip(&q, &qd),
+        tool.chain().tip(&q, &qd),
+        bare.chain().tip(&q, &qd),
+    );
+    let gap = |u: &[f64], v: &[f64]| {
+        u.iter()
+            .zip(v)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(gap(&a.0, &b.0) < 1e-15 && gap(&a.0, &c.0) > 0.1);
+    assert!(gap(a.1.as_flattened(), b.1.as_flattened()) < 1e-15);
+    assert!(gap(a.2.a.as_flattened(), b.2.a.as_flattened()) < 1e-14);
+    assert!(gap(&a.3, &b.3) < 1e-14);
+    // and the tool's point moves with the tip link as a rigid offset
+    let offset = cyclik_kinematics::vec3::mul_mv(&c.1, &xyz);
+    assert!(gap(&cyclik_kinematics::vec3::add(&c.0, &offset), &b.0) < 1e-15);
+}

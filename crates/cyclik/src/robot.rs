@@ -4,7 +4,8 @@
 use crate::spec::{CostKind, StartInfo, StartSource, TaskSpaceKind};
 use crate::{AnyChain, AnyMetric, Error, Path, ProblemSpec};
 use cyclik_kinematics::{
-    Chain, KinematicsError, PROJECTION_TOL, SpatialChain, TaskSpace, log_so3, seek, vec3,
+    Chain, KinematicsError, PROJECTION_TOL, Placement, SpatialChain, TaskSpace, exp_so3, log_so3,
+    seek, vec3,
 };
 use cyclik_periodic::{
     Cost, Kinetic, PeriodicOptions, Problem, REACH_SAMPLES, Task, VelocityNorm, human_vec,
@@ -16,29 +17,52 @@ use cyclik_urdf::{ChainOptions, Robot};
 pub type SpecProblem = Problem<AnyChain, Path, AnyMetric>;
 
 impl ProblemSpec {
-    /// The chain options of the spec: `base`, `tip` and `task_space`.
-    pub fn chain_options(&self) -> ChainOptions {
-        ChainOptions {
+    /// The chain options of the spec: `base`, `tip`, `task_space` and the
+    /// tool frame `tcp` (x, y, z in metres, then a rotation vector in
+    /// radians: six finite numbers).
+    pub fn chain_options(&self) -> Result<ChainOptions, Error> {
+        let tcp = match &self.tcp {
+            None => Placement::identity(),
+            Some(v) => {
+                if v.len() != 6 || v.iter().any(|x| !x.is_finite()) {
+                    return Err(Error::BadInput {
+                        what: "tcp",
+                        message: format!(
+                            "is {}: give six finite numbers X,Y,Z,RX,RY,RZ (the tool frame's origin in the tip link's frame, metres, and its rotation vector, radians)",
+                            human_vec(v)
+                        ),
+                    });
+                }
+                Placement {
+                    rotation: exp_so3(&[v[3], v[4], v[5]]),
+                    translation: [v[0], v[1], v[2]],
+                }
+            }
+        };
+        Ok(ChainOptions {
             base: self.base.clone(),
             tip: self.tip.clone(),
             task: match self.task_space.unwrap_or(TaskSpaceKind::Pose) {
                 TaskSpaceKind::Pose => TaskSpace::Pose,
                 TaskSpaceKind::Position => TaskSpace::Position,
             },
-        }
+            tcp,
+        })
     }
 
-    /// The URDF robot of the spec (`robot`, with `base`, `tip`, `task_space`).
+    /// The URDF robot of the spec (`robot`, with `base`, `tip`,
+    /// `task_space` and `tcp`).
     pub fn robot(&self) -> Result<Option<Robot>, Error> {
         let Some(file) = &self.robot else {
             return Ok(None);
         };
-        Ok(Some(
-            Robot::from_file(file, &self.chain_options()).map_err(|e| Error::BadInput {
+        let options = self.chain_options()?;
+        Ok(Some(Robot::from_file(file, &options).map_err(|e| {
+            Error::BadInput {
                 what: "robot",
                 message: e.to_string(),
-            })?,
-        ))
+            }
+        })?))
     }
 
     /// Checks the spec and builds the problem of any arm, with where its
@@ -56,7 +80,7 @@ impl ProblemSpec {
             if self.has_space_task() {
                 return Err(Error::BadInput {
                     what: "task",
-                    message: "circle3, ellipse3, normal and task_space need a robot (--robot FILE.urdf); a planar arm takes circle, ellipse or waypoints (x,y)".into(),
+                    message: "circle3, ellipse3, normal, task_space and tcp need a robot (--robot FILE.urdf); a planar arm takes circle, ellipse or waypoints (x,y)".into(),
                 });
             }
             let (p, info) = self.build_with_start()?;

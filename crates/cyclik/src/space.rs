@@ -25,6 +25,7 @@ impl ProblemSpec {
             || self.ellipse3.is_some()
             || self.normal.is_some()
             || self.task_space.is_some()
+            || self.tcp.is_some()
     }
 
     /// The robot's path: `circle3`, `ellipse3` (in the plane of `normal`) or

@@ -229,6 +229,18 @@ pub struct ProblemSpec {
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse3: Option<Vec<f64>>,
+    /// the tool frame in the tip link's frame: its origin (metres) and rotation vector (radians); the task point, the held orientation, the Jacobian and every output are the tool frame's [default: the tip link's frame]
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "X,Y,Z,RX,RY,RZ"
+        )
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tcp: Option<Vec<f64>>,
     /// run from a start posture outside the URDF's joint limits (a warning) instead of refusing it
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]

@@ -174,6 +174,7 @@ class Problem:
         circle3: Optional[ArrayLike] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
+        tcp: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> None:
         """The keys of a problem file (cyclik::ProblemSpec), each optional;
@@ -200,6 +201,7 @@ class Problem:
         task_space: Optional[Literal["pose", "position"]] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
+        tcp: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> "Problem":
         """A problem for a URDF arm following a circle, an ellipse or x,y,z waypoints in space (pose or position task)."""
