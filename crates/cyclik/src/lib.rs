@@ -25,6 +25,7 @@ mod algorithms;
 mod chain;
 mod files;
 mod inspect;
+mod joint_trajectory;
 mod limits;
 mod metric;
 pub mod output;
@@ -43,6 +44,9 @@ pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3, local_mot
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
 pub use files::{read_waypoints, read_waypoints_of, read_waypoints3};
 pub use inspect::Inspection;
+pub use joint_trajectory::{
+    JointSample, JointTrajectory, JointTrajectoryPoint, RosHeader, RosTime,
+};
 pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
 pub use output::{Output, write_atomic};

@@ -109,38 +109,50 @@ pub(crate) const DEFAULT_TOL: f64 = 1e-10;
 #[serde(deny_unknown_fields, default)]
 pub struct ProblemSpec {
     /// link lengths of a planar arm [default: 3,2.5,2]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "L1,L2,..."
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "L1,L2,..."
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub links: Option<Vec<f64>>,
     /// point masses at the link ends of a planar arm (kinetic cost) [default: 1 each]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "M1,M2,..."
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "M1,M2,..."
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub masses: Option<Vec<f64>>,
     /// the task circle: x(t) = (CX − R cos 2πt/T, CY − R sin 2πt/T) [default: 6,0,1]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,R"
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "CX,CY,R"
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub circle: Option<Vec<f64>>,
     /// an ellipse instead: x(t) = (CX − A cos 2πt/T, CY − B sin 2πt/T)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,A,B"
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "CX,CY,A,B"
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse: Option<Vec<f64>>,
@@ -149,20 +161,26 @@ pub struct ProblemSpec {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub waypoints: Option<PathBuf>,
     /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from the seed]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "Q1,Q2,..."
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "Q1,Q2,..."
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub q0: Option<Vec<f64>>,
     /// where the search for a start posture on x(t0) begins when q0 is not given, in rad [default: 0,...,0; a robot's neutral posture]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "Q1,Q2,..."
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "Q1,Q2,..."
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<Vec<f64>>,
@@ -203,29 +221,38 @@ pub struct ProblemSpec {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub task_space: Option<TaskSpaceKind>,
     /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of the normal (metres)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,CZ,R"
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "CX,CY,CZ,R"
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub circle3: Option<Vec<f64>>,
     /// the normal of the circle3's or ellipse3's plane [default: 0,0,1]
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "NX,NY,NZ"
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "NX,NY,NZ"
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub normal: Option<Vec<f64>>,
     /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of the normal (metres)
-    #[arg(
-        long,
-        value_delimiter = ',',
-        allow_hyphen_values = true,
-        value_name = "CX,CY,CZ,A,B"
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "CX,CY,CZ,A,B"
+        )
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse3: Option<Vec<f64>>,
