@@ -91,12 +91,15 @@ pub(crate) struct PeriodicArgs {
     /// most shots of the search
     #[arg(long, default_value_t = 400)]
     pub(crate) max_shots: usize,
-    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    /// write one period sampled uniformly here: CSV (t, q, qd, qdd, x), a ROS 2 JointTrajectory for .yaml or .json, or `-` for rows in the JSON
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) rate: Option<f64>,
+    /// cycles of a ROS 2 trajectory (--trajectory FILE.yaml), repeated end to end [default: 1]
+    #[arg(long, allow_hyphen_values = true, value_parser = positive_count)]
+    pub(crate) trajectory_cycles: Option<usize>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,
@@ -174,12 +177,15 @@ pub(crate) struct SolveArgs {
     /// keep the gradient search's result when it stops short, without finishing by Newton
     #[arg(long)]
     pub(crate) no_fallback: bool,
-    /// write one period sampled uniformly as CSV here (t, q, qd, qdd, x), or `-` for rows in the JSON
+    /// write one period sampled uniformly here: CSV (t, q, qd, qdd, x), a ROS 2 JointTrajectory for .yaml or .json, or `-` for rows in the JSON
     #[arg(long, value_name = "FILE.csv")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) rate: Option<f64>,
+    /// cycles of a ROS 2 trajectory (--trajectory FILE.yaml), repeated end to end [default: 1]
+    #[arg(long, allow_hyphen_values = true, value_parser = positive_count)]
+    pub(crate) trajectory_cycles: Option<usize>,
     /// print one JSON object
     #[arg(long)]
     pub(crate) json: bool,

@@ -429,3 +429,41 @@ fn a_tool_frame_of_other_than_six_finite_numbers_is_refused() {
     );
     refused(&["solve", "--tcp", "0,0,0.1,0,0,0"], &["tcp need a robot"]);
 }
+
+/// A periodic motion of the Panda as a ROS 2 trajectory in JSON: the URDF's
+/// joint names and base link, and no step at the seams (no warning).
+#[test]
+fn a_periodic_panda_motion_goes_to_a_controller_without_a_step() {
+    let file = tmp("panda.json");
+    let (v, err) = json_and_stderr(&[
+        "periodic",
+        "--problem",
+        &root("data/panda-circle.toml"),
+        "--trajectory",
+        file.to_str().unwrap(),
+        "--trajectory-cycles",
+        "2",
+        "--json",
+    ]);
+    assert!(err.is_empty(), "{err}");
+    assert_eq!(v["converged"], true);
+    let msg: cyclik::JointTrajectory =
+        serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let names: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+    assert_eq!(msg.joint_names, names);
+    assert_eq!(msg.header.frame_id, "panda_link0");
+    assert_eq!(msg.points.len(), 2 * 100 + 1);
+    // the seam in the middle: q and q̇ continue to the closing accuracy
+    let (before, at) = (&msg.points[99], &msg.points[100]);
+    let first = &msg.points[0];
+    let gap = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(gap(&at.positions, &first.positions) < 1e3 * TOL);
+    assert!(gap(&at.velocities, &first.velocities) < 1e3 * TOL);
+    assert!(before.time_from_start < at.time_from_start);
+    assert_eq!(at.time_from_start.seconds(), 1.0);
+}

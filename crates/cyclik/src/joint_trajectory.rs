@@ -1,7 +1,6 @@
 //! The motion as a controller takes it: a ROS 2
-//! `trajectory_msgs/msg/JointTrajectory` (SPEC §8, "Controller-ready
-//! output"), its field names those of the message, one cycle repeated end
-//! to end.
+//! `trajectory_msgs/msg/JointTrajectory` (README, "To a controller"), its
+//! field names those of the message, one cycle repeated end to end.
 
 use crate::Error;
 use serde::{Deserialize, Serialize};
@@ -92,8 +91,9 @@ pub struct JointTrajectory {
 impl JointTrajectory {
     /// The samples of one cycle of period `period` (the first at t = 0, the
     /// last at t = T) repeated `cycles` times end to end: cycle c's points
-    /// at t + c·T, the point at a seam written once (the next cycle's start
-    /// is the previous one's end). Bad input when the names do not fit the
+    /// at t + c·T, the point at a seam written once, as the next cycle's
+    /// start (q̇ there is q̇(0), which a `solve` result's q̇(T) is not); the
+    /// last cycle's end closes the trajectory. Bad input when the names do not fit the
     /// samples, a time does not fit ROS's `int32` seconds, or two points fall
     /// on the same nanosecond.
     pub fn cycles(
@@ -126,29 +126,31 @@ impl JointTrajectory {
         }
         let mut points = Vec::with_capacity(cycles * (cycle.len() - 1) + 1);
         let mut last: Option<RosTime> = None;
-        for c in 0..cycles {
-            let skip = usize::from(c > 0);
-            for s in &cycle[skip..] {
-                let t = s.t + c as f64 * period;
-                let time = RosTime::from_seconds(t).ok_or_else(|| {
-                    bad(format!(
-                        "the time {t} s does not fit a ROS time (0 to 2^31 s): give fewer cycles (--trajectory-cycles) or a shorter period"
-                    ))
-                })?;
-                if last.is_some_and(|l| time <= l) {
-                    return Err(bad(format!(
-                        "two points fall on the same nanosecond at {t} s: give a lower --rate"
-                    )));
-                }
-                last = Some(time);
-                points.push(JointTrajectoryPoint {
-                    positions: s.q.to_vec(),
-                    velocities: s.qd.to_vec(),
-                    accelerations: s.qdd.to_vec(),
-                    effort: vec![],
-                    time_from_start: time,
-                });
+        let end = cycle.len() - 1;
+        // each cycle's samples but its last; the last cycle's last ends it
+        let placed = (0..cycles)
+            .flat_map(|c| cycle[..end].iter().map(move |s| (c, s)))
+            .chain(std::iter::once((cycles - 1, &cycle[end])));
+        for (c, s) in placed {
+            let t = s.t + c as f64 * period;
+            let time = RosTime::from_seconds(t).ok_or_else(|| {
+                bad(format!(
+                    "the time {t} s does not fit a ROS time (0 to 2^31 s): give fewer cycles (--trajectory-cycles) or a shorter period"
+                ))
+            })?;
+            if last.is_some_and(|l| time <= l) {
+                return Err(bad(format!(
+                    "two points fall on the same nanosecond at {t} s: give a lower --rate"
+                )));
             }
+            last = Some(time);
+            points.push(JointTrajectoryPoint {
+                positions: s.q.to_vec(),
+                velocities: s.qd.to_vec(),
+                accelerations: s.qdd.to_vec(),
+                effort: vec![],
+                time_from_start: time,
+            });
         }
         Ok(JointTrajectory {
             header: RosHeader {
@@ -205,6 +207,16 @@ mod tests {
         assert_eq!(times, [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0]);
         let qs: Vec<f64> = j.points.iter().map(|p| p.positions[0]).collect();
         assert_eq!(qs, [0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0]);
+        // a seam is the next cycle's start, the end the last cycle's end
+        let ends = [[0.0], [1.0], [2.0]];
+        let open: Vec<JointSample<'_>> = cycle
+            .iter()
+            .zip(&ends)
+            .map(|(s, v)| JointSample { qd: v, ..*s })
+            .collect();
+        let j = JointTrajectory::cycles("base", vec!["j".into()], 1.0, 2, &open).unwrap();
+        let qds: Vec<f64> = j.points.iter().map(|p| p.velocities[0]).collect();
+        assert_eq!(qds, [0.0, 1.0, 0.0, 1.0, 2.0]);
         assert!(j.points.iter().all(|p| p.effort.is_empty()));
         // names that do not fit, and points on one nanosecond, are refused
         assert!(JointTrajectory::cycles("base", vec![], 1.0, 1, &cycle).is_err());

@@ -177,6 +177,8 @@ impl ProblemSpec {
                 velocity_limits,
                 outside_limits,
                 warnings: robot.warnings().to_vec(),
+                joint_names: robot.joint_names().to_vec(),
+                base_frame: robot.base().to_string(),
             },
         ))
     }

@@ -63,6 +63,12 @@ pub struct StartInfo {
     /// the start posture's joint furthest outside its limits, when the spec
     /// allows that (`allow_outside_limits`; without it that is an error)
     pub outside_limits: Option<crate::OutsideLimits>,
+    /// the chain's joint names in chain order: a URDF's, or `q1`…`qn` for
+    /// a planar arm
+    pub joint_names: Vec<String>,
+    /// the frame the task is given in: a URDF chain's base link, `base`
+    /// for a planar arm
+    pub base_frame: String,
     /// what was wrong with the input but harmless, one line each (e.g. the
     /// URDF's [`cyclik_urdf::Robot::warnings`]: a bad inertial on a link
     /// that enters no chain body); empty for planar arms
@@ -83,6 +89,11 @@ impl StartInfo {
         }
         worst
     }
+}
+
+/// The joint names of a planar arm of n joints: `q1`…`qn`.
+fn planar_names(n: usize) -> Vec<String> {
+    (1..=n).map(|i| format!("q{i}")).collect()
 }
 
 /// The paper's posture A: the default start of the paper's arm on its path.
@@ -520,6 +531,8 @@ impl ProblemSpec {
                     velocity_limits: vec![],
                     outside_limits: None,
                     warnings: vec![],
+                    joint_names: planar_names(n),
+                    base_frame: "base".into(),
                 },
             ));
         }
@@ -543,6 +556,8 @@ impl ProblemSpec {
                 velocity_limits: vec![],
                 outside_limits: None,
                 warnings: vec![],
+                joint_names: planar_names(n),
+                base_frame: "base".into(),
             },
         ))
     }

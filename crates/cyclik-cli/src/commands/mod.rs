@@ -7,6 +7,7 @@ pub(crate) mod extremals;
 mod inspect;
 pub(crate) mod periodic;
 mod reproduce;
+mod ros;
 pub(crate) mod solve;
 pub(crate) mod sweep;
 mod trajectory;

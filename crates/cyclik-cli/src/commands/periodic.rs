@@ -60,20 +60,26 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let from = p.with_start(&s.shot.q0)?;
     let mu = from.start().null().mul_t(&s.shot.qd0);
     let mu: Vec<f64> = mu[..p.redundancy()].iter().map(|v| -v).collect();
-    let (seam, tr) = trajectory::run(
+    let sampled = trajectory::run(
         &from,
+        &info,
         &mu,
         None,
-        trajectory::Wanted::of(&a.trajectory),
-        a.rate,
+        trajectory::Request {
+            wanted: trajectory::Wanted::of(&a.trajectory),
+            rate: a.rate,
+            cycles: a.trajectory_cycles,
+        },
     )?;
+    let seam = sampled.seam;
     let mism = norm(&s.shot.qd_mismatch);
-    let (columns, rows) = match tr {
+    let (columns, rows) = match sampled.rows {
         Some(t) => (Some(t.columns), Some(t.rows)),
         None => (None, None),
     };
     let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
     let mut warnings = super::warnings(&info);
+    warnings.extend(sampled.warning);
     let (kind_line, not_minimum) = stationary_lines(&s);
     if let Some(w) = not_minimum {
         eprintln!("cyclik: warning: {w}");

@@ -100,16 +100,22 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             ));
         }
     }
-    let (seam, tr) = trajectory::run(
+    let sampled = trajectory::run(
         &p,
+        &info,
         &sol.shot.mu,
         Some(&sol.shot),
-        trajectory::Wanted::of(&a.trajectory),
-        a.rate,
+        trajectory::Request {
+            wanted: trajectory::Wanted::of(&a.trajectory),
+            rate: a.rate,
+            cycles: a.trajectory_cycles,
+        },
     )?;
+    let (seam, tr) = (sampled.seam, sampled.rows);
     let mut json = SolveJson::of(&p, &sol);
     json.start_source = info.source.name();
     json.warnings = super::warnings(&info);
+    json.warnings.extend(sampled.warning);
     json.fallback = fallback.as_ref().map(|_| "newton");
     json.closed_by = closed.as_ref().map(|_| "newton");
     json.gradient_iterations = gradient_iterations;

@@ -5,7 +5,7 @@ use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
 use cyclik::Algorithms;
-use cyclik::{Chain, Error, Output, SpecProblem, Task};
+use cyclik::{Chain, Error, Output, SpecProblem, StartInfo, Task};
 use cyclik_periodic::Shot;
 use std::io::Write;
 use std::path::Path;
@@ -198,17 +198,54 @@ pub(crate) enum Wanted<'a> {
     File(&'a Path),
     /// rows in the JSON (`--trajectory -`)
     Json,
+    /// a ROS 2 JointTrajectory (`.yaml`, `.yml` or `.json`)
+    Ros(&'a Path, RosFormat),
+}
+
+/// How a ROS 2 JointTrajectory file is written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RosFormat {
+    Yaml,
+    Json,
 }
 
 impl<'a> Wanted<'a> {
     pub(crate) fn of(arg: &'a Option<std::path::PathBuf>) -> Self {
+        let ext = |p: &Path| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .map(str::to_ascii_lowercase)
+        };
         match arg {
             None => Wanted::Seam,
             Some(p) if p.as_os_str() == "-" => Wanted::Json,
-            Some(p) => Wanted::File(p),
+            Some(p) => match ext(p).as_deref() {
+                Some("yaml" | "yml") => Wanted::Ros(p, RosFormat::Yaml),
+                Some("json") => Wanted::Ros(p, RosFormat::Json),
+                _ => Wanted::File(p),
+            },
         }
     }
 }
+
+/// What `--trajectory` asks for, with `--rate` and `--trajectory-cycles`.
+pub(crate) struct Request<'a> {
+    pub(crate) wanted: Wanted<'a>,
+    pub(crate) rate: Option<f64>,
+    /// cycles of a ROS 2 trajectory (1 when not given)
+    pub(crate) cycles: Option<usize>,
+}
+
+/// What was sampled: the seam, the rows of `--trajectory -`, and a warning
+/// (already printed on stderr) for the JSON's `warnings`.
+pub(crate) struct Sampled {
+    pub(crate) seam: SeamJson,
+    pub(crate) rows: Option<Trajectory>,
+    pub(crate) warning: Option<String>,
+}
+
+/// Most points of one ROS 2 trajectory (held in memory to be written).
+const MAX_ROS_POINTS: usize = 1_000_000;
 
 /// Samples the motion, writes or returns what was asked, and the seam.
 ///
@@ -216,28 +253,41 @@ impl<'a> Wanted<'a> {
 /// seam alone its two ends are used, with no second integration.
 pub(crate) fn run(
     p: &SpecProblem,
+    info: &StartInfo,
     mu: &[f64],
     shot: Option<&Shot>,
-    wanted: Wanted<'_>,
-    rate: Option<f64>,
-) -> Result<(SeamJson, Option<Trajectory>), Failure> {
+    req: Request<'_>,
+) -> Result<Sampled, Failure> {
     let period = p.task().period();
-    if rate.is_some() && matches!(wanted, Wanted::Seam) {
+    let rate = req.rate;
+    if rate.is_some() && matches!(req.wanted, Wanted::Seam) {
         return Err(Error::BadInput {
             what: "rate",
             message: "--rate is given without --trajectory, which it is the rate of: give --trajectory FILE.csv (or -), or drop --rate".into(),
         }
         .into());
     }
-    match wanted {
+    if req.cycles.is_some() && !matches!(req.wanted, Wanted::Ros(..)) {
+        return Err(Error::BadInput {
+            what: "trajectory-cycles",
+            message: "repeats the cycle in a ROS 2 trajectory, and no --trajectory FILE.yaml (or .json) is given; a CSV holds one cycle: give --trajectory FILE.yaml, or drop --trajectory-cycles".into(),
+        }
+        .into());
+    }
+    let only = |seam| Sampled {
+        seam,
+        rows: None,
+        warning: None,
+    };
+    match req.wanted {
         Wanted::Seam => {
             let tr = match shot {
                 Some(shot) => ends(p, shot)?,
                 None => sample(p, mu, &[0.0, period])?,
             };
-            Ok((seam(p, &tr), None))
+            Ok(only(seam(p, &tr)))
         }
-        Wanted::File(path) => Ok((write_csv(p, mu, path, rate)?, None)),
+        Wanted::File(path) => Ok(only(write_csv(p, mu, path, rate)?)),
         Wanted::Json => {
             let k = intervals(period, rate)?;
             if k + 1 > MAX_JSON_ROWS {
@@ -251,7 +301,36 @@ pub(crate) fn run(
                 .into());
             }
             let tr = sample(p, mu, &times(period, rate)?)?;
-            Ok((seam(p, &tr), Some(tr)))
+            Ok(Sampled {
+                seam: seam(p, &tr),
+                rows: Some(tr),
+                warning: None,
+            })
+        }
+        Wanted::Ros(path, format) => {
+            let cycles = req.cycles.unwrap_or(1);
+            let k = intervals(period, rate)?;
+            if k.saturating_mul(cycles).saturating_add(1) > MAX_ROS_POINTS {
+                return Err(Error::BadInput {
+                    what: "trajectory",
+                    message: format!(
+                        "{cycles} cycles of {k} intervals are more than the {MAX_ROS_POINTS} points one ROS 2 trajectory may hold: give a lower --rate or fewer --trajectory-cycles"
+                    ),
+                }
+                .into());
+            }
+            let tr = sample(p, mu, &times(period, rate)?)?;
+            let seam = seam(p, &tr);
+            super::ros::write(p, info, &tr, cycles, path, format)?;
+            let warning = super::ros::seam_warning(p, info, &seam, cycles);
+            if let Some(w) = &warning {
+                eprintln!("cyclik: warning: {w}");
+            }
+            Ok(Sampled {
+                seam,
+                rows: None,
+                warning,
+            })
         }
     }
 }
