@@ -119,6 +119,9 @@ pub struct SolveJson {
     pub failure: Option<FailureJson>,
     /// "given", "seed" or "best": where q0 came from
     pub start_source: &'static str,
+    /// the chain's joint names, in the order of q (a URDF's; q1…qn for a
+    /// planar arm)
+    pub joint_names: Vec<String>,
     /// "newton" when the gradient search stopped short and Newton finished it
     pub fallback: Option<&'static str>,
     /// "newton" when the gradient search converged and Newton, from its μ,
@@ -167,6 +170,7 @@ impl SolveJson {
             stop: (!s.converged).then(|| s.stop.to_string()),
             failure: s.last_failure.as_ref().map(FailureJson::of),
             start_source: "given",
+            joint_names: vec![],
             fallback: None,
             closed_by: None,
             gradient_iterations: None,
@@ -212,6 +216,10 @@ pub struct ExtremalsJson {
     pub mu_range_source: &'static str,
     /// samples of Nᵀe over the range
     pub samples: usize,
+    /// the chain's joint names, in the order of q (a URDF's; q1…qn for a
+    /// planar arm)
+    pub joint_names: Vec<String>,
+
     /// warnings of this run: a start posture outside the joint limits that
     /// `allow_outside_limits` let through (the line stderr shows); empty
     /// otherwise
@@ -263,6 +271,9 @@ pub struct PeriodicJson {
     pub max_limit_violation: Option<f64>,
     /// "given", "seed" or "best": where the posture the search started from came from
     pub start_source: &'static str,
+    /// the chain's joint names, in the order of q (a URDF's; q1…qn for a
+    /// planar arm)
+    pub joint_names: Vec<String>,
     /// what jumps from the end of the cycle back to its start
     pub seam: Option<SeamJson>,
     /// the names of the trajectory's columns (`--trajectory -`)
@@ -334,6 +345,9 @@ pub struct DriftJson {
     pub q0: Vec<f64>,
     /// "given", "seed" or "best": where q0 came from
     pub start_source: &'static str,
+    /// the chain's joint names, in the order of q (a URDF's; q1…qn for a
+    /// planar arm)
+    pub joint_names: Vec<String>,
     /// warnings of this run: a start posture outside the joint limits that
     /// `allow_outside_limits` let through (the line stderr shows); empty
     /// otherwise

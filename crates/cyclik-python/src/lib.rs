@@ -21,6 +21,7 @@
 
 mod args;
 mod errors;
+mod motion;
 mod problem;
 mod results;
 

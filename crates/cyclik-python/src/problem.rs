@@ -2,6 +2,7 @@
 
 use crate::args::{Floats, Search, check_samples, cost_name, mu0_of, search_of, vec_of};
 use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, value_error};
+use crate::motion::Motion;
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::Algorithms;
 use ::cyclik::{
@@ -164,10 +165,11 @@ impl Problem {
                 "the first shot failed",
             )
         })?;
+        let motion = Motion::new(&self.inner, &sol.shot.mu, &self.info);
         if sol.converged {
-            return Ok(Solution::from(&sol));
+            return Ok(Solution::new(&sol, motion));
         }
-        let partial = Py::new(py, Solution::from(&sol))?.into_any();
+        let partial = Py::new(py, Solution::new(&sol, motion))?.into_any();
         Err(search_failed(
             py,
             Reached {
@@ -258,7 +260,10 @@ impl Problem {
         opts.h_tol = h_tol;
         let p = &self.inner;
         let found = py.detach(|| p.extremals(opts)).map_err(value_error)?;
-        Ok(found.iter().map(Extremal::from).collect())
+        Ok(found
+            .iter()
+            .map(|e| Extremal::new(e, Motion::new(p, &e.shot.mu, &self.info)))
+            .collect())
     }
 
     /// The fully periodic optimum (no velocity jump), from μ0 at the given
@@ -298,10 +303,11 @@ impl Problem {
                 "the periodic search failed",
             )
         })?;
+        let motion = Motion::from_start(p, &s.shot.q0, &s.shot.qd0, &self.info)?;
         if s.converged {
-            return Ok(PeriodicSolution::new(&s, global_search));
+            return Ok(PeriodicSolution::new(&s, global_search, motion));
         }
-        let partial = Py::new(py, PeriodicSolution::new(&s, global_search))?.into_any();
+        let partial = Py::new(py, PeriodicSolution::new(&s, global_search, motion))?.into_any();
         Err(search_failed(
             py,
             Reached {

@@ -5,6 +5,7 @@ use crate::errors::one_line;
 use ::cyclik::{
     Extremal as RsExtremal, PeriodicSolution as RsPeriodic, Shot, Solution as RsSolution,
 };
+use crate::motion::Motion;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 
@@ -123,6 +124,30 @@ macro_rules! shot_class {
             fn evaluations(&self) -> usize {
                 self.shot.evaluations
             }
+            /// The motion sampled at `times` (ascending, within [0, period];
+            /// default 101 over the period), from this result's own start:
+            /// a dict of numpy arrays `t`, `q`, `qd`, `qdd` (rows of n),
+            /// `x` (rows of m) and the list `joint_names`.
+            #[pyo3(signature = (times = None))]
+            fn trajectory<'py>(
+                &self,
+                py: Python<'py>,
+                times: Option<numpy::PyArrayLike1<'py, f64, numpy::AllowTypeChange>>,
+            ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+                self.motion.trajectory(py, times)
+            }
+            /// The motion as a ROS 2 trajectory_msgs/msg/JointTrajectory
+            /// (a dict of its fields): `rate` points per unit time (default
+            /// 100 a period), `cycles` cycles end to end.
+            #[pyo3(signature = (rate = None, cycles = 1))]
+            fn to_joint_trajectory<'py>(
+                &self,
+                py: Python<'py>,
+                rate: Option<f64>,
+                cycles: usize,
+            ) -> PyResult<Bound<'py, PyAny>> {
+                self.motion.joint_trajectory(py, rate, cycles)
+            }
             $($extra)*
         }
     };
@@ -132,6 +157,7 @@ macro_rules! shot_class {
 #[pyclass(frozen, module = "cyclik")]
 pub struct Solution {
     shot: ShotData,
+    motion: Motion,
     converged: bool,
     iterations: usize,
     shots: usize,
@@ -141,10 +167,11 @@ pub struct Solution {
     failure: Option<String>,
 }
 
-impl From<&RsSolution> for Solution {
-    fn from(s: &RsSolution) -> Self {
+impl Solution {
+    pub(crate) fn new(s: &RsSolution, motion: Motion) -> Self {
         Self {
             shot: ShotData::from(&s.shot),
+            motion,
             converged: s.converged,
             iterations: s.iterations,
             shots: s.shots,
@@ -212,6 +239,7 @@ shot_class!(Solution {
 #[pyclass(frozen, module = "cyclik")]
 pub struct PeriodicSolution {
     shot: ShotData,
+    motion: Motion,
     converged: bool,
     alpha: Vec<f64>,
     residual: f64,
@@ -226,8 +254,9 @@ pub struct PeriodicSolution {
 
 impl PeriodicSolution {
     /// The result class of a periodic solution.
-    pub(crate) fn new(s: &RsPeriodic, global_search: bool) -> Self {
+    pub(crate) fn new(s: &RsPeriodic, global_search: bool, motion: Motion) -> Self {
         Self {
+            motion,
             shot: ShotData::from(&s.shot),
             converged: s.converged,
             alpha: s.alpha.clone(),
@@ -327,13 +356,15 @@ shot_class!(PeriodicSolution {
 #[pyclass(frozen, module = "cyclik")]
 pub struct Extremal {
     shot: ShotData,
+    motion: Motion,
     global: bool,
 }
 
-impl From<&RsExtremal> for Extremal {
-    fn from(e: &RsExtremal) -> Self {
+impl Extremal {
+    pub(crate) fn new(e: &RsExtremal, motion: Motion) -> Self {
         Self {
             shot: ShotData::from(&e.shot),
+            motion,
             global: e.global,
         }
     }

@@ -477,3 +477,37 @@ def test_to_toml_round_trips_every_key(tmp_path):
     back = cyclik.Problem.from_file(f)
     assert back.to_toml() == p.to_toml()
     assert (back.start_posture == p.start_posture).all() and back.period == 2.0
+
+
+# --- a result's own motion, and the message a controller takes ---
+
+
+def test_a_periodic_result_samples_its_own_motion():
+    p = panda()
+    ps = p.periodic()
+    tr = ps.trajectory()
+    assert tr["q"].shape == (101, 7) and tr["x"].shape == (101, 6)
+    assert tr["joint_names"] == [f"panda_joint{i}" for i in range(1, 8)]
+    # from the periodic start, not the problem's: the motion closes in q and q̇
+    assert np.abs(tr["q"][0] - ps.q0).max() < 1e-12
+    assert np.abs(tr["q"][-1] - tr["q"][0]).max() < 1e-8
+    assert np.abs(tr["qd"][-1] - tr["qd"][0]).max() < 1e-7
+    assert np.abs(tr["q"][0] - p.start_posture).max() > 1e-3
+    # the same samples as the problem's trajectory from that start would give
+    s = task1_solution = cyclik.Problem().solve()
+    rows = cyclik.Problem().trajectory(s.mu, tr_times := np.linspace(0, 1, 11))
+    mine = s.trajectory(tr_times)
+    assert (mine["q"] == rows[:, :3]).all() and (mine["qd"] == rows[:, 3:6]).all()
+
+
+def test_to_joint_trajectory_is_the_ros2_message():
+    ps = panda().periodic()
+    m = ps.to_joint_trajectory(rate=20, cycles=2)
+    assert sorted(m) == ["header", "joint_names", "points"]
+    assert m["header"]["frame_id"] == "panda_link0"
+    assert len(m["points"]) == 2 * 20 + 1
+    p = m["points"][20]
+    assert sorted(p) == ["accelerations", "effort", "positions", "time_from_start", "velocities"]
+    assert p["time_from_start"] == {"sec": 1, "nanosec": 0} and p["effort"] == []
+    with pytest.raises(ValueError, match="rate"):
+        ps.to_joint_trajectory(rate=-1)

@@ -28,6 +28,7 @@ mod inspect;
 mod joint_trajectory;
 mod limits;
 mod metric;
+mod motion;
 pub mod output;
 mod path;
 mod problem_file;
@@ -49,6 +50,9 @@ pub use joint_trajectory::{
 };
 pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
+pub use motion::{
+    MotionSample, sample_intervals, sample_motion, sample_time, sample_times, samples_at,
+};
 pub use output::{Output, write_atomic};
 pub use path::Path;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};

@@ -54,6 +54,7 @@ pub(crate) fn compute(a: &DriftArgs) -> Result<Ran<DriftOut>, Failure> {
             cycles: a.cycles,
             q0: p.start().q0().to_vec(),
             start_source: info.source.name(),
+            joint_names: info.joint_names.clone(),
             warnings: super::warnings(&info),
         }),
         human: o,

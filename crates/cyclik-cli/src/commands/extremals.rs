@@ -96,6 +96,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             mu_range: [lo, hi],
             mu_range_source: range.source.name(),
             samples: a.samples,
+            joint_names: info.joint_names.clone(),
             warnings: super::warnings(&info),
         },
         human: o,

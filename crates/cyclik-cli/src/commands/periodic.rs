@@ -111,6 +111,7 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
             .unwrap_or_default(),
         descents: s.descents,
         start_source: info.source.name(),
+        joint_names: info.joint_names.clone(),
         seam: Some(seam),
         trajectory_columns: columns,
         trajectory: rows,

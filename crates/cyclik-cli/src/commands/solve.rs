@@ -114,6 +114,7 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     let (seam, tr) = (sampled.seam, sampled.rows);
     let mut json = SolveJson::of(&p, &sol);
     json.start_source = info.source.name();
+    json.joint_names = info.joint_names.clone();
     json.warnings = super::warnings(&info);
     json.warnings.extend(sampled.warning);
     json.fallback = fallback.as_ref().map(|_| "newton");

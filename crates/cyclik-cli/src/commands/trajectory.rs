@@ -10,9 +10,6 @@ use cyclik_periodic::Shot;
 use std::io::Write;
 use std::path::Path;
 
-/// Most samples of one trajectory.
-const MAX_SAMPLES: f64 = 1e7;
-
 /// One period sampled uniformly: its column names and rows.
 pub(crate) struct Trajectory {
     /// t, q1…qn, qd1…qdn, qdd1…qddn, x1…xm
@@ -22,7 +19,8 @@ pub(crate) struct Trajectory {
 }
 
 /// Most rows of a trajectory carried inside one JSON object
-/// (`--trajectory -`); a file streams its rows, up to [`MAX_SAMPLES`].
+/// (`--trajectory -`); a file streams its rows, up to 1e7
+/// ([`cyclik::sample_intervals`]).
 pub(crate) const MAX_JSON_ROWS: usize = 100_000;
 
 /// Rows computed and written before the next are computed (a file's rows
@@ -31,96 +29,52 @@ const CHUNK: usize = 16_384;
 
 /// The intervals of one period for a rate in Hz (`None`: 100 a period).
 pub(crate) fn intervals(period: f64, rate: Option<f64>) -> Result<usize, Failure> {
-    Ok(match rate {
-        None => 100,
-        Some(r) => {
-            let k = (r * period).round();
-            if !(r > 0.0 && r.is_finite() && k <= MAX_SAMPLES) {
-                return Err(Error::BadInput {
-                    what: "rate",
-                    message: format!(
-                        "{} Hz is not a positive rate giving at most {MAX_SAMPLES:e} samples over the period {}: give a smaller positive --rate",
-                        cyclik::human(r),
-                        cyclik::human(period)
-                    ),
-                }
-                .into());
-            }
-            k.max(1.0) as usize
-        }
-    })
-}
-
-/// Time i of `k` equal intervals of the period (t = T exactly at i = k).
-fn time_at(period: f64, k: usize, i: usize) -> f64 {
-    if i == k {
-        period
-    } else {
-        period * i as f64 / k as f64
-    }
+    Ok(cyclik::sample_intervals(period, rate)?)
 }
 
 /// The sample times for a rate in Hz (`None`: 100 samples a period).
 pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure> {
-    let k = intervals(period, rate)?;
-    Ok((0..=k).map(|i| time_at(period, k, i)).collect())
+    Ok(cyclik::sample_times(period, rate)?)
 }
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
 pub(crate) fn sample(p: &SpecProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
-    let n = p.chain().dof();
-    let states = p.trajectory(mu, ts).map_err(search)?;
-    rows_of(
-        p,
-        ts.iter()
-            .zip(&states)
-            .map(|(&t, y)| (t, &y[..n], &y[n..2 * n])),
-    )
+    Ok(table(p, &cyclik::sample_motion(p, mu, ts).map_err(search)?))
 }
 
 /// The two rows at t = 0 and t = T from a shot's ends, without integrating
 /// again: the same states `sample` reaches (the same start, μ and integrator).
 pub(crate) fn ends(p: &SpecProblem, shot: &Shot) -> Result<Trajectory, Failure> {
     let period = p.task().period();
-    rows_of(
-        p,
-        [
-            (0.0, &shot.q0[..], &shot.qd0[..]),
-            (period, &shot.q1[..], &shot.qd1[..]),
-        ]
-        .into_iter(),
-    )
+    let states = [
+        (0.0, &shot.q0[..], &shot.qd0[..]),
+        (period, &shot.q1[..], &shot.qd1[..]),
+    ];
+    let samples = cyclik::samples_at(p, states.into_iter()).map_err(search)?;
+    Ok(table(p, &samples))
 }
 
-/// One row per state (t, q, q̇): t, q, q̇, q̈ and the tip x.
-fn rows_of<'s>(
-    p: &SpecProblem,
-    states: impl Iterator<Item = (f64, &'s [f64], &'s [f64])>,
-) -> Result<Trajectory, Failure> {
+/// The samples as rows t, q, q̇, q̈, x under their column names.
+fn table(p: &SpecProblem, samples: &[cyclik::MotionSample]) -> Trajectory {
     let (n, m) = (p.chain().dof(), p.chain().task_dim());
-    let mut rows = Vec::with_capacity(states.size_hint().0);
-    for (t, q, qd) in states {
-        let (qdd, _) = p.acceleration(t, q, qd).ok_or_else(|| {
-            Failure::Search(format!(
-                "the motion is singular at t = {} of the trajectory",
-                cyclik::human(t)
-            ))
-        })?;
-        let x = p.chain().forward(q);
-        let mut row = Vec::with_capacity(1 + 3 * n + m);
-        row.push(t);
-        row.extend_from_slice(q);
-        row.extend_from_slice(qd);
-        row.extend_from_slice(&qdd[..n]);
-        row.extend_from_slice(&x[..m]);
-        rows.push(row);
-    }
+    let rows = samples
+        .iter()
+        .map(|s| {
+            let mut row = Vec::with_capacity(1 + 3 * n + m);
+            row.push(s.t);
+            row.extend_from_slice(&s.q);
+            row.extend_from_slice(&s.qd);
+            row.extend_from_slice(&s.qdd);
+            row.extend_from_slice(&s.x);
+            row
+        })
+        .collect();
     let mut columns = vec!["t".to_string()];
     for prefix in ["q", "qd", "qdd"] {
         columns.extend((1..=n).map(|i| format!("{prefix}{i}")));
     }
     columns.extend((1..=m).map(|i| format!("x{i}")));
-    Ok(Trajectory { columns, rows })
+    Trajectory { columns, rows }
 }
 
 /// The seam: q, q̇ and q̈ at the end of the cycle minus at its start.
@@ -153,7 +107,7 @@ fn write_csv(
     let mut start = 0;
     while start <= k {
         let end = (start + CHUNK).min(k + 1);
-        let ts: Vec<f64> = (start..end).map(|i| time_at(period, k, i)).collect();
+        let ts: Vec<f64> = (start..end).map(|i| cyclik::sample_time(period, k, i)).collect();
         let tr = sample(p, mu, &ts)?;
         let mut w = csv::Writer::from_writer(vec![]);
         // writing into a Vec cannot fail

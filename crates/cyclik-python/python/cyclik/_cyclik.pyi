@@ -70,6 +70,14 @@ class _Shot:
     @property
     def winding(self) -> Optional[int]:
         """Turns of (θ2, θ3) about (0, 0); None unless a 3-link arm."""
+    def trajectory(self, times: Optional[ArrayLike] = None) -> Dict[str, Any]:
+        """This result's motion, from its own start, at the times (ascending,
+        in [0, period]; default 101 over the period): t, q, qd, qdd (rows of
+        n), x (rows of m) as numpy arrays, and joint_names."""
+    def to_joint_trajectory(self, rate: Optional[float] = None, cycles: int = 1) -> Dict[str, Any]:
+        """The motion as a ROS 2 trajectory_msgs/msg/JointTrajectory, a dict of
+        its fields (header, joint_names, points), at `rate` points per unit
+        time (default 100 a period), `cycles` cycles end to end."""
     @property
     def evaluations(self) -> int:
         """Right-hand-side evaluations of the shot."""
@@ -256,8 +264,10 @@ class Problem:
     def drift(self, cycles: int = 10) -> FloatArray:
         """‖q(kT) − q0‖ after each cycle of resolved-rate control."""
     def trajectory(self, mu: Mu, times: ArrayLike) -> FloatArray:
-        """The state (q, q̇, r) at the times (ascending, in [0, period]):
-        shape (len(times), 2n + 1)."""
+        """The state (q, q̇, r) at the times (ascending, in [0, period]) of the
+        motion from this problem's start with μ: shape (len(times), 2n + 1).
+        A result's own motion (a periodic one starts elsewhere) is
+        result.trajectory(times)."""
     def inspect(self, q: ArrayLike, qd: Optional[ArrayLike] = None) -> Dict[str, Any]:
         """joints, position, rotation (3×3; None for a planar arm), jacobian
         (m×n), jdot_qd, manipulability, mass_matrix (n×n), coriolis, gravity

@@ -1,0 +1,131 @@
+//! The motion a result describes: its problem from the result's own start,
+//! and μ in that start's basis. A result samples it (`trajectory`) and
+//! hands it to a controller (`to_joint_trajectory`).
+
+use crate::errors::{bad_input, shot_error, value_error};
+use ::cyclik::{JointTrajectory, SpecProblem, StartInfo, Task};
+use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// A motion: the problem (from the result's start) and μ.
+#[derive(Clone, Debug)]
+pub(crate) struct Motion {
+    problem: SpecProblem,
+    mu: Vec<f64>,
+    joint_names: Vec<String>,
+    base_frame: String,
+}
+
+impl Motion {
+    /// The motion of `problem` from its own start with μ.
+    pub(crate) fn new(problem: &SpecProblem, mu: &[f64], info: &StartInfo) -> Self {
+        Self {
+            problem: problem.clone(),
+            mu: mu.to_vec(),
+            joint_names: info.joint_names.clone(),
+            base_frame: info.base_frame.clone(),
+        }
+    }
+
+    /// The motion of `problem` from another start posture q0 with the
+    /// velocity q̇0 there: μ = −Nᵀq̇0 in that start's basis (q̇0 = J⁺ẋ − Nμ,
+    /// J⁺ẋ ⟂ N), as a fully periodic result's.
+    pub(crate) fn from_start(
+        problem: &SpecProblem,
+        q0: &[f64],
+        qd0: &[f64],
+        info: &StartInfo,
+    ) -> PyResult<Self> {
+        let from = problem.with_start(q0).map_err(value_error)?;
+        let k = problem.redundancy();
+        let mu: Vec<f64> = from.start().null().mul_t(qd0)[..k]
+            .iter()
+            .map(|v| -v)
+            .collect();
+        Ok(Self::new(&from, &mu, info))
+    }
+
+    fn samples(
+        &self,
+        py: Python<'_>,
+        times: &[f64],
+    ) -> PyResult<Vec<::cyclik::MotionSample>> {
+        let p = &self.problem;
+        let mu = &self.mu;
+        py.detach(|| ::cyclik::sample_motion(p, mu, times))
+            .map_err(|e| shot_error(py, e, "the trajectory failed".into(), mu, "the shot failed"))
+    }
+
+    /// `times` given (ascending, in [0, T]) or 101 over the period.
+    fn times(&self, times: Option<PyArrayLike1<'_, f64, AllowTypeChange>>) -> PyResult<Vec<f64>> {
+        let period = self.problem.task().period();
+        let Some(times) = times else {
+            return ::cyclik::sample_times(period, None).map_err(value_error);
+        };
+        let times = times.as_array().to_vec();
+        let ok = !times.is_empty()
+            && times
+                .iter()
+                .all(|t| t.is_finite() && (0.0..=period).contains(t))
+            && times.windows(2).all(|w| w[0] <= w[1]);
+        if !ok {
+            return Err(bad_input(
+                "times",
+                format!("must be finite, ascending and within [0, {period}], at least one"),
+            ));
+        }
+        Ok(times)
+    }
+
+    /// The motion at the times, as named arrays: `t` (N), `q`, `qd`, `qdd`
+    /// (N×n), `x` (N×m) and `joint_names`, the columns of the command
+    /// line's trajectory CSV.
+    pub(crate) fn trajectory<'py>(
+        &self,
+        py: Python<'py>,
+        times: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let ts = self.times(times)?;
+        let s = self.samples(py, &ts)?;
+        let rows = |f: &dyn Fn(&::cyclik::MotionSample) -> &[f64]| -> PyResult<Bound<'py, PyArray2<f64>>> {
+            let width = s.first().map_or(0, |r| f(r).len());
+            let flat: Vec<f64> = s.iter().flat_map(|r| f(r).iter().copied()).collect();
+            PyArray1::from_vec(py, flat).reshape([s.len(), width])
+        };
+        let d = PyDict::new(py);
+        d.set_item("t", PyArray1::from_slice(py, &ts))?;
+        d.set_item("q", rows(&|r| &r.q)?)?;
+        d.set_item("qd", rows(&|r| &r.qd)?)?;
+        d.set_item("qdd", rows(&|r| &r.qdd)?)?;
+        d.set_item("x", rows(&|r| &r.x)?)?;
+        d.set_item("joint_names", self.joint_names.clone())?;
+        Ok(d)
+    }
+
+    /// The ROS 2 `trajectory_msgs/msg/JointTrajectory` of `cycles` cycles
+    /// at `rate` points per unit time (default 100 a period), as a dict of
+    /// the message's fields (the command line's `--trajectory FILE.yaml`).
+    pub(crate) fn joint_trajectory<'py>(
+        &self,
+        py: Python<'py>,
+        rate: Option<f64>,
+        cycles: usize,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let period = self.problem.task().period();
+        let ts = ::cyclik::sample_times(period, rate).map_err(value_error)?;
+        let s = self.samples(py, &ts)?;
+        let joints: Vec<::cyclik::JointSample<'_>> = s.iter().map(|r| r.joint()).collect();
+        let msg = JointTrajectory::cycles(
+            &self.base_frame,
+            self.joint_names.clone(),
+            period,
+            cycles,
+            &joints,
+        )
+        .map_err(value_error)?;
+        pythonize::pythonize(py, &msg)
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+    }
+
+}
