@@ -46,11 +46,7 @@ impl Motion {
         Ok(Self::new(&from, &mu, info))
     }
 
-    fn samples(
-        &self,
-        py: Python<'_>,
-        times: &[f64],
-    ) -> PyResult<Vec<::cyclik::MotionSample>> {
+    fn samples(&self, py: Python<'_>, times: &[f64]) -> PyResult<Vec<::cyclik::MotionSample>> {
         let p = &self.problem;
         let mu = &self.mu;
         py.detach(|| ::cyclik::sample_motion(p, mu, times))
@@ -88,11 +84,12 @@ impl Motion {
     ) -> PyResult<Bound<'py, PyDict>> {
         let ts = self.times(times)?;
         let s = self.samples(py, &ts)?;
-        let rows = |f: &dyn Fn(&::cyclik::MotionSample) -> &[f64]| -> PyResult<Bound<'py, PyArray2<f64>>> {
-            let width = s.first().map_or(0, |r| f(r).len());
-            let flat: Vec<f64> = s.iter().flat_map(|r| f(r).iter().copied()).collect();
-            PyArray1::from_vec(py, flat).reshape([s.len(), width])
-        };
+        let rows =
+            |f: &dyn Fn(&::cyclik::MotionSample) -> &[f64]| -> PyResult<Bound<'py, PyArray2<f64>>> {
+                let width = s.first().map_or(0, |r| f(r).len());
+                let flat: Vec<f64> = s.iter().flat_map(|r| f(r).iter().copied()).collect();
+                PyArray1::from_vec(py, flat).reshape([s.len(), width])
+            };
         let d = PyDict::new(py);
         d.set_item("t", PyArray1::from_slice(py, &ts))?;
         d.set_item("q", rows(&|r| &r.q)?)?;
@@ -127,5 +124,4 @@ impl Motion {
         pythonize::pythonize(py, &msg)
             .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
     }
-
 }

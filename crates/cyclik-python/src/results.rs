@@ -2,10 +2,10 @@
 //! Python floats, ints and bools; vectors are fresh numpy arrays on each access.
 
 use crate::errors::one_line;
+use crate::motion::Motion;
 use ::cyclik::{
     Extremal as RsExtremal, PeriodicSolution as RsPeriodic, Shot, Solution as RsSolution,
 };
-use crate::motion::Motion;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 

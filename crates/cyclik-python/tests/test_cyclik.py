@@ -483,21 +483,28 @@ def test_to_toml_round_trips_every_key(tmp_path):
 
 
 def test_a_periodic_result_samples_its_own_motion():
-    p = panda()
+    # the paper's arm: its fully periodic optimum starts away from posture A
+    p = cyclik.Problem()
     ps = p.periodic()
     tr = ps.trajectory()
-    assert tr["q"].shape == (101, 7) and tr["x"].shape == (101, 6)
-    assert tr["joint_names"] == [f"panda_joint{i}" for i in range(1, 8)]
+    assert tr["q"].shape == (101, 3) and tr["x"].shape == (101, 2)
+    assert tr["joint_names"] == ["q1", "q2", "q3"] and tr["t"][-1] == 1.0
     # from the periodic start, not the problem's: the motion closes in q and q̇
     assert np.abs(tr["q"][0] - ps.q0).max() < 1e-12
+    assert np.abs(tr["q"][0] - p.start_posture).max() > 1e-2
     assert np.abs(tr["q"][-1] - tr["q"][0]).max() < 1e-8
     assert np.abs(tr["qd"][-1] - tr["qd"][0]).max() < 1e-7
-    assert np.abs(tr["q"][0] - p.start_posture).max() > 1e-3
-    # the same samples as the problem's trajectory from that start would give
-    s = task1_solution = cyclik.Problem().solve()
-    rows = cyclik.Problem().trajectory(s.mu, tr_times := np.linspace(0, 1, 11))
-    mine = s.trajectory(tr_times)
+    # on the circle (6, 0, 1) at every sample
+    t = tr["t"]
+    circle = np.stack([6 - np.cos(2 * np.pi * t), -np.sin(2 * np.pi * t)], axis=1)
+    assert np.abs(tr["x"] - circle).max() < 1e-7
+    # a solve's motion is the problem's trajectory from its start, sample for sample
+    s = p.solve()
+    times = np.linspace(0, 1, 11)
+    rows = p.trajectory(s.mu, times)
+    mine = s.trajectory(times)
     assert (mine["q"] == rows[:, :3]).all() and (mine["qd"] == rows[:, 3:6]).all()
+    assert panda().periodic().trajectory([0.0, 0.5])["joint_names"][6] == "panda_joint7"
 
 
 def test_to_joint_trajectory_is_the_ros2_message():

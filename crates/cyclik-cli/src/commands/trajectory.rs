@@ -4,7 +4,6 @@
 use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::Algorithms;
 use cyclik::{Chain, Error, Output, SpecProblem, StartInfo, Task};
 use cyclik_periodic::Shot;
 use std::io::Write;
@@ -107,7 +106,9 @@ fn write_csv(
     let mut start = 0;
     while start <= k {
         let end = (start + CHUNK).min(k + 1);
-        let ts: Vec<f64> = (start..end).map(|i| cyclik::sample_time(period, k, i)).collect();
+        let ts: Vec<f64> = (start..end)
+            .map(|i| cyclik::sample_time(period, k, i))
+            .collect();
         let tr = sample(p, mu, &ts)?;
         let mut w = csv::Writer::from_writer(vec![]);
         // writing into a Vec cannot fail
