@@ -84,6 +84,10 @@ fn dependencies_flow_one_way() {
                 "cyclik-urdf",
             ][..],
         ),
+        // one door: the command line and Python see the library through
+        // the facade alone (the command line also draws with the figures)
+        ("cyclik-cli", &["cyclik", "cyclik-figures"][..]),
+        ("cyclik-python", &["cyclik"][..]),
     ]);
     for (name, (_, deps)) in &all {
         let got = internal(deps);
@@ -91,7 +95,7 @@ fn dependencies_flow_one_way() {
             let bad: Vec<&String> = got.iter().filter(|d| !ok.contains(&d.as_str())).collect();
             assert!(
                 bad.is_empty(),
-                "{name} depends on {bad:?}: data flow one way (kinematics → dynamics → periodic → facade → command line; ode and figures depend on no cyclik crate). Move the code that needs it up a layer."
+                "{name} depends on {bad:?}: data flow one way (kinematics → dynamics → periodic → facade → command line and Python, which see the library through the facade alone; ode and figures depend on no cyclik crate). Move the code that needs it up a layer, or re-export what the command line needs from crates/cyclik."
             );
         }
         if name != "xtask" {

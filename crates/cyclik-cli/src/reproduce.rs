@@ -13,10 +13,9 @@
 use crate::fmt_num;
 use cyclik::Algorithms;
 use cyclik::{AnyMetric, Error, Kinetic, Path, PlanarProblem as Problem, VelocityNorm};
-use cyclik_dynamics::PointMasses;
-use cyclik_kinematics::{Chain, PlanarChain};
-use cyclik_periodic::{
-    Circle, Cost, SearchOptions, Solution, SweepSample, Task, default_h_tol, linspace,
+use cyclik::{
+    Chain, Circle, Cost, PlanarChain, PointMasses, SearchOptions, Solution, SweepSample, Task,
+    default_h_tol, linspace,
 };
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
@@ -362,7 +361,7 @@ impl Report {
         let mut t = String::new();
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let chain = arm();
-        let wc = cyclik_kinematics::manipulability(&chain.jacobian(self.problem_c.start().q0()));
+        let wc = cyclik::manipulability(&chain.jacobian(self.problem_c.start().q0()));
         let _ = writeln!(
             t,
             "# Section IV of Choi, Won and Chung (1991), reproduced\n"

@@ -437,7 +437,7 @@ fn a_ros2_trajectory_repeats_the_csv_cycle() {
     );
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
-        err.contains("steps at each seam by up to") && err.contains(&cyclik_periodic::human(step)),
+        err.contains("steps at each seam by up to") && err.contains(&cyclik::human(step)),
         "{err}"
     );
     assert_eq!(v["warnings"].as_array().unwrap().len(), 1);

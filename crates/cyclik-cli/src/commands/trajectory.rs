@@ -4,8 +4,7 @@
 use crate::app::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, Output, SpecProblem, StartInfo, Task};
-use cyclik_periodic::Shot;
+use cyclik::{Chain, Error, Output, Shot, SpecProblem, StartInfo, Task};
 use std::io::Write;
 use std::path::Path;
 

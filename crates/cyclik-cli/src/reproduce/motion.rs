@@ -6,9 +6,8 @@ use super::plots::plot_err;
 use cyclik::Algorithms;
 use cyclik::Error;
 use cyclik::PlanarProblem as Problem;
+use cyclik::{Chain, PlanarChain, Task, linspace};
 use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
-use cyclik_kinematics::{Chain, PlanarChain};
-use cyclik_periodic::{Task, linspace};
 
 /// Frames per period of a one-arm animation.
 pub const FRAMES_PER_PERIOD: usize = 96;

@@ -3,8 +3,8 @@
 
 use super::{DRIFT_CYCLES, Report, STROBE, arm, motion};
 use cyclik::Error;
+use cyclik::{Circle, linspace};
 use cyclik_figures::{Axis, Figure, PALETTE, Panel, Rendered, Series, render, strobe};
-use cyclik_periodic::{Circle, linspace};
 
 /// A drift figure (Figs. 8 and 10): ‖q(kT) − q(0)‖ per cycle k on a log
 /// axis, the local method against cyclik's `global` (labelled `label`).
@@ -97,7 +97,7 @@ impl Report {
         let path: Vec<(f64, f64)> = linspace(0.0, 1.0, 241)
             .into_iter()
             .map(|t| {
-                let (x, _, _) = cyclik_periodic::Task::eval(&circle, t);
+                let (x, _, _) = cyclik::Task::eval(&circle, t);
                 (x[0], x[1])
             })
             .collect();
