@@ -42,7 +42,7 @@ pub use chain::AnyChain;
 pub use cyclik_dynamics::RigidBodies;
 pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};
 pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3, local_motion};
-pub use cyclik_urdf::{ChainOptions, Robot, UrdfError};
+pub use cyclik_urdf::{ChainOptions, Robot, UrdfError, UrdfErrorKind};
 pub use files::{read_waypoints, read_waypoints_of, read_waypoints3};
 pub use inspect::Inspection;
 pub use joint_trajectory::{
@@ -112,6 +112,10 @@ pub enum Error {
         /// the parser's message, with line and column, on one line
         message: String,
     },
+    /// A URDF that cannot be read, or has no chain from base to tip as
+    /// asked ([`UrdfError`]: the file and the kind, typed).
+    #[error(transparent)]
+    Urdf(#[from] UrdfError),
     /// A robot's start posture outside its joint limits (and
     /// `allow_outside_limits` not set).
     #[error(transparent)]

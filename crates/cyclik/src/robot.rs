@@ -57,12 +57,7 @@ impl ProblemSpec {
             return Ok(None);
         };
         let options = self.chain_options()?;
-        Ok(Some(Robot::from_file(file, &options).map_err(|e| {
-            Error::BadInput {
-                what: "robot",
-                message: e.to_string(),
-            }
-        })?))
+        Ok(Some(Robot::from_file(file, &options)?))
     }
 
     /// Checks the spec and builds the problem of any arm, with where its
@@ -311,5 +306,39 @@ fn distance(v: f64) -> String {
         cyclik_periodic::human(v)
     } else {
         mm(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Error, ProblemSpec, UrdfError, UrdfErrorKind};
+
+    #[test]
+    fn a_urdf_error_stays_typed_through_the_facade() {
+        let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/robots/panda.urdf");
+        let spec = ProblemSpec {
+            robot: Some(panda.into()),
+            tip: Some("nowhere".into()),
+            circle3: Some(vec![0.4, 0.0, 0.45, 0.05]),
+            ..ProblemSpec::default()
+        };
+        match spec.build_any() {
+            Err(Error::Urdf(UrdfError {
+                kind: UrdfErrorKind::UnknownLink { .. },
+                path,
+            })) => assert!(path.ends_with("panda.urdf"), "{path}"),
+            other => panic!("{other:?}"),
+        }
+        let missing = ProblemSpec {
+            robot: Some("/nonexistent/arm.urdf".into()),
+            ..spec
+        };
+        assert!(matches!(
+            missing.build_any(),
+            Err(Error::Urdf(UrdfError {
+                kind: UrdfErrorKind::Io { .. },
+                ..
+            }))
+        ));
     }
 }

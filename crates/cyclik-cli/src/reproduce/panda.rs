@@ -68,11 +68,8 @@ pub fn panda_problem() -> Result<(SpecProblem, StartInfo), Error> {
         path: "data/panda-circle.toml".into(),
         message,
     })?;
-    let robot = Robot::from_str_named(PANDA_URDF, "data/robots/panda.urdf", &spec.chain_options()?)
-        .map_err(|e| Error::BadInput {
-            what: "robot",
-            message: e.to_string(),
-        })?;
+    let robot =
+        Robot::from_str_named(PANDA_URDF, "data/robots/panda.urdf", &spec.chain_options()?)?;
     spec.build_robot(robot)
 }
 
