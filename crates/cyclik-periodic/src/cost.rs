@@ -68,6 +68,74 @@ impl Metric for VelocityNorm {
     }
 }
 
+/// M = W = diag(w), constant: the weighted joint-velocity norm ½q̇ᵀWq̇
+/// (V = 0). Weights equal to one give the optimum of [`VelocityNorm`]; a
+/// common factor c scales the cost by c and leaves the motion as it is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WeightedVelocity {
+    w: [f64; MAX_DOF],
+    n: usize,
+}
+
+impl WeightedVelocity {
+    /// The weights, one per joint, each finite and positive.
+    pub fn new(w: &[f64]) -> Result<Self, PeriodicError> {
+        if w.is_empty() || w.len() > MAX_DOF {
+            return Err(PeriodicError::BadCount {
+                what: "weights",
+                value: w.len(),
+                want: "one weight per joint, at most MAX_DOF",
+            });
+        }
+        let mut out = [0.0; MAX_DOF];
+        for (o, &v) in out.iter_mut().zip(w) {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(PeriodicError::BadValue {
+                    what: "weights",
+                    value: v,
+                    want: "finite and positive",
+                });
+            }
+            *o = v;
+        }
+        Ok(Self { w: out, n: w.len() })
+    }
+    /// The weights.
+    pub fn weights(&self) -> &[f64] {
+        &self.w[..self.n]
+    }
+}
+
+impl Metric for WeightedVelocity {
+    fn name(&self) -> &str {
+        "velocity"
+    }
+    fn check<C: Chain>(&self, chain: &C) -> Result<(), PeriodicError> {
+        if self.n != chain.dof() {
+            return Err(PeriodicError::Mismatch {
+                what: "weights",
+                expected: chain.dof(),
+                got: self.n,
+            });
+        }
+        Ok(())
+    }
+    #[inline(always)]
+    fn evaluate_in<C: Chain, T: Real>(
+        &self,
+        chain: &C,
+        q: &[T],
+        qd: &[T],
+        m: &mut Square<T>,
+        _v: &mut [T; MAX_DOF],
+    ) -> TaskKinematics<T> {
+        for (i, row) in m.iter_mut().enumerate().take(self.n) {
+            row[i] = T::from_f64(self.w[i]);
+        }
+        chain.motion_in(q, qd)
+    }
+}
+
 /// M = M(q) of a mass model: the kinetic energy.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Kinetic<I: Inertia = PointMasses>(pub I);

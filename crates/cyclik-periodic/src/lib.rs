@@ -64,7 +64,7 @@ mod task;
 mod task3;
 
 pub use close::{Closed, closing_h_tol, solve_closed, solve_newton_closed};
-pub use cost::{Cost, Kinetic, Metric, VelocityNorm};
+pub use cost::{Cost, Kinetic, Metric, VelocityNorm, WeightedVelocity};
 pub use display::{human, human_vec};
 pub use drift::{drift, local_motion, repeat_solution};
 pub use error::PeriodicError;

@@ -518,3 +518,13 @@ def test_to_joint_trajectory_is_the_ros2_message():
     assert p["time_from_start"] == {"sec": 1, "nanosec": 0} and p["effort"] == []
     with pytest.raises(ValueError, match="rate"):
         ps.to_joint_trajectory(rate=-1)
+
+
+def test_weights_and_a_tool_frame_are_keys_too():
+    plain, four = cyclik.Problem().solve(method="newton"), cyclik.Problem(weights=[4, 4, 4]).solve(method="newton")
+    assert abs(four.cost - 4 * plain.cost) < 1e-7 * four.cost
+    assert abs(four.mu[0] - plain.mu[0]) < 1e-7
+    with pytest.raises(ValueError, match="weights"):
+        cyclik.Problem(weights=[1, 2])
+    tool = panda(tcp=[0, 0, 0.05, 0, 0, 0])
+    assert np.abs(tool.inspect(READY)["position"] - panda().inspect(READY)["position"]).max() > 0.04

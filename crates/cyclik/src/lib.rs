@@ -31,6 +31,7 @@ mod metric;
 mod motion;
 pub mod output;
 mod path;
+mod planar;
 mod problem_file;
 mod range;
 mod robot;
@@ -71,10 +72,10 @@ pub use cyclik_periodic::{
     Kinetic, Metric, NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution,
     PostureCost, Problem, ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Solution,
     Spline, Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm,
-    closing_h_tol, default_h_tol, drift, extremals, human, human_vec, lane_instruction_set,
-    linspace, linspace_at, path_integral, repeat_solution, shoot, shoot_from, shoot_sensitive,
-    solve_closed, solve_gradient, solve_newton, solve_newton_closed, solve_periodic,
-    solve_periodic_global, sweep, trajectory,
+    WeightedVelocity, closing_h_tol, default_h_tol, drift, extremals, human, human_vec,
+    lane_instruction_set, linspace, linspace_at, path_integral, repeat_solution, shoot, shoot_from,
+    shoot_sensitive, solve_closed, solve_gradient, solve_newton, solve_newton_closed,
+    solve_periodic, solve_periodic_global, sweep, trajectory,
 };
 
 use std::path::PathBuf;

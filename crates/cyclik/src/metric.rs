@@ -2,7 +2,7 @@
 
 use cyclik_dynamics::{PointMasses, RigidBodies};
 use cyclik_kinematics::{Chain, MAX_DOF, Real, Square, TaskKinematics};
-use cyclik_periodic::{Kinetic, Metric, PeriodicError, VelocityNorm};
+use cyclik_periodic::{Kinetic, Metric, PeriodicError, VelocityNorm, WeightedVelocity};
 
 /// The metrics a problem file or the command line can name. A library user
 /// passes any [`Metric`] of their own to `Cost::new` instead.
@@ -17,6 +17,18 @@ pub enum AnyMetric {
     Kinetic(Kinetic<PointMasses>),
     /// the kinetic energy of a URDF's rigid bodies
     Rigid(Kinetic<RigidBodies>),
+    /// the weighted joint-velocity norm ½q̇ᵀWq̇ (`weights`)
+    Weighted(WeightedVelocity),
+}
+
+impl AnyMetric {
+    /// The velocity cost: weighted by `weights` when given.
+    pub fn velocity(weights: Option<&[f64]>) -> Result<AnyMetric, PeriodicError> {
+        Ok(match weights {
+            None => AnyMetric::Velocity(VelocityNorm),
+            Some(w) => AnyMetric::Weighted(WeightedVelocity::new(w)?),
+        })
+    }
 }
 
 impl Metric for AnyMetric {
@@ -25,6 +37,7 @@ impl Metric for AnyMetric {
             AnyMetric::Velocity(m) => m.name(),
             AnyMetric::Kinetic(m) => m.name(),
             AnyMetric::Rigid(m) => m.name(),
+            AnyMetric::Weighted(m) => m.name(),
         }
     }
     fn check<C: Chain>(&self, chain: &C) -> Result<(), PeriodicError> {
@@ -32,6 +45,7 @@ impl Metric for AnyMetric {
             AnyMetric::Velocity(m) => m.check(chain),
             AnyMetric::Kinetic(m) => m.check(chain),
             AnyMetric::Rigid(m) => m.check(chain),
+            AnyMetric::Weighted(m) => m.check(chain),
         }
     }
     #[inline(always)]
@@ -47,6 +61,7 @@ impl Metric for AnyMetric {
             AnyMetric::Velocity(m) => m.evaluate_in(chain, q, qd, mm, v),
             AnyMetric::Kinetic(m) => m.evaluate_in(chain, q, qd, mm, v),
             AnyMetric::Rigid(m) => m.evaluate_in(chain, q, qd, mm, v),
+            AnyMetric::Weighted(m) => m.evaluate_in(chain, q, qd, mm, v),
         }
     }
     #[inline(always)]

@@ -8,8 +8,8 @@ use cyclik_kinematics::{
     seek, vec3,
 };
 use cyclik_periodic::{
-    Cost, Kinetic, PeriodicOptions, Problem, REACH_SAMPLES, Task, VelocityNorm, human_vec,
-    linspace, solve_periodic_global,
+    Cost, Kinetic, PeriodicOptions, Problem, REACH_SAMPLES, Task, human_vec, linspace,
+    solve_periodic_global,
 };
 use cyclik_urdf::{ChainOptions, Robot};
 
@@ -125,7 +125,10 @@ impl ProblemSpec {
         let path = self.space_path(hold)?;
         self.check_reach(&robot, &path)?;
         let metric = match self.cost_kind() {
-            CostKind::Velocity => AnyMetric::Velocity(VelocityNorm),
+            CostKind::Velocity => AnyMetric::velocity(self.weights.as_deref())?,
+            CostKind::Kinetic if self.weights.is_some() => {
+                return Err(crate::spec::weights_with_kinetic());
+            }
             CostKind::Kinetic => AnyMetric::Rigid(Kinetic(*robot.bodies())),
         };
         let (q0, source, seed_used) = match (&given, self.start) {

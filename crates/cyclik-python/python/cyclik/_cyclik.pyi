@@ -182,6 +182,7 @@ class Problem:
         circle3: Optional[ArrayLike] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
+        weights: Optional[ArrayLike] = None,
         tcp: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> None:
@@ -209,6 +210,7 @@ class Problem:
         task_space: Optional[Literal["pose", "position"]] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
+        weights: Optional[ArrayLike] = None,
         tcp: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> "Problem":
