@@ -92,7 +92,7 @@ pub(crate) struct PeriodicArgs {
     #[arg(long, default_value_t = 400)]
     pub(crate) max_shots: usize,
     /// write one period sampled uniformly here: CSV (t, q, qd, qdd, x), a ROS 2 JointTrajectory for .yaml or .json, or `-` for rows in the JSON
-    #[arg(long, value_name = "FILE.csv")]
+    #[arg(long, value_name = "FILE.csv|FILE.yaml|FILE.json|-")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
     #[arg(long, allow_hyphen_values = true)]
@@ -178,7 +178,7 @@ pub(crate) struct SolveArgs {
     #[arg(long)]
     pub(crate) no_fallback: bool,
     /// write one period sampled uniformly here: CSV (t, q, qd, qdd, x), a ROS 2 JointTrajectory for .yaml or .json, or `-` for rows in the JSON
-    #[arg(long, value_name = "FILE.csv")]
+    #[arg(long, value_name = "FILE.csv|FILE.yaml|FILE.json|-")]
     pub(crate) trajectory: Option<PathBuf>,
     /// samples per unit time of --trajectory, in Hz [default: 100 samples a period]
     #[arg(long, allow_hyphen_values = true)]

@@ -453,17 +453,21 @@ fn a_periodic_panda_motion_goes_to_a_controller_without_a_step() {
     assert_eq!(msg.joint_names, names);
     assert_eq!(msg.header.frame_id, "panda_link0");
     assert_eq!(msg.points.len(), 2 * 100 + 1);
-    // the seam in the middle: q and q̇ continue to the closing accuracy
-    let (before, at) = (&msg.points[99], &msg.points[100]);
-    let first = &msg.points[0];
+    // the seam in the middle is the next cycle's start, at t = T; the last
+    // point, q(T) and q̇(T) of the motion, meets the start it repeats to the
+    // closing accuracy: no step for the controller
+    assert_eq!(msg.points[100].positions, msg.points[0].positions);
+    assert_eq!(msg.points[100].time_from_start.seconds(), 1.0);
+    let (end, first) = (&msg.points[200], &msg.points[0]);
+    assert_eq!(end.time_from_start.seconds(), 2.0);
     let gap = |a: &[f64], b: &[f64]| {
         a.iter()
             .zip(b)
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max)
     };
-    assert!(gap(&at.positions, &first.positions) < 1e3 * TOL);
-    assert!(gap(&at.velocities, &first.velocities) < 1e3 * TOL);
-    assert!(before.time_from_start < at.time_from_start);
-    assert_eq!(at.time_from_start.seconds(), 1.0);
+    assert!(gap(&end.positions, &first.positions) < 1e3 * TOL);
+    assert!(gap(&end.velocities, &first.velocities) < 1e3 * TOL);
+    // and it is the end, not the start again
+    assert_ne!(end.positions, first.positions);
 }

@@ -84,7 +84,7 @@ impl WeightedVelocity {
             return Err(PeriodicError::BadCount {
                 what: "weights",
                 value: w.len(),
-                want: "one weight per joint, at most MAX_DOF",
+                want: "one weight per joint of the chain",
             });
         }
         let mut out = [0.0; MAX_DOF];

@@ -8,10 +8,12 @@ use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// A motion: the problem (from the result's start) and μ.
+/// A motion: the problem (from the result's start) and μ; the problem is
+/// the reason it cannot be run when the result's start cannot be (an
+/// unconverged periodic search that stopped at a singular posture).
 #[derive(Clone, Debug)]
 pub(crate) struct Motion {
-    problem: SpecProblem,
+    problem: Result<SpecProblem, String>,
     mu: Vec<f64>,
     joint_names: Vec<String>,
     base_frame: String,
@@ -21,7 +23,7 @@ impl Motion {
     /// The motion of `problem` from its own start with μ.
     pub(crate) fn new(problem: &SpecProblem, mu: &[f64], info: &StartInfo) -> Self {
         Self {
-            problem: problem.clone(),
+            problem: Ok(problem.clone()),
             mu: mu.to_vec(),
             joint_names: info.joint_names.clone(),
             base_frame: info.base_frame.clone(),
@@ -36,18 +38,37 @@ impl Motion {
         q0: &[f64],
         qd0: &[f64],
         info: &StartInfo,
-    ) -> PyResult<Self> {
-        let from = problem.with_start(q0).map_err(value_error)?;
-        let k = problem.redundancy();
-        let mu: Vec<f64> = from.start().null().mul_t(qd0)[..k]
-            .iter()
-            .map(|v| -v)
-            .collect();
-        Ok(Self::new(&from, &mu, info))
+    ) -> Self {
+        match problem.with_start(q0) {
+            Ok(from) => {
+                let k = problem.redundancy();
+                let mu: Vec<f64> = from.start().null().mul_t(qd0)[..k]
+                    .iter()
+                    .map(|v| -v)
+                    .collect();
+                Self::new(&from, &mu, info)
+            }
+            Err(e) => Self {
+                problem: Err(format!(
+                    "the motion cannot be run from this result's start posture: {}",
+                    crate::errors::one_line(&e.to_string())
+                )),
+                mu: vec![],
+                joint_names: info.joint_names.clone(),
+                base_frame: info.base_frame.clone(),
+            },
+        }
+    }
+
+    /// The problem from the result's start, or why there is none.
+    fn problem(&self) -> PyResult<&SpecProblem> {
+        self.problem
+            .as_ref()
+            .map_err(|why| pyo3::exceptions::PyValueError::new_err(why.clone()))
     }
 
     fn samples(&self, py: Python<'_>, times: &[f64]) -> PyResult<Vec<::cyclik::MotionSample>> {
-        let p = &self.problem;
+        let p = self.problem()?;
         let mu = &self.mu;
         py.detach(|| ::cyclik::sample_motion(p, mu, times))
             .map_err(|e| shot_error(py, e, "the trajectory failed".into(), mu, "the shot failed"))
@@ -55,7 +76,7 @@ impl Motion {
 
     /// `times` given (ascending, in [0, T]) or 101 over the period.
     fn times(&self, times: Option<PyArrayLike1<'_, f64, AllowTypeChange>>) -> PyResult<Vec<f64>> {
-        let period = self.problem.task().period();
+        let period = self.problem()?.task().period();
         let Some(times) = times else {
             return ::cyclik::sample_times(period, None).map_err(value_error);
         };
@@ -66,9 +87,13 @@ impl Motion {
                 .all(|t| t.is_finite() && (0.0..=period).contains(t))
             && times.windows(2).all(|w| w[0] <= w[1]);
         if !ok {
+            let shown: Vec<f64> = times.iter().copied().take(8).collect();
             return Err(bad_input(
                 "times",
-                format!("must be finite, ascending and within [0, {period}], at least one"),
+                format!(
+                    "are {shown:?}{}: give at least one time, each finite, ascending and within [0, {period}]",
+                    if times.len() > 8 { " …" } else { "" }
+                ),
             ));
         }
         Ok(times)
@@ -109,7 +134,7 @@ impl Motion {
         rate: Option<f64>,
         cycles: usize,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let period = self.problem.task().period();
+        let period = self.problem()?.task().period();
         let ts = ::cyclik::sample_times(period, rate).map_err(value_error)?;
         let s = self.samples(py, &ts)?;
         let joints: Vec<::cyclik::JointSample<'_>> = s.iter().map(|r| r.joint()).collect();

@@ -20,8 +20,9 @@ use std::path::PathBuf;
 /// (`cyclik::ProblemSpec`, the one description the command line's flags
 /// and problem files also give): a planar arm's `links`, `masses`,
 /// `circle`, `ellipse` or `waypoints`; a robot's `robot`, `base`, `tip`,
-/// `task_space`, `circle3`, `ellipse3`, `normal`; `q0`, `seed`, `start`,
-/// `cost`, `tol`, `period`, `max_steps`, `allow_outside_limits`. Every key
+/// `task_space`, `circle3`, `ellipse3`, `normal`, `tcp`; `q0`, `seed`,
+/// `start`, `cost`, `weights`, `tol`, `period`, `max_steps`,
+/// `allow_outside_limits`. Every key
 /// is optional; the defaults are the paper's Task 1 (circle (6, 0, 1),
 /// period 1) from posture A with the joint-velocity cost. Bad input raises
 /// ValueError with the command line's one line.
@@ -303,7 +304,7 @@ impl Problem {
                 "the periodic search failed",
             )
         })?;
-        let motion = Motion::from_start(p, &s.shot.q0, &s.shot.qd0, &self.info)?;
+        let motion = Motion::from_start(p, &s.shot.q0, &s.shot.qd0, &self.info);
         if s.converged {
             return Ok(PeriodicSolution::new(&s, global_search, motion));
         }

@@ -16,7 +16,7 @@ pub(crate) const PLANAR_GRAVITY: [f64; 2] = [0.0, -9.81];
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[non_exhaustive]
 pub struct Inspection {
-    /// the moving joints' names (`joint1`, … for a planar arm)
+    /// the moving joints' names (`q1`, … for a planar arm)
     pub joints: Vec<String>,
     /// the tip position (x, y, z in the base frame for a robot; x, y for a
     /// planar arm)
@@ -110,7 +110,7 @@ impl ProblemSpec {
         let (m, c) = masses.inertia_and_coriolis(&chain, q, qd);
         let g = masses.gravity(&chain, q, &PLANAR_GRAVITY);
         Ok(Inspection {
-            joints: (1..=n).map(|i| format!("joint{i}")).collect(),
+            joints: crate::planar::planar_names(n),
             position: k.x[..2].to_vec(),
             rotation: None,
             jacobian: (0..2).map(|r| k.jac.a[r][..n].to_vec()).collect(),

@@ -64,6 +64,10 @@ pub struct JointTrajectoryPoint {
     pub time_from_start: RosTime,
 }
 
+/// The most points of one trajectory (each is held in memory until the
+/// message is written): [`JointTrajectory::MAX_POINTS`].
+const MAX_POINTS: usize = 1_000_000;
+
 /// One joint state of a cycle: (t, q, q̇, q̈).
 #[derive(Clone, Copy, Debug)]
 pub struct JointSample<'a> {
@@ -89,12 +93,16 @@ pub struct JointTrajectory {
 }
 
 impl JointTrajectory {
+    /// The most points of one trajectory (each is held in memory until the
+    /// message is written).
+    pub const MAX_POINTS: usize = MAX_POINTS;
+
     /// The samples of one cycle of period `period` (the first at t = 0, the
     /// last at t = T) repeated `cycles` times end to end: cycle c's points
     /// at t + c·T, the point at a seam written once, as the next cycle's
     /// start (q̇ there is q̇(0), which a `solve` result's q̇(T) is not); the
     /// last cycle's end closes the trajectory. Bad input when the names do not fit the
-    /// samples, a time does not fit ROS's `int32` seconds, or two points fall
+    /// samples, the points would be more than [`JointTrajectory::MAX_POINTS`], a time does not fit ROS's `int32` seconds, or two points fall
     /// on the same nanosecond.
     pub fn cycles(
         frame_id: &str,
@@ -124,7 +132,17 @@ impl JointTrajectory {
                 s.q.len()
             )));
         }
-        let mut points = Vec::with_capacity(cycles * (cycle.len() - 1) + 1);
+        let count = cycles
+            .checked_mul(cycle.len() - 1)
+            .and_then(|c| c.checked_add(1))
+            .filter(|&c| c <= MAX_POINTS);
+        let Some(count) = count else {
+            return Err(bad(format!(
+                "{cycles} cycles of {} intervals are more than the {MAX_POINTS} points one trajectory may hold: give fewer cycles or a lower rate",
+                cycle.len() - 1
+            )));
+        };
+        let mut points = Vec::with_capacity(count);
         let mut last: Option<RosTime> = None;
         let end = cycle.len() - 1;
         // each cycle's samples but its last; the last cycle's last ends it
@@ -135,12 +153,12 @@ impl JointTrajectory {
             let t = s.t + c as f64 * period;
             let time = RosTime::from_seconds(t).ok_or_else(|| {
                 bad(format!(
-                    "the time {t} s does not fit a ROS time (0 to 2^31 s): give fewer cycles (--trajectory-cycles) or a shorter period"
+                    "the time {t} s does not fit a ROS time (0 to 2^31 s): give fewer cycles or a shorter period"
                 ))
             })?;
             if last.is_some_and(|l| time <= l) {
                 return Err(bad(format!(
-                    "two points fall on the same nanosecond at {t} s: give a lower --rate"
+                    "two points fall on the same nanosecond at {t} s: give a lower rate"
                 )));
             }
             last = Some(time);
@@ -229,5 +247,12 @@ mod tests {
             .collect();
         let e = JointTrajectory::cycles("base", vec!["j".into()], 1e-9, 1, &fast).unwrap_err();
         assert!(e.to_string().contains("same nanosecond"), "{e}");
+        // too many points are refused before any is made
+        let e =
+            JointTrajectory::cycles("base", vec!["j".into()], 1.0, usize::MAX, &cycle).unwrap_err();
+        assert!(
+            e.to_string().contains("more than the 1000000 points"),
+            "{e}"
+        );
     }
 }

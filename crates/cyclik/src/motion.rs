@@ -81,12 +81,12 @@ pub fn samples_at<'s>(
     Ok(out)
 }
 
-/// Most samples of one period ([`sample_intervals`]).
-pub const MAX_SAMPLES: f64 = 1e7;
+/// Most samples of one period (1e7, [`sample_intervals`]).
+pub(crate) const MAX_SAMPLES: f64 = 1e7;
 
 /// The equal intervals of one period for `rate` samples per unit time
 /// (`None`: 100 a period; at least 1): bad input when the rate is not
-/// positive and finite or gives more than [`MAX_SAMPLES`].
+/// positive and finite or gives more than 1e7 samples.
 pub fn sample_intervals(period: f64, rate: Option<f64>) -> Result<usize, Error> {
     let Some(r) = rate else {
         return Ok(100);

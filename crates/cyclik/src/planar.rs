@@ -11,7 +11,7 @@ use cyclik_periodic::{Circle, Cost, Ellipse, Kinetic, Problem, Spline};
 use cyclik_periodic::{PeriodicOptions, solve_periodic_global};
 
 /// The joint names of a planar arm of n joints: `q1`…`qn`.
-fn planar_names(n: usize) -> Vec<String> {
+pub(crate) fn planar_names(n: usize) -> Vec<String> {
     (1..=n).map(|i| format!("q{i}")).collect()
 }
 

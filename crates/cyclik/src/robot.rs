@@ -94,10 +94,17 @@ impl ProblemSpec {
                 message: "a robot follows a task in space: give circle3 or ellipse3 (and normal) or waypoints (x,y,z), not circle or ellipse".into(),
             });
         }
-        if self.links.is_some() {
+        // the paper's links, which problem files written before every key
+        // was optional carry for robots too, say nothing
+        if let Some(l) = self.links.as_deref()
+            && l != crate::spec::PAPER_LINKS
+        {
             return Err(Error::BadInput {
                 what: "links",
-                message: "a robot's links come from its URDF: omit links (--links)".into(),
+                message: format!(
+                    "are {} for a robot, whose links come from its URDF: omit links (key links, flag --links)",
+                    human_vec(l)
+                ),
             });
         }
         if self.masses.is_some() {

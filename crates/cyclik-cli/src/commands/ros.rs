@@ -47,11 +47,17 @@ pub(crate) fn write(
     format: RosFormat,
 ) -> Result<(), Failure> {
     let msg = message(p, info, tr, cycles)?;
-    // the message holds strings and finite numbers only: both writers take it
     let text = match format {
-        RosFormat::Yaml => serde_yaml_ng::to_string(&msg).unwrap_or_default(),
-        RosFormat::Json => serde_json::to_string(&msg).unwrap_or_default() + "\n",
+        RosFormat::Yaml => serde_yaml_ng::to_string(&msg).map_err(|e| e.to_string()),
+        RosFormat::Json => serde_json::to_string(&msg)
+            .map(|t| t + "\n")
+            .map_err(|e| e.to_string()),
     };
+    // the message holds names and finite numbers: neither writer refuses it
+    let text = text.map_err(|e| Error::BadInput {
+        what: "trajectory",
+        message: format!("{}: the message could not be written: {e}", path.display()),
+    })?;
     let mut out = Output::create(path)?;
     out.write_all(text.as_bytes())
         .map_err(|e| crate::format::write_error(&out, e))?;
@@ -82,7 +88,7 @@ pub(crate) fn seam_warning(
         );
     (step > 1e3 * p.tol()).then(|| {
         format!(
-            "the trajectory repeats {cycles} cycles of a motion whose velocity steps at each seam by up to {} rad/s (joint {}): a controller sees that step; `cyclik periodic` gives a motion that closes in velocity too",
+            "the trajectory repeats {cycles} cycles of a motion whose velocity steps at each seam by up to {} rad/s, or m/s for a prismatic joint (joint {}): a controller sees that step; `cyclik periodic` gives a motion that closes in velocity too",
             cyclik::human(step),
             info.joint_names.get(j).map_or("?", String::as_str)
         )

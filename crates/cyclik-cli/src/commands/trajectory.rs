@@ -198,9 +198,6 @@ pub(crate) struct Sampled {
     pub(crate) warning: Option<String>,
 }
 
-/// Most points of one ROS 2 trajectory (held in memory to be written).
-const MAX_ROS_POINTS: usize = 1_000_000;
-
 /// Samples the motion, writes or returns what was asked, and the seam.
 ///
 /// `shot`, when given, is a shot of `p` at `mu` from `p`'s own start: for the
@@ -264,11 +261,12 @@ pub(crate) fn run(
         Wanted::Ros(path, format) => {
             let cycles = req.cycles.unwrap_or(1);
             let k = intervals(period, rate)?;
-            if k.saturating_mul(cycles).saturating_add(1) > MAX_ROS_POINTS {
+            let most = cyclik::JointTrajectory::MAX_POINTS;
+            if k.saturating_mul(cycles).saturating_add(1) > most {
                 return Err(Error::BadInput {
                     what: "trajectory",
                     message: format!(
-                        "{cycles} cycles of {k} intervals are more than the {MAX_ROS_POINTS} points one ROS 2 trajectory may hold: give a lower --rate or fewer --trajectory-cycles"
+                        "{cycles} cycles of {k} intervals are more than the {most} points one ROS 2 trajectory may hold: give a lower --rate or fewer --trajectory-cycles"
                     ),
                 }
                 .into());
