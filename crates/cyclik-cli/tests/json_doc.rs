@@ -121,10 +121,26 @@ fn every_field_is_documented_and_every_documented_field_is_there() {
     let dfail = run(&["drift", "--json", "--max-steps", "5", "--cycles", "1"]);
     same(&doc, "drift failed", &dfail);
     same(&doc, "failure", &dfail["failure"]);
+    let planar = run(&["inspect", "--q", "0.1,0.2,0.3", "--json"]);
+    same(&doc, "inspect", &planar);
+    let panda = format!(
+        "{}/../../data/panda-circle.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let robot = run(&[
+        "inspect",
+        "--problem",
+        &panda,
+        "--q",
+        "0,-0.785398,0,-2.356194,0,1.570796,0.785398",
+        "--json",
+    ]);
+    same(&doc, "inspect", &robot);
     assert_eq!(
         doc.keys().cloned().collect::<BTreeSet<_>>(),
         [
             "solve",
+            "inspect",
             "search failed",
             "failure",
             "extremals",
