@@ -1,31 +1,8 @@
 //! `--trajectory FILE.yaml`: the ROS 2 message a controller takes.
 
-use crate::common::cyclik;
-use serde_json::Value;
+use crate::common::{cyclik, nums};
+use crate::{json, ok};
 use std::path::PathBuf;
-use std::process::Output;
-
-fn json(out: &Output) -> Value {
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)))
-}
-
-fn ok(out: &Output) {
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-pub(crate) fn nums_of(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
 
 /// `--trajectory FILE.yaml --trajectory-cycles K` (README, "To a controller"): the ROS 2
 /// message of the same samples the CSV holds, K cycles end to end with one
@@ -55,7 +32,7 @@ fn a_ros2_trajectory_repeats_the_csv_cycle() {
     let (_, quiet) = run(&csv, &[]);
     assert!(quiet.is_empty(), "{quiet}");
     // the step of solution A at its seam, said once, on stderr and in the JSON
-    let step = nums_of(&v["seam"]["qd"])
+    let step = nums(&v["seam"]["qd"])
         .iter()
         .fold(0.0, |a: f64, b| a.max(b.abs()));
     assert!(

@@ -1,29 +1,8 @@
 //! `--weights`: the velocity cost ½q̇ᵀWq̇.
 
-use super::controller::nums_of;
-use crate::common::cyclik;
+use crate::common::{cyclik, nums};
+use crate::{json, num, ok};
 use serde_json::Value;
-use std::process::Output;
-
-fn json(out: &Output) -> Value {
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)))
-}
-
-fn ok(out: &Output) {
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-fn num(v: &Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} missing in {v}"))
-}
 
 /// ∫ ½q̇ᵀWq̇ dt over the rows (t, q, q̇, …) of `--trajectory -` of n
 /// joints: Simpson's rule on equal intervals (an even number).
@@ -32,7 +11,7 @@ fn weighted_cost(v: &Value, n: usize, w: &[f64]) -> f64 {
         .as_array()
         .unwrap()
         .iter()
-        .map(nums_of)
+        .map(nums)
         .collect();
     let k = rows.len() - 1;
     assert!(k.is_multiple_of(2));
@@ -68,7 +47,7 @@ fn weights_change_the_cost_the_motion_minimises() {
         "4,4,4",
         "--json",
     ]);
-    let (m1, m4) = (nums_of(&plain["mu"])[0], nums_of(&four["mu"])[0]);
+    let (m1, m4) = (nums(&plain["mu"])[0], nums(&four["mu"])[0]);
     assert!(
         (m1 - m4).abs() < 1e-7,
         "mu {m1} unweighted, {m4} with W = 4I"
@@ -87,7 +66,7 @@ fn weights_change_the_cost_the_motion_minimises() {
             .iter()
             .find(|e| e["global"] == true)
             .cloned();
-        nums_of(&e.unwrap()["mu"])[0]
+        nums(&e.unwrap()["mu"])[0]
     };
     let (mu_i, mu_w) = (global(&[]), global(&["--weights", "1,4,0.25"]));
     assert!(
