@@ -321,6 +321,8 @@ mod tests {
             ellipse3: Some(vec![0.1, 0.2, 0.3, 0.05, 0.02]),
             weights: Some(vec![1.0, 2.5]),
             tcp: Some(vec![0.0, 0.0, 0.15, 0.0, 0.3, 0.0]),
+            tool_axis: Some(vec![0.0, 1.0, 0.0]),
+            start_at_tool: true,
             allow_outside_limits: true,
         }
     }
@@ -338,7 +340,7 @@ mod tests {
         let serde_json::Value::Object(keys) = serde_json::to_value(&spec).unwrap() else {
             panic!("a description serialises to an object");
         };
-        assert_eq!(keys.len(), 22, "every key given is written: {keys:?}");
+        assert_eq!(keys.len(), 24, "every key given is written: {keys:?}");
         let mut args = vec!["cyclik".to_string()];
         for (k, v) in &keys {
             let flag = format!("--{}", k.replace('_', "-"));

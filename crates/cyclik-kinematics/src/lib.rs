@@ -49,6 +49,7 @@ mod so3;
 mod spatial;
 mod spatial_chain;
 mod tip;
+mod tool_axis;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
@@ -67,9 +68,9 @@ pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real, sin_cos};
 pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
-pub use so3::{exp_so3, log_so3};
+pub use so3::{exp_so3, exp_so3_rates, log_so3};
 pub use spatial::{
-    JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, Tip, UNIT_TOL,
+    JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, Tip, ToolAxis, UNIT_TOL,
 };
 
 /// Largest number of joints the fixed-size path supports.

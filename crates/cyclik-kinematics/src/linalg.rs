@@ -239,10 +239,11 @@ impl RowUnits {
     pub const EACH: Self = Self(!1);
 
     /// The groups of an m-row task: a pose for m = 6 (rows 0..3 a position,
-    /// 3..6 an orientation: [`RowUnits::split_at`] 3), one unit otherwise.
+    /// 3..6 an orientation: [`RowUnits::split_at`] 3) and a tool-axis task
+    /// for m = 5 (rows 3..5 the axis's angular rates), one unit otherwise.
     #[inline(always)]
     pub const fn of_task(m: usize) -> Self {
-        if m == 6 {
+        if m == 5 || m == 6 {
             Self::split_at(3)
         } else {
             Self::SHARED

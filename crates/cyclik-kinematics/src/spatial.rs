@@ -11,6 +11,7 @@
 use crate::frames::{Frames, JointKind};
 use crate::so3::log_so3;
 use crate::tip::{Gather, TipRates, Visit};
+pub use crate::tool_axis::ToolAxis;
 use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
 use thiserror::Error;
@@ -29,14 +30,17 @@ pub struct JointSpec {
 }
 
 /// What the task controls: the tip's full pose (m = 6: position, then
-/// orientation) or only its position (m = 3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+/// orientation), only its position (m = 3), or its position and the
+/// direction of a tool axis (m = 5, the roll about the axis free).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum TaskSpace {
     /// position and orientation, m = 6
     #[default]
     Pose,
     /// position only, m = 3
     Position,
+    /// position and a tool axis's direction, m = 5 ([`ToolAxis`])
+    Axis(ToolAxis),
 }
 
 impl TaskSpace {
@@ -45,6 +49,17 @@ impl TaskSpace {
         match self {
             TaskSpace::Pose => 6,
             TaskSpace::Position => 3,
+            TaskSpace::Axis(_) => 5,
+        }
+    }
+
+    /// The rows the forward pass gathers: a tool-axis task takes its two
+    /// orientation rows from the three of the angular velocity.
+    #[inline(always)]
+    fn gathered(self, m: usize) -> usize {
+        match self {
+            TaskSpace::Axis(_) => 6,
+            _ => m,
         }
     }
 }
@@ -295,6 +310,18 @@ impl SpatialChain {
         self.task = task;
         self
     }
+
+    /// For a tool-axis task, the same chain with the axis held where it
+    /// points at posture `q` (a₀ = R(q)·â); other tasks as they are.
+    pub fn holding_axis_at(self, q: &[f64]) -> Self {
+        match self.task {
+            TaskSpace::Axis(t) => {
+                let a0 = vec3::mul_mv(&self.rotation(q), &t.axis());
+                self.with_task(TaskSpace::Axis(t.held_at(a0)))
+            }
+            _ => self,
+        }
+    }
 }
 
 impl<const N: usize, const M: usize> Spatial<N, M> {
@@ -439,10 +466,19 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// the first 3 rows of J and J̇q̇. One forward pass that keeps no frames.
     #[inline(always)]
     pub fn tip_in<T: Real>(&self, q: &[T], qd: &[T]) -> Tip<T> {
-        let mut g = Gather::new(self.dof(), self.task_dim(), qd);
+        let mut g = Gather::new(self.dof(), self.task.gathered(self.task_dim()), qd);
         let last = self.walk(q, &mut g);
         let joints = (&g.kind[..], &g.axis[..], &g.origin[..]);
-        g.rates.finish((&last.0, &last.1), &self.tip, joints)
+        self.task_rows(g.rates.finish((&last.0, &last.1), &self.tip, joints))
+    }
+
+    /// The gathered rates as the task's rows.
+    #[inline(always)]
+    fn task_rows<T: Real>(&self, tip: Tip<T>) -> Tip<T> {
+        match &self.task {
+            TaskSpace::Axis(t) => t.rows(tip),
+            _ => tip,
+        }
     }
 
     /// [`SpatialChain::tip_in`] from frames already computed (shared with the
@@ -450,12 +486,12 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     #[inline(always)]
     pub fn tip_of<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> Tip<T> {
         let n = self.dof();
-        let mut t = TipRates::new(n, self.task_dim());
+        let mut t = TipRates::new(n, self.task.gathered(self.task_dim()));
         for j in 0..n {
             t.push(f.kind[j], &f.axis[j], &f.origin[j], qd[j]);
         }
         let joints = (&f.kind[..], &f.axis[..], &f.origin[..]);
-        t.finish((&f.rot[n - 1], &f.origin[n - 1]), &self.tip, joints)
+        self.task_rows(t.finish((&f.rot[n - 1], &f.origin[n - 1]), &self.tip, joints))
     }
 
     /// Frames in f64.
@@ -499,16 +535,26 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     }
 
     /// The task error of a target pose: (p_target − p(q), log(R_target R(q)ᵀ))
-    /// for a pose task, the first 3 entries for a position task.
+    /// for a pose task, the first 3 entries for a position task; for a
+    /// tool-axis task the position's, then minus the axis's deviation from
+    /// its held direction ([`ToolAxis::deviation`]; `r_target` unused).
     pub fn task_error(&self, p_target: &V3<f64>, r_target: &M3<f64>, q: &[f64]) -> TaskVector {
         let (p, r, _, _) = self.tip(q, &[0.0; MAX_DOF][..self.dof()]);
         let mut e = [0.0; MAX_TASK];
         for k in 0..3 {
             e[k] = p_target[k] - p[k];
         }
-        if self.task == TaskSpace::Pose {
-            let w = log_so3(&vec3::mul_mm(r_target, &vec3::transpose(&r)));
-            e[3..6].copy_from_slice(&w);
+        match &self.task {
+            TaskSpace::Pose => {
+                let w = log_so3(&vec3::mul_mm(r_target, &vec3::transpose(&r)));
+                e[3..6].copy_from_slice(&w);
+            }
+            TaskSpace::Axis(t) => {
+                let d = t.deviation(&r);
+                e[3] = -d[0];
+                e[4] = -d[1];
+            }
+            TaskSpace::Position => {}
         }
         e
     }

@@ -84,7 +84,13 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
         } else {
             vec3::identity()
         };
-        self.task_error(&p, &r, q)
+        let mut e = self.task_error(&p, &r, q);
+        if let TaskSpace::Axis(_) = self.task_space() {
+            // the target's own value on the axis rows (0 on the task)
+            e[3] += target[3];
+            e[4] += target[4];
+        }
+        e
     }
 
     /// The far end of link i: the origin of joint i + 1's frame, the tip for
@@ -169,17 +175,28 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     fn task_kinematics<T: Real>(&self, (p, r, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
         let mut x = [T::zero(); MAX_TASK];
         x[..3].copy_from_slice(&p);
-        if self.task_space() == TaskSpace::Pose {
+        let value = || {
             let mut re = [[0.0; 3]; 3];
             for (a, b) in re.iter_mut().zip(&r) {
                 for k in 0..3 {
                     a[k] = b[k].re();
                 }
             }
-            let w = log_so3(&re);
-            for k in 0..3 {
-                x[3 + k] = T::from_f64(w[k]);
+            re
+        };
+        match self.task_space() {
+            TaskSpace::Pose => {
+                let w = log_so3(&value());
+                for k in 0..3 {
+                    x[3 + k] = T::from_f64(w[k]);
+                }
             }
+            TaskSpace::Axis(t) => {
+                let d = t.deviation(&value());
+                x[3] = T::from_f64(d[0]);
+                x[4] = T::from_f64(d[1]);
+            }
+            TaskSpace::Position => {}
         }
         TaskKinematics { x, jac, jdot_qdot }
     }

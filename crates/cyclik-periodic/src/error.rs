@@ -61,6 +61,17 @@ pub enum PeriodicError {
         /// 1-based index of the repeated waypoint
         index: usize,
     },
+    /// A waypoint's orientation turns too far from the first waypoint's.
+    #[error(
+        "the orientation of waypoint {index} turns {turn} rad from the first waypoint's, at most {} rad (just under π, where the spline's logarithm is unique): split the loop, or give orientations closer to the first",
+        crate::orientation::MAX_TURN
+    )]
+    TurnTooLarge {
+        /// 1-based waypoint
+        index: usize,
+        /// ‖log(R₀ᵀRₖ)‖
+        turn: f64,
+    },
     /// The path leaves the arm's workspace.
     #[error(
         "the path leaves the workspace at t = {} (x = {}): the arm cannot reach it; move or shrink the path",

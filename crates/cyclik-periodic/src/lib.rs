@@ -50,6 +50,7 @@ mod isa;
 mod lanes;
 mod newton;
 mod observe;
+mod orientation;
 mod periodic;
 mod posture;
 mod problem;
@@ -91,4 +92,5 @@ pub use stationary::{
 };
 pub use sweep::{SweepSample, linspace, linspace_at, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
+pub use orientation::{MAX_TURN, OrientationSpline};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};

@@ -28,6 +28,16 @@ impl<const D: usize> Spline<D> {
     /// The spline through `points` (at least 3, at most [`MAX_WAYPOINTS`],
     /// finite, consecutive points distinct). D is at most `MAX_TASK`.
     pub fn new(points: &[[f64; D]], period: f64) -> Result<Self, PeriodicError> {
+        Self::checked(points, period, true)
+    }
+
+    /// [`Spline::new`] with consecutive points allowed to repeat (an
+    /// orientation may stay while the position moves).
+    pub(crate) fn with_repeats(points: &[[f64; D]], period: f64) -> Result<Self, PeriodicError> {
+        Self::checked(points, period, false)
+    }
+
+    fn checked(points: &[[f64; D]], period: f64, distinct: bool) -> Result<Self, PeriodicError> {
         const {
             assert!(
                 D >= 1 && D <= MAX_TASK,
@@ -56,7 +66,7 @@ impl<const D: usize> Spline<D> {
                 }
             }
         }
-        for i in 0..n {
+        for i in (0..n).filter(|_| distinct) {
             // finite coordinates: the distance is 0 exactly when they are equal
             if points[i] == points[(i + 1) % n] {
                 // 1-based: waypoint (i + 1) % n repeats waypoint i
@@ -65,6 +75,12 @@ impl<const D: usize> Spline<D> {
                 });
             }
         }
+        Ok(Self::through(points, period))
+    }
+
+    /// The spline through checked points.
+    fn through(points: &[[f64; D]], period: f64) -> Self {
+        let n = points.len();
         // Cyclic tridiagonal system M_{i−1} + 4 M_i + M_{i+1} = 6 (P_{i+1} − 2 P_i + P_{i−1}),
         // strictly diagonally dominant: always solvable.
         let mut second = vec![[0.0; D]; n];
@@ -79,11 +95,11 @@ impl<const D: usize> Spline<D> {
                 second[i][d] = m[i];
             }
         }
-        Ok(Self {
+        Self {
             points: points.to_vec(),
             second,
             period,
-        })
+        }
     }
 
     /// The waypoints.

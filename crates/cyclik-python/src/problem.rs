@@ -20,7 +20,8 @@ use std::path::PathBuf;
 /// (`cyclik::ProblemSpec`, the one description the command line's flags
 /// and problem files also give): a planar arm's `links`, `masses`,
 /// `circle`, `ellipse` or `waypoints`; a robot's `robot`, `base`, `tip`,
-/// `task_space`, `circle3`, `ellipse3`, `normal`, `tcp`; `q0`, `seed`,
+/// `task_space`, `circle3`, `ellipse3`, `normal`, `tcp`, `tool_axis`,
+/// `start_at_tool`; `q0`, `seed`,
 /// `start`, `cost`, `weights`, `tol`, `period`, `max_steps`,
 /// `allow_outside_limits`. Every key
 /// is optional; the defaults are the paper's Task 1 (circle (6, 0, 1),

@@ -39,7 +39,8 @@ impl Robot {
         let n = self.dof();
         check_len("q", q, n)?;
         check_len("q̇", qd, n)?;
-        let chain = self.chain();
+        // a tool axis is held where it points at q: the axis rows at q
+        let chain = self.chain().holding_axis_at(q);
         let f = chain.frames(q);
         let (p, r, j, a) = chain.tip_of(&f, qd);
         let (m, c) = self.bodies().mass_and_bias_in(&f, qd);

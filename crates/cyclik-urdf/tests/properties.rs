@@ -15,7 +15,8 @@
 use cyclik_dynamics::{BodySpec, Cholesky, RigidBodies};
 use cyclik_kinematics::vec3::{self, M3};
 use cyclik_kinematics::{
-    Dual, JointKind, JointSpec, MAX_DOF, Placement, SpatialChain, TaskSpace, exp_so3, log_so3,
+    Dual, JointKind, JointSpec, MAX_DOF, Placement, SpatialChain, TaskSpace, ToolAxis, exp_so3,
+    log_so3,
 };
 use cyclik_urdf::{ChainOptions, Robot};
 use proptest::prelude::*;
@@ -342,6 +343,58 @@ proptest! {
             prop_assert_eq!(j3.a[k], j6.a[k]);
             prop_assert_eq!(a3[k], a6[k]);
         }
+    }
+
+    #[test]
+    fn tool_axis_rows_are_the_rates_of_the_axis(
+        (chain, _b, q, qd) in arb_system(),
+        axis in arb_unit(),
+        turn in -3.2..3.2f64,
+    ) {
+        // the axis held where it points at q, its basis e1, e2 turned anyhow
+        let held = chain.with_task(TaskSpace::Axis(ToolAxis::new(axis).unwrap())).holding_axis_at(&q);
+        let TaskSpace::Axis(t) = held.task_space() else { unreachable!() };
+        let t = t.turn_basis(turn);
+        let c = held.with_task(TaskSpace::Axis(t));
+        let (e1, e2) = t.basis();
+        let a0 = t.held();
+        prop_assert!((vec3::dot(&e1, &a0)).abs() < 1e-15 && (vec3::dot(&e2, &a0)).abs() < 1e-15);
+        let (l, w) = scales(&chain, &q, &qd);
+        let (j, j6) = (c.jacobian(&q), chain.jacobian(&q));
+        prop_assert_eq!(j.rows, 5);
+        // position rows as the pose task's; the axis rows against the
+        // central differences of the axis a(q + s q̇): ȧ = ω × a0, so
+        // e1·ω = ȧ·e2... with a0 × e1 = e2: ȧ·e1 = ω·e2 and ȧ·e2 = −ω·e1
+        let jq = j.mul(&qd);
+        let axis_at = |s: f64| vec3::mul_mv(&chain.rotation(&shifted(&q, &qd, s)), &t.axis());
+        let (ap, am) = (axis_at(H), axis_at(-H));
+        let ad: Vec<f64> = (0..3).map(|k| (ap[k] - am[k]) / (2.0 * H)).collect();
+        let ad = [ad[0], ad[1], ad[2]];
+        let tol = fd_tol(l, w, 1);
+        for k in 0..3 {
+            prop_assert_eq!(j.a[k], j6.a[k]);
+        }
+        prop_assert!((jq[3] + vec3::dot(&ad, &e2)).abs() <= tol, "{} vs {}", jq[3], -vec3::dot(&ad, &e2));
+        prop_assert!((jq[4] - vec3::dot(&ad, &e1)).abs() <= tol, "{} vs {}", jq[4], vec3::dot(&ad, &e1));
+        // the task's value on the axis rows moves at those rates
+        let dev = |s: f64| t.deviation(&chain.rotation(&shifted(&q, &qd, s)));
+        let d0 = t.deviation(&chain.rotation(&q));
+        prop_assert!(d0[0].hypot(d0[1]) < 1e-14, "{d0:?} at the held posture");
+        let (dp, dm) = (dev(H), dev(-H));
+        for r in 0..2 {
+            let fd = (dp[r] - dm[r]) / (2.0 * H);
+            prop_assert!((jq[3 + r] - fd).abs() <= tol, "row {}: {} vs {fd}", 3 + r, jq[3 + r]);
+        }
+        // J̇q̇ against d/dt (J q̇) at q̈ = 0
+        let a = c.jdot_qdot(&q, &qd);
+        let jp = c.jacobian(&shifted(&q, &qd, H)).mul(&qd);
+        let jm = c.jacobian(&shifted(&q, &qd, -H)).mul(&qd);
+        let tol2 = fd_tol(l, w, 2);
+        for k in 0..5 {
+            let fd = (jp[k] - jm[k]) / (2.0 * H);
+            prop_assert!((a[k] - fd).abs() <= tol2, "J̇q̇[{k}] {} vs {fd}", a[k]);
+        }
+        prop_assert_eq!(a[5], 0.0);
     }
 
     #[test]

@@ -15,10 +15,33 @@ pub fn read_waypoints3(file: &FsPath) -> Result<Vec<[f64; 3]>, Error> {
     read_waypoints_of::<3>(file)
 }
 
+/// Reads a robot's waypoints from CSV: `x,y,z` (metres), or six columns
+/// `x,y,z,rx,ry,rz` that add each waypoint's orientation as a rotation
+/// vector (radians, base frame), returned apart. The first line that is
+/// not a comment says which (as a header or by its count of fields).
+pub fn read_waypoints_space(file: &FsPath) -> Result<Waypoints3, Error> {
+    let text = read_capped(file, MAX_WAYPOINT_BYTES, "waypoint file")?;
+    let first = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'));
+    if first.is_some_and(|l| l.split(',').count() == 6) {
+        let rows = read_waypoints_of::<6>(file)?;
+        let points = rows.iter().map(|r| [r[0], r[1], r[2]]).collect();
+        let rotations = rows.iter().map(|r| [r[3], r[4], r[5]]).collect();
+        return Ok((points, Some(rotations)));
+    }
+    Ok((read_waypoints3(file)?, None))
+}
+
+/// A robot's waypoints: the positions, and the orientations (rotation
+/// vectors) when the file gives them.
+pub type Waypoints3 = (Vec<[f64; 3]>, Option<Vec<[f64; 3]>>);
+
 /// Reads waypoints of D coordinates from CSV, one per line: `x,y` for
-/// D = 2, `x,y,z` for D = 3. Empty lines and lines starting with `#` are
+/// D = 2, `x,y,z` for D = 3, `x,y,z,rx,ry,rz` for D = 6. Empty lines and lines starting with `#` are
 /// skipped, and so is the first other line when it names the columns
-/// (`x,y` or `x,y,z`). A file
+/// (`x,y`, `x,y,z` or `x,y,z,rx,ry,rz`). A file
 /// whose lines have 2 or 3 numbers where D differs (planar waypoints for a
 /// robot, waypoints in space for a planar arm) is refused as
 /// [`Error::BadInput`] naming the file, the line and the way out; any other
@@ -29,7 +52,7 @@ pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>,
         path: file.to_path_buf(),
         message: format!("line {line}: {message}"),
     };
-    let want = ["x", "y", "z"][..D.min(3)].join(",");
+    let want = ["x", "y", "z", "rx", "ry", "rz"][..D.min(6)].join(",");
     let other_dim = |line: usize, got: usize| Error::BadInput {
         what: "waypoints",
         message: match got {
@@ -56,7 +79,7 @@ pub fn read_waypoints_of<const D: usize>(file: &FsPath) -> Result<Vec<[f64; D]>,
         if points.is_empty() && !header_seen {
             header_seen = true;
             let header = fields.join(",");
-            if header == "x,y" || header == "x,y,z" {
+            if header == "x,y" || header == "x,y,z" || header == want {
                 if dims {
                     return Err(other_dim(i + 1, n));
                 }

@@ -127,7 +127,7 @@ impl ProblemSpec {
 fn of_robot(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<Inspection, Error> {
     let i = robot.inspect(q, qd)?;
     Ok(Inspection {
-        manipulability: manipulability(&robot.chain().jacobian(q)),
+        manipulability: manipulability(&robot.chain().holding_axis_at(q).jacobian(q)),
         joints: i.joints,
         position: i.position.to_vec(),
         rotation: Some(i.rotation),

@@ -42,9 +42,11 @@ pub use algorithms::Algorithms;
 pub use chain::AnyChain;
 pub use cyclik_dynamics::RigidBodies;
 pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};
-pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3, local_motion};
+pub use cyclik_periodic::{
+    Circle3, Ellipse3, HoldOrientation, OrientationSpline, Spline3, local_motion,
+};
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError, UrdfErrorKind};
-pub use files::{read_waypoints, read_waypoints_of, read_waypoints3};
+pub use files::{Waypoints3, read_waypoints, read_waypoints_of, read_waypoints_space, read_waypoints3};
 pub use inspect::Inspection;
 pub use joint_trajectory::{
     JointSample, JointTrajectory, JointTrajectoryPoint, RosHeader, RosTime,
@@ -55,7 +57,7 @@ pub use motion::{
     MotionSample, sample_intervals, sample_motion, sample_time, sample_times, samples_at,
 };
 pub use output::{Output, write_atomic};
-pub use path::Path;
+pub use path::{Orientation, Path, Position3, SpacePath};
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};

@@ -1,11 +1,12 @@
 //! Problems of any arm: a planar one from `links`, or a URDF's chain from
 //! `robot` with a task in space ([`ProblemSpec::build_any`]).
 
+use crate::space::Reference;
 use crate::spec::{CostKind, StartInfo, StartSource, TaskSpaceKind};
 use crate::{AnyChain, AnyMetric, Error, Path, ProblemSpec};
 use cyclik_kinematics::{
-    Chain, KinematicsError, PROJECTION_TOL, Placement, SpatialChain, TaskSpace, exp_so3, log_so3,
-    seek, vec3,
+    Chain, KinematicsError, PROJECTION_TOL, Placement, SpatialChain, TaskSpace, ToolAxis, exp_so3,
+    log_so3, seek, vec3,
 };
 use cyclik_periodic::{
     Cost, Kinetic, PeriodicOptions, Problem, REACH_SAMPLES, Task, human_vec, linspace,
@@ -39,13 +40,44 @@ impl ProblemSpec {
                 }
             }
         };
+        let kind = self.task_space.unwrap_or(TaskSpaceKind::Pose);
+        if let Some(v) = &self.tool_axis
+            && kind != TaskSpaceKind::Axis
+        {
+            return Err(Error::BadInput {
+                what: "tool_axis",
+                message: format!(
+                    "is {} but the task space is {}: the tool axis is held by the axis task, give task_space axis (--task-space axis) or omit tool_axis",
+                    human_vec(v),
+                    match kind {
+                        TaskSpaceKind::Pose => "pose",
+                        _ => "position",
+                    }
+                ),
+            });
+        }
+        let task = match kind {
+            TaskSpaceKind::Pose => TaskSpace::Pose,
+            TaskSpaceKind::Position => TaskSpace::Position,
+            TaskSpaceKind::Axis => {
+                let v = self.tool_axis.clone().unwrap_or_else(|| vec![0.0, 0.0, 1.0]);
+                let axis = (v.len() == 3)
+                    .then(|| ToolAxis::new([v[0], v[1], v[2]]))
+                    .flatten()
+                    .ok_or_else(|| Error::BadInput {
+                        what: "tool_axis",
+                        message: format!(
+                            "is {}: give three finite numbers AX,AY,AZ, not all 0 (the axis in the tool frame; it is normalised)",
+                            human_vec(&v)
+                        ),
+                    })?;
+                TaskSpace::Axis(axis)
+            }
+        };
         Ok(ChainOptions {
             base: self.base.clone(),
             tip: self.tip.clone(),
-            task: match self.task_space.unwrap_or(TaskSpaceKind::Pose) {
-                TaskSpaceKind::Pose => TaskSpace::Pose,
-                TaskSpaceKind::Position => TaskSpace::Position,
-            },
+            task,
             tcp,
         })
     }
@@ -114,7 +146,6 @@ impl ProblemSpec {
             });
         }
         let n = robot.dof();
-        let chain = *robot.chain();
         let given = self.q0.clone();
         if let Some(q) = &given {
             cyclik_kinematics::check_len("start posture q0", q, n)?;
@@ -125,11 +156,13 @@ impl ProblemSpec {
             .unwrap_or_else(|| robot.neutral().to_vec());
         cyclik_kinematics::check_len("seed", &seed, n)?;
         let reference = given.clone().unwrap_or_else(|| seed.clone());
-        let hold = match chain.task_space() {
-            TaskSpace::Pose => Some(log_so3(&chain.rotation(&reference))),
-            _ => None,
-        };
-        let path = self.space_path(hold)?;
+        // a tool axis is held where it points at the posture the spec starts from
+        let chain = robot.chain().holding_axis_at(&reference);
+        let path = self.space_path(&Reference {
+            task: self.task_space.unwrap_or(TaskSpaceKind::Pose),
+            point: chain.position(&reference),
+            rotation: log_so3(&chain.rotation(&reference)),
+        })?;
         self.check_reach(&robot, &path)?;
         let metric = match self.cost_kind() {
             CostKind::Velocity => AnyMetric::velocity(self.weights.as_deref())?,
@@ -270,7 +303,11 @@ fn stalled(
             " and {} rad from the held orientation",
             distance(length(&[r[3], r[4], r[5]]))
         ),
-        _ => String::new(),
+        TaskSpace::Axis(_) => format!(
+            " and {} rad from the held tool axis",
+            distance(r[3].hypot(r[4]))
+        ),
+        TaskSpace::Position => String::new(),
     };
     Error::BadInput {
         what: "seed",

@@ -1,16 +1,21 @@
 //! The task in space of a robot's problem: `circle3`, `ellipse3` or `waypoints`
-//! (x, y, z), as a position task or, for a pose task, with the orientation
-//! held.
+//! (x, y, z, with or without an orientation rx, ry, rz), as a position, pose
+//! or tool-axis task, placed where the spec says or at the start posture's
+//! tool point (`start_at_tool`).
 
-use crate::files::read_waypoints3;
+use crate::files::read_waypoints_space;
+use crate::path::{Orientation, Position3, SpacePath};
+use crate::spec::TaskSpaceKind;
 use crate::{Error, Path, ProblemSpec};
-use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, Spline3};
+use cyclik_periodic::{Circle3, Ellipse3, OrientationSpline, Spline3};
 
-/// A 3-D position path before the task space decides how it is followed.
-enum Position {
-    Circle(Circle3),
-    Ellipse(Ellipse3),
-    Spline(Spline3),
+/// Where a robot's path is placed and how it is followed: the task space,
+/// and the tool point and rotation vector of the posture the spec starts
+/// from (q0, or else the seed).
+pub(crate) struct Reference {
+    pub(crate) task: TaskSpaceKind,
+    pub(crate) point: [f64; 3],
+    pub(crate) rotation: [f64; 3],
 }
 
 impl ProblemSpec {
@@ -26,17 +31,26 @@ impl ProblemSpec {
             || self.normal.is_some()
             || self.task_space.is_some()
             || self.tcp.is_some()
+            || self.tool_axis.is_some()
+            || self.start_at_tool
     }
 
     /// The robot's path: `circle3`, `ellipse3` (in the plane of `normal`) or
-    /// the x,y,z `waypoints`, exactly one; for a pose task (`hold` the
-    /// rotation vector of the held orientation) with the orientation held.
-    pub(crate) fn space_path(&self, hold: Option<[f64; 3]>) -> Result<Path, Error> {
+    /// the `waypoints`, exactly one, followed as `at.task` says: a pose task
+    /// holds the orientation at `at.rotation` unless six-column waypoints
+    /// give one to follow. With `start_at_tool` the path starts at
+    /// `at.point`.
+    pub(crate) fn space_path(&self, at: &Reference) -> Result<Path, Error> {
         let count = |what: &'static str, v: &[f64], want: usize, form: &str| {
             if v.len() != want {
+                let hint = if self.start_at_tool {
+                    " (with start_at_tool the path starts at the tool point: give no centre)"
+                } else {
+                    ""
+                };
                 return Err(Error::BadInput {
                     what,
-                    message: format!("needs {form} ({want} numbers), got {}", v.len()),
+                    message: format!("needs {form} ({want} numbers), got {}{hint}", v.len()),
                 });
             }
             Ok(())
@@ -46,24 +60,46 @@ impl ProblemSpec {
             count("normal", &n, 3, "NX,NY,NZ")?;
             Ok([n[0], n[1], n[2]])
         };
+        // the centre that puts the start c − R u (c − A u) at the tool point
+        let placed = |start_at_origin: [f64; 3]| {
+            let p = at.point;
+            [
+                p[0] - start_at_origin[0],
+                p[1] - start_at_origin[1],
+                p[2] - start_at_origin[2],
+            ]
+        };
+        let period = self.period_s();
+        let mut rotations = None;
         let position = match (&self.circle3, &self.ellipse3, &self.waypoints) {
+            (Some(c), None, None) if self.start_at_tool => {
+                count("circle3", c, 1, "R")?;
+                let at_origin = Circle3::new([0.0; 3], c[0], normal()?, period)?;
+                Position3::Circle(Circle3::new(placed(at_origin.start()), c[0], normal()?, period)?)
+            }
             (Some(c), None, None) => {
                 count("circle3", c, 4, "CX,CY,CZ,R")?;
-                Position::Circle(Circle3::new(
-                    [c[0], c[1], c[2]],
-                    c[3],
+                Position3::Circle(Circle3::new([c[0], c[1], c[2]], c[3], normal()?, period)?)
+            }
+            (None, Some(e), None) if self.start_at_tool => {
+                count("ellipse3", e, 2, "A,B")?;
+                let at_origin = Ellipse3::new([0.0; 3], e[0], e[1], normal()?, period)?;
+                Position3::Ellipse(Ellipse3::new(
+                    placed(at_origin.start()),
+                    e[0],
+                    e[1],
                     normal()?,
-                    self.period_s(),
+                    period,
                 )?)
             }
             (None, Some(e), None) => {
                 count("ellipse3", e, 5, "CX,CY,CZ,A,B")?;
-                Position::Ellipse(Ellipse3::new(
+                Position3::Ellipse(Ellipse3::new(
                     [e[0], e[1], e[2]],
                     e[3],
                     e[4],
                     normal()?,
-                    self.period_s(),
+                    period,
                 )?)
             }
             (None, None, Some(file)) => {
@@ -73,12 +109,40 @@ impl ProblemSpec {
                         message: "is the plane of circle3 or ellipse3; waypoints carry their own z: omit normal".into(),
                     });
                 }
-                Position::Spline(Spline3::new(&read_waypoints3(file)?, self.period_s())?)
+                let (mut points, orientations) = read_waypoints_space(file)?;
+                if self.start_at_tool
+                    && let Some(&first) = points.first()
+                {
+                    let shift = placed(first);
+                    for p in &mut points {
+                        for k in 0..3 {
+                            p[k] += shift[k];
+                        }
+                    }
+                }
+                let spline = Spline3::new(&points, period)?;
+                if let Some(r) = orientations {
+                    if at.task != TaskSpaceKind::Pose {
+                        return Err(Error::BadInput {
+                            what: "waypoints",
+                            message: format!(
+                                "{} has six columns, an orientation to follow, which a{} task does not: give task_space pose, or three columns x,y,z",
+                                file.display(),
+                                match at.task {
+                                    TaskSpaceKind::Axis => " tool-axis",
+                                    _ => " position",
+                                }
+                            ),
+                        });
+                    }
+                    rotations = Some(OrientationSpline::new(&r, period)?);
+                }
+                Position3::Spline(spline)
             }
             (None, None, None) => {
                 return Err(Error::BadInput {
                     what: "task",
-                    message: "a robot needs a task in space: give circle3 CX,CY,CZ,R, ellipse3 CX,CY,CZ,A,B or waypoints (a CSV of x,y,z)".into(),
+                    message: "a robot needs a task in space: give circle3 CX,CY,CZ,R, ellipse3 CX,CY,CZ,A,B or waypoints (a CSV of x,y,z or x,y,z,rx,ry,rz)".into(),
                 });
             }
             _ => {
@@ -88,13 +152,12 @@ impl ProblemSpec {
                 });
             }
         };
-        Ok(match (position, hold) {
-            (Position::Circle(c), None) => Path::Circle3(c),
-            (Position::Circle(c), Some(r)) => Path::Pose(HoldOrientation::new(c, r)?),
-            (Position::Ellipse(e), None) => Path::Ellipse3(e),
-            (Position::Ellipse(e), Some(r)) => Path::PoseEllipse3(HoldOrientation::new(e, r)?),
-            (Position::Spline(s), None) => Path::Spline3(s),
-            (Position::Spline(s), Some(r)) => Path::PoseSpline3(HoldOrientation::new(s, r)?),
-        })
+        let orientation = match (at.task, rotations) {
+            (TaskSpaceKind::Position, _) => Orientation::Free,
+            (TaskSpaceKind::Axis, _) => Orientation::Axis,
+            (TaskSpaceKind::Pose, Some(s)) => Orientation::Follow(s),
+            (TaskSpaceKind::Pose, None) => Orientation::Held(at.rotation),
+        };
+        Ok(Path::Space(SpacePath::new(position, orientation)))
     }
 }

@@ -226,11 +226,11 @@ pub struct ProblemSpec {
     #[cfg_attr(feature = "clap", arg(long, value_name = "LINK"))]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tip: Option<String>,
-    /// pose (position and held orientation, m = 6) or position (m = 3) [default: pose]
+    /// pose (position and held orientation, m = 6), position (m = 3) or axis (position and the held direction of the tool axis, its roll free, m = 5) [default: pose]
     #[cfg_attr(feature = "clap", arg(long, value_enum))]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub task_space: Option<TaskSpaceKind>,
-    /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of the normal (metres)
+    /// a circle in space: p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v in the plane of the normal n (metres), u = (z × n)/|z × n| (x when n is along z), v = n × u; with start_at_tool only R, the circle starting at the tool point
     #[cfg_attr(
         feature = "clap",
         arg(
@@ -254,7 +254,7 @@ pub struct ProblemSpec {
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub normal: Option<Vec<f64>>,
-    /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of the normal (metres)
+    /// an ellipse in space instead: p(t) = c − A cos(2πt/T) u − B sin(2πt/T) v in the plane of the normal, u and v as for circle3 (metres); with start_at_tool only A,B
     #[cfg_attr(
         feature = "clap",
         arg(
@@ -290,6 +290,22 @@ pub struct ProblemSpec {
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tcp: Option<Vec<f64>>,
+    /// the tool axis of the axis task, in the tool frame (normalised); it is held where it points at the start posture [default: 0,0,1]
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "AX,AY,AZ"
+        )
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tool_axis: Option<Vec<f64>>,
+    /// place the path at the tool point of the start posture (q0, or else the seed): circle3 R and ellipse3 A,B start there (c = p + R u), waypoints are shifted so that the first is there
+    #[cfg_attr(feature = "clap", arg(long))]
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub start_at_tool: bool,
     /// run from a start posture outside the URDF's joint limits (a warning) instead of refusing it
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]
@@ -305,6 +321,9 @@ pub enum TaskSpaceKind {
     Pose,
     /// position only (m = 3)
     Position,
+    /// position and the direction of the tool axis (m = 5): the axis is
+    /// held, the roll about it free
+    Axis,
 }
 
 impl ProblemSpec {

@@ -178,12 +178,14 @@ class Problem:
         robot: Optional[Union[str, "PathLike[str]"]] = None,
         base: Optional[str] = None,
         tip: Optional[str] = None,
-        task_space: Optional[Literal["pose", "position"]] = None,
+        task_space: Optional[Literal["pose", "position", "axis"]] = None,
         circle3: Optional[ArrayLike] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
         weights: Optional[ArrayLike] = None,
         tcp: Optional[ArrayLike] = None,
+        tool_axis: Optional[ArrayLike] = None,
+        start_at_tool: bool = False,
         allow_outside_limits: bool = False,
     ) -> None:
         """The keys of a problem file (cyclik::ProblemSpec), each optional;
@@ -207,14 +209,16 @@ class Problem:
         max_steps: Optional[int] = None,
         base: Optional[str] = None,
         tip: Optional[str] = None,
-        task_space: Optional[Literal["pose", "position"]] = None,
+        task_space: Optional[Literal["pose", "position", "axis"]] = None,
         normal: Optional[ArrayLike] = None,
         ellipse3: Optional[ArrayLike] = None,
         weights: Optional[ArrayLike] = None,
         tcp: Optional[ArrayLike] = None,
+        tool_axis: Optional[ArrayLike] = None,
+        start_at_tool: bool = False,
         allow_outside_limits: bool = False,
     ) -> "Problem":
-        """A problem for a URDF arm following a circle, an ellipse or x,y,z waypoints in space (pose or position task)."""
+        """A problem for a URDF arm following a circle, an ellipse or waypoints in space (x,y,z, or x,y,z,rx,ry,rz with the orientation to follow) as a pose, position or tool-axis task."""
     @staticmethod
     def from_file(path: Union[str, "PathLike[str]"]) -> "Problem":
         """Reads a TOML problem file; unknown keys are refused."""
