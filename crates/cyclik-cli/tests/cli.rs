@@ -1,8 +1,9 @@
 //! The `cyclik` binary run as a user runs it: JSON parsed, exit codes checked.
 
 mod common;
-// the controller output and the weighted cost: tests/cli/*.rs
+// the controller output, the weighted cost and the tasks of real cells: tests/cli/*.rs
 mod cli {
+    pub mod cell_tasks;
     pub mod controller;
     pub mod weights;
 }

@@ -1,0 +1,181 @@
+//! The tasks of real cells against an independent reference on Pinocchio
+//! (scripts/pinocchio_tasks.py wrote tests/fixtures/pinocchio_tasks.json):
+//! a UR5 on a tool-axis task with a tilted torch as its tool frame, a Panda
+//! following a waypoint loop whose orientation tilts, and the Panda's
+//! circle under a weighted velocity cost. The reference integrates the
+//! Euler–Lagrange equation q̈ = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹(ẍ − J̇q̇) with SciPy's
+//! DOP853 at rtol 1e-13 (its roots move by under 1e-13 at 2.5e-14); here
+//! cyclik solves at tol 1e-12, whose errors in q̇(0), q(T/2) and the cost
+//! stay near 1e-10, so 1e-8 leaves a hundredfold margin and still catches
+//! any wrong row, basis or rate (those move the results by 1e-4 and more).
+
+use crate::common::{cyclik, nums};
+use crate::{data, json, num, ok};
+use serde_json::Value;
+
+fn fixture() -> Value {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/pinocchio_tasks.json"
+    );
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn list(v: &Value) -> String {
+    nums(v)
+        .iter()
+        .map(|x| format!("{x:e}"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}");
+    for (k, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!((g - w).abs() <= tol, "{what}[{k}]: {g} vs the reference {w}");
+    }
+}
+
+/// The command line's solve of a reference problem agrees with its root.
+fn agrees(problem: &Value, task: &[String]) {
+    let q0 = list(&problem["q0"]);
+    let mut args: Vec<String> = [
+        "solve",
+        "--robot",
+        &data(problem["urdf"].as_str().unwrap().trim_start_matches("data/")),
+        "--tip",
+        problem["tip"].as_str().unwrap(),
+        "--q0",
+        &q0,
+        "--tol",
+        "1e-12",
+        "--method",
+        "newton",
+        "--trajectory",
+        "-",
+        "--rate",
+        "2",
+        "--json",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    args.extend_from_slice(task);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = cyclik(&args);
+    ok(&out);
+    let v = json(&out);
+    let root = &problem["roots"][0];
+    let name = problem["name"].as_str().unwrap();
+    assert_eq!(problem["roots"].as_array().unwrap().len(), 1, "{name}");
+    let (cost, want) = (num(&v, "cost"), num(root, "cost"));
+    assert!(
+        (cost - want).abs() <= 1e-8 * want,
+        "{name}: cost {cost} vs the reference {want}"
+    );
+    close(&format!("{name} qd0"), &nums(&v["qd0"]), &nums(&root["qd0"]), 1e-8);
+    // rows t, q…, q̇…, … at t = 0, T/2, T
+    let n = nums(&problem["q0"]).len();
+    let half = nums(&v["trajectory"][1]);
+    assert_eq!(half[0], 0.5);
+    close(&format!("{name} q(T/2)"), &half[1..=n], &nums(&root["q_half"]), 1e-8);
+}
+
+#[test]
+fn a_ur5_torch_on_a_tool_axis_task_agrees_with_pinocchio() {
+    let f = fixture();
+    let p = &f["problems"][0];
+    assert_eq!(p["name"], "ur5_axis");
+    let c = nums(&p["path"]["center"]);
+    let r = num(&p["path"], "radius");
+    let task = [
+        "--tcp".to_string(),
+        list(&p["tcp"]),
+        "--task-space".into(),
+        "axis".into(),
+        "--circle3".into(),
+        format!("{},{},{},{r}", c[0], c[1], c[2]),
+    ];
+    agrees(p, &task);
+    // the same circle placed by --start-at-tool: the tool point of q0 is its start
+    let placed = [
+        "--tcp".to_string(),
+        list(&p["tcp"]),
+        "--task-space".into(),
+        "axis".into(),
+        "--circle3".into(),
+        format!("{r}"),
+        "--start-at-tool".into(),
+    ];
+    agrees(p, &placed);
+}
+
+#[test]
+fn a_panda_following_a_tilting_waypoint_loop_agrees_with_pinocchio() {
+    let f = fixture();
+    let p = &f["problems"][1];
+    assert_eq!(p["name"], "panda_tilt_waypoints");
+    let task = [
+        "--waypoints".to_string(),
+        data(p["path"]["file"].as_str().unwrap().trim_start_matches("data/")),
+    ];
+    agrees(p, &task);
+}
+
+#[test]
+fn a_weighted_velocity_cost_agrees_with_pinocchio() {
+    let f = fixture();
+    let p = &f["problems"][2];
+    assert_eq!(p["name"], "panda_weighted");
+    let c = nums(&p["path"]["center"]);
+    let task = [
+        "--circle3".to_string(),
+        format!("{},{},{},{}", c[0], c[1], c[2], num(&p["path"], "radius")),
+        "--weights".into(),
+        list(&p["weights"]),
+    ];
+    agrees(p, &task);
+}
+
+/// `inspect --task-space axis` at ten states: the tool point, the five rows
+/// of J (e1, e2 from the axis where it points at that state) and J̇q̇, to
+/// round-off (1e-12: the entries are of order 1, the operations a few
+/// hundred).
+#[test]
+fn the_tool_axis_rows_agree_with_pinocchio() {
+    let f = fixture();
+    let k = &f["ur5_axis_kinematics"];
+    let urdf = data(k["urdf"].as_str().unwrap().trim_start_matches("data/"));
+    for s in k["states"].as_array().unwrap() {
+        let out = cyclik(&[
+            "inspect",
+            "--robot",
+            &urdf,
+            "--tip",
+            k["tip"].as_str().unwrap(),
+            "--tcp",
+            &list(&k["tcp"]),
+            "--task-space",
+            "axis",
+            "--q",
+            &list(&s["q"]),
+            "--qd",
+            &list(&s["qd"]),
+            "--json",
+        ]);
+        ok(&out);
+        let v = json(&out);
+        close("position", &nums(&v["position"]), &nums(&s["position"]), 1e-12);
+        let rows = v["jacobian"].as_array().unwrap();
+        assert_eq!(rows.len(), 5);
+        for (i, row) in rows.iter().enumerate() {
+            close(
+                &format!("J row {i}"),
+                &nums(row),
+                &nums(&s["jacobian"][i]),
+                1e-12,
+            );
+        }
+        close("J̇q̇", &nums(&v["jdot_qd"]), &nums(&s["jdot_qd"]), 1e-12);
+    }
+}
