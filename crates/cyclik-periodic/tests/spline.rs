@@ -61,3 +61,63 @@ fn the_spline_system_of_a_square() {
         assert!((v - want).abs() < 1e-14, "{x:?}");
     }
 }
+
+fn orientations() -> impl Strategy<Value = (Vec<[f64; 3]>, f64, f64)> {
+    (
+        prop::array::uniform3(-2.0f64..2.0),
+        prop::collection::vec(prop::array::uniform3(-0.5f64..0.5), 2..8),
+        1.0f64..2.0,
+        0.0f64..1.0,
+    )
+        .prop_map(|(first, turns, period, u)| {
+            // every waypoint within 0.87 rad of the first (R₀·exp of a turn)
+            let r0 = cyclik_kinematics::exp_so3(&first);
+            let mut rotations = vec![first];
+            for w in turns {
+                let r = cyclik_kinematics::vec3::mul_mm(&r0, &cyclik_kinematics::exp_so3(&w));
+                rotations.push(cyclik_kinematics::log_so3(&r));
+            }
+            (rotations, period, u)
+        })
+}
+
+proptest! {
+    /// ω(t) and α(t) of the orientation spline against fourth-order central
+    /// differences of R(t) (ω: log(R(t+h)R(t−h)ᵀ)-type quotients through
+    /// the rotation vector of R(t+kh)R(t)ᵀ) and of ω(t), h = 1e-4: the
+    /// difference errs by h⁴/30·max|f⁽⁵⁾| (under 1e-12 for these rates) plus
+    /// round-off ε/h ≈ 1e-12 per unit, so 1e-7 relative is loose and a
+    /// missing term of the right Jacobian (of order ‖s‖ ≈ 0.5 relative)
+    /// fails. The spline passes every waypoint's orientation and closes.
+    #[test]
+    fn the_orientation_spline_has_exact_rates((rotations, period, u) in orientations()) {
+        use cyclik_kinematics::{exp_so3, log_so3, vec3};
+        let s = cyclik_periodic::OrientationSpline::new(&rotations, period).unwrap();
+        let n = rotations.len();
+        for (k, w) in rotations.iter().enumerate() {
+            let r = s.eval(k as f64 * period / n as f64).0;
+            let d = log_so3(&vec3::mul_mm(&r, &vec3::transpose(&exp_so3(w))));
+            prop_assert!(vec3::dot(&d, &d).sqrt() < 1e-12, "waypoint {k}: {d:?}");
+        }
+        let (r0, rt) = (s.eval(0.0).0, s.eval(period).0);
+        let d = log_so3(&vec3::mul_mm(&rt, &vec3::transpose(&r0)));
+        prop_assert!(vec3::dot(&d, &d).sqrt() < 1e-12);
+        // a time away from the knots (the spline's third derivative jumps there)
+        let knot = period / n as f64;
+        let t = ((u * n as f64).floor() + 0.1 + 0.8 * (u * n as f64).fract()) * knot;
+        let h = 1e-4;
+        let (r, w, alpha) = s.eval(t);
+        // the rotation from R(t) to R(t + kh), in the base frame
+        let turn = |k: f64| log_so3(&vec3::mul_mm(&s.eval(t + k * h).0, &vec3::transpose(&r)));
+        let (p1, m1, p2, m2) = (turn(1.0), turn(-1.0), turn(2.0), turn(-2.0));
+        let omega = |t: f64| s.eval(t).1;
+        let (o1, n1, o2, n2) = (omega(t + h), omega(t - h), omega(t + 2.0 * h), omega(t - 2.0 * h));
+        let scale = 1.0 + vec3::dot(&w, &w).sqrt() + vec3::dot(&alpha, &alpha).sqrt();
+        for k in 0..3 {
+            let fd_w = (8.0 * (p1[k] - m1[k]) - (p2[k] - m2[k])) / (12.0 * h);
+            let fd_a = (8.0 * (o1[k] - n1[k]) - (o2[k] - n2[k])) / (12.0 * h);
+            prop_assert!((w[k] - fd_w).abs() <= 1e-7 * scale, "ω[{k}] {} vs {fd_w}", w[k]);
+            prop_assert!((alpha[k] - fd_a).abs() <= 1e-7 * scale, "α[{k}] {} vs {fd_a}", alpha[k]);
+        }
+    }
+}
