@@ -37,15 +37,16 @@ impl ToolAxis {
     }
 
     fn holding(axis: V3<f64>, held: V3<f64>) -> Self {
+        let unit = vec3::scale(1.0 / vec3::dot(&held, &held).sqrt(), &held);
         let across = |e: V3<f64>| {
-            let c = vec3::cross(&held, &e);
+            let c = vec3::cross(&unit, &e);
             let l = vec3::dot(&c, &c).sqrt();
             (l >= 1e-6).then(|| vec3::scale(1.0 / l, &c))
         };
         let e1 = across([1.0, 0.0, 0.0])
             .or_else(|| across([0.0, 1.0, 0.0]))
             .expect("a unit vector is across x̂ or ŷ");
-        let e2 = vec3::cross(&held, &e1);
+        let e2 = vec3::cross(&unit, &e1);
         Self {
             axis,
             held,
@@ -54,11 +55,18 @@ impl ToolAxis {
         }
     }
 
-    /// The same axis held along `held` (base frame; normalised), as a
-    /// chain's rotation R gives it: `held_at(R·â)`.
+    /// The same axis held along `held` (base frame; normalised unless it
+    /// is a unit vector to 1e-9, as a chain's rotation R gives it,
+    /// `held_at(R·â)`: then kept as it is, so that the posture it came from
+    /// deviates by exactly 0).
     pub fn held_at(&self, held: V3<f64>) -> Self {
         let len = vec3::dot(&held, &held).sqrt();
-        Self::holding(self.axis, vec3::scale(1.0 / len, &held))
+        let held = if (len - 1.0).abs() <= 1e-9 {
+            held
+        } else {
+            vec3::scale(1.0 / len, &held)
+        };
+        Self::holding(self.axis, held)
     }
 
     /// The same task with e₁, e₂ turned by `angle` about a₀ (radians): the

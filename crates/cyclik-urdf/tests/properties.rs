@@ -378,8 +378,7 @@ proptest! {
         prop_assert!((jq[4] - vec3::dot(&ad, &e1)).abs() <= tol, "{} vs {}", jq[4], vec3::dot(&ad, &e1));
         // the task's value on the axis rows moves at those rates
         let dev = |s: f64| t.deviation(&chain.rotation(&shifted(&q, &qd, s)));
-        let d0 = t.deviation(&chain.rotation(&q));
-        prop_assert!(d0[0].hypot(d0[1]) < 1e-14, "{d0:?} at the held posture");
+        prop_assert_eq!(t.deviation(&chain.rotation(&q)), [0.0, 0.0], "at the held posture");
         let (dp, dm) = (dev(H), dev(-H));
         for r in 0..2 {
             let fd = (dp[r] - dm[r]) / (2.0 * H);

@@ -179,3 +179,42 @@ fn the_tool_axis_rows_agree_with_pinocchio() {
         close("J̇q̇", &nums(&v["jdot_qd"]), &nums(&s["jdot_qd"]), 1e-12);
     }
 }
+
+/// The axis rows on another basis e1, e2 across the held axis (turned by
+/// 0.3, 1.1 and 2.5 rad about it): the same closed motion (q̇(0) and cost
+/// to 1e-9 at tol 1e-12), since the rows span the same constraint.
+#[test]
+fn the_axis_task_optimum_does_not_depend_on_the_basis_across_the_axis() {
+    use cyclik::{Algorithms, AnyChain, ProblemSpec, SearchOptions, TaskSpace, TaskSpaceKind};
+    let spec = ProblemSpec {
+        robot: Some(data("robots/ur5.urdf").into()),
+        tip: Some("tool0".into()),
+        tcp: Some(vec![0.0, 0.0, 0.15, 0.0, 0.5, 0.0]),
+        task_space: Some(TaskSpaceKind::Axis),
+        circle3: Some(vec![0.05]),
+        start_at_tool: true,
+        q0: Some(vec![0.2, -1.3, 1.7, -1.9, -1.4, 0.3]),
+        tol: Some(1e-12),
+        ..ProblemSpec::default()
+    };
+    let (p, _) = spec.build_any().unwrap();
+    let solve = |p: &cyclik::SpecProblem| p.solve_newton(&[0.0], SearchOptions::default()).unwrap();
+    let base = solve(&p);
+    assert!(base.converged);
+    for angle in [0.3, 1.1, 2.5] {
+        let turned = p
+            .clone()
+            .map_chain(|c| match c {
+                AnyChain::Spatial(s) => match s.task_space() {
+                    TaskSpace::Axis(t) => AnyChain::Spatial(s.with_task(TaskSpace::Axis(t.turn_basis(angle)))),
+                    other => panic!("{other:?}"),
+                },
+                other => other,
+            })
+            .unwrap();
+        let s = solve(&turned);
+        assert!(s.converged);
+        close(&format!("qd0 turned {angle}"), &s.shot.qd0, &base.shot.qd0, 1e-9);
+        assert!((s.shot.cost - base.shot.cost).abs() < 1e-9 * base.shot.cost);
+    }
+}
