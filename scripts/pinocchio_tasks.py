@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reference values from Pinocchio for the task kinds of SPEC §8: a tool frame
+"""Reference values from Pinocchio for the task kinds of docs/SPATIAL.md: a tool frame
 (tcp), the axis task, an orientation that follows waypoints, weights.
 
 Needs Pinocchio, NumPy and SciPy; this script installs nothing:
@@ -23,11 +23,11 @@ getFrameClassicalAcceleration at q̈ = 0 (linear, then angular).
 
 Tasks (m rows):
 - pose (m = 6): position p(t); orientation held at R(q0) (ω = α = 0), or the
-  waypoint orientation R(t) = R₀ exp([s(t)]×) (SPEC §8);
+  waypoint orientation R(t) = R₀ exp([s(t)]×) (docs/SPATIAL.md);
 - axis (m = 5): position; rows 3, 4 = e1ᵀω, e2ᵀω with a0 = R_tool(q0) ẑ held,
   e1 = (a0 × x̂)/‖a0 × x̂‖ (ŷ when that norm < 1e-6), e2 = a0 × e1, desired 0.
 
-Paths: the 3-D circle of SPEC §7; the closed periodic C² cubic spline through
+Paths: the 3-D circle of docs/SPATIAL.md; the closed periodic C² cubic spline through
 N points at the uniform knots t_k = kT/N (each coordinate its own spline,
 P_N = P_0), used for the positions and for s(t) through s_k = log(R₀ᵀR_k).
 Orientation path: ω_b = J_r(s)ṡ (J_r = pin.Jexp3, the right Jacobian of exp),
@@ -43,7 +43,7 @@ against scipy's CubicSpline(bc_type="periodic").
 Optimisation (velocity cost ½q̇ᵀWq̇, W = diag(w)): the Euler–Lagrange equation
 q̈ = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹(ẍ_d − J̇q̇), q(0) = q0,
 q̇(0) = J_W⁺ẋ_d(0) + N μ with J_W⁺ = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ and N the unit null vector
-of J(q0) (SVD; sign: its largest-magnitude entry positive). NOTE: SPEC §3 and
+of J(q0) (SVD; sign: its largest-magnitude entry positive). NOTE: docs/method.md and
 the Rust code write q̇(0) = J⁺ẋ(0) − Nμ with the unweighted J⁺; each root
 therefore also carries mu_spec = −Nᵀq̇(0) (J⁺ẋ ⊥ N), the μ of that convention,
 and the basis-free qd0. The closure residual is Nᵀ(q(T) − q0). Integration:
@@ -172,7 +172,7 @@ class Robot:
 
 
 def axis_basis(a0):
-    """e1, e2 of SPEC §8 for the held axis a0."""
+    """e1, e2 of docs/SPATIAL.md for the held axis a0."""
     c = np.cross(a0, [1.0, 0.0, 0.0])
     if np.linalg.norm(c) < 1e-6:
         c = np.cross(a0, [0.0, 1.0, 0.0])
@@ -184,7 +184,7 @@ def axis_basis(a0):
 
 
 class Circle3:
-    """p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v (SPEC §7)."""
+    """p(t) = c − R cos(2πt/T) u − R sin(2πt/T) v (docs/SPATIAL.md)."""
 
     def __init__(self, center, radius, normal, period):
         nn = np.array(normal, float)
@@ -272,7 +272,7 @@ def jr_and_dot(s, ds):
 
 
 class WaypointPath:
-    """Positions and orientations through waypoints (SPEC §8)."""
+    """Positions and orientations through waypoints (docs/SPATIAL.md)."""
 
     def __init__(self, points, rotvecs, period):
         self.R0 = pin.exp3(np.array(rotvecs[0], float))
@@ -723,7 +723,7 @@ def main():
             "frames": "tool frame cyclik_tool = tip frame placement * SE3(exp3(tcp[3:]), tcp[:3]); LOCAL_WORLD_ALIGNED; J rows linear then angular (axis: e1.w, e2.w)",
             "jdot_qd": "getFrameClassicalAcceleration at qdd = 0 (linear, angular; axis: e1.alpha, e2.alpha)",
             "qd0": "qd0 = W^-1 J^T (J W^-1 J^T)^-1 xd(0) + N mu; N unit null vector of J(q0), largest-magnitude entry positive",
-            "mu_spec": "-N . qd0: the mu of SPEC §3, qd0 = pinv(J) xd(0) - N mu (unweighted pseudo-inverse, same N)",
+            "mu_spec": "-N . qd0: the mu of docs/method.md, qd0 = pinv(J) xd(0) - N mu (unweighted pseudo-inverse, same N)",
             "closure_residual": "N . (q(T) - q0)",
             "cost": "integral over [0, T] of 0.5 qd^T W qd",
             "integrator": {"method": "DOP853 (scipy solve_ivp)", "rtol": RTOL, "atol": RTOL, "pieces": "[0, T/2], [T/2, T] for circles; every knot interval for waypoints"},

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 /// The integrator tolerance of data/panda-circle.toml.
 const TOL: f64 = 1e-10;
 /// The integrator tolerance of data/panda-waypoints.toml.
-const SPLINE_TOL: f64 = 1e-12;
+const SPLINE_TOL: f64 = 1e-10;
 /// DOP853's right-hand-side evaluations per step (12 stages, the first
 /// shared with the step before): evaluations / 12 bounds the steps.
 const EVALS_PER_STEP: f64 = 12.0;
@@ -171,6 +171,31 @@ fn the_panda_follows_the_spline_through_its_waypoints() {
         },
         tol,
     );
+}
+
+/// The integrator stops at every knot, where the spline's third derivative
+/// jumps: at the file's tol 1e-10 the cost is that of tol 1e-12 to 2e-10
+/// relative (twice the tolerance; stepping across the knots it was 1.5e-9
+/// off), and the tip ends the period on the first waypoint to 10·tol·reach.
+#[test]
+fn a_waypoint_task_reaches_the_tolerance_a_circle_reaches() {
+    let file = root("data/panda-waypoints.toml");
+    let run = |tol: &str| {
+        json(&[
+            "solve", "--problem", &file, "--method", "newton", "--tol", tol, "--json",
+            "--trajectory", "-", "--rate", "8",
+        ])
+    };
+    let (a, b) = (run("1e-10"), run("1e-12"));
+    let cost = |v: &Value| v["cost"].as_f64().unwrap();
+    let rel = (cost(&a) - cost(&b)).abs() / cost(&b);
+    assert!(rel <= 2.0 * SPLINE_TOL, "cost at 1e-10 off by {rel:e} relative");
+    let pts =
+        cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv"))).unwrap();
+    let last = nums(a["trajectory"].as_array().unwrap().last().unwrap());
+    let x = 1 + 3 * 7;
+    let off = (0..3).map(|d| (last[x + d] - pts[0][d]).powi(2)).sum::<f64>().sqrt();
+    assert!(off <= 10.0 * SPLINE_TOL * REACH, "the tip ends {off:e} m off the path");
 }
 
 #[test]

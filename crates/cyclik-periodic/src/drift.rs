@@ -63,9 +63,11 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
     let opts = problem.ode_options();
     let mut out = Vec::with_capacity(cycles);
     for k in 0..cycles {
-        let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);
-        int.integrate(&mut sys, t0, &mut y, t1, &opts, &mut NoObserver)
-            .map_err(|e| crate::integrate::ode_error(e, n))?;
+        let start = k as f64 * period;
+        for (t0, t1) in crate::task::intervals(problem.task(), problem.method()) {
+            int.integrate(&mut sys, start + t0, &mut y, start + t1, &opts, &mut NoObserver)
+                .map_err(|e| crate::integrate::ode_error(e, n))?;
+        }
         let mut d = [0.0; MAX_DOF];
         for i in 0..n {
             d[i] = y[i] - q0[i];

@@ -126,14 +126,11 @@ pub(crate) fn integrate_state_by<C: Chain, T: Task, K: Metric, O: Observer + ?Si
             let el = EulerLagrange::new(chain, p.task(), p.cost());
             let mut sys = Variational::new(el, self.k);
             let mut int = Integrator::new(self.method, self.y.len());
-            int.integrate(
-                &mut sys,
-                0.0,
-                self.y,
-                p.task().period(),
-                &p.ode_options(),
-                self.obs,
-            )
+            let mut stats = Stats::default();
+            for (t0, t1) in crate::task::intervals(p.task(), self.method) {
+                stats += int.integrate(&mut sys, t0, self.y, t1, &p.ode_options(), self.obs)?;
+            }
+            Ok(stats)
         }
     }
     let n = problem.chain().dof();

@@ -244,6 +244,36 @@ impl<C: Chain, T: Task, K: Metric, const L: usize> ChainVisitor for Run<'_, C, T
             isa: Isa::detect(),
         };
         let mut int = LaneIntegrator::<L>::new(self.method, self.y.len());
-        int.integrate(&mut sys, 0.0, self.y, p.task().period(), &p.ode_options())
+        let pieces = crate::task::intervals(p.task(), self.method).count();
+        let mut run: Option<LaneRun<RhsFailure, L>> = None;
+        for (t0, t1) in crate::task::intervals(p.task(), self.method) {
+            let before = (pieces > 1).then(|| self.y.to_vec());
+            let piece = int.integrate(&mut sys, t0, self.y, t1, &p.ode_options())?;
+            let mut r = match run {
+                None => piece,
+                Some(mut r) => {
+                    r.stats += piece.stats;
+                    // a lane that failed on an earlier piece keeps that failure
+                    for (l, res) in piece.lanes.into_iter().enumerate() {
+                        if r.lanes[l].is_ok() {
+                            r.lanes[l] = res;
+                        }
+                    }
+                    r
+                }
+            };
+            // a failed lane goes on from a finite state (its result is not read)
+            if let Some(before) = before {
+                for (l, res) in r.lanes.iter_mut().enumerate() {
+                    if res.is_err() {
+                        for (row, b) in self.y.iter_mut().zip(&before) {
+                            row[l] = b[l];
+                        }
+                    }
+                }
+            }
+            run = Some(r);
+        }
+        Ok(run.expect("a period has at least one piece"))
     }
 }

@@ -115,6 +115,10 @@ impl<const D: usize> Task for Spline<D> {
     fn period(&self) -> f64 {
         self.period
     }
+    /// One piece per waypoint: the third derivative jumps at the knots.
+    fn pieces(&self) -> usize {
+        self.points.len()
+    }
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         let n = self.points.len();
         let u = (t / self.period).rem_euclid(1.0) * n as f64;

@@ -12,6 +12,36 @@ pub trait Task: Send + Sync {
     fn period(&self) -> f64;
     /// x(t), ẋ(t), ẍ(t).
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector);
+    /// The number of equal pieces of the period at whose ends x may be
+    /// less smooth than C³ (a spline's knots, where its third derivative
+    /// jumps): the adaptive integrators stop at each, so that no step
+    /// straddles a kink its error estimate would miss. Default: 1, one
+    /// smooth period.
+    fn pieces(&self) -> usize {
+        1
+    }
+}
+
+/// The intervals one period of `task` is integrated over: its
+/// [`Task::pieces`] for an adaptive method, the whole period for a fixed
+/// number of steps (which its caller chose for the whole period).
+pub(crate) fn intervals(
+    task: &(impl Task + ?Sized),
+    method: cyclik_ode::Method,
+) -> impl Iterator<Item = (f64, f64)> {
+    let period = task.period();
+    let k = match method {
+        cyclik_ode::Method::Rk4 { .. } => 1,
+        _ => task.pieces().max(1),
+    };
+    (0..k).map(move |i| {
+        let end = if i + 1 == k {
+            period
+        } else {
+            period * (i + 1) as f64 / k as f64
+        };
+        (period * i as f64 / k as f64, end)
+    })
 }
 
 /// The paper's circle (Task 1, eq. 26, about any centre): x(t) = (CX − R cos(2πt/T), CY − R sin(2πt/T)),

@@ -230,6 +230,9 @@ impl<P: Task> Task for HoldOrientation<P> {
     fn period(&self) -> f64 {
         self.position.period()
     }
+    fn pieces(&self) -> usize {
+        self.position.pieces()
+    }
     #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         let (mut x, v, a) = self.position.eval(t);

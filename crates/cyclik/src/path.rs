@@ -90,6 +90,12 @@ impl Task for Position3 {
             Position3::Spline(p) => p.period(),
         }
     }
+    fn pieces(&self) -> usize {
+        match self {
+            Position3::Spline(p) => p.pieces(),
+            _ => 1,
+        }
+    }
     #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
         match self {
@@ -110,6 +116,10 @@ impl Task for SpacePath {
     }
     fn period(&self) -> f64 {
         self.position.period()
+    }
+    /// The position spline's knots, which a followed orientation shares.
+    fn pieces(&self) -> usize {
+        self.position.pieces()
     }
     #[inline(always)]
     fn eval(&self, t: f64) -> (TaskVector, TaskVector, TaskVector) {
@@ -144,6 +154,13 @@ impl Task for Path {
             Path::Ellipse(p) => p.period(),
             Path::Spline(p) => p.period(),
             Path::Space(p) => p.period(),
+        }
+    }
+    fn pieces(&self) -> usize {
+        match self {
+            Path::Spline(p) => p.pieces(),
+            Path::Space(p) => p.pieces(),
+            _ => 1,
         }
     }
     #[inline(always)]
