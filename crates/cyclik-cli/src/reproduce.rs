@@ -1,7 +1,7 @@
 //! The paper's section IV in one run: the data of Figures 2 to 8, the figures
 //! as SVG, and the table of the paper's section IV, paper against measured;
-//! then the same for the Franka Panda ([`panda`]: Figures 9 and 10 and the
-//! table of its extremals).
+//! then the same for the Franka Panda and for a UR5 with a torch
+//! ([`robots`]: Figures 9 to 12 and the tables of their extremals).
 //!
 //! [`compute`] does the numerics (a few seconds), [`Report::csv_files`],
 //! [`Report::svg_files`] and [`Report::table_md`] turn them into files; the
@@ -21,8 +21,8 @@ use std::fmt::Write as _;
 use std::path::Path as FsPath;
 
 pub mod motion;
-pub mod panda;
 mod plots;
+pub mod robots;
 
 /// Samples of the Fig. 2 sweep over [−w, w].
 pub const SWEEP_SAMPLES: usize = 2001;
@@ -65,7 +65,9 @@ pub struct Report {
     /// the same for the global method, re-solved from where each cycle ends
     pub drift_global: Vec<f64>,
     /// the Franka Panda demonstration (Figs. 9 and 10, the second table)
-    pub panda: panda::PandaReport,
+    pub panda: robots::DemoReport,
+    /// the UR5 torch demonstration (data/ur5-torch-circle.toml)
+    pub ur5: robots::DemoReport,
 }
 
 fn arm() -> PlanarChain {
@@ -118,7 +120,9 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     let drift_local = problem_a.drift(DRIFT_CYCLES)?;
     let drift_global = problem_a.repeat_solution(&a.shot.mu, DRIFT_CYCLES, 1e-20)?;
     progress("the Panda: sweep, extremals, drift");
-    let panda = panda::compute_panda(panda::PANDA_SWEEP_SAMPLES)?;
+    let panda = robots::compute_demo(&robots::PANDA, robots::PANDA_SWEEP_SAMPLES)?;
+    progress("the UR5 torch: sweep, extremals, drift");
+    let ur5 = robots::compute_demo(&robots::UR5_TORCH, robots::PANDA_SWEEP_SAMPLES)?;
     progress("trajectories");
     let times = linspace(0.0, 1.0, TIME_SAMPLES);
     let mut trajectories = vec![];
@@ -148,6 +152,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
         drift_local,
         drift_global,
         panda,
+        ur5,
     })
 }
 
@@ -353,6 +358,7 @@ impl Report {
             ("fig8-drift.csv", self.drift_csv()),
         ];
         files.extend(self.panda.csv_files());
+        files.extend(self.ur5.csv_files());
         files
     }
 
@@ -465,6 +471,7 @@ impl Report {
             norm(&self.a.shot.qd_mismatch)
         );
         t.push_str(&self.panda.table_md());
+        t.push_str(&self.ur5.table_md());
         t
     }
 }

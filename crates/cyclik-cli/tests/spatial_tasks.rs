@@ -182,20 +182,39 @@ fn a_waypoint_task_reaches_the_tolerance_a_circle_reaches() {
     let file = root("data/panda-waypoints.toml");
     let run = |tol: &str| {
         json(&[
-            "solve", "--problem", &file, "--method", "newton", "--tol", tol, "--json",
-            "--trajectory", "-", "--rate", "8",
+            "solve",
+            "--problem",
+            &file,
+            "--method",
+            "newton",
+            "--tol",
+            tol,
+            "--json",
+            "--trajectory",
+            "-",
+            "--rate",
+            "8",
         ])
     };
     let (a, b) = (run("1e-10"), run("1e-12"));
     let cost = |v: &Value| v["cost"].as_f64().unwrap();
     let rel = (cost(&a) - cost(&b)).abs() / cost(&b);
-    assert!(rel <= 2.0 * SPLINE_TOL, "cost at 1e-10 off by {rel:e} relative");
+    assert!(
+        rel <= 2.0 * SPLINE_TOL,
+        "cost at 1e-10 off by {rel:e} relative"
+    );
     let pts =
         cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv"))).unwrap();
     let last = nums(a["trajectory"].as_array().unwrap().last().unwrap());
     let x = 1 + 3 * 7;
-    let off = (0..3).map(|d| (last[x + d] - pts[0][d]).powi(2)).sum::<f64>().sqrt();
-    assert!(off <= 10.0 * SPLINE_TOL * REACH, "the tip ends {off:e} m off the path");
+    let off = (0..3)
+        .map(|d| (last[x + d] - pts[0][d]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!(
+        off <= 10.0 * SPLINE_TOL * REACH,
+        "the tip ends {off:e} m off the path"
+    );
 }
 
 #[test]

@@ -47,12 +47,7 @@ impl ToolAxis {
             .or_else(|| across([0.0, 1.0, 0.0]))
             .expect("a unit vector is across x̂ or ŷ");
         let e2 = vec3::cross(&unit, &e1);
-        Self {
-            axis,
-            held,
-            e1,
-            e2,
-        }
+        Self { axis, held, e1, e2 }
     }
 
     /// The same axis held along `held` (base frame; normalised unless it

@@ -65,8 +65,15 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
     for k in 0..cycles {
         let start = k as f64 * period;
         for (t0, t1) in crate::task::intervals(problem.task(), problem.method()) {
-            int.integrate(&mut sys, start + t0, &mut y, start + t1, &opts, &mut NoObserver)
-                .map_err(|e| crate::integrate::ode_error(e, n))?;
+            int.integrate(
+                &mut sys,
+                start + t0,
+                &mut y,
+                start + t1,
+                &opts,
+                &mut NoObserver,
+            )
+            .map_err(|e| crate::integrate::ode_error(e, n))?;
         }
         let mut d = [0.0; MAX_DOF];
         for i in 0..n {

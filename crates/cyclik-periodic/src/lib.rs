@@ -76,6 +76,7 @@ pub use isa::{InstructionSet, lane_instruction_set};
 pub use lanes::{LANES, shoot_lanes};
 pub use newton::solve_newton;
 pub use observe::{PathIntegral, WindingCounter, path_integral, trajectory};
+pub use orientation::{MAX_TURN, OrientationSpline};
 pub use periodic::{PeriodicOptions, PeriodicSolution, solve_periodic, solve_periodic_global};
 pub use posture::{JointLimits, NegManipulability, PostureCost};
 pub use problem::{
@@ -92,5 +93,4 @@ pub use stationary::{
 };
 pub use sweep::{SweepSample, linspace, linspace_at, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
-pub use orientation::{MAX_TURN, OrientationSpline};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};

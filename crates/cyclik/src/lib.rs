@@ -46,7 +46,9 @@ pub use cyclik_periodic::{
     Circle3, Ellipse3, HoldOrientation, OrientationSpline, Spline3, local_motion,
 };
 pub use cyclik_urdf::{ChainOptions, Robot, UrdfError, UrdfErrorKind};
-pub use files::{Waypoints3, read_waypoints, read_waypoints_of, read_waypoints_space, read_waypoints3};
+pub use files::{
+    Waypoints3, read_waypoints, read_waypoints_of, read_waypoints_space, read_waypoints3,
+};
 pub use inspect::Inspection;
 pub use joint_trajectory::{
     JointSample, JointTrajectory, JointTrajectoryPoint, RosHeader, RosTime,

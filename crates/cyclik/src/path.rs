@@ -1,7 +1,9 @@
 //! The tasks a problem file can name, as one type.
 
 use cyclik_kinematics::{MAX_TASK, TaskVector, log_so3};
-use cyclik_periodic::{Circle, Circle3, Ellipse, Ellipse3, OrientationSpline, Spline, Spline3, Task};
+use cyclik_periodic::{
+    Circle, Circle3, Ellipse, Ellipse3, OrientationSpline, Spline, Spline3, Task,
+};
 
 /// The task paths a problem file or the command line can name: the circle,
 /// an ellipse, a closed spline through waypoints in the plane, or a path in

@@ -60,7 +60,10 @@ impl ProblemSpec {
             TaskSpaceKind::Pose => TaskSpace::Pose,
             TaskSpaceKind::Position => TaskSpace::Position,
             TaskSpaceKind::Axis => {
-                let v = self.tool_axis.clone().unwrap_or_else(|| vec![0.0, 0.0, 1.0]);
+                let v = self
+                    .tool_axis
+                    .clone()
+                    .unwrap_or_else(|| vec![0.0, 0.0, 1.0]);
                 let axis = (v.len() == 3)
                     .then(|| ToolAxis::new([v[0], v[1], v[2]]))
                     .flatten()

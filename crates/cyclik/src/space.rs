@@ -75,7 +75,12 @@ impl ProblemSpec {
             (Some(c), None, None) if self.start_at_tool => {
                 count("circle3", c, 1, "R")?;
                 let at_origin = Circle3::new([0.0; 3], c[0], normal()?, period)?;
-                Position3::Circle(Circle3::new(placed(at_origin.start()), c[0], normal()?, period)?)
+                Position3::Circle(Circle3::new(
+                    placed(at_origin.start()),
+                    c[0],
+                    normal()?,
+                    period,
+                )?)
             }
             (Some(c), None, None) => {
                 count("circle3", c, 4, "CX,CY,CZ,R")?;

@@ -214,6 +214,7 @@ impl Report {
             out.push((name, render(&f).map_err(plot_err)?));
         }
         out.extend(self.panda.figures()?);
+        out.extend(self.ur5.figures()?);
         Ok(out)
     }
 

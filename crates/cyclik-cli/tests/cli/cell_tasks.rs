@@ -32,7 +32,10 @@ fn list(v: &Value) -> String {
 fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
     assert_eq!(got.len(), want.len(), "{what}");
     for (k, (g, w)) in got.iter().zip(want).enumerate() {
-        assert!((g - w).abs() <= tol, "{what}[{k}]: {g} vs the reference {w}");
+        assert!(
+            (g - w).abs() <= tol,
+            "{what}[{k}]: {g} vs the reference {w}"
+        );
     }
 }
 
@@ -42,7 +45,12 @@ fn agrees(problem: &Value, task: &[String]) {
     let mut args: Vec<String> = [
         "solve",
         "--robot",
-        &data(problem["urdf"].as_str().unwrap().trim_start_matches("data/")),
+        &data(
+            problem["urdf"]
+                .as_str()
+                .unwrap()
+                .trim_start_matches("data/"),
+        ),
         "--tip",
         problem["tip"].as_str().unwrap(),
         "--q0",
@@ -73,12 +81,22 @@ fn agrees(problem: &Value, task: &[String]) {
         (cost - want).abs() <= 1e-8 * want,
         "{name}: cost {cost} vs the reference {want}"
     );
-    close(&format!("{name} qd0"), &nums(&v["qd0"]), &nums(&root["qd0"]), 1e-8);
+    close(
+        &format!("{name} qd0"),
+        &nums(&v["qd0"]),
+        &nums(&root["qd0"]),
+        1e-8,
+    );
     // rows t, q…, q̇…, … at t = 0, T/2, T
     let n = nums(&problem["q0"]).len();
     let half = nums(&v["trajectory"][1]);
     assert_eq!(half[0], 0.5);
-    close(&format!("{name} q(T/2)"), &half[1..=n], &nums(&root["q_half"]), 1e-8);
+    close(
+        &format!("{name} q(T/2)"),
+        &half[1..=n],
+        &nums(&root["q_half"]),
+        1e-8,
+    );
 }
 
 #[test]
@@ -117,7 +135,12 @@ fn a_panda_following_a_tilting_waypoint_loop_agrees_with_pinocchio() {
     assert_eq!(p["name"], "panda_tilt_waypoints");
     let task = [
         "--waypoints".to_string(),
-        data(p["path"]["file"].as_str().unwrap().trim_start_matches("data/")),
+        data(
+            p["path"]["file"]
+                .as_str()
+                .unwrap()
+                .trim_start_matches("data/"),
+        ),
     ];
     agrees(p, &task);
 }
@@ -165,7 +188,12 @@ fn the_tool_axis_rows_agree_with_pinocchio() {
         ]);
         ok(&out);
         let v = json(&out);
-        close("position", &nums(&v["position"]), &nums(&s["position"]), 1e-12);
+        close(
+            "position",
+            &nums(&v["position"]),
+            &nums(&s["position"]),
+            1e-12,
+        );
         let rows = v["jacobian"].as_array().unwrap();
         assert_eq!(rows.len(), 5);
         for (i, row) in rows.iter().enumerate() {
@@ -206,7 +234,9 @@ fn the_axis_task_optimum_does_not_depend_on_the_basis_across_the_axis() {
             .clone()
             .map_chain(|c| match c {
                 AnyChain::Spatial(s) => match s.task_space() {
-                    TaskSpace::Axis(t) => AnyChain::Spatial(s.with_task(TaskSpace::Axis(t.turn_basis(angle)))),
+                    TaskSpace::Axis(t) => {
+                        AnyChain::Spatial(s.with_task(TaskSpace::Axis(t.turn_basis(angle))))
+                    }
                     other => panic!("{other:?}"),
                 },
                 other => other,
@@ -214,7 +244,80 @@ fn the_axis_task_optimum_does_not_depend_on_the_basis_across_the_axis() {
             .unwrap();
         let s = solve(&turned);
         assert!(s.converged);
-        close(&format!("qd0 turned {angle}"), &s.shot.qd0, &base.shot.qd0, 1e-9);
+        close(
+            &format!("qd0 turned {angle}"),
+            &s.shot.qd0,
+            &base.shot.qd0,
+            1e-9,
+        );
         assert!((s.shot.cost - base.shot.cost).abs() < 1e-9 * base.shot.cost);
+    }
+}
+
+/// data/ur5-torch-circle.toml, the README's demonstration: `periodic
+/// --global` closes q and q̇ (no velocity jump at the seam) with the torch's
+/// axis held (x4, x5: its deviation, within 10·tol rad) and its tip on the
+/// seam (10·tol·reach) at every sample, and the free start posture costs
+/// less than the fixed start's closed motion, the reference's 0.41616495
+/// (README: 0.3964 against 0.4162).
+#[test]
+fn the_ur5_torch_demonstration_closes_with_its_axis_held() {
+    let file = data("ur5-torch-circle.toml");
+    let out = cyclik(&[
+        "periodic",
+        "--problem",
+        &file,
+        "--global",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "100",
+    ]);
+    ok(&out);
+    let v = json(&out);
+    assert_eq!(v["converged"], Value::Bool(true));
+    let tol = 1e-10;
+    let reach = 1.0;
+    assert!(
+        num(&v, "qd_mismatch_norm") < 10.0 * tol,
+        "{}",
+        v["qd_mismatch_norm"]
+    );
+    let f = fixture();
+    let reference = num(&f["problems"][0]["roots"][0], "cost");
+    let cost = num(&v, "cost");
+    assert!(
+        cost < reference - 0.01,
+        "{cost} against the fixed start's {reference}"
+    );
+    assert!((cost - 0.3964).abs() < 5e-5 && (reference - 0.4162).abs() < 5e-5);
+    let c = nums(&f["problems"][0]["path"]["center"]);
+    let r = num(&f["problems"][0]["path"], "radius");
+    let cols: Vec<&str> = v["trajectory_columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap())
+        .collect();
+    let x1 = cols.iter().position(|c| *c == "x1").unwrap();
+    assert_eq!(cols.len(), x1 + 5, "{cols:?}");
+    for row in v["trajectory"].as_array().unwrap() {
+        let row = nums(row);
+        let t = row[0];
+        let w = std::f64::consts::TAU * t;
+        let p = [c[0] - r * w.cos(), c[1] - r * w.sin(), c[2]];
+        for k in 0..3 {
+            assert!(
+                (row[x1 + k] - p[k]).abs() < 10.0 * tol * reach,
+                "t {t}: x{}",
+                k + 1
+            );
+        }
+        assert!(
+            row[x1 + 3].hypot(row[x1 + 4]) < 10.0 * tol,
+            "t {t}: the axis is off by {}",
+            row[x1 + 3].hypot(row[x1 + 4])
+        );
     }
 }

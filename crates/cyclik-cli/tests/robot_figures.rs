@@ -1,26 +1,30 @@
-//! The Panda part of `cyclik reproduce` (Figs. 9 and 10 and the table of
-//! extremals) against the command line on data/panda-circle.toml: the same
-//! numbers, zeros of the sampled H where `extremals` finds them, and a drift
-//! that grows for the local method and stays within the integrator tolerance
-//! per cycle for cyclik.
+//! The robot demonstrations of `cyclik reproduce` (the Panda's Figs. 9 and
+//! 10, the UR5 torch's Figs. 11 and 12, and their tables of extremals)
+//! against the command line on their problem files: the same numbers, zeros
+//! of the sampled H where `extremals` finds them, and a drift that grows for
+//! the local method and stays within the integrator tolerance per cycle for
+//! cyclik.
 
-use cyclik_cli::reproduce::panda::{
-    PANDA_DRIFT_CYCLES, PANDA_SWEEP_SAMPLES, PandaReport, compute_panda,
+use cyclik_cli::reproduce::robots::{
+    DemoReport, PANDA, PANDA_DRIFT_CYCLES, PANDA_SWEEP_SAMPLES, RobotDemo, UR5_TORCH, compute_demo,
 };
 use serde_json::Value;
 use std::process::Command;
 use std::sync::OnceLock;
 
-fn report() -> &'static PandaReport {
-    static R: OnceLock<PandaReport> = OnceLock::new();
-    R.get_or_init(|| compute_panda(PANDA_SWEEP_SAMPLES).unwrap())
+fn report(demo: &RobotDemo) -> &'static DemoReport {
+    static P: OnceLock<DemoReport> = OnceLock::new();
+    static U: OnceLock<DemoReport> = OnceLock::new();
+    let cell = if demo.problem_path == PANDA.problem_path {
+        &P
+    } else {
+        &U
+    };
+    cell.get_or_init(|| compute_demo(demo, PANDA_SWEEP_SAMPLES).unwrap())
 }
 
-fn file() -> String {
-    format!(
-        "{}/../../data/panda-circle.toml",
-        env!("CARGO_MANIFEST_DIR")
-    )
+fn file(demo: &RobotDemo) -> String {
+    format!("{}/../../{}", env!("CARGO_MANIFEST_DIR"), demo.problem_path)
 }
 
 fn cyclik(args: &[&str]) -> String {
@@ -37,8 +41,8 @@ fn cyclik(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
-fn csv(name: &str) -> String {
-    let files = report().csv_files();
+fn csv(demo: &RobotDemo, name: &str) -> String {
+    let files = report(demo).csv_files();
     files
         .into_iter()
         .find(|(n, _)| *n == name)
@@ -55,7 +59,7 @@ fn columns(text: &str) -> Vec<Vec<f64>> {
 
 #[test]
 fn fig9_is_the_sweep_cyclik_sweep_writes() {
-    let f = file();
+    let f = file(&PANDA);
     let cli = cyclik(&[
         "sweep",
         "--problem",
@@ -63,11 +67,53 @@ fn fig9_is_the_sweep_cyclik_sweep_writes() {
         "--samples",
         &PANDA_SWEEP_SAMPLES.to_string(),
     ]);
-    assert_eq!(csv("fig9-panda-sweep.csv"), cli);
+    assert_eq!(csv(&PANDA, "fig9-panda-sweep.csv"), cli);
     let rows = columns(&cli);
     assert_eq!(rows.len(), PANDA_SWEEP_SAMPLES);
-    let w = report().problem.start().manipulability();
+    let w = report(&PANDA).problem.start().manipulability();
     assert_eq!((rows[0][0], rows[PANDA_SWEEP_SAMPLES - 1][0]), (-w, w));
+}
+
+/// Fig. 11 sweeps the range `cyclik extremals` searches by default for a
+/// robot (the URDF's velocity limits), and is `cyclik sweep` over it.
+#[test]
+fn fig11_is_the_sweep_over_the_range_extremals_searches() {
+    let r = report(&UR5_TORCH);
+    let f = file(&UR5_TORCH);
+    let v: Value =
+        serde_json::from_str(&cyclik(&["extremals", "--problem", &f, "--json"])).unwrap();
+    let (lo, hi) = (
+        v["mu_range"][0].as_f64().unwrap(),
+        v["mu_range"][1].as_f64().unwrap(),
+    );
+    assert_eq!(r.range, (lo, hi));
+    let cli = cyclik(&[
+        "sweep",
+        "--problem",
+        &f,
+        "--mu-min",
+        &format!("{lo:e}"),
+        "--mu-max",
+        &format!("{hi:e}"),
+        "--samples",
+        &PANDA_SWEEP_SAMPLES.to_string(),
+    ]);
+    same_rows(&csv(&UR5_TORCH, "fig11-ur5-sweep.csv"), &cli);
+}
+
+/// Equal CSV up to the last digit of μ (the range's ends went through
+/// `{:e}`): every number within 1e-12 relative.
+fn same_rows(a: &str, b: &str) {
+    let (ra, rb) = (columns(a), columns(b));
+    assert_eq!(ra.len(), rb.len());
+    for (x, y) in ra.iter().zip(&rb) {
+        for (u, v) in x.iter().zip(y) {
+            assert!(
+                (u - v).abs() <= 1e-12 * u.abs().max(v.abs()).max(1e-300),
+                "{u} vs {v}"
+            );
+        }
+    }
 }
 
 /// Zeros of the sampled H: at each local minimum of the samples, the
@@ -94,9 +140,14 @@ fn zeros_of_sampled_h(mu: &[f64], h: &[f64]) -> Vec<f64> {
 }
 
 #[test]
-fn the_sampled_zeros_of_h_are_the_extremals_of_the_table() {
-    let r = report();
-    let rows = columns(&csv("fig9-panda-sweep.csv"));
+fn the_sampled_zeros_of_h_are_the_extremals_of_the_tables() {
+    zeros_are_the_extremals(&PANDA);
+    zeros_are_the_extremals(&UR5_TORCH);
+}
+
+fn zeros_are_the_extremals(demo: &RobotDemo) {
+    let r = report(demo);
+    let rows = columns(&csv(demo, demo.csv.0));
     let mu: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     let h: Vec<f64> = rows.iter().map(|r| r[1]).collect();
     let d = mu[1] - mu[0];
@@ -112,10 +163,10 @@ fn the_sampled_zeros_of_h_are_the_extremals_of_the_table() {
         // the vertex of the local parabola is within a tenth of the spacing
         assert!((z - e).abs() < 0.1 * d, "zero {z} against extremal {e}");
     }
-    // and the table is `cyclik extremals` over the same range ([−w, w], which
-    // a robot's extremals only search when told: their default is the
-    // velocity-limited range), same samples
-    let f = file();
+    // and the table is `cyclik extremals` over the same range (the Panda's
+    // [−w, w], which a robot's extremals only search when told: their
+    // default is the velocity-limited range), same samples
+    let f = file(demo);
     let (lo, hi) = (format!("{:e}", r.range.0), format!("{:e}", r.range.1));
     let v: Value = serde_json::from_str(&cyclik(&[
         "extremals",
@@ -153,12 +204,21 @@ fn the_sampled_zeros_of_h_are_the_extremals_of_the_table() {
 }
 
 #[test]
-fn fig10_local_drift_grows_and_cyclik_stays_closed() {
-    let r = report();
-    let rows = columns(&csv("fig10-panda-drift.csv"));
+fn fig10_and_fig12_local_drift_grows_and_cyclik_stays_closed() {
+    let rows = drift_grows(&PANDA);
+    // a tenth of a radian within three cycles, more than a radian by the end
+    assert!(rows[2][1] > 0.1 && rows[PANDA_DRIFT_CYCLES - 1][1] > 1.0);
+    // the UR5's torch: a hundredth of a radian within five cycles, a tenth by the end
+    let rows = drift_grows(&UR5_TORCH);
+    assert!(rows[4][1] > 0.01 && rows[PANDA_DRIFT_CYCLES - 1][1] > 0.1);
+}
+
+fn drift_grows(demo: &RobotDemo) -> Vec<Vec<f64>> {
+    let r = report(demo);
+    let rows = columns(&csv(demo, demo.csv.1));
     assert_eq!(rows.len(), PANDA_DRIFT_CYCLES);
     // the local method is `cyclik drift`
-    let f = file();
+    let f = file(demo);
     let v: Value = serde_json::from_str(&cyclik(&[
         "drift",
         "--problem",
@@ -192,9 +252,8 @@ fn fig10_local_drift_grows_and_cyclik_stays_closed() {
             row[2]
         );
     }
-    // a tenth of a radian within three cycles, more than a radian by the end
-    assert!(rows[2][1] > 0.1 && rows[PANDA_DRIFT_CYCLES - 1][1] > 1.0);
     let figures = r.figures().unwrap();
-    let fig10 = &figures.iter().find(|(n, _)| *n == "fig10.svg").unwrap().1;
-    assert!(fig10.svg.contains("10⁻¹⁰") && fig10.svg.contains("10⁰"));
+    let fig = &figures.iter().find(|(n, _)| *n == demo.svg.1).unwrap().1;
+    assert!(fig.svg.contains("10⁻¹⁰"), "{}", demo.svg.1);
+    rows
 }
