@@ -37,6 +37,7 @@ mod range;
 mod robot;
 mod space;
 mod spec;
+mod waypoints;
 
 pub use algorithms::Algorithms;
 pub use chain::AnyChain;
@@ -63,6 +64,7 @@ pub use path::{Orientation, Path, Position3, SpacePath};
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
+pub use waypoints::Waypoints;
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
 pub use cyclik_kinematics::{

@@ -2,7 +2,6 @@
 //! ellipse or waypoints), the start posture (given, from the seed, or the
 //! best) and the cost ([`ProblemSpec::build_with_start`]).
 
-use crate::files::read_waypoints;
 use crate::spec::{CostKind, PAPER_LINKS, POSTURE_A, StartInfo, StartSource, weights_with_kinetic};
 use crate::{AnyMetric, Error, Path, PlanarProblem, ProblemSpec};
 use cyclik_dynamics::PointMasses;
@@ -48,8 +47,8 @@ impl ProblemSpec {
                 self.period_s(),
             )?));
         }
-        if let Some(file) = &self.waypoints {
-            let points = read_waypoints(file)?;
+        if let Some(w) = &self.waypoints {
+            let points = w.planar()?;
             return Ok(Path::Spline(Spline::new(&points, self.period_s())?));
         }
         let c = self.circle.clone().unwrap_or_else(|| vec![6.0, 0.0, 1.0]);

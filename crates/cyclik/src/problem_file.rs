@@ -34,11 +34,11 @@ impl ProblemSpec {
             path: path.to_path_buf(),
             message,
         })?;
-        if let Some(w) = &spec.waypoints
+        if let Some(crate::Waypoints::File(w)) = &spec.waypoints
             && w.is_relative()
             && let Some(dir) = path.parent()
         {
-            spec.waypoints = Some(dir.join(w));
+            spec.waypoints = Some(crate::Waypoints::File(dir.join(w)));
         }
         if let Some(r) = &spec.robot
             && r.is_relative()

@@ -3,7 +3,6 @@
 //! or tool-axis task, placed where the spec says or at the start posture's
 //! tool point (`start_at_tool`).
 
-use crate::files::read_waypoints_space;
 use crate::path::{Orientation, Position3, SpacePath};
 use crate::spec::TaskSpaceKind;
 use crate::{Error, Path, ProblemSpec};
@@ -107,14 +106,14 @@ impl ProblemSpec {
                     period,
                 )?)
             }
-            (None, None, Some(file)) => {
+            (None, None, Some(given)) => {
                 if self.normal.is_some() {
                     return Err(Error::BadInput {
                         what: "normal",
                         message: "is the plane of circle3 or ellipse3; waypoints carry their own z: omit normal".into(),
                     });
                 }
-                let (mut points, orientations) = read_waypoints_space(file)?;
+                let (mut points, orientations) = given.space()?;
                 if self.start_at_tool
                     && let Some(&first) = points.first()
                 {
@@ -132,7 +131,7 @@ impl ProblemSpec {
                             what: "waypoints",
                             message: format!(
                                 "{} has six columns, an orientation to follow, which a{} task does not: give task_space pose, or three columns x,y,z",
-                                file.display(),
+                                given.source(),
                                 match at.task {
                                     TaskSpaceKind::Axis => " tool-axis",
                                     _ => " position",

@@ -1,7 +1,7 @@
 //! The one description of a problem ([`ProblemSpec`]): its fields, their
 //! defaults and the builder methods; planar.rs and robot.rs build from it.
 
-use crate::Error;
+use crate::{Error, Waypoints};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -166,10 +166,10 @@ pub struct ProblemSpec {
     )]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse: Option<Vec<f64>>,
-    /// a closed periodic cubic spline through the waypoints of a CSV file instead: x,y columns for a planar arm, x,y,z (metres) for a robot; relative to a problem file's folder when a problem file names it
+    /// a closed periodic cubic spline through the waypoints of a CSV file instead: x,y columns for a planar arm, x,y,z (metres) or x,y,z,rx,ry,rz (an orientation to follow, rotation vectors in radians) for a robot; relative to a problem file's folder when a problem file names it (a problem file and Python may give the rows themselves)
     #[cfg_attr(feature = "clap", arg(long, value_name = "FILE.csv"))]
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub waypoints: Option<PathBuf>,
+    pub waypoints: Option<Waypoints>,
     /// start posture in rad, projected onto the path [default: the paper's posture A for its arm on a path through A's tip, else found from the seed]
     #[cfg_attr(
         feature = "clap",
@@ -402,7 +402,8 @@ impl ProblemSpec {
     }
     /// A waypoint-spline task from a CSV file.
     pub fn waypoints(mut self, file: impl Into<PathBuf>) -> Self {
-        (self.circle, self.ellipse, self.waypoints) = (None, None, Some(file.into()));
+        (self.circle, self.ellipse, self.waypoints) =
+            (None, None, Some(Waypoints::File(file.into())));
         self
     }
     /// The start posture.
