@@ -80,6 +80,57 @@ pub fn log_so3(r: &M3<f64>) -> [f64; 3] {
     [theta * u[0], theta * u[1], theta * u[2]]
 }
 
+/// The body angular velocity and acceleration of R(t) = exp(\[s(t)\]×)
+/// from s, ṡ and s̈: ω_b = J_r(s) ṡ and ω̇_b = J_r(s) s̈ + (d/dt J_r(s)) ṡ,
+/// with the right Jacobian J_r(s) = I − a \[s\]× + b \[s\]×², a = (1 − cos θ)/θ²,
+/// b = (θ − sin θ)/θ³, θ = ‖s‖ (Taylor series in θ² below θ = 0.05).
+/// A rotation R₀·exp(\[s\]×) has the same body rates; its angular velocity
+/// in the base frame is R ω_b, its angular acceleration R ω̇_b.
+pub fn exp_so3_rates(s: &[f64; 3], sd: &[f64; 3], sdd: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let u = dot(s, s);
+    // a(u), b(u) and their derivatives in u = θ²
+    let (a, b, da, db) = if u < 0.0025 {
+        (
+            0.5 - u / 24.0 + u * u / 720.0 - u * u * u / 40320.0,
+            1.0 / 6.0 - u / 120.0 + u * u / 5040.0 - u * u * u / 362880.0,
+            -1.0 / 24.0 + u / 360.0 - u * u / 13440.0,
+            -1.0 / 120.0 + u / 2520.0 - u * u / 120960.0,
+        )
+    } else {
+        let t = u.sqrt();
+        let (sn, cs) = t.sin_cos();
+        let a = (1.0 - cs) / u;
+        let b = (t - sn) / (u * t);
+        // d/du = (d/dθ) / (2θ)
+        let da_dt = (t * sn - 2.0 * (1.0 - cs)) / (u * t);
+        let db_dt = ((1.0 - cs) * t - 3.0 * (t - sn)) / (u * u);
+        (a, b, da_dt / (2.0 * t), db_dt / (2.0 * t))
+    };
+    // J_r v = v − a s × v + b s × (s × v)
+    let jr = |v: &[f64; 3]| {
+        let sv = cross(s, v);
+        let ssv = cross(s, &sv);
+        [
+            v[0] - a * sv[0] + b * ssv[0],
+            v[1] - a * sv[1] + b * ssv[1],
+            v[2] - a * sv[2] + b * ssv[2],
+        ]
+    };
+    let w = jr(sd);
+    // (d/dt J_r) ṡ = −ȧ s × ṡ − a ṡ × ṡ + ḃ s × (s × ṡ) + b (ṡ × (s × ṡ) + s × (ṡ × ṡ)),
+    // ṡ × ṡ = 0, u̇ = 2 s·ṡ
+    let ud = 2.0 * dot(s, sd);
+    let ssd = cross(s, sd);
+    let s_ssd = cross(s, &ssd);
+    let sd_ssd = cross(sd, &ssd);
+    let j = jr(sdd);
+    let mut wd = [0.0; 3];
+    for k in 0..3 {
+        wd[k] = j[k] - da * ud * ssd[k] + db * ud * s_ssd[k] + b * sd_ssd[k];
+    }
+    (w, wd)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,55 +181,4 @@ mod tests {
             }
         }
     }
-}
-
-/// The body angular velocity and acceleration of R(t) = exp(\[s(t)\]×)
-/// from s, ṡ and s̈: ω_b = J_r(s) ṡ and ω̇_b = J_r(s) s̈ + (d/dt J_r(s)) ṡ,
-/// with the right Jacobian J_r(s) = I − a [s]× + b [s]×², a = (1 − cos θ)/θ²,
-/// b = (θ − sin θ)/θ³, θ = ‖s‖ (Taylor series in θ² below θ = 0.05).
-/// A rotation R₀·exp(\[s\]×) has the same body rates; its angular velocity
-/// in the base frame is R ω_b, its angular acceleration R ω̇_b.
-pub fn exp_so3_rates(s: &[f64; 3], sd: &[f64; 3], sdd: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let u = dot(s, s);
-    // a(u), b(u) and their derivatives in u = θ²
-    let (a, b, da, db) = if u < 0.0025 {
-        (
-            0.5 - u / 24.0 + u * u / 720.0 - u * u * u / 40320.0,
-            1.0 / 6.0 - u / 120.0 + u * u / 5040.0 - u * u * u / 362880.0,
-            -1.0 / 24.0 + u / 360.0 - u * u / 13440.0,
-            -1.0 / 120.0 + u / 2520.0 - u * u / 120960.0,
-        )
-    } else {
-        let t = u.sqrt();
-        let (sn, cs) = t.sin_cos();
-        let a = (1.0 - cs) / u;
-        let b = (t - sn) / (u * t);
-        // d/du = (d/dθ) / (2θ)
-        let da_dt = (t * sn - 2.0 * (1.0 - cs)) / (u * t);
-        let db_dt = ((1.0 - cs) * t - 3.0 * (t - sn)) / (u * u);
-        (a, b, da_dt / (2.0 * t), db_dt / (2.0 * t))
-    };
-    // J_r v = v − a s × v + b s × (s × v)
-    let jr = |v: &[f64; 3]| {
-        let sv = cross(s, v);
-        let ssv = cross(s, &sv);
-        [
-            v[0] - a * sv[0] + b * ssv[0],
-            v[1] - a * sv[1] + b * ssv[1],
-            v[2] - a * sv[2] + b * ssv[2],
-        ]
-    };
-    let w = jr(sd);
-    // (d/dt J_r) ṡ = −ȧ s × ṡ − a ṡ × ṡ + ḃ s × (s × ṡ) + b (ṡ × (s × ṡ) + s × (ṡ × ṡ)),
-    // ṡ × ṡ = 0, u̇ = 2 s·ṡ
-    let ud = 2.0 * dot(s, sd);
-    let ssd = cross(s, sd);
-    let s_ssd = cross(s, &ssd);
-    let sd_ssd = cross(sd, &ssd);
-    let j = jr(sdd);
-    let mut wd = [0.0; 3];
-    for k in 0..3 {
-        wd[k] = j[k] - da * ud * ssd[k] + db * ud * s_ssd[k] + b * sd_ssd[k];
-    }
-    (w, wd)
 }
