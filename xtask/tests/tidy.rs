@@ -195,9 +195,23 @@ fn docs_cite_nothing_outside_the_repository() {
     docs.push(root().join("docs/figures/table.md"));
     docs.push(root().join("README.md"));
     files.extend(docs);
+    // the reference scripts and the fixtures they write
+    for dir in [
+        "scripts",
+        "crates/cyclik-urdf/tests/fixtures",
+        "crates/cyclik-cli/tests/fixtures",
+    ] {
+        if let Ok(entries) = std::fs::read_dir(root().join(dir)) {
+            files.extend(
+                entries
+                    .filter_map(|e| e.ok().map(|e| e.path()))
+                    .filter(|p| p.extension().is_some_and(|x| x == "py" || x == "json")),
+            );
+        }
+    }
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();
-        for bad in ["SPEC §", "SPEC eq", "../shared", "SPEC.md"] {
+        for bad in ["SPEC §", "SPEC \\u00a7", "SPEC eq", "../shared", "SPEC.md"] {
             assert!(
                 !text.contains(bad),
                 "{} cites `{bad}`, a file outside the repository: cite the paper or docs/method.md",

@@ -120,9 +120,9 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     let drift_local = problem_a.drift(DRIFT_CYCLES)?;
     let drift_global = problem_a.repeat_solution(&a.shot.mu, DRIFT_CYCLES, 1e-20)?;
     progress("the Panda: sweep, extremals, drift");
-    let panda = robots::compute_demo(&robots::PANDA, robots::PANDA_SWEEP_SAMPLES)?;
+    let panda = robots::compute_demo(&robots::PANDA, robots::DEMO_SWEEP_SAMPLES)?;
     progress("the UR5 torch: sweep, extremals, drift");
-    let ur5 = robots::compute_demo(&robots::UR5_TORCH, robots::PANDA_SWEEP_SAMPLES)?;
+    let ur5 = robots::compute_demo(&robots::UR5_TORCH, robots::DEMO_SWEEP_SAMPLES)?;
     progress("trajectories");
     let times = linspace(0.0, 1.0, TIME_SAMPLES);
     let mut trajectories = vec![];

@@ -3,6 +3,7 @@
 mod common;
 // the controller output, the weighted cost and the tasks of real cells: tests/cli/*.rs
 mod cli {
+    pub mod cell_inputs;
     pub mod cell_tasks;
     pub mod controller;
     pub mod weights;

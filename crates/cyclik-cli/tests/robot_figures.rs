@@ -6,7 +6,7 @@
 //! cyclik.
 
 use cyclik_cli::reproduce::robots::{
-    DemoReport, PANDA, PANDA_DRIFT_CYCLES, PANDA_SWEEP_SAMPLES, RobotDemo, UR5_TORCH, compute_demo,
+    DEMO_DRIFT_CYCLES, DEMO_SWEEP_SAMPLES, DemoReport, PANDA, RobotDemo, UR5_TORCH, compute_demo,
 };
 use serde_json::Value;
 use std::process::Command;
@@ -20,7 +20,7 @@ fn report(demo: &RobotDemo) -> &'static DemoReport {
     } else {
         &U
     };
-    cell.get_or_init(|| compute_demo(demo, PANDA_SWEEP_SAMPLES).unwrap())
+    cell.get_or_init(|| compute_demo(demo, DEMO_SWEEP_SAMPLES).unwrap())
 }
 
 fn file(demo: &RobotDemo) -> String {
@@ -65,13 +65,13 @@ fn fig9_is_the_sweep_cyclik_sweep_writes() {
         "--problem",
         &f,
         "--samples",
-        &PANDA_SWEEP_SAMPLES.to_string(),
+        &DEMO_SWEEP_SAMPLES.to_string(),
     ]);
     assert_eq!(csv(&PANDA, "fig9-panda-sweep.csv"), cli);
     let rows = columns(&cli);
-    assert_eq!(rows.len(), PANDA_SWEEP_SAMPLES);
+    assert_eq!(rows.len(), DEMO_SWEEP_SAMPLES);
     let w = report(&PANDA).problem.start().manipulability();
-    assert_eq!((rows[0][0], rows[PANDA_SWEEP_SAMPLES - 1][0]), (-w, w));
+    assert_eq!((rows[0][0], rows[DEMO_SWEEP_SAMPLES - 1][0]), (-w, w));
 }
 
 /// Fig. 11 sweeps the range `cyclik extremals` searches by default for a
@@ -96,7 +96,7 @@ fn fig11_is_the_sweep_over_the_range_extremals_searches() {
         "--mu-max",
         &format!("{hi:e}"),
         "--samples",
-        &PANDA_SWEEP_SAMPLES.to_string(),
+        &DEMO_SWEEP_SAMPLES.to_string(),
     ]);
     same_rows(&csv(&UR5_TORCH, "fig11-ur5-sweep.csv"), &cli);
 }
@@ -207,16 +207,16 @@ fn zeros_are_the_extremals(demo: &RobotDemo) {
 fn fig10_and_fig12_local_drift_grows_and_cyclik_stays_closed() {
     let rows = drift_grows(&PANDA);
     // a tenth of a radian within three cycles, more than a radian by the end
-    assert!(rows[2][1] > 0.1 && rows[PANDA_DRIFT_CYCLES - 1][1] > 1.0);
+    assert!(rows[2][1] > 0.1 && rows[DEMO_DRIFT_CYCLES - 1][1] > 1.0);
     // the UR5's torch: a hundredth of a radian within five cycles, a tenth by the end
     let rows = drift_grows(&UR5_TORCH);
-    assert!(rows[4][1] > 0.01 && rows[PANDA_DRIFT_CYCLES - 1][1] > 0.1);
+    assert!(rows[4][1] > 0.01 && rows[DEMO_DRIFT_CYCLES - 1][1] > 0.1);
 }
 
 fn drift_grows(demo: &RobotDemo) -> Vec<Vec<f64>> {
     let r = report(demo);
     let rows = columns(&csv(demo, demo.csv.1));
-    assert_eq!(rows.len(), PANDA_DRIFT_CYCLES);
+    assert_eq!(rows.len(), DEMO_DRIFT_CYCLES);
     // the local method is `cyclik drift`
     let f = file(demo);
     let v: Value = serde_json::from_str(&cyclik(&[
@@ -224,7 +224,7 @@ fn drift_grows(demo: &RobotDemo) -> Vec<Vec<f64>> {
         "--problem",
         &f,
         "--cycles",
-        &PANDA_DRIFT_CYCLES.to_string(),
+        &DEMO_DRIFT_CYCLES.to_string(),
         "--json",
     ]))
     .unwrap();

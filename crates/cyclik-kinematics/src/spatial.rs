@@ -312,12 +312,16 @@ impl SpatialChain {
     }
 
     /// For a tool-axis task, the same chain with the axis held where it
-    /// points at posture `q` (a₀ = R(q)·â); other tasks as they are.
+    /// points at posture `q` (a₀ = R(q)·â); other tasks, and a posture
+    /// that is not finite, leave the chain as it is.
     pub fn holding_axis_at(self, q: &[f64]) -> Self {
         match self.task {
             TaskSpace::Axis(t) => {
                 let a0 = vec3::mul_mv(&self.rotation(q), &t.axis());
-                self.with_task(TaskSpace::Axis(t.held_at(a0)))
+                match t.held_at(a0) {
+                    Some(held) => self.with_task(TaskSpace::Axis(held)),
+                    None => self,
+                }
             }
             _ => self,
         }
@@ -347,7 +351,7 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
         if N == 0 { self.n } else { N }
     }
 
-    /// m: 6 for a pose task, 3 for a position task.
+    /// m: 6 for a pose task, 3 for a position task, 5 for a tool-axis task.
     #[inline(always)]
     pub fn task_dim(&self) -> usize {
         if M == 0 { self.task.dim() } else { M }

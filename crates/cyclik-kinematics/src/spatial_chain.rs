@@ -41,7 +41,8 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
         self.task_kinematics(self.tip_in(q, qd))
     }
 
-    /// x = (p, log R) for a pose task, p for a position task. The rotation
+    /// x = (p, log R) for a pose task, p for a position task, (p, the axis's
+    /// deviation along e1, e2) for a tool-axis task. The rotation
     /// vector carries the value only (no derivative part): J's angular rows,
     /// not x, carry the orientation's rates.
     #[inline(always)]
@@ -76,7 +77,8 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
     }
 
     /// (p_target − p(q), log(R_target R(q)ᵀ)), R_target = exp of the target's
-    /// rotation vector; the first 3 entries for a position task.
+    /// rotation vector; the first 3 entries for a position task; for a
+    /// tool-axis task the target's axis rows minus the axis's deviation.
     fn residual(&self, target: &[f64], q: &[f64]) -> TaskVector {
         let p = [target[0], target[1], target[2]];
         let r = if self.task_space() == TaskSpace::Pose {
@@ -170,7 +172,8 @@ fn motion_of<T: Real>((p, _, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
 }
 
 impl<const N: usize, const M: usize> Spatial<N, M> {
-    /// x = (p, log R) for a pose task, p for a position task, from the tip.
+    /// x = (p, log R) for a pose task, p for a position task, (p, the axis's
+    /// deviation) for a tool-axis task, from the tip.
     #[inline(always)]
     fn task_kinematics<T: Real>(&self, (p, r, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
         let mut x = [T::zero(); MAX_TASK];

@@ -28,14 +28,11 @@ impl ToolAxis {
     /// The axis `axis` of the tool frame (finite, non-zero; normalised),
     /// held for now along that same direction of the base frame.
     pub fn new(axis: V3<f64>) -> Option<Self> {
-        let len = vec3::dot(&axis, &axis).sqrt();
-        if !(len.is_finite() && len > 0.0) {
-            return None;
-        }
-        let axis = vec3::scale(1.0 / len, &axis);
+        let axis = unit(&axis)?;
         Some(Self::holding(axis, axis))
     }
 
+    /// `held` finite and within 1e-9 of unit length.
     fn holding(axis: V3<f64>, held: V3<f64>) -> Self {
         let unit = vec3::scale(1.0 / vec3::dot(&held, &held).sqrt(), &held);
         let across = |e: V3<f64>| {
@@ -53,15 +50,15 @@ impl ToolAxis {
     /// The same axis held along `held` (base frame; normalised unless it
     /// is a unit vector to 1e-9, as a chain's rotation R gives it,
     /// `held_at(R·â)`: then kept as it is, so that the posture it came from
-    /// deviates by exactly 0).
-    pub fn held_at(&self, held: V3<f64>) -> Self {
+    /// deviates by exactly 0); `None` when `held` is not finite or is 0.
+    pub fn held_at(&self, held: V3<f64>) -> Option<Self> {
         let len = vec3::dot(&held, &held).sqrt();
         let held = if (len - 1.0).abs() <= 1e-9 {
             held
         } else {
-            vec3::scale(1.0 / len, &held)
+            unit(&held)?
         };
-        Self::holding(self.axis, held)
+        Some(Self::holding(self.axis, held))
     }
 
     /// The same task with e₁, e₂ turned by `angle` about a₀ (radians): the
@@ -128,4 +125,15 @@ impl ToolAxis {
         a[4] = vec3::dot(&e[1], &alpha);
         (p, r, jac, a)
     }
+}
+
+/// v/‖v‖, scaled by its largest entry first (so that 1e-200 and 1e200
+/// normalise); `None` when v is not finite or is 0.
+fn unit(v: &V3<f64>) -> Option<V3<f64>> {
+    let big = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(big.is_finite() && big > 0.0) {
+        return None;
+    }
+    let w = vec3::scale(1.0 / big, v);
+    Some(vec3::scale(1.0 / vec3::dot(&w, &w).sqrt(), &w))
 }

@@ -39,7 +39,7 @@ impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
 
 /// ‖q(kT) − q0‖ after each of `cycles` cycles of resolved-rate control from
 /// the problem's (projected) start posture, integrated by DOP853 at the
-/// problem's tolerance over all cycles in one run.
+/// problem's tolerance cycle after cycle, stopping at the task's knots.
 pub fn drift<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     cycles: usize,
@@ -63,18 +63,15 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
     let opts = problem.ode_options();
     let mut out = Vec::with_capacity(cycles);
     for k in 0..cycles {
-        let start = k as f64 * period;
-        for (t0, t1) in crate::task::intervals(problem.task(), problem.method()) {
-            int.integrate(
-                &mut sys,
-                start + t0,
-                &mut y,
-                start + t1,
-                &opts,
-                &mut NoObserver,
-            )
-            .map_err(|e| crate::integrate::ode_error(e, n))?;
-        }
+        let span = (k as f64 * period, (k + 1) as f64 * period);
+        crate::task::over_pieces(
+            problem.task(),
+            problem.method(),
+            span,
+            &opts,
+            |t0, t1, o| int.integrate(&mut sys, t0, &mut y, t1, o, &mut NoObserver),
+        )
+        .map_err(|e| crate::integrate::ode_error(e, n))?;
         let mut d = [0.0; MAX_DOF];
         for i in 0..n {
             d[i] = y[i] - q0[i];
@@ -86,8 +83,9 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
 
 /// The postures of resolved-rate control from the problem's (projected)
 /// start posture at `times` (ascending, from 0, possibly over many periods):
-/// one DOP853 run at the problem's tolerance over all of them, sampled from
-/// its dense output. What an animation of the local method plays.
+/// one DOP853 run at the problem's tolerance over all of them (stopping at
+/// the task's knots, as [`drift`] does), sampled from its dense output. What
+/// an animation of the local method plays.
 pub fn local_motion<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     times: &[f64],
@@ -109,13 +107,13 @@ pub fn local_motion<C: Chain, T: Task, K: Metric>(
     };
     let mut sampler = Sampler::new(times.to_vec());
     let mut int = Integrator::new(problem.method(), n);
-    int.integrate(
-        &mut sys,
-        0.0,
-        &mut y,
-        t1,
+    let (task, method) = (problem.task(), problem.method());
+    crate::task::over_pieces(
+        task,
+        method,
+        (0.0, t1),
         &problem.ode_options(),
-        &mut sampler,
+        |a, b, o| int.integrate(&mut sys, a, &mut y, b, o, &mut sampler),
     )
     .map_err(|e| crate::integrate::ode_error(e, n))?;
     let mut out = sampler.values;

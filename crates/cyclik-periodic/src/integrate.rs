@@ -126,11 +126,15 @@ pub(crate) fn integrate_state_by<C: Chain, T: Task, K: Metric, O: Observer + ?Si
             let el = EulerLagrange::new(chain, p.task(), p.cost());
             let mut sys = Variational::new(el, self.k);
             let mut int = Integrator::new(self.method, self.y.len());
-            let mut stats = Stats::default();
-            for (t0, t1) in crate::task::intervals(p.task(), self.method) {
-                stats += int.integrate(&mut sys, t0, self.y, t1, &p.ode_options(), self.obs)?;
-            }
-            Ok(stats)
+            let span = (0.0, p.task().period());
+            let (y, obs) = (self.y, self.obs);
+            crate::task::over_pieces(
+                p.task(),
+                self.method,
+                span,
+                &p.ode_options(),
+                |t0, t1, o| int.integrate(&mut sys, t0, y, t1, o, obs),
+            )
         }
     }
     let n = problem.chain().dof();

@@ -244,12 +244,26 @@ impl<C: Chain, T: Task, K: Metric, const L: usize> ChainVisitor for Run<'_, C, T
             isa: Isa::detect(),
         };
         let mut int = LaneIntegrator::<L>::new(self.method, self.y.len());
-        let pieces = crate::task::intervals(p.task(), self.method).count();
+        // piece by piece (the task's knots), one step budget for the period
+        let opts = p.ode_options();
         let mut run: Option<LaneRun<RhsFailure, L>> = None;
         for (t0, t1) in crate::task::intervals(p.task(), self.method) {
-            let before = (pieces > 1).then(|| self.y.to_vec());
-            let piece = int.integrate(&mut sys, t0, self.y, t1, &p.ode_options())?;
-            let mut r = match run {
+            let mut o = opts.clone();
+            if let Some(r) = &run {
+                o.max_steps = opts
+                    .max_steps
+                    .saturating_sub(r.stats.accepted + r.stats.rejected);
+            }
+            let piece = match int.integrate(&mut sys, t0, self.y, t1, &o) {
+                Err(OdeError::StepBudget { t, .. }) => {
+                    return Err(OdeError::StepBudget {
+                        t,
+                        max_steps: opts.max_steps,
+                    });
+                }
+                other => other?,
+            };
+            let r = match run {
                 None => piece,
                 Some(mut r) => {
                     r.stats += piece.stats;
@@ -262,13 +276,17 @@ impl<C: Chain, T: Task, K: Metric, const L: usize> ChainVisitor for Run<'_, C, T
                     r
                 }
             };
-            // a failed lane goes on from a finite state (its result is not read)
-            if let Some(before) = before {
-                for (l, res) in r.lanes.iter_mut().enumerate() {
-                    if res.is_err() {
-                        for (row, b) in self.y.iter_mut().zip(&before) {
-                            row[l] = b[l];
-                        }
+            // a failed lane goes on as a copy of a live one (the same error
+            // estimate, so it does not drag the shared steps; its result is
+            // not read); none live: the period is over for every lane
+            let Some(live) = r.lanes.iter().position(|x| x.is_ok()) else {
+                run = Some(r);
+                break;
+            };
+            for l in 0..L {
+                if r.lanes[l].is_err() {
+                    for row in self.y.iter_mut() {
+                        row[l] = row[live];
                     }
                 }
             }

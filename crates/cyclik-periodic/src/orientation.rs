@@ -61,6 +61,11 @@ impl OrientationSpline {
         self.s.period()
     }
 
+    /// The number of waypoints (knots).
+    pub fn knots(&self) -> usize {
+        self.s.points().len()
+    }
+
     /// R(t), its angular velocity ω(t) and angular acceleration α(t), both
     /// in the base frame.
     #[inline]

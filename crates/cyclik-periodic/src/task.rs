@@ -44,6 +44,58 @@ pub(crate) fn intervals(
     })
 }
 
+/// Integrates over `[from, to]` (any span of time, over one period or
+/// many) piece by piece ([`intervals`] of each period it crosses):
+/// `one(t0, t1, opts)` integrates one piece, with the step budget that the
+/// earlier pieces left of `opts.max_steps` (the budget is the whole span's;
+/// running out is [`cyclik_ode::OdeError::StepBudget`] naming it).
+pub(crate) fn over_pieces<E>(
+    task: &(impl Task + ?Sized),
+    method: cyclik_ode::Method,
+    (from, to): (f64, f64),
+    opts: &cyclik_ode::Options,
+    mut one: impl FnMut(
+        f64,
+        f64,
+        &cyclik_ode::Options,
+    ) -> Result<cyclik_ode::Stats, cyclik_ode::OdeError<E>>,
+) -> Result<cyclik_ode::Stats, cyclik_ode::OdeError<E>> {
+    use cyclik_ode::OdeError;
+    let period = task.period();
+    let mut stats = cyclik_ode::Stats::default();
+    // a piece shorter than this is round-off of the cycle arithmetic
+    let least = 1e-12 * period;
+    let mut k = (from / period).floor().max(0.0);
+    loop {
+        let base = k * period;
+        for (a, b) in intervals(task, method) {
+            let (t0, t1) = ((base + a).max(from), (base + b).min(to));
+            if !(t1 - t0 > least) {
+                continue;
+            }
+            let mut o = opts.clone();
+            o.max_steps = opts
+                .max_steps
+                .saturating_sub(stats.accepted + stats.rejected);
+            match one(t0, t1, &o) {
+                Ok(s) => stats += s,
+                Err(OdeError::StepBudget { t, .. }) => {
+                    return Err(OdeError::StepBudget {
+                        t,
+                        max_steps: opts.max_steps,
+                    });
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        k += 1.0;
+        if !(k * period < to - least) {
+            break;
+        }
+    }
+    Ok(stats)
+}
+
 /// The paper's circle (Task 1, eq. 26, about any centre): x(t) = (CX − R cos(2πt/T), CY − R sin(2πt/T)),
 /// counter-clockwise from (CX − R, CY).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -90,16 +90,20 @@ impl Problem {
 
     /// A problem for a URDF arm: `Problem(robot=robot, circle3=circle3,
     /// **keys)`. The serial chain runs from `base` (default: the root link)
-    /// to `tip` (default: the only leaf reached through moving joints) and
-    /// follows one path in space: the circle `circle3` (cx, cy, cz, r) or
-    /// the ellipse `ellipse3` (cx, cy, cz, a, b) in the plane of `normal`,
-    /// or the spline through the x,y,z `waypoints` of a CSV file; as a pose
-    /// (`task_space="pose"`, the default: the orientation of the start
-    /// posture held) or a position task. Without `q0` the start posture is
-    /// found on the path's start from `seed` (default: the URDF's neutral
-    /// posture). A start posture outside the joint limits raises
-    /// ValueError, unless `allow_outside_limits` (then a UserWarning). The
-    /// kinetic cost uses the URDF's inertials.
+    /// to `tip` (default: the only leaf reached through moving joints), with
+    /// the tool frame `tcp` on it, and follows one path in space: the circle
+    /// `circle3` (cx, cy, cz, r) or the ellipse `ellipse3` (cx, cy, cz, a, b)
+    /// in the plane of `normal` (with `start_at_tool`: r, or a, b, starting
+    /// at the tool point of the start posture), or the spline through
+    /// `waypoints` (a CSV file or an array of rows: x,y,z, or x,y,z,rx,ry,rz
+    /// with an orientation to follow); as a pose (`task_space="pose"`, the
+    /// default: the orientation of the start posture held), a position, or
+    /// a tool-axis task (`"axis"`: the axis `tool_axis` held, its roll
+    /// free). Without `q0` the start posture is found on the path's start
+    /// from `seed` (default: the URDF's neutral posture). A start posture
+    /// outside the joint limits raises ValueError, unless
+    /// `allow_outside_limits` (then a UserWarning). The kinetic cost uses
+    /// the URDF's inertials.
     #[staticmethod]
     #[pyo3(signature = (robot, circle3 = None, **keys))]
     fn from_urdf(

@@ -1,5 +1,6 @@
 //! The tasks a problem file can name, as one type.
 
+use crate::Error;
 use cyclik_kinematics::{MAX_TASK, TaskVector, log_so3};
 use cyclik_periodic::{
     Circle, Circle3, Ellipse, Ellipse3, OrientationSpline, Spline, Spline3, Task,
@@ -62,12 +63,25 @@ pub enum Orientation {
 impl SpacePath {
     /// The path whose task point follows `position` while the orientation
     /// does what `orientation` says. A followed orientation must have the
-    /// position's period.
-    pub fn new(position: Position3, orientation: Orientation) -> Self {
-        Self {
+    /// position's period and, when the position is a spline, its knots
+    /// (one orientation per waypoint), else [`Error::BadInput`].
+    pub fn new(position: Position3, orientation: Orientation) -> Result<Self, Error> {
+        if let Orientation::Follow(s) = &orientation {
+            let (tp, ts) = (position.period(), s.period());
+            let (kp, ks) = (position.pieces(), s.knots());
+            if tp != ts || (kp != 1 && kp != ks) {
+                return Err(Error::BadInput {
+                    what: "waypoints",
+                    message: format!(
+                        "the orientations ({ks} over {ts} s) do not match the positions ({kp} over {tp} s): give one orientation per waypoint, over the same period"
+                    ),
+                });
+            }
+        }
+        Ok(Self {
             position,
             orientation,
-        }
+        })
     }
 
     /// Where the task point goes.

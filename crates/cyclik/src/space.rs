@@ -42,14 +42,23 @@ impl ProblemSpec {
     pub(crate) fn space_path(&self, at: &Reference) -> Result<Path, Error> {
         let count = |what: &'static str, v: &[f64], want: usize, form: &str| {
             if v.len() != want {
-                let hint = if self.start_at_tool {
-                    " (with start_at_tool the path starts at the tool point: give no centre)"
-                } else {
-                    ""
+                let placed = matches!(what, "circle3" | "ellipse3");
+                let hint = match (placed, self.start_at_tool) {
+                    (true, true) => {
+                        " (with start_at_tool the path starts at the tool point: give no centre)"
+                    }
+                    (true, false) => {
+                        "; or give only the size with start_at_tool, to start at the tool point"
+                    }
+                    _ => "",
                 };
                 return Err(Error::BadInput {
                     what,
-                    message: format!("needs {form} ({want} numbers), got {}{hint}", v.len()),
+                    message: format!(
+                        "needs {form} ({want} number{}), got {}{hint}",
+                        if want == 1 { "" } else { "s" },
+                        v.len()
+                    ),
                 });
             }
             Ok(())
@@ -114,6 +123,15 @@ impl ProblemSpec {
                     });
                 }
                 let (mut points, orientations) = given.space()?;
+                if self.start_at_tool && orientations.is_some() {
+                    return Err(Error::BadInput {
+                        what: "start_at_tool",
+                        message: format!(
+                            "shifts the waypoints' positions onto the tool point, but {} gives orientations too, in the base frame, which a shift would not move: give three columns x,y,z, or place the waypoints yourself and omit start_at_tool",
+                            given.source()
+                        ),
+                    });
+                }
                 if self.start_at_tool
                     && let Some(&first) = points.first()
                 {
@@ -162,6 +180,6 @@ impl ProblemSpec {
             (TaskSpaceKind::Pose, Some(s)) => Orientation::Follow(s),
             (TaskSpaceKind::Pose, None) => Orientation::Held(at.rotation),
         };
-        Ok(Path::Space(SpacePath::new(position, orientation)))
+        Ok(Path::Space(SpacePath::new(position, orientation)?))
     }
 }

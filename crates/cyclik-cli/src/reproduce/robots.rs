@@ -24,9 +24,9 @@ use cyclik_figures::{Axis, Figure, Panel, Rendered, Series, render};
 use std::fmt::Write as _;
 
 /// Samples of the H(μ), r(μ) sweeps (and of the extremal searches).
-pub const PANDA_SWEEP_SAMPLES: usize = 401;
+pub const DEMO_SWEEP_SAMPLES: usize = 401;
 /// Cycles of the drift comparison.
-pub const PANDA_DRIFT_CYCLES: usize = 100;
+pub const DEMO_DRIFT_CYCLES: usize = 100;
 /// Time samples of the period along which joint limits are checked (as
 /// `cyclik extremals` does).
 const LIMIT_SAMPLES: usize = 201;
@@ -158,7 +158,7 @@ pub fn compute_demo(demo: &RobotDemo, samples: usize) -> Result<DemoReport, Erro
     let found = problem.extremals(
         ExtremalOptions::default()
             .range(lo, hi)
-            .samples(PANDA_SWEEP_SAMPLES),
+            .samples(DEMO_SWEEP_SAMPLES),
     )?;
     let times = linspace(0.0, problem.task().period(), LIMIT_SAMPLES);
     let n = cyclik::Chain::dof(problem.chain());
@@ -181,9 +181,9 @@ pub fn compute_demo(demo: &RobotDemo, samples: usize) -> Result<DemoReport, Erro
                 demo.problem_path
             ),
         })?;
-    let drift_local = problem.drift(PANDA_DRIFT_CYCLES)?;
+    let drift_local = problem.drift(DEMO_DRIFT_CYCLES)?;
     let drift_closed =
-        problem.repeat_solution(&global.extremal.shot.mu, PANDA_DRIFT_CYCLES, CLOSE_H)?;
+        problem.repeat_solution(&global.extremal.shot.mu, DEMO_DRIFT_CYCLES, CLOSE_H)?;
     Ok(DemoReport {
         demo: *demo,
         problem,
@@ -268,7 +268,7 @@ impl DemoReport {
         .width(1280.0);
         let fig10 = drift_figure(
             &format!(
-                "Fig. {f_drift}: {} drift over {PANDA_DRIFT_CYCLES} cycles",
+                "Fig. {f_drift}: {} drift over {DEMO_DRIFT_CYCLES} cycles",
                 self.demo.short
             ),
             &self.drift_local,
@@ -294,7 +294,7 @@ impl DemoReport {
         let _ = writeln!(
             t,
             "{}, μ scalar; DOP853 at tol {:.0e}; every periodic extremal for μ in {range} = [{lo:.6}, {hi:.6}] rad/s \
-             ({PANDA_SWEEP_SAMPLES} samples), labelled by μ (winding is undefined for spatial arms).\n",
+             ({DEMO_SWEEP_SAMPLES} samples), labelled by μ (winding is undefined for spatial arms).\n",
             d.task,
             self.problem.tol()
         );
@@ -318,7 +318,7 @@ impl DemoReport {
         }
         let _ = writeln!(
             t,
-            "\nDrift after {PANDA_DRIFT_CYCLES} cycles: resolved-rate control {:.4e} rad, cyclik's motion \
+            "\nDrift after {DEMO_DRIFT_CYCLES} cycles: resolved-rate control {:.4e} rad, cyclik's motion \
              (re-closed each cycle) {:.1e} rad.",
             self.drift_local.last().copied().unwrap_or(f64::NAN),
             self.drift_closed.last().copied().unwrap_or(f64::NAN)
