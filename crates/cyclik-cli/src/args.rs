@@ -70,7 +70,7 @@ pub(crate) struct ExtremalsArgs {
     pub(crate) json: bool,
 }
 
-#[derive(Args)]
+#[derive(Args, Clone)]
 pub(crate) struct PeriodicArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
@@ -138,6 +138,18 @@ impl ProblemArgs {
             None => Ok(self.flags.clone()),
         }
     }
+
+    /// Whether the problem's period is `auto`.
+    pub(crate) fn auto_period(&self) -> Result<bool, Error> {
+        Ok(self.spec()?.period == Some(cyclik::Period::Auto))
+    }
+
+    /// The same problem at period `t` seconds (the flag over the file's).
+    pub(crate) fn at_period(&self, t: f64) -> Self {
+        let mut a = self.clone();
+        a.flags.period = Some(cyclik::Period::Seconds(t));
+        a
+    }
 }
 
 /// The search method, as the command line names it.
@@ -147,7 +159,7 @@ pub(crate) enum MethodArg {
     Newton,
 }
 
-#[derive(Args)]
+#[derive(Args, Clone)]
 pub(crate) struct SolveArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
@@ -310,7 +322,7 @@ mod tests {
             start: Some(StartSource::Best),
             cost: Some(CostKind::Kinetic),
             tol: Some(1e-9),
-            period: Some(2.5),
+            period: Some(cyclik::Period::Auto),
             max_steps: Some(1234),
             robot: Some("arm.urdf".into()),
             base: Some("b".into()),
@@ -323,6 +335,7 @@ mod tests {
             tcp: Some(vec![0.0, 0.0, 0.15, 0.0, 0.3, 0.0]),
             tool_axis: Some(vec![0.0, 1.0, 0.0]),
             start_at_tool: true,
+            accel_limits: Some(vec![2.0, 3.5]),
             allow_outside_limits: true,
         }
     }
@@ -340,7 +353,7 @@ mod tests {
         let serde_json::Value::Object(keys) = serde_json::to_value(&spec).unwrap() else {
             panic!("a description serialises to an object");
         };
-        assert_eq!(keys.len(), 24, "every key given is written: {keys:?}");
+        assert_eq!(keys.len(), 25, "every key given is written: {keys:?}");
         let mut args = vec!["cyclik".to_string()];
         for (k, v) in &keys {
             let flag = format!("--{}", k.replace('_', "-"));

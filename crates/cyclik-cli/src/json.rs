@@ -133,6 +133,12 @@ pub struct SolveJson {
     /// the most any joint leaves its [lower, upper] limits along the motion
     /// (0 inside; null for an arm without limits)
     pub max_limit_violation: Option<f64>,
+    /// the least period at which this joint path meets the joints' velocity
+    /// limits (the URDF's) and `--accel-limits` (null: no such limits)
+    pub min_period: Option<f64>,
+    /// the period T this motion was solved at (with `--period auto`, the
+    /// min_period of a first solve at T = 1)
+    pub period: f64,
     /// what jumps from the end of the cycle back to its start
     pub seam: Option<SeamJson>,
     /// the names of the trajectory's columns (`--trajectory -`)
@@ -175,6 +181,8 @@ impl SolveJson {
             closed_by: None,
             gradient_iterations: None,
             max_limit_violation: None,
+            min_period: None,
+            period: p.task().period(),
             seam: None,
             trajectory_columns: None,
             trajectory: None,
@@ -202,6 +210,9 @@ pub struct ExtremalJson {
     pub qd_mismatch: Vec<f64>,
     /// the most any joint leaves its limits along the motion (null: no limits)
     pub max_limit_violation: Option<f64>,
+    /// the least period at which this joint path meets the joints' velocity
+    /// limits (the URDF's) and `--accel-limits` (null: no such limits)
+    pub min_period: Option<f64>,
 }
 
 /// `extremals --json`.
@@ -269,6 +280,12 @@ pub struct PeriodicJson {
     pub descents: usize,
     /// the most any joint leaves its limits along the motion (null: no limits)
     pub max_limit_violation: Option<f64>,
+    /// the least period at which this joint path meets the joints' velocity
+    /// limits (the URDF's) and `--accel-limits` (null: no such limits)
+    pub min_period: Option<f64>,
+    /// the period T this motion was solved at (with `--period auto`, the
+    /// min_period of a first search at T = 1)
+    pub period: f64,
     /// "given", "seed" or "best": where the posture the search started from came from
     pub start_source: &'static str,
     /// the chain's joint names, in the order of q (a URDF's; q1…qn for a

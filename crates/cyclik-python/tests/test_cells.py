@@ -81,3 +81,12 @@ def test_bad_cell_keys_raise_one_line():
         cyclik.Problem.from_urdf(
             UR5, [0.5, 0.2, 0.1, 0.05], tip="tool0", tool_axis=[1.0, 0.0, 0.0]
         )
+
+
+def test_period_auto_and_acceleration_limits_are_checked():
+    # auto is the command line's solve and periodic; here it says so
+    with pytest.raises(ValueError, match="auto"):
+        cyclik.Problem(period="auto")
+    with pytest.raises(ValueError, match="accel_limits"):
+        cyclik.Problem(accel_limits=[1.0, 1.0])
+    assert cyclik.Problem(accel_limits=[1.0, 2.0, 3.0], period=0.5).solve().converged

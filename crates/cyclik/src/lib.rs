@@ -31,12 +31,14 @@ mod metric;
 mod motion;
 pub mod output;
 mod path;
+mod period;
 mod planar;
 mod problem_file;
 mod range;
 mod robot;
 mod space;
 mod spec;
+mod timing;
 mod waypoints;
 
 pub use algorithms::Algorithms;
@@ -61,9 +63,11 @@ pub use motion::{
 };
 pub use output::{Output, write_atomic};
 pub use path::{Orientation, Path, Position3, SpacePath};
+pub use period::Period;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
+pub use timing::{Binding, MinPeriod, PEAK_SAMPLES, RateLimits, min_period};
 pub use waypoints::Waypoints;
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};

@@ -85,6 +85,9 @@ impl ProblemSpec {
     /// the start of the least-cost fully periodic optimum on the self-motion
     /// manifold of x(t0) (redundancy 1 only).
     pub fn build_with_start(&self) -> Result<(PlanarProblem, StartInfo), Error> {
+        if self.period == Some(crate::Period::Auto) {
+            return Err(crate::spec::auto_period_unresolved());
+        }
         let n = self.lengths().len();
         let q0 = match (&self.q0, self.start) {
             (Some(q), None | Some(StartSource::Given) | Some(StartSource::Best)) => Some(q.clone()),
@@ -126,6 +129,7 @@ impl ProblemSpec {
                     seed,
                     limits: vec![],
                     velocity_limits: vec![],
+                    accel_limits: self.accel_limits_of(n)?,
                     outside_limits: None,
                     warnings: vec![],
                     joint_names: planar_names(n),
@@ -151,6 +155,7 @@ impl ProblemSpec {
                 seed,
                 limits: vec![],
                 velocity_limits: vec![],
+                accel_limits: self.accel_limits_of(n)?,
                 outside_limits: None,
                 warnings: vec![],
                 joint_names: planar_names(n),

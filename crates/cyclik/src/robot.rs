@@ -123,6 +123,9 @@ impl ProblemSpec {
     /// with [`Robot::from_str`] and [`ProblemSpec::chain_options`]) as
     /// [`ProblemSpec::build_any`] builds that of the spec's `robot` file.
     pub fn build_robot(&self, robot: Robot) -> Result<(SpecProblem, StartInfo), Error> {
+        if self.period == Some(crate::Period::Auto) {
+            return Err(crate::spec::auto_period_unresolved());
+        }
         if self.has_planar_task() {
             return Err(Error::BadInput {
                 what: "task",
@@ -216,6 +219,7 @@ impl ProblemSpec {
                 seed: seed_used,
                 limits,
                 velocity_limits,
+                accel_limits: self.accel_limits_of(n)?,
                 outside_limits,
                 warnings: robot.warnings().to_vec(),
                 joint_names: robot.joint_names().to_vec(),

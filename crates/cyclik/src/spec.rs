@@ -1,7 +1,7 @@
 //! The one description of a problem ([`ProblemSpec`]): its fields, their
 //! defaults and the builder methods; planar.rs and robot.rs build from it.
 
-use crate::{Error, Waypoints};
+use crate::{Error, Period, Waypoints};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -56,6 +56,8 @@ pub struct StartInfo {
     /// `None` where it has none or the URDF gives none (0); empty for planar
     /// arms
     pub velocity_limits: Vec<Option<f64>>,
+    /// acceleration limits of the joints (`accel_limits`), when given
+    pub accel_limits: Option<Vec<f64>>,
     /// the start posture's joint furthest outside its limits, when the spec
     /// allows that (`allow_outside_limits`; without it that is an error)
     pub outside_limits: Option<crate::OutsideLimits>,
@@ -72,6 +74,15 @@ pub struct StartInfo {
 }
 
 impl StartInfo {
+    /// The velocity and acceleration limits the least period is taken
+    /// against ([`crate::min_period`]).
+    pub fn rate_limits(&self) -> crate::RateLimits<'_> {
+        crate::RateLimits {
+            velocity: &self.velocity_limits,
+            acceleration: self.accel_limits.as_deref(),
+        }
+    }
+
     /// The most any joint leaves [lower, upper] at the postures `qs` (0
     /// inside; 0 when no joint has limits).
     pub fn limit_violation<'a>(&self, qs: impl IntoIterator<Item = &'a [f64]>) -> f64 {
@@ -206,10 +217,13 @@ pub struct ProblemSpec {
     #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tol: Option<f64>,
-    /// period T in seconds [default: 1]
-    #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
+    /// period T in seconds, or auto: the least period at which the motion of a first solve at T = 1 meets the joints' velocity limits (the URDF's) and accel_limits, solved again there (solve and periodic) [default: 1]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, allow_hyphen_values = true, value_name = "SECONDS|auto")
+    )]
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub period: Option<f64>,
+    pub period: Option<Period>,
     /// most integrator steps per shot [default: 100000]
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -306,6 +320,18 @@ pub struct ProblemSpec {
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub start_at_tool: bool,
+    /// acceleration limits of the joints in rad/s² (m/s² for a prismatic joint), which with the URDF's velocity limits give min_period, the least period that meets them
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "A1,A2,..."
+        )
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub accel_limits: Option<Vec<f64>>,
     /// run from a start posture outside the URDF's joint limits (a warning) instead of refusing it
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]
@@ -344,7 +370,7 @@ impl ProblemSpec {
 
     /// The period: `period`, or 1.
     pub(crate) fn period_s(&self) -> f64 {
-        self.period.unwrap_or(1.0)
+        self.period.map_or(1.0, Period::seconds)
     }
 
     /// The spec with the defaults of what it leaves out written in (the
@@ -358,7 +384,7 @@ impl ProblemSpec {
             },
             cost: Some(self.cost_kind()),
             tol: Some(self.tolerance()),
-            period: Some(self.period_s()),
+            period: Some(self.period.unwrap_or(Period::Seconds(1.0))),
             ..self.clone()
         }
     }
@@ -431,9 +457,9 @@ impl ProblemSpec {
         self.tol = Some(tol);
         self
     }
-    /// The period.
+    /// The period in seconds.
     pub fn period(mut self, t: f64) -> Self {
-        self.period = Some(t);
+        self.period = Some(Period::Seconds(t));
         self
     }
     /// The step budget of one shot.
@@ -445,5 +471,15 @@ impl ProblemSpec {
     pub fn allow_outside_limits(mut self, allow: bool) -> Self {
         self.allow_outside_limits = allow;
         self
+    }
+}
+
+/// A problem built with `period = "auto"` left unresolved: only `solve` and
+/// `periodic` of the command line resolve it (a first solve at T = 1, then
+/// its least period).
+pub(crate) fn auto_period_unresolved() -> Error {
+    Error::BadInput {
+        what: "period",
+        message: "is auto, which the command line's solve and periodic resolve (a first solve at T = 1, then again at its min_period); give the period in seconds here, e.g. a solution's min_period".into(),
     }
 }

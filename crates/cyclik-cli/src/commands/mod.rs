@@ -123,6 +123,37 @@ fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::Metric>(
     Ok(mu0)
 }
 
+/// The period and the least period, as lines of a summary whose values
+/// labels are `width` wide.
+fn period_lines(period: f64, min_period: Option<f64>, width: usize) -> String {
+    let h = crate::format::human;
+    let mut o = format!("  {:<w$}{} s\n", "period T", h(period), w = width);
+    if let Some(t) = min_period {
+        o.push_str(&format!(
+            "  {:<w$}{} s  (the least within the joints' velocity and acceleration limits)\n",
+            "min period",
+            h(t),
+            w = width
+        ));
+    }
+    o
+}
+
+/// `period = auto` with no limit to meet.
+fn no_rate_limits() -> Failure {
+    Error::BadInput {
+        what: "period",
+        message: "is auto, but no joint has a velocity limit (the URDF's) or an acceleration limit: give accel_limits (--accel-limits A1,...), or the period in seconds".into(),
+    }
+    .into()
+}
+
+/// The least period of the motion from μ within the joints' velocity and
+/// acceleration limits ([`cyclik::min_period`]), or `None` without limits.
+fn min_period(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {
+    Ok(cyclik::min_period(p, mu, info.rate_limits())?.map(|m| m.period))
+}
+
 /// The most any joint leaves its limits along the motion from μ (201
 /// samples of the period), or `None` when no joint has limits.
 fn limit_violation(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {

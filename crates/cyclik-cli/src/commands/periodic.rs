@@ -23,6 +23,24 @@ pub(crate) enum PeriodicOut {
 }
 
 pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
+    if !a.problem.auto_period()? {
+        return compute_at(a);
+    }
+    // period auto: a first search at T = 1, then again at its least period
+    let at = |t: f64| {
+        let mut b = a.clone();
+        b.problem = a.problem.at_period(t);
+        b
+    };
+    let first = compute_at(&at(1.0))?;
+    let t = match &first.json {
+        PeriodicOut::Solved(j) if first.failed.is_none() => j.min_period,
+        _ => return Ok(first),
+    };
+    compute_at(&at(t.ok_or_else(super::no_rate_limits)?))
+}
+
+fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let (p, info) = build(&a.problem)?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     if a.global {
@@ -78,6 +96,7 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         None => (None, None),
     };
     let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
+    let min_period = super::min_period(&from, &info, &mu)?;
     let mut warnings = super::warnings(&info);
     warnings.extend(sampled.warning);
     let (kind_line, not_minimum) = stationary_lines(&s);
@@ -85,9 +104,12 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         eprintln!("cyclik: warning: {w}");
         warnings.push(w);
     }
+    let (json_period, json_min_period) = (cyclik::Task::period(from.task()), min_period);
     let json = PeriodicJson {
         warnings,
         max_limit_violation,
+        min_period,
+        period: cyclik::Task::period(from.task()),
         converged: s.converged,
         q0: s.shot.q0.clone(),
         alpha: s.alpha.clone(),
@@ -163,6 +185,11 @@ pub(crate) fn compute(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         o,
         "  iterations         {}  ({} shots)",
         s.iterations, s.shots
+    );
+    let _ = write!(
+        o,
+        "{}",
+        super::period_lines(json_period, json_min_period, 19)
     );
     let failed = (!s.converged).then(|| {
         format!(

@@ -21,6 +21,24 @@ pub(crate) enum SolveOut {
 }
 
 pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
+    if !a.problem.auto_period()? {
+        return compute_at(a);
+    }
+    // period auto: a first solve at T = 1, then again at its least period
+    let at = |t: f64| {
+        let mut b = a.clone();
+        b.problem = a.problem.at_period(t);
+        b
+    };
+    let first = compute_at(&at(1.0))?;
+    let t = match &first.json {
+        SolveOut::Solved(j) if first.failed.is_none() => j.min_period,
+        _ => return Ok(first),
+    };
+    compute_at(&at(t.ok_or_else(super::no_rate_limits)?))
+}
+
+fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     let (p, info) = build(&a.problem)?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     let mut opts = SearchOptions::default()
@@ -121,18 +139,20 @@ pub(crate) fn compute(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     json.closed_by = closed.as_ref().map(|_| "newton");
     json.gradient_iterations = gradient_iterations;
     json.max_limit_violation = super::limit_violation(&p, &info, &sol.shot.mu)?;
+    json.min_period = super::min_period(&p, &info, &sol.shot.mu)?;
     json.seam = Some(seam);
     if let Some(tr) = tr {
         json.trajectory_columns = Some(tr.columns);
         json.trajectory = Some(tr.rows);
     }
-    let text = summary(
+    let mut text = summary(
         &p,
         &sol,
         &start_note(&p, &info),
         fallback.as_deref(),
         closed.as_deref(),
     );
+    text.push_str(&super::period_lines(json.period, json.min_period, 18));
     let failed = (!sol.converged).then(|| {
         format!(
             "the {} search did not converge: {} (H = {}, mu = {})",

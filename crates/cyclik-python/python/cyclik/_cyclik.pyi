@@ -173,7 +173,7 @@ class Problem:
         start: Optional[Literal["given", "seed", "best"]] = None,
         cost: Optional[Literal["velocity", "kinetic"]] = None,
         tol: Optional[float] = None,
-        period: Optional[float] = None,
+        period: Optional[Union[float, Literal["auto"]]] = None,
         max_steps: Optional[int] = None,
         robot: Optional[Union[str, "PathLike[str]"]] = None,
         base: Optional[str] = None,
@@ -186,6 +186,7 @@ class Problem:
         tcp: Optional[ArrayLike] = None,
         tool_axis: Optional[ArrayLike] = None,
         start_at_tool: bool = False,
+        accel_limits: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> None:
         """The keys of a problem file (cyclik::ProblemSpec), each optional;
@@ -205,7 +206,7 @@ class Problem:
         start: Optional[Literal["given", "seed", "best"]] = None,
         cost: Optional[Literal["velocity", "kinetic"]] = None,
         tol: Optional[float] = None,
-        period: Optional[float] = None,
+        period: Optional[Union[float, Literal["auto"]]] = None,
         max_steps: Optional[int] = None,
         base: Optional[str] = None,
         tip: Optional[str] = None,
@@ -216,6 +217,7 @@ class Problem:
         tcp: Optional[ArrayLike] = None,
         tool_axis: Optional[ArrayLike] = None,
         start_at_tool: bool = False,
+        accel_limits: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
     ) -> "Problem":
         """A problem for a URDF arm following a circle, an ellipse or waypoints in space (x,y,z, or x,y,z,rx,ry,rz with the orientation to follow) as a pose, position or tool-axis task."""
