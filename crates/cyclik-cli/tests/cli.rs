@@ -6,6 +6,7 @@ mod cli {
     pub mod cell_inputs;
     pub mod cell_tasks;
     pub mod controller;
+    pub mod limits;
     pub mod timing;
     pub mod weights;
 }

@@ -31,6 +31,7 @@ mod metric;
 mod motion;
 pub mod output;
 mod path;
+mod peaks;
 mod period;
 mod planar;
 mod problem_file;
@@ -63,11 +64,12 @@ pub use motion::{
 };
 pub use output::{Output, write_atomic};
 pub use path::{Orientation, Path, Position3, SpacePath};
+pub use peaks::{PEAK_SAMPLES, max_limit_violation};
 pub use period::Period;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
-pub use timing::{Binding, MinPeriod, PEAK_SAMPLES, RateLimits, min_period};
+pub use timing::{Binding, MinPeriod, RateLimits, min_period};
 pub use waypoints::Waypoints;
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};

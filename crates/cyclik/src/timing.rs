@@ -6,16 +6,12 @@
 //! the motion is q(t·T/T'), its rates scale by T/T' and its accelerations
 //! by (T/T')². So T_min = T · max(maxᵢ,ₜ |q̇ᵢ(t)|/vᵢ, (maxᵢ,ₜ |q̈ᵢ(t)|/aᵢ)^½)
 //! is the least period at which the same path meets every limit, exactly.
-//! The maxima are the true ones over the period, not a sample's: each is
-//! bracketed on [`PEAK_SAMPLES`] samples and refined twice by the vertex of
-//! the parabola through three states of the motion around it.
+//! The maxima are the true ones over the period, not a sample's
+//! (`peaks.rs`).
 
-use crate::{Error, SpecProblem, sample_motion};
+use crate::{Error, SpecProblem};
 use cyclik_kinematics::Chain;
-use cyclik_periodic::{PeriodicError, Task, linspace};
-
-/// Samples of the period on which each peak rate is bracketed.
-pub const PEAK_SAMPLES: usize = 2001;
+use cyclik_periodic::{PeriodicError, Task};
 
 /// Which limit sets the least period.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,75 +69,32 @@ pub fn min_period(
         return Ok(None);
     }
     let period = p.task().period();
-    let times = linspace(0.0, period, PEAK_SAMPLES);
-    let samples = sample_motion(p, mu, &times)?;
-    let h = times[1] - times[0];
-    // (joint, binding, limit, the rate of a sample)
-    let mut candidates: Vec<(usize, Binding, f64, fn(&crate::MotionSample, usize) -> f64)> = vec![];
+    let grid = crate::peaks::Grid::of(p, mu)?;
+    let mut best: Option<(f64, MinPeriod)> = None;
     for i in 0..n {
+        let mut each = vec![];
         if let Some(v) = velocity(i) {
-            candidates.push((i, Binding::Velocity, v, |s, i| s.qd[i]));
+            each.push((Binding::Velocity, v, grid.peak_abs(|s| s.qd[i])?));
         }
         if let Some(a) = accel(i) {
-            candidates.push((i, Binding::Acceleration, a, |s, i| s.qdd[i]));
+            each.push((Binding::Acceleration, a, grid.peak_abs(|s| s.qdd[i])?));
         }
-    }
-    let mut best: Option<(f64, MinPeriod)> = None;
-    for (i, binding, limit, rate) in candidates {
-        let k = (0..samples.len())
-            .max_by(|&a, &b| {
-                rate(&samples[a], i)
-                    .abs()
-                    .total_cmp(&rate(&samples[b], i).abs())
-            })
-            .expect("samples");
-        let mut peak = rate(&samples[k], i).abs();
-        // refine an inner peak: the vertex of the parabola through three
-        // states of the motion, twice, each time at a tenth of the spacing
-        if k > 0 && k + 1 < samples.len() {
-            let (mut t, mut d) = (times[k], h);
-            let (mut f0, mut fm, mut fp) = (
-                rate(&samples[k], i),
-                rate(&samples[k - 1], i),
-                rate(&samples[k + 1], i),
-            );
-            for _ in 0..2 {
-                let curv = fp - 2.0 * f0 + fm;
-                if curv == 0.0 {
-                    break;
-                }
-                let shift = (0.5 * d * (fm - fp) / curv).clamp(-d, d);
-                t += shift;
-                d *= 0.1;
-                let at = [t - d, t, t + d];
-                if at[0] < 0.0 || at[2] > period {
-                    break;
-                }
-                let s = sample_motion(p, mu, &at)?;
-                (fm, f0, fp) = (rate(&s[0], i), rate(&s[1], i), rate(&s[2], i));
-                let curv = fp - 2.0 * f0 + fm;
-                let vertex = if curv == 0.0 {
-                    f0
-                } else {
-                    f0 - (fp - fm).powi(2) / (8.0 * curv)
-                };
-                peak = peak.max(vertex.abs()).max(f0.abs());
+        for (binding, limit, peak) in each {
+            let ratio = match binding {
+                Binding::Velocity => peak / limit,
+                Binding::Acceleration => (peak / limit).sqrt(),
+            };
+            if best.is_none_or(|(r, _)| ratio > r) {
+                best = Some((
+                    ratio,
+                    MinPeriod {
+                        period: period * ratio,
+                        joint: i,
+                        binding,
+                        peak,
+                    },
+                ));
             }
-        }
-        let ratio = match binding {
-            Binding::Velocity => peak / limit,
-            Binding::Acceleration => (peak / limit).sqrt(),
-        };
-        if best.is_none_or(|(r, _)| ratio > r) {
-            best = Some((
-                ratio,
-                MinPeriod {
-                    period: period * ratio,
-                    joint: i,
-                    binding,
-                    peak,
-                },
-            ));
         }
     }
     Ok(best.map(|(_, m)| m))

@@ -24,7 +24,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     let mut opts = ExtremalOptions::default().range(lo, hi).samples(a.samples);
     opts.h_tol = a.h_tol;
     let found = p.extremals(opts)?;
-    let list = found
+    let list: Vec<ExtremalJson> = found
         .iter()
         .map(|e| ExtremalJson {
             max_limit_violation: super::limit_violation(&p, &info, &e.shot.mu).ok().flatten(),
@@ -48,16 +48,32 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         human(hi),
         range.source.reason()
     );
+    // an arm with joint limits: how far each extremal leaves them
+    let limited = list
+        .iter()
+        .any(|e: &ExtremalJson| e.max_limit_violation.is_some());
     let _ = writeln!(
         o,
-        "  {:>12}  {:>14}  {:>8}  {:>10}  global",
-        "mu (rad/s)", "cost", "winding", "H (rad^2)"
+        "  {:>12}  {:>14}  {:>8}  {:>10}  global{}",
+        "mu (rad/s)",
+        "cost",
+        "winding",
+        "H (rad^2)",
+        if limited {
+            "  outside limits (rad)"
+        } else {
+            ""
+        }
     );
-    for e in &found {
+    for (e, j) in found.iter().zip(&list) {
         let w = e.shot.winding.map_or("-".to_string(), |w| w.to_string());
+        let outside = match j.max_limit_violation {
+            Some(v) if limited => format!("  {:>6}{}", "", human(v)),
+            _ => String::new(),
+        };
         let _ = writeln!(
             o,
-            "  {:>12}  {:>14}  {:>8}  {:>10}  {}",
+            "  {:>12}  {:>14}  {:>8}  {:>10}  {:<6}{outside}",
             human(e.shot.mu[0]),
             human(e.shot.cost),
             w,

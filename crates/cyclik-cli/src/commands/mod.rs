@@ -14,7 +14,6 @@ mod trajectory;
 
 use crate::app::Failure;
 use crate::args::{Cmd, ProblemArgs};
-use cyclik::Algorithms;
 use cyclik::{Error, SpecProblem, StartInfo};
 use serde::Serialize;
 
@@ -139,6 +138,23 @@ fn period_lines(period: f64, min_period: Option<f64>, width: usize) -> String {
     o
 }
 
+/// The joint-limit line of a summary (labels `width` wide): how far the
+/// motion leaves the joints' limits; nothing for an arm without limits.
+fn limit_line(violation: Option<f64>, width: usize) -> String {
+    match violation {
+        None => String::new(),
+        Some(v) if v > 0.0 => format!(
+            "  {:<width$}{} rad  (the motion leaves the joints' limits)\n",
+            "limit violation",
+            crate::format::human(v)
+        ),
+        Some(_) => format!(
+            "  {:<width$}0  (inside the joints' limits at every instant)\n",
+            "limit violation"
+        ),
+    }
+}
+
 /// `period = auto` with no limit to meet.
 fn no_rate_limits() -> Failure {
     Error::BadInput {
@@ -154,14 +170,9 @@ fn min_period(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f6
     Ok(cyclik::min_period(p, mu, info.rate_limits())?.map(|m| m.period))
 }
 
-/// The most any joint leaves its limits along the motion from μ (201
-/// samples of the period), or `None` when no joint has limits.
+/// The most any joint leaves its limits along the motion from μ, the true
+/// maximum over the period ([`cyclik::max_limit_violation`]), or `None`
+/// when no joint has limits.
 fn limit_violation(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {
-    if info.limits.iter().all(|l| l.is_none()) {
-        return Ok(None);
-    }
-    let times = cyclik::linspace(0.0, cyclik::Task::period(p.task()), 201);
-    let n = cyclik::Chain::dof(p.chain());
-    let states = p.trajectory(mu, &times)?;
-    Ok(Some(info.limit_violation(states.iter().map(|y| &y[..n]))))
+    Ok(cyclik::max_limit_violation(p, mu, &info.limits)?)
 }

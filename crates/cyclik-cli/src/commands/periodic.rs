@@ -104,7 +104,11 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         eprintln!("cyclik: warning: {w}");
         warnings.push(w);
     }
-    let (json_period, json_min_period) = (cyclik::Task::period(from.task()), min_period);
+    let (json_period, json_min_period, json_violation) = (
+        cyclik::Task::period(from.task()),
+        min_period,
+        max_limit_violation,
+    );
     let json = PeriodicJson {
         warnings,
         max_limit_violation,
@@ -186,11 +190,8 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         "  iterations         {}  ({} shots)",
         s.iterations, s.shots
     );
-    let _ = write!(
-        o,
-        "{}",
-        super::period_lines(json_period, json_min_period, 19)
-    );
+    o.push_str(&super::period_lines(json_period, json_min_period, 19));
+    o.push_str(&super::limit_line(json_violation, 19));
     let failed = (!s.converged).then(|| {
         format!(
             "the periodic search did not converge: {} (residual {})",

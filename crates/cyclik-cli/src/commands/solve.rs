@@ -153,6 +153,7 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         closed.as_deref(),
     );
     text.push_str(&super::period_lines(json.period, json.min_period, 18));
+    text.push_str(&super::limit_line(json.max_limit_violation, 18));
     let failed = (!sol.converged).then(|| {
         format!(
             "the {} search did not converge: {} (H = {}, mu = {})",

@@ -18,7 +18,7 @@ use crate::fmt_num;
 use cyclik::Algorithms;
 use cyclik::{
     Error, Extremal, ExtremalOptions, ProblemSpec, Robot, SpecProblem, StartInfo, SweepSample,
-    Task, linspace,
+    linspace,
 };
 use cyclik_figures::{Axis, Figure, Panel, Rendered, Series, render};
 use std::fmt::Write as _;
@@ -27,9 +27,6 @@ use std::fmt::Write as _;
 pub const DEMO_SWEEP_SAMPLES: usize = 401;
 /// Cycles of the drift comparison.
 pub const DEMO_DRIFT_CYCLES: usize = 100;
-/// Time samples of the period along which joint limits are checked (as
-/// `cyclik extremals` does).
-const LIMIT_SAMPLES: usize = 201;
 /// H to which cyclik's motion is re-closed each cycle in Fig. 10 (as in Fig. 8).
 const CLOSE_H: f64 = 1e-20;
 
@@ -160,14 +157,12 @@ pub fn compute_demo(demo: &RobotDemo, samples: usize) -> Result<DemoReport, Erro
             .range(lo, hi)
             .samples(DEMO_SWEEP_SAMPLES),
     )?;
-    let times = linspace(0.0, problem.task().period(), LIMIT_SAMPLES);
-    let n = cyclik::Chain::dof(problem.chain());
     let mut labelled = vec![];
     for (k, e) in found.into_iter().enumerate() {
-        let states = problem.trajectory(&e.shot.mu, &times)?;
+        let violation = cyclik::max_limit_violation(&problem, &e.shot.mu, &info.limits)?;
         labelled.push(PandaExtremal {
             label: format!("E{}", k + 1),
-            max_limit_violation: info.limit_violation(states.iter().map(|y| &y[..n])),
+            max_limit_violation: violation.unwrap_or(0.0),
             extremal: e,
         });
     }
