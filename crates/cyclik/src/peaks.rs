@@ -74,6 +74,21 @@ impl<'a> Grid<'a> {
     pub(crate) fn peak_abs(&self, g: impl Fn(&MotionSample) -> f64) -> Result<f64, PeriodicError> {
         Ok(self.peak(&g)?.max(self.peak(|s| -g(s))?))
     }
+
+    /// The largest sample of g, without refinement.
+    pub(crate) fn sampled(&self, g: impl Fn(&MotionSample) -> f64) -> f64 {
+        self.samples.iter().map(g).fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// How far joint i's angle can rise between two samples above the
+    /// larger of them: h²/8 · max|q̈ᵢ|, the most the parabola of the
+    /// largest curvature rises over a step h, with max|q̈ᵢ| taken twice
+    /// its largest sample (q̈ between samples can exceed them a little).
+    pub(crate) fn rise_of_q(&self, i: usize) -> f64 {
+        let h = self.times[1] - self.times[0];
+        let qdd = self.sampled(|s| s.qdd[i].abs());
+        h * h / 8.0 * 2.0 * qdd
+    }
 }
 
 /// The most any joint leaves its [lower, upper] limits along the motion of
@@ -92,9 +107,14 @@ pub fn max_limit_violation(
     let mut worst = 0.0f64;
     for (i, l) in limits.iter().enumerate() {
         let Some((lo, hi)) = *l else { continue };
-        let above = grid.peak(|s| s.q[i])? - hi;
-        let below = lo + grid.peak(|s| -s.q[i])?;
-        worst = worst.max(above).max(below);
+        // a side the motion cannot reach between samples needs no refining
+        let rise = grid.rise_of_q(i);
+        if grid.sampled(|s| s.q[i]) + rise >= hi {
+            worst = worst.max(grid.peak(|s| s.q[i])? - hi);
+        }
+        if grid.sampled(|s| -s.q[i]) + rise >= -lo {
+            worst = worst.max(lo + grid.peak(|s| -s.q[i])?);
+        }
     }
     Ok(Some(worst))
 }

@@ -70,31 +70,51 @@ pub fn min_period(
     }
     let period = p.task().period();
     let grid = crate::peaks::Grid::of(p, mu)?;
-    let mut best: Option<(f64, MinPeriod)> = None;
+    // each limit's ratio from the samples; only those near the largest,
+    // which could bind, are refined (a peak rises between samples by a
+    // relative h²·ω²/8, some 1e-6 for these periods: 1e-3 is far beyond)
+    let ratio = |binding: Binding, peak: f64, limit: f64| match binding {
+        Binding::Velocity => peak / limit,
+        Binding::Acceleration => (peak / limit).sqrt(),
+    };
+    let mut each: Vec<(usize, Binding, f64, f64)> = vec![];
     for i in 0..n {
-        let mut each = vec![];
         if let Some(v) = velocity(i) {
-            each.push((Binding::Velocity, v, grid.peak_abs(|s| s.qd[i])?));
+            each.push((i, Binding::Velocity, v, grid.sampled(|s| s.qd[i].abs())));
         }
         if let Some(a) = accel(i) {
-            each.push((Binding::Acceleration, a, grid.peak_abs(|s| s.qdd[i])?));
+            each.push((
+                i,
+                Binding::Acceleration,
+                a,
+                grid.sampled(|s| s.qdd[i].abs()),
+            ));
         }
-        for (binding, limit, peak) in each {
-            let ratio = match binding {
-                Binding::Velocity => peak / limit,
-                Binding::Acceleration => (peak / limit).sqrt(),
-            };
-            if best.is_none_or(|(r, _)| ratio > r) {
-                best = Some((
-                    ratio,
-                    MinPeriod {
-                        period: period * ratio,
-                        joint: i,
-                        binding,
-                        peak,
-                    },
-                ));
-            }
+    }
+    let top = each
+        .iter()
+        .map(|&(_, b, l, p)| ratio(b, p, l))
+        .fold(0.0, f64::max);
+    let mut best: Option<(f64, MinPeriod)> = None;
+    for (i, binding, limit, sampled) in each {
+        if ratio(binding, sampled, limit) < top * (1.0 - 1e-3) {
+            continue;
+        }
+        let peak = match binding {
+            Binding::Velocity => grid.peak_abs(|s| s.qd[i])?,
+            Binding::Acceleration => grid.peak_abs(|s| s.qdd[i])?,
+        };
+        let r = ratio(binding, peak, limit);
+        if best.is_none_or(|(b, _)| r > b) {
+            best = Some((
+                r,
+                MinPeriod {
+                    period: period * r,
+                    joint: i,
+                    binding,
+                    peak,
+                },
+            ));
         }
     }
     Ok(best.map(|(_, m)| m))
