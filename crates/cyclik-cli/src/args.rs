@@ -337,6 +337,10 @@ mod tests {
             start_at_tool: true,
             accel_limits: Some(vec![2.0, 3.5]),
             allow_outside_limits: true,
+            limits: Some(cyclik::LimitsMode::Report),
+            lower: Some(vec![-1.0, -2.5]),
+            upper: Some(vec![1.0, 0.5]),
+            limit_margin: Some(0.05),
         }
     }
 

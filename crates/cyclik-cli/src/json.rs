@@ -136,6 +136,15 @@ pub struct SolveJson {
     /// the least period at which this joint path meets the joints' velocity
     /// limits (the URDF's) and `--accel-limits` (null: no such limits)
     pub min_period: Option<f64>,
+    /// what the joint limits did: "respect", "report" or "ignore"; null for
+    /// an arm without limits
+    pub limits: Option<&'static str>,
+    /// each joint that touches its limit (narrowed by the margin), with the
+    /// first time within 1e-6 of it
+    pub active_limits: Vec<ActiveLimitJson>,
+    /// the cost of the unconstrained extremal where respect changed the
+    /// motion; null where the limits changed nothing
+    pub unconstrained_cost: Option<f64>,
     /// the period T this motion was solved at (with `--period auto`, the
     /// min_period of a first solve at T = 1)
     pub period: f64,
@@ -182,6 +191,9 @@ impl SolveJson {
             gradient_iterations: None,
             max_limit_violation: None,
             min_period: None,
+            limits: None,
+            active_limits: vec![],
+            unconstrained_cost: None,
             period: p.task().period(),
             seam: None,
             trajectory_columns: None,
@@ -189,6 +201,21 @@ impl SolveJson {
             warnings: vec![],
         }
     }
+}
+
+/// A joint on its limit (`active_limits`).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct ActiveLimitJson {
+    /// the joint's name
+    pub joint: String,
+    /// "lower" or "upper"
+    pub side: &'static str,
+    /// the first time the joint is within 1e-6 of the limit
+    pub t: f64,
+    /// the time it rests on the limit from (an arc of respect), or null
+    pub enter: Option<f64>,
+    /// the time it leaves the limit (an arc of respect), or null
+    pub leave: Option<f64>,
 }
 
 /// One extremal in `extremals --json`.
@@ -280,6 +307,14 @@ pub struct PeriodicJson {
     pub descents: usize,
     /// the most any joint leaves its limits along the motion (null: no limits)
     pub max_limit_violation: Option<f64>,
+    /// what the joint limits did: "respect", "report" or "ignore"; null for
+    /// an arm without limits
+    pub limits: Option<&'static str>,
+    /// each joint that touches its limit, with the first time within 1e-6
+    pub active_limits: Vec<ActiveLimitJson>,
+    /// null: respect returns a periodic motion only where the free one
+    /// stays inside (else it exits 1)
+    pub unconstrained_cost: Option<f64>,
     /// the least period at which this joint path meets the joints' velocity
     /// limits (the URDF's) and `--accel-limits` (null: no such limits)
     pub min_period: Option<f64>,

@@ -7,6 +7,7 @@ mod cli {
     pub mod cell_tasks;
     pub mod controller;
     pub mod limits;
+    pub mod respect;
     pub mod timing;
     pub mod weights;
 }

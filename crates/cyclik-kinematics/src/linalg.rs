@@ -540,3 +540,47 @@ pub fn solve_dense(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
     let out: Vec<f64> = (0..k).map(|r| x[(r, 0)]).collect();
     out.iter().all(|v| v.is_finite()).then_some(out)
 }
+
+/// The largest system [`solve_small`] takes: a joint-space block and a
+/// task-space block ([`MAX_DOF`] + [`MAX_TASK`]).
+pub const MAX_SMALL: usize = MAX_DOF + MAX_TASK;
+
+/// Solves the leading k×k system A x = b in place (x in `b`) by Gaussian
+/// elimination with partial pivoting, for the small indefinite systems (a
+/// saddle point [[M, Jᵀ], [J, 0]]) that Cholesky cannot take; nothing
+/// allocates. `None` when a pivot is below 1e-13 of the largest entry of A
+/// (singular to working precision) or x is not finite.
+pub fn solve_small(a: &mut [[f64; MAX_SMALL]; MAX_SMALL], k: usize, b: &mut [f64]) -> Option<()> {
+    let scale = a[..k]
+        .iter()
+        .flat_map(|r| &r[..k])
+        .fold(0.0f64, |s, v| s.max(v.abs()));
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    for c in 0..k {
+        let p = (c..k).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
+        if !(a[p][c].abs() > 1e-13 * scale) {
+            return None;
+        }
+        a.swap(c, p);
+        b.swap(c, p);
+        for r in (c + 1)..k {
+            let f = a[r][c] / a[c][c];
+            if f != 0.0 {
+                for i in c..k {
+                    a[r][i] -= f * a[c][i];
+                }
+                b[r] -= f * b[c];
+            }
+        }
+    }
+    for c in (0..k).rev() {
+        let mut s = b[c];
+        for i in (c + 1)..k {
+            s -= a[c][i] * b[i];
+        }
+        b[c] = s / a[c][c];
+    }
+    b[..k].iter().all(|v| v.is_finite()).then_some(())
+}

@@ -45,6 +45,7 @@ mod drift;
 mod error;
 mod extremals;
 mod gradient;
+mod held;
 mod integrate;
 mod isa;
 mod lanes;
@@ -63,6 +64,7 @@ mod stationary;
 mod sweep;
 mod task;
 mod task3;
+mod within;
 
 pub use close::{Closed, closing_h_tol, solve_closed, solve_newton_closed};
 pub use cost::{Cost, Kinetic, Metric, VelocityNorm, WeightedVelocity};
@@ -94,3 +96,7 @@ pub use stationary::{
 pub use sweep::{SweepSample, linspace, linspace_at, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};
+pub use within::{
+    JointBounds, LimitArc, Side, WithinOptions, WithinReached, WithinSolution, accel_within,
+    least_holding_force, shot_within, solve_within, trajectory_within,
+};

@@ -15,6 +15,7 @@ use pyo3::types::PyDict;
 pub(crate) struct Motion {
     problem: Result<SpecProblem, String>,
     mu: Vec<f64>,
+    arcs: Vec<::cyclik::LimitArc>,
     joint_names: Vec<String>,
     base_frame: String,
 }
@@ -25,6 +26,7 @@ impl Motion {
         Self {
             problem: Ok(problem.clone()),
             mu: mu.to_vec(),
+            arcs: vec![],
             joint_names: info.joint_names.clone(),
             base_frame: info.base_frame.clone(),
         }
@@ -54,10 +56,17 @@ impl Motion {
                     crate::errors::one_line(&e.to_string())
                 )),
                 mu: vec![],
+                arcs: vec![],
                 joint_names: info.joint_names.clone(),
                 base_frame: info.base_frame.clone(),
             },
         }
+    }
+
+    /// The motion with arcs on the joint limits (a result of respect).
+    pub(crate) fn with_arcs(mut self, arcs: Vec<::cyclik::LimitArc>) -> Self {
+        self.arcs = arcs;
+        self
     }
 
     /// The problem from the result's start, or why there is none.
@@ -69,8 +78,8 @@ impl Motion {
 
     fn samples(&self, py: Python<'_>, times: &[f64]) -> PyResult<Vec<::cyclik::MotionSample>> {
         let p = self.problem()?;
-        let mu = &self.mu;
-        py.detach(|| ::cyclik::sample_motion(p, mu, times))
+        let (mu, arcs) = (&self.mu, &self.arcs);
+        py.detach(|| ::cyclik::sample_motion_with(p, mu, arcs, times))
             .map_err(|e| shot_error(py, e, "the trajectory failed".into(), mu, "the shot failed"))
     }
 

@@ -171,8 +171,32 @@ impl Problem {
                 "the first shot failed",
             )
         })?;
-        let motion = Motion::new(&self.inner, &sol.shot.mu, &self.info);
+        let mut sol = sol;
+        let mut motion = Motion::new(&self.inner, &sol.shot.mu, &self.info);
         if sol.converged {
+            // the joint limits: respect replaces a free motion that leaves them
+            let info = &self.info;
+            let respected = py
+                .detach(|| ::cyclik::respect_limits(p, info, &sol.shot.mu))
+                .map_err(crate::errors::value_error)?;
+            match respected {
+                None => {}
+                Some(::cyclik::Respected::Inside(w)) => {
+                    sol.shot = p
+                        .shot_within(&w.mu, &w.arcs)
+                        .map_err(|e| crate::errors::value_error(::cyclik::Error::from(e)))?;
+                    motion = Motion::new(p, &w.mu, info).with_arcs(w.arcs);
+                }
+                Some(::cyclik::Respected::Reached(r)) => {
+                    return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+                        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit; limits='report' returns the free motion with its violation",
+                        r.joint + 1,
+                        info.joint_names[r.joint],
+                        human(r.excess.max(0.0)),
+                        r.side.name()
+                    )));
+                }
+            }
             return Ok(Solution::new(&sol, motion));
         }
         let partial = Py::new(py, Solution::new(&sol, motion))?.into_any();

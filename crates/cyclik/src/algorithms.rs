@@ -16,8 +16,9 @@
 use crate::{PlanarProblem, SpecProblem};
 use cyclik_kinematics::Vector;
 use cyclik_periodic::{
-    Closed, EulerLagrange, Extremal, ExtremalOptions, PeriodicError, PeriodicOptions,
-    PeriodicSolution, SearchOptions, Solution, SweepSample,
+    Closed, EulerLagrange, Extremal, ExtremalOptions, JointBounds, LimitArc, PeriodicError,
+    PeriodicOptions, PeriodicSolution, SearchOptions, Shot, Solution, SweepSample, WithinOptions,
+    WithinReached, WithinSolution,
 };
 
 /// The searches, sweeps and samplings of a problem, compiled once in the
@@ -85,6 +86,26 @@ pub trait Algorithms {
     /// q̈ (and ṙ) of the Euler–Lagrange equation at (t, q, q̇)
     /// ([`EulerLagrange::accel`]); `None` at a singular posture.
     fn acceleration(&self, t: f64, q: &[f64], qd: &[f64]) -> Option<(Vector, f64)>;
+    /// [`solve_within`](crate::solve_within): the least-cost closed motion
+    /// inside `bounds`, continued from the free extremal at μ.
+    fn solve_within(
+        &self,
+        bounds: &JointBounds,
+        mu: &[f64],
+        opts: &WithinOptions,
+    ) -> Result<Result<WithinSolution, WithinReached>, PeriodicError>;
+    /// [`trajectory_within`](crate::trajectory_within): the states of a
+    /// motion with arcs on the limits.
+    fn trajectory_within(
+        &self,
+        mu: &[f64],
+        arcs: &[LimitArc],
+        times: &[f64],
+    ) -> Result<Vec<Vec<f64>>, PeriodicError>;
+    /// [`shot_within`](crate::shot_within): the shot of a motion with arcs.
+    fn shot_within(&self, mu: &[f64], arcs: &[LimitArc]) -> Result<Shot, PeriodicError>;
+    /// [`accel_within`](crate::accel_within): q̈ on a motion with arcs.
+    fn accel_within(&self, arcs: &[LimitArc], t: f64, q: &[f64], qd: &[f64]) -> Option<Vector>;
 }
 
 macro_rules! compiled_here {
@@ -167,6 +188,34 @@ macro_rules! compiled_here {
             }
             fn acceleration(&self, t: f64, q: &[f64], qd: &[f64]) -> Option<(Vector, f64)> {
                 EulerLagrange::new(self.chain(), self.task(), self.cost()).accel(t, q, qd)
+            }
+            fn solve_within(
+                &self,
+                bounds: &JointBounds,
+                mu: &[f64],
+                opts: &WithinOptions,
+            ) -> Result<Result<WithinSolution, WithinReached>, PeriodicError> {
+                cyclik_periodic::solve_within(self, bounds, mu, opts)
+            }
+            fn trajectory_within(
+                &self,
+                mu: &[f64],
+                arcs: &[LimitArc],
+                times: &[f64],
+            ) -> Result<Vec<Vec<f64>>, PeriodicError> {
+                cyclik_periodic::trajectory_within(self, mu, arcs, times)
+            }
+            fn shot_within(&self, mu: &[f64], arcs: &[LimitArc]) -> Result<Shot, PeriodicError> {
+                cyclik_periodic::shot_within(self, mu, arcs)
+            }
+            fn accel_within(
+                &self,
+                arcs: &[LimitArc],
+                t: f64,
+                q: &[f64],
+                qd: &[f64],
+            ) -> Option<Vector> {
+                cyclik_periodic::accel_within(self, arcs, t, q, qd)
             }
         }
     };

@@ -36,6 +36,7 @@ mod period;
 mod planar;
 mod problem_file;
 mod range;
+mod respect;
 mod robot;
 mod space;
 mod spec;
@@ -60,16 +61,22 @@ pub use joint_trajectory::{
 pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
 pub use motion::{
-    MotionSample, sample_intervals, sample_motion, sample_time, sample_times, samples_at,
+    MotionSample, sample_intervals, sample_motion, sample_motion_with, sample_time, sample_times,
+    samples_at, samples_at_with,
 };
 pub use output::{Output, write_atomic};
 pub use path::{Orientation, Path, Position3, SpacePath};
-pub use peaks::{PEAK_SAMPLES, max_limit_violation};
+pub use peaks::{PEAK_SAMPLES, max_limit_violation, max_limit_violation_with};
 pub use period::Period;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
+pub use respect::{
+    ActiveLimit, Respected, TOUCH, active_limits, arcs_line, respect_limits, within_shot,
+};
 pub use robot::SpecProblem;
-pub use spec::{CostKind, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind};
-pub use timing::{Binding, MinPeriod, RateLimits, min_period};
+pub use spec::{
+    CostKind, LimitsMode, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind,
+};
+pub use timing::{Binding, MinPeriod, RateLimits, min_period, min_period_with};
 pub use waypoints::Waypoints;
 
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
@@ -88,6 +95,10 @@ pub use cyclik_periodic::{
     lane_instruction_set, linspace, linspace_at, path_integral, repeat_solution, shoot, shoot_from,
     shoot_sensitive, solve_closed, solve_gradient, solve_newton, solve_newton_closed,
     solve_periodic, solve_periodic_global, sweep, trajectory,
+};
+pub use cyclik_periodic::{
+    JointBounds, LimitArc, Side, WithinOptions, WithinReached, WithinSolution, accel_within,
+    shot_within, solve_within, trajectory_within,
 };
 
 use std::path::PathBuf;

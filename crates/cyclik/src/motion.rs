@@ -4,7 +4,7 @@
 
 use crate::{Algorithms, Error, SpecProblem};
 use cyclik_kinematics::{Chain, manipulability};
-use cyclik_periodic::PeriodicError;
+use cyclik_periodic::{LimitArc, PeriodicError};
 
 /// One state of a motion and what follows from it.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,10 +41,26 @@ pub fn sample_motion(
     mu: &[f64],
     times: &[f64],
 ) -> Result<Vec<MotionSample>, PeriodicError> {
+    sample_motion_with(p, mu, &[], times)
+}
+
+/// [`sample_motion`] of a motion with arcs on the joint limits (a result of
+/// [`Algorithms::solve_within`]; none: the free motion).
+pub fn sample_motion_with(
+    p: &SpecProblem,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    times: &[f64],
+) -> Result<Vec<MotionSample>, PeriodicError> {
     let n = p.chain().dof();
-    let states = p.trajectory(mu, times)?;
-    samples_at(
+    let states = if arcs.is_empty() {
+        p.trajectory(mu, times)?
+    } else {
+        p.trajectory_within(mu, arcs, times)?
+    };
+    samples_at_with(
         p,
+        arcs,
         times
             .iter()
             .zip(&states)
@@ -59,10 +75,25 @@ pub fn samples_at<'s>(
     p: &SpecProblem,
     states: impl Iterator<Item = (f64, &'s [f64], &'s [f64])>,
 ) -> Result<Vec<MotionSample>, PeriodicError> {
+    samples_at_with(p, &[], states)
+}
+
+/// [`samples_at`] of a motion with arcs on the joint limits: q̈ with the
+/// joints resting on a limit held.
+pub fn samples_at_with<'s>(
+    p: &SpecProblem,
+    arcs: &[LimitArc],
+    states: impl Iterator<Item = (f64, &'s [f64], &'s [f64])>,
+) -> Result<Vec<MotionSample>, PeriodicError> {
     let (n, m) = (p.chain().dof(), p.chain().task_dim());
     let mut out = Vec::with_capacity(states.size_hint().0);
     for (t, q, qd) in states {
-        let Some((qdd, _)) = p.acceleration(t, q, qd) else {
+        let qdd = if arcs.is_empty() {
+            p.acceleration(t, q, qd).map(|a| a.0)
+        } else {
+            p.accel_within(arcs, t, q, qd)
+        };
+        let Some(qdd) = qdd else {
             return Err(PeriodicError::SingularOnPath {
                 t,
                 q: q.to_vec(),

@@ -5,8 +5,8 @@
 //! below the largest sample; on a smooth quantity it is the maximum to
 //! round-off (the parabola's error falls with the cube of its spacing).
 
-use crate::{MotionSample, SpecProblem, sample_motion};
-use cyclik_periodic::{PeriodicError, Task, linspace};
+use crate::{MotionSample, SpecProblem, sample_motion_with};
+use cyclik_periodic::{LimitArc, PeriodicError, Task, linspace};
 
 /// Samples of the period on which each peak is bracketed.
 pub const PEAK_SAMPLES: usize = 2001;
@@ -15,18 +15,24 @@ pub const PEAK_SAMPLES: usize = 2001;
 pub(crate) struct Grid<'a> {
     p: &'a SpecProblem,
     mu: &'a [f64],
+    arcs: &'a [LimitArc],
     times: Vec<f64>,
     samples: Vec<MotionSample>,
 }
 
 impl<'a> Grid<'a> {
-    /// Samples the motion of `p` from `mu`.
-    pub(crate) fn of(p: &'a SpecProblem, mu: &'a [f64]) -> Result<Self, PeriodicError> {
+    /// Samples the motion of `p` from `mu` with `arcs` on the limits.
+    pub(crate) fn of(
+        p: &'a SpecProblem,
+        mu: &'a [f64],
+        arcs: &'a [LimitArc],
+    ) -> Result<Self, PeriodicError> {
         let times = linspace(0.0, p.task().period(), PEAK_SAMPLES);
-        let samples = sample_motion(p, mu, &times)?;
+        let samples = sample_motion_with(p, mu, arcs, &times)?;
         Ok(Self {
             p,
             mu,
+            arcs,
             times,
             samples,
         })
@@ -53,11 +59,11 @@ impl<'a> Grid<'a> {
             d *= 0.1;
             if t - d < 0.0 || t + d > period {
                 // at an end of the period: the vertex alone
-                let s = sample_motion(self.p, self.mu, &[t])?;
+                let s = sample_motion_with(self.p, self.mu, self.arcs, &[t])?;
                 best = best.max(g(&s[0]));
                 break;
             }
-            let s = sample_motion(self.p, self.mu, &[t - d, t, t + d])?;
+            let s = sample_motion_with(self.p, self.mu, self.arcs, &[t - d, t, t + d])?;
             (fm, f0, fp) = (g(&s[0]), g(&s[1]), g(&s[2]));
             let curv = fp - 2.0 * f0 + fm;
             let vertex = if curv < 0.0 {
@@ -100,10 +106,20 @@ pub fn max_limit_violation(
     mu: &[f64],
     limits: &[Option<(f64, f64)>],
 ) -> Result<Option<f64>, PeriodicError> {
+    max_limit_violation_with(p, mu, &[], limits)
+}
+
+/// [`max_limit_violation`] of a motion with arcs on the limits.
+pub fn max_limit_violation_with(
+    p: &SpecProblem,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    limits: &[Option<(f64, f64)>],
+) -> Result<Option<f64>, PeriodicError> {
     if limits.iter().all(Option::is_none) {
         return Ok(None);
     }
-    let grid = Grid::of(p, mu)?;
+    let grid = Grid::of(p, mu, arcs)?;
     let mut worst = 0.0f64;
     for (i, l) in limits.iter().enumerate() {
         let Some((lo, hi)) = *l else { continue };

@@ -127,7 +127,9 @@ impl ProblemSpec {
                 StartInfo {
                     source,
                     seed,
-                    limits: vec![],
+                    limits: self.planar_limits_of(n)?,
+                    limits_mode: self.limits_mode(),
+                    limit_margin: self.limit_margin_of()?,
                     velocity_limits: vec![],
                     accel_limits: self.accel_limits_of(n)?,
                     outside_limits: None,
@@ -153,7 +155,9 @@ impl ProblemSpec {
             StartInfo {
                 source: StartSource::Best,
                 seed,
-                limits: vec![],
+                limits: self.planar_limits_of(n)?,
+                limits_mode: self.limits_mode(),
+                limit_margin: self.limit_margin_of()?,
                 velocity_limits: vec![],
                 accel_limits: self.accel_limits_of(n)?,
                 outside_limits: None,

@@ -126,6 +126,7 @@ impl ProblemSpec {
         if self.period == Some(crate::Period::Auto) {
             return Err(crate::spec::auto_period_unresolved());
         }
+        self.refuse_planar_limits()?;
         if self.has_planar_task() {
             return Err(Error::BadInput {
                 what: "task",
@@ -218,6 +219,8 @@ impl ProblemSpec {
                 source,
                 seed: seed_used,
                 limits,
+                limits_mode: self.limits_mode(),
+                limit_margin: self.limit_margin_of()?,
                 velocity_limits,
                 accel_limits: self.accel_limits_of(n)?,
                 outside_limits,

@@ -58,6 +58,11 @@ pub struct StartInfo {
     pub velocity_limits: Vec<Option<f64>>,
     /// acceleration limits of the joints (`accel_limits`), when given
     pub accel_limits: Option<Vec<f64>>,
+    /// what the limits do to the result (`limits`; default respect)
+    pub limits_mode: LimitsMode,
+    /// how far inside its limits each joint must stay under respect
+    /// (`limit_margin`, rad; default 0)
+    pub limit_margin: f64,
     /// the start posture's joint furthest outside its limits, when the spec
     /// allows that (`allow_outside_limits`; without it that is an error)
     pub outside_limits: Option<crate::OutsideLimits>,
@@ -336,6 +341,66 @@ pub struct ProblemSpec {
     #[cfg_attr(feature = "clap", arg(long))]
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub allow_outside_limits: bool,
+    /// what the joint limits do to the result: respect (the least-cost closed motion inside them), report (the unconstrained one, with a warning when it leaves them) or ignore [default: respect where the arm has limits]
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limits: Option<LimitsMode>,
+    /// lower joint limits of a planar arm in rad (with upper)
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "L1,L2,..."
+        )
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lower: Option<Vec<f64>>,
+    /// upper joint limits of a planar arm in rad (with lower)
+    #[cfg_attr(
+        feature = "clap",
+        arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_name = "U1,U2,..."
+        )
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub upper: Option<Vec<f64>>,
+    /// how far inside its limits each joint must stay under limits respect, in rad [default: 0]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, allow_hyphen_values = true, value_name = "RAD")
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit_margin: Option<f64>,
+}
+
+/// What the joint limits do to a result ([`ProblemSpec::limits`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "lowercase")]
+pub enum LimitsMode {
+    /// the least-cost closed motion that stays inside the limits
+    #[default]
+    Respect,
+    /// the unconstrained motion, with a one-line warning when it leaves them
+    Report,
+    /// the unconstrained motion, unchecked
+    Ignore,
+}
+
+impl LimitsMode {
+    /// "respect", "report" or "ignore".
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitsMode::Respect => "respect",
+            LimitsMode::Report => "report",
+            LimitsMode::Ignore => "ignore",
+        }
+    }
 }
 
 /// The task space of a spatial arm.

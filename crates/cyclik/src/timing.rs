@@ -62,6 +62,17 @@ pub fn min_period(
     mu: &[f64],
     limits: RateLimits<'_>,
 ) -> Result<Option<MinPeriod>, PeriodicError> {
+    min_period_with(p, mu, &[], limits)
+}
+
+/// [`min_period`] of a motion with arcs on the limits: its path, with the
+/// arcs, retimed as well.
+pub fn min_period_with(
+    p: &SpecProblem,
+    mu: &[f64],
+    arcs: &[cyclik_periodic::LimitArc],
+    limits: RateLimits<'_>,
+) -> Result<Option<MinPeriod>, PeriodicError> {
     let n = p.chain().dof();
     let velocity = |i: usize| limits.velocity.get(i).copied().flatten();
     let accel = |i: usize| limits.acceleration.map(|a| a[i]);
@@ -69,7 +80,7 @@ pub fn min_period(
         return Ok(None);
     }
     let period = p.task().period();
-    let grid = crate::peaks::Grid::of(p, mu)?;
+    let grid = crate::peaks::Grid::of(p, mu, arcs)?;
     // each limit's ratio from the samples; only those near the largest,
     // which could bind, are refined (a peak rises between samples by a
     // relative h²·ω²/8, some 1e-6 for these periods: 1e-3 is far beyond)

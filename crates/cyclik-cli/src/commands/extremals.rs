@@ -27,8 +27,12 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     let list: Vec<ExtremalJson> = found
         .iter()
         .map(|e| ExtremalJson {
-            max_limit_violation: super::limit_violation(&p, &info, &e.shot.mu).ok().flatten(),
-            min_period: super::min_period(&p, &info, &e.shot.mu).ok().flatten(),
+            max_limit_violation: super::limit_violation(&p, &info, (&e.shot.mu, &[]))
+                .ok()
+                .flatten(),
+            min_period: super::min_period(&p, &info, (&e.shot.mu, &[]))
+                .ok()
+                .flatten(),
             mu: e.shot.mu.clone(),
             cost: e.shot.cost,
             winding: e.shot.winding,

@@ -5,6 +5,7 @@ pub mod batch;
 pub(crate) mod drift;
 pub(crate) mod extremals;
 mod inspect;
+mod limits;
 pub(crate) mod periodic;
 mod reproduce;
 mod ros;
@@ -143,6 +144,11 @@ fn period_lines(period: f64, min_period: Option<f64>, width: usize) -> String {
 fn limit_line(violation: Option<f64>, width: usize) -> String {
     match violation {
         None => String::new(),
+        Some(v) if v > 0.0 && v <= 1e-9 => format!(
+            "  {:<width$}{} rad  (on a limit, past it by round-off only)\n",
+            "limit violation",
+            crate::format::human(v)
+        ),
         Some(v) if v > 0.0 => format!(
             "  {:<width$}{} rad  (the motion leaves the joints' limits)\n",
             "limit violation",
@@ -166,13 +172,21 @@ fn no_rate_limits() -> Failure {
 
 /// The least period of the motion from μ within the joints' velocity and
 /// acceleration limits ([`cyclik::min_period`]), or `None` without limits.
-fn min_period(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {
-    Ok(cyclik::min_period(p, mu, info.rate_limits())?.map(|m| m.period))
+fn min_period(
+    p: &SpecProblem,
+    info: &StartInfo,
+    (mu, arcs): trajectory::Motion<'_>,
+) -> Result<Option<f64>, Failure> {
+    Ok(cyclik::min_period_with(p, mu, arcs, info.rate_limits())?.map(|m| m.period))
 }
 
 /// The most any joint leaves its limits along the motion from μ, the true
 /// maximum over the period ([`cyclik::max_limit_violation`]), or `None`
 /// when no joint has limits.
-fn limit_violation(p: &SpecProblem, info: &StartInfo, mu: &[f64]) -> Result<Option<f64>, Failure> {
-    Ok(cyclik::max_limit_violation(p, mu, &info.limits)?)
+fn limit_violation(
+    p: &SpecProblem,
+    info: &StartInfo,
+    (mu, arcs): trajectory::Motion<'_>,
+) -> Result<Option<f64>, Failure> {
+    Ok(cyclik::max_limit_violation_with(p, mu, arcs, &info.limits)?)
 }

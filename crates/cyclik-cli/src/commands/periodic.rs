@@ -81,7 +81,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let sampled = trajectory::run(
         &from,
         &info,
-        &mu,
+        (&mu, &[]),
         None,
         trajectory::Request {
             wanted: trajectory::Wanted::of(&a.trajectory),
@@ -95,9 +95,18 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         Some(t) => (Some(t.columns), Some(t.rows)),
         None => (None, None),
     };
-    let max_limit_violation = super::limit_violation(&from, &info, &mu)?;
-    let min_period = super::min_period(&from, &info, &mu)?;
+    let max_limit_violation = super::limit_violation(&from, &info, (&mu, &[]))?;
+    let min_period = super::min_period(&from, &info, (&mu, &[]))?;
+    if let Some(why) = super::limits::periodic_outside(&from, &info, &mu, s.shot.cost)? {
+        return Err(Failure::Search(why));
+    }
+    let (mut limits, mut active_limits) = (None, vec![]);
+    super::limits::fill(&mut limits, &mut active_limits, &from, &info, (&mu, &[]))?;
     let mut warnings = super::warnings(&info);
+    if let Some(w) = super::limits::report_warning(&info, max_limit_violation) {
+        eprintln!("cyclik: warning: {w}");
+        warnings.push(w);
+    }
     warnings.extend(sampled.warning);
     let (kind_line, not_minimum) = stationary_lines(&s);
     if let Some(w) = not_minimum {
@@ -112,6 +121,9 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let json = PeriodicJson {
         warnings,
         max_limit_violation,
+        limits,
+        active_limits,
+        unconstrained_cost: None,
         min_period,
         period: cyclik::Task::period(from.task()),
         converged: s.converged,

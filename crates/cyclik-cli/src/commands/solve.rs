@@ -118,10 +118,43 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             ));
         }
     }
+    // the joint limits: respect replaces a free motion that leaves them
+    let free_cost = sol.shot.cost;
+    let (sol, arcs) = match cyclik::respect_limits(&p, &info, &sol.shot.mu)? {
+        None => (sol, vec![]),
+        Some(cyclik::Respected::Inside(w)) => {
+            let mut s = sol;
+            s.shot = cyclik::within_shot(&p, &w)?;
+            s.shots += w.shots;
+            (s, w.arcs)
+        }
+        Some(cyclik::Respected::Reached(r)) => {
+            let why = super::limits::not_inside(&info, &r, free_cost);
+            return Ok(Ran {
+                json: SolveOut::Failed(SearchFailedJson {
+                    converged: false,
+                    mu: sol.shot.mu.clone(),
+                    iterations: sol.iterations,
+                    shots: sol.shots,
+                    error: why.clone(),
+                    failure: FailureJson {
+                        kind: "outside_limits",
+                        t: None,
+                        q: None,
+                        manipulability: None,
+                        max_steps: None,
+                        message: why.clone(),
+                    },
+                }),
+                human: format!("no motion inside the limits: {why}\n"),
+                failed: Some(why),
+            });
+        }
+    };
     let sampled = trajectory::run(
         &p,
         &info,
-        &sol.shot.mu,
+        (&sol.shot.mu, &arcs),
         Some(&sol.shot),
         trajectory::Request {
             wanted: trajectory::Wanted::of(&a.trajectory),
@@ -138,8 +171,20 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     json.fallback = fallback.as_ref().map(|_| "newton");
     json.closed_by = closed.as_ref().map(|_| "newton");
     json.gradient_iterations = gradient_iterations;
-    json.max_limit_violation = super::limit_violation(&p, &info, &sol.shot.mu)?;
-    json.min_period = super::min_period(&p, &info, &sol.shot.mu)?;
+    json.max_limit_violation = super::limit_violation(&p, &info, (&sol.shot.mu, &arcs))?;
+    json.min_period = super::min_period(&p, &info, (&sol.shot.mu, &arcs))?;
+    super::limits::fill(
+        &mut json.limits,
+        &mut json.active_limits,
+        &p,
+        &info,
+        (&sol.shot.mu, &arcs),
+    )?;
+    json.unconstrained_cost = (!arcs.is_empty()).then_some(free_cost);
+    if let Some(w) = super::limits::report_warning(&info, json.max_limit_violation) {
+        eprintln!("cyclik: warning: {w}");
+        json.warnings.push(w);
+    }
     json.seam = Some(seam);
     if let Some(tr) = tr {
         json.trajectory_columns = Some(tr.columns);
@@ -154,6 +199,12 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     );
     text.push_str(&super::period_lines(json.period, json.min_period, 18));
     text.push_str(&super::limit_line(json.max_limit_violation, 18));
+    text.push_str(&super::limits::arcs_text(
+        &info,
+        &arcs,
+        json.unconstrained_cost,
+        18,
+    ));
     let failed = (!sol.converged).then(|| {
         format!(
             "the {} search did not converge: {} (H = {}, mu = {})",

@@ -36,19 +36,34 @@ pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure>
 }
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
-pub(crate) fn sample(p: &SpecProblem, mu: &[f64], ts: &[f64]) -> Result<Trajectory, Failure> {
-    Ok(table(p, &cyclik::sample_motion(p, mu, ts).map_err(search)?))
+pub(crate) fn sample(
+    p: &SpecProblem,
+    (mu, arcs): Motion<'_>,
+    ts: &[f64],
+) -> Result<Trajectory, Failure> {
+    Ok(table(
+        p,
+        &cyclik::sample_motion_with(p, mu, arcs, ts).map_err(search)?,
+    ))
 }
+
+/// A motion: the start's μ and its arcs on the joint limits (none for a
+/// free motion).
+pub(crate) type Motion<'a> = (&'a [f64], &'a [cyclik::LimitArc]);
 
 /// The two rows at t = 0 and t = T from a shot's ends, without integrating
 /// again: the same states `sample` reaches (the same start, μ and integrator).
-pub(crate) fn ends(p: &SpecProblem, shot: &Shot) -> Result<Trajectory, Failure> {
+pub(crate) fn ends(
+    p: &SpecProblem,
+    shot: &Shot,
+    arcs: &[cyclik::LimitArc],
+) -> Result<Trajectory, Failure> {
     let period = p.task().period();
     let states = [
         (0.0, &shot.q0[..], &shot.qd0[..]),
         (period, &shot.q1[..], &shot.qd1[..]),
     ];
-    let samples = cyclik::samples_at(p, states.into_iter()).map_err(search)?;
+    let samples = cyclik::samples_at_with(p, arcs, states.into_iter()).map_err(search)?;
     Ok(table(p, &samples))
 }
 
@@ -94,7 +109,7 @@ fn seam_of(n: usize, first: &[f64], last: &[f64]) -> SeamJson {
 /// [`CHUNK`] at a time; returns the seam (from the first and last rows).
 fn write_csv(
     p: &SpecProblem,
-    mu: &[f64],
+    motion: Motion<'_>,
     path: &Path,
     rate: Option<f64>,
 ) -> Result<SeamJson, Failure> {
@@ -108,7 +123,7 @@ fn write_csv(
         let ts: Vec<f64> = (start..end)
             .map(|i| cyclik::sample_time(period, k, i))
             .collect();
-        let tr = sample(p, mu, &ts)?;
+        let tr = sample(p, motion, &ts)?;
         let mut w = csv::Writer::from_writer(vec![]);
         // writing into a Vec cannot fail
         if start == 0 {
@@ -205,7 +220,7 @@ pub(crate) struct Sampled {
 pub(crate) fn run(
     p: &SpecProblem,
     info: &StartInfo,
-    mu: &[f64],
+    motion: Motion<'_>,
     shot: Option<&Shot>,
     req: Request<'_>,
 ) -> Result<Sampled, Failure> {
@@ -233,12 +248,12 @@ pub(crate) fn run(
     match req.wanted {
         Wanted::Seam => {
             let tr = match shot {
-                Some(shot) => ends(p, shot)?,
-                None => sample(p, mu, &[0.0, period])?,
+                Some(shot) => ends(p, shot, motion.1)?,
+                None => sample(p, motion, &[0.0, period])?,
             };
             Ok(only(seam(p, &tr)))
         }
-        Wanted::File(path) => Ok(only(write_csv(p, mu, path, rate)?)),
+        Wanted::File(path) => Ok(only(write_csv(p, motion, path, rate)?)),
         Wanted::Json => {
             let k = intervals(period, rate)?;
             if k + 1 > MAX_JSON_ROWS {
@@ -251,7 +266,7 @@ pub(crate) fn run(
                 }
                 .into());
             }
-            let tr = sample(p, mu, &times(period, rate)?)?;
+            let tr = sample(p, motion, &times(period, rate)?)?;
             Ok(Sampled {
                 seam: seam(p, &tr),
                 rows: Some(tr),
@@ -271,7 +286,7 @@ pub(crate) fn run(
                 }
                 .into());
             }
-            let tr = sample(p, mu, &times(period, rate)?)?;
+            let tr = sample(p, motion, &times(period, rate)?)?;
             let seam = seam(p, &tr);
             super::ros::write(p, info, &tr, cycles, path, format)?;
             let warning = super::ros::seam_warning(p, info, &seam, cycles);

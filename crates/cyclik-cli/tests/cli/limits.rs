@@ -35,6 +35,9 @@ fn the_violation_is_the_true_peak_and_every_output_says_it() {
         "0.40,0,0.45,0.05",
         "--seed",
         "0,-0.785398,0,-2.356194,0,1.570796,0.785398",
+        // the free motion, with its violation measured
+        "--limits",
+        "report",
     ];
     let mut args = vec!["solve", "--json", "--trajectory", "-", "--rate", "20000"];
     args.extend_from_slice(&base);

@@ -188,6 +188,10 @@ class Problem:
         start_at_tool: bool = False,
         accel_limits: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
+        limits: Optional[Literal["respect", "report", "ignore"]] = None,
+        lower: Optional[ArrayLike] = None,
+        upper: Optional[ArrayLike] = None,
+        limit_margin: Optional[float] = None,
     ) -> None:
         """The keys of a problem file (cyclik::ProblemSpec), each optional;
         the defaults are the paper's Task 1 from posture A."""
@@ -219,6 +223,10 @@ class Problem:
         start_at_tool: bool = False,
         accel_limits: Optional[ArrayLike] = None,
         allow_outside_limits: bool = False,
+        limits: Optional[Literal["respect", "report", "ignore"]] = None,
+        lower: Optional[ArrayLike] = None,
+        upper: Optional[ArrayLike] = None,
+        limit_margin: Optional[float] = None,
     ) -> "Problem":
         """A problem for a URDF arm following a circle, an ellipse or waypoints in space (x,y,z, or x,y,z,rx,ry,rz with the orientation to follow) as a pose, position or tool-axis task."""
     @staticmethod

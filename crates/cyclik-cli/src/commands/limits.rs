@@ -1,0 +1,114 @@
+//! What the commands say of the joint limits: the mode and the joints on
+//! their limits in the JSON, the warning of `report`, the arcs of `respect`
+//! in the text, and the one line when no motion inside was found.
+
+use crate::app::Failure;
+use crate::format::human;
+use crate::json::ActiveLimitJson;
+use cyclik::{LimitArc, LimitsMode, SpecProblem, StartInfo, WithinReached};
+
+/// The JSON's `limits` (the mode; null for an arm without limits) and
+/// `active_limits` of a motion.
+pub(crate) fn fill(
+    limits: &mut Option<&'static str>,
+    active: &mut Vec<ActiveLimitJson>,
+    p: &SpecProblem,
+    info: &StartInfo,
+    (mu, arcs): super::trajectory::Motion<'_>,
+) -> Result<(), Failure> {
+    if info.limits.iter().all(Option::is_none) {
+        return Ok(());
+    }
+    *limits = Some(info.limits_mode.name());
+    if info.limits_mode == LimitsMode::Ignore {
+        return Ok(());
+    }
+    *active = cyclik::active_limits(p, mu, arcs, &info.narrowed_limits())?
+        .into_iter()
+        .map(|a| ActiveLimitJson {
+            joint: info.joint_names[a.joint].clone(),
+            side: a.side.name(),
+            t: a.t,
+            enter: a.arc.map(|a| a.0),
+            leave: a.arc.map(|a| a.1),
+        })
+        .collect();
+    Ok(())
+}
+
+/// The one-line warning of `limits = report` when the motion leaves the
+/// limits.
+pub(crate) fn report_warning(info: &StartInfo, violation: Option<f64>) -> Option<String> {
+    let v = violation.filter(|v| *v > 0.0)?;
+    (info.limits_mode == LimitsMode::Report).then(|| {
+        format!(
+            "the motion leaves the joints' limits by up to {} rad (limits report returns it unchanged; limits respect keeps it inside)",
+            human(v)
+        )
+    })
+}
+
+/// The text lines of the arcs respect put the motion on (labels `width`
+/// wide); nothing when it changed nothing.
+pub(crate) fn arcs_text(
+    info: &StartInfo,
+    arcs: &[LimitArc],
+    unconstrained: Option<f64>,
+    width: usize,
+) -> String {
+    if arcs.is_empty() {
+        return String::new();
+    }
+    let mut o = format!(
+        "  {:<width$}{}\n",
+        "on the limits",
+        cyclik::arcs_line(arcs, &info.joint_names)
+    );
+    if let Some(c) = unconstrained {
+        o.push_str(&format!(
+            "  {:<width$}{}  (the free extremal, which leaves the limits)\n",
+            "free cost",
+            human(c)
+        ));
+    }
+    o
+}
+
+/// Why no motion inside the limits was found, in one line.
+pub(crate) fn not_inside(info: &StartInfo, r: &WithinReached, free_cost: f64) -> String {
+    format!(
+        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit {}of the way from the free extremal's peaks (cost {}) to the limits; limits report returns the free motion with its violation, a larger period or another q0 may fit inside",
+        r.joint + 1,
+        info.joint_names[r.joint],
+        human(r.excess.max(0.0)),
+        r.side.name(),
+        if r.fraction > 0.0 {
+            format!("{:.0} % ", 100.0 * r.fraction)
+        } else {
+            "at the start ".to_string()
+        },
+        human(free_cost)
+    )
+}
+
+/// Under respect, why a fully periodic motion that leaves the limits
+/// (narrowed by the margin) is not returned; `None` when it stays inside
+/// or the mode is not respect.
+pub(crate) fn periodic_outside(
+    p: &SpecProblem,
+    info: &StartInfo,
+    mu: &[f64],
+    cost: f64,
+) -> Result<Option<String>, Failure> {
+    if info.limits_mode != LimitsMode::Respect || info.limits.iter().all(Option::is_none) {
+        return Ok(None);
+    }
+    let v = cyclik::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
+    Ok((v > 0.0).then(|| {
+        format!(
+            "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for solve: run solve from a q0 inside (it returns the least-cost closed motion inside the limits), or limits report for this motion with its violation",
+            human(cost),
+            human(v)
+        )
+    }))
+}

@@ -1,0 +1,194 @@
+//! `--limits respect|report|ignore` against the direct-collocation
+//! reference (CasADi + IPOPT, scripts/casadi_limits.py writes
+//! tests/fixtures/casadi_limits.json): the paper's Task 1 with joint 2 at
+//! most −0.45 rad.
+
+use crate::common::{cyclik, refused};
+use crate::{json, num, ok};
+use serde_json::Value;
+
+fn fixture() -> Value {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/casadi_limits.json"
+    ))
+    .unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+const BOUNDED: [&str; 3] = ["--lower=-3,-3,-3", "--upper=3,-0.45,3", "--json"];
+
+/// The constrained optimum's cost agrees with the collocation's (its
+/// Richardson value; the collocation's own error is about 1e-8 relative,
+/// the integrator's 1e-10) to 1e-6 relative, and so does the free cost;
+/// the active set is joint 2 on its upper limit, entered and left where
+/// the collocation's nodes touch it (within two of its intervals, 1/400);
+/// the motion stays inside to 1e-6 rad.
+#[test]
+fn respect_agrees_with_the_collocation_reference() {
+    let f = fixture();
+    let out = cyclik(&[&["solve"][..], &BOUNDED[..]].concat());
+    ok(&out);
+    let v = json(&out);
+    let want = f["cases"]["bounded"]["richardson_cost"].as_f64().unwrap();
+    let cost = num(&v, "cost");
+    assert!((cost - want).abs() < 1e-6 * want, "{cost} vs {want}");
+    let free = f["cases"]["unconstrained"]["richardson_cost"]
+        .as_f64()
+        .unwrap();
+    let unconstrained = num(&v, "unconstrained_cost");
+    assert!(
+        (unconstrained - free).abs() < 1e-6 * free,
+        "{unconstrained} vs {free}"
+    );
+    assert_eq!(v["limits"], "respect");
+    let active = v["active_limits"].as_array().unwrap();
+    assert_eq!(active.len(), 1, "{v}");
+    assert_eq!(active[0]["joint"], "q2");
+    assert_eq!(active[0]["side"], "upper");
+    let runs = f["cases"]["bounded"]["runs"].as_array().unwrap();
+    let touch = &runs[runs.len() - 1]["active"];
+    let h = 2.0 / 400.0;
+    let (enter, leave) = (num(&active[0], "enter"), num(&active[0], "leave"));
+    assert!(
+        (enter - touch["first"].as_f64().unwrap()).abs() < h,
+        "{enter}"
+    );
+    assert!(
+        (leave - touch["last"].as_f64().unwrap()).abs() < h,
+        "{leave}"
+    );
+    assert!(num(&active[0], "t") <= enter);
+    assert!(num(&v, "max_limit_violation") < 1e-6);
+    assert!(num(&v, "h") < 1e-16, "{v}");
+}
+
+/// Limits the free extremal stays inside change nothing, to the bit; the
+/// text of a respected motion names its arc and the free cost.
+#[test]
+fn inside_unchanged_and_the_text_names_the_arc() {
+    let free = json_of(&["solve", "--json"]);
+    let wide = json_of(&["solve", "--json", "--lower=-3,-3,-3", "--upper=3,3,3"]);
+    assert_eq!(free["mu"], wide["mu"]);
+    assert_eq!(free["cost"], wide["cost"]);
+    assert_eq!(wide["unconstrained_cost"], Value::Null);
+    assert_eq!(wide["limits"], "respect");
+    assert_eq!(free["limits"], Value::Null);
+    let out = cyclik(&["solve", "--lower=-3,-3,-3", "--upper=3,-0.45,3"]);
+    ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("on its upper limit over"), "{text}");
+    assert!(text.contains("free cost"), "{text}");
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = cyclik(args);
+    ok(&out);
+    json(&out)
+}
+
+/// report returns the free motion with one warning line; ignore says
+/// nothing; periodic under respect refuses a motion that leaves them, in
+/// one line, exit 1.
+#[test]
+fn report_warns_ignore_is_silent_and_periodic_says_why() {
+    let free = json_of(&["solve", "--json"]);
+    let out = cyclik(&[&["solve", "--limits", "report"][..], &BOUNDED[..]].concat());
+    ok(&out);
+    let v = json(&out);
+    assert_eq!(v["cost"], free["cost"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.lines().filter(|l| l.contains("warning")).count(),
+        1,
+        "{err}"
+    );
+    assert!(
+        err.contains("leaves the joints' limits by up to 0.12"),
+        "{err}"
+    );
+    let out = cyclik(&[&["solve", "--limits", "ignore"][..], &BOUNDED[..]].concat());
+    ok(&out);
+    assert!(out.stderr.is_empty());
+    assert_eq!(json(&out)["active_limits"].as_array().unwrap().len(), 0);
+    let out = cyclik(&["periodic", "--lower=-3,-3,-3", "--upper=3,-0.45,3"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("leaves the joint limits"), "{err}");
+}
+
+/// Limits no closed motion fits: exit 1, one line saying how far the
+/// search came.
+#[test]
+fn no_motion_inside_says_what_was_reached() {
+    let out = cyclik(&[
+        "solve",
+        "--lower=-3,-0.9,-3",
+        "--upper=3,-0.8,3",
+        "--limit-margin",
+        "0.04",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("no closed motion inside the joint limits"),
+        "{err}"
+    );
+    assert!(
+        err.contains("joint 2 (q2)") && err.contains("limits report"),
+        "{err}"
+    );
+}
+
+/// Bad limits are one line each, naming the input and the way out.
+#[test]
+fn bad_limits_are_one_line() {
+    refused(&["solve", "--lower=-3,-3,-3"], &["lower/upper", "both"]);
+    refused(&["solve", "--lower=-3,-3", "--upper=3,3"], &["3 of each"]);
+    refused(
+        &["solve", "--lower=0,0,0", "--upper=3,-1,3"],
+        &["joint 2", "lower < upper"],
+    );
+    refused(
+        &[
+            "solve",
+            "--lower=-3,-3,-3",
+            "--upper=3,3,3",
+            "--limit-margin=-1",
+        ],
+        &["limit_margin", "at least 0"],
+    );
+    refused(
+        &[
+            "solve",
+            "--lower=-3,-0.9,-3",
+            "--upper=3,-0.84,3",
+            "--limit-margin",
+            "0.01",
+        ],
+        &["q0", "joint 2", "limit_margin"],
+    );
+    refused(
+        &[
+            "solve",
+            "--lower=-3,-0.9,-3",
+            "--upper=3,-0.84,3",
+            "--limit-margin",
+            "0.05",
+        ],
+        &["limit_margin", "no room"],
+    );
+    refused(
+        &[
+            "solve",
+            "--robot",
+            &crate::data("robots/panda.urdf"),
+            "--tip",
+            "panda_hand_tcp",
+            "--lower=0",
+        ],
+        &["lower/upper", "planar arms"],
+    );
+}

@@ -1,0 +1,613 @@
+//! Joint limits respected: the least-cost closed motion of a fixed start
+//! whose every joint stays inside its bounds (beyond the paper).
+//!
+//! A joint limit q_j ≤ u_j is a first-order state constraint: the cost's
+//! integrand is strictly convex in q̇, so at the optimum q̇ is continuous
+//! where the motion meets the limit, and on a boundary arc the joint rests
+//! there (q̈_j = 0) while the others follow the Euler–Lagrange equation of
+//! the arm with it locked ([`crate::held`]). A motion is then the start's μ
+//! and its arcs ([`LimitArc`]: joint, side, entry and exit times), and the
+//! conditions of the optimum are equations in them: the closure Nᵀe = 0 of
+//! the free search, and at each entry q_j = u_j with q̇_j = 0 (tangency).
+//! The exit times have no equation of their own; the closure fixes them.
+//!
+//! The search follows the bounds from where the unconstrained optimum
+//! reaches (an arc of length zero at its peak) to the limits, in steps that
+//! Newton's method (the Jacobian by central differences) can follow, and
+//! adds an arc for any joint the narrowed motion pushes out.
+//! [`solve_within`] returns the result with its arcs; [`trajectory_within`]
+//! samples it, [`accel_within`] gives q̈ on it.
+
+use crate::held::HeldLagrange;
+use crate::integrate::ode_error;
+use crate::newton::{NewtonPoint, damped_newton};
+use crate::{Metric, PeriodicError, Problem, SearchOptions, Task, linspace};
+use cyclik_kinematics::{Chain, Vector};
+use cyclik_ode::{Integrator, NoObserver, Observer, Sampler};
+
+/// Which limit of a joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// the lower limit
+    Lower,
+    /// the upper limit
+    Upper,
+}
+
+impl Side {
+    /// "lower" or "upper".
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Lower => "lower",
+            Side::Upper => "upper",
+        }
+    }
+    /// +1 for the upper limit, −1 for the lower: s·(q − bound) > 0 outside.
+    fn sign(self) -> f64 {
+        match self {
+            Side::Lower => -1.0,
+            Side::Upper => 1.0,
+        }
+    }
+}
+
+/// The bounds [lower, upper] of each joint (±∞ where a joint has none),
+/// checked once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointBounds {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl JointBounds {
+    /// Bounds of equal length with lower < upper (either may be infinite,
+    /// none NaN).
+    pub fn new(lower: &[f64], upper: &[f64]) -> Result<Self, PeriodicError> {
+        if lower.len() != upper.len() {
+            return Err(PeriodicError::Mismatch {
+                what: "the upper bounds",
+                expected: lower.len(),
+                got: upper.len(),
+            });
+        }
+        for (&l, &u) in lower.iter().zip(upper) {
+            if l.is_nan() || u.is_nan() || !(l < u) {
+                return Err(PeriodicError::BadValue {
+                    what: "a joint's upper bound minus its lower bound",
+                    value: u - l,
+                    want: "positive",
+                });
+            }
+        }
+        Ok(Self {
+            lower: lower.to_vec(),
+            upper: upper.to_vec(),
+        })
+    }
+    /// The lower bounds.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+    /// The upper bounds.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+    /// One bound.
+    pub fn of(&self, joint: usize, side: Side) -> f64 {
+        match side {
+            Side::Lower => self.lower[joint],
+            Side::Upper => self.upper[joint],
+        }
+    }
+    /// How far `q` lies beyond the bound (negative inside).
+    fn excess(&self, joint: usize, side: Side, q: f64) -> f64 {
+        side.sign() * (q - self.of(joint, side))
+    }
+}
+
+/// An arc of the motion on which a joint rests on one of its bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitArc {
+    /// the joint, 0-based along the chain
+    pub joint: usize,
+    /// which bound
+    pub side: Side,
+    /// the time the joint reaches it
+    pub enter: f64,
+    /// the time it leaves
+    pub leave: f64,
+}
+
+/// Options of [`solve_within`].
+#[derive(Clone, Debug)]
+#[non_exhaustive]
+pub struct WithinOptions {
+    /// samples of the period on which excursions are found
+    pub samples: usize,
+    /// how many times arcs may be added for joints pushed out
+    pub max_rounds: usize,
+    /// the fewest fraction of the way to the bounds one continuation step
+    /// may take before the search gives up
+    pub min_step: f64,
+    /// the Newton iterations and shots of each step
+    pub search: SearchOptions,
+}
+
+impl Default for WithinOptions {
+    fn default() -> Self {
+        Self {
+            samples: 2001,
+            max_rounds: 6,
+            min_step: 1.0 / 512.0,
+            search: SearchOptions::default()
+                .max_iterations(30)
+                .max_shots(100_000),
+        }
+    }
+}
+
+/// A closed motion inside the bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WithinSolution {
+    /// the start's null-space parameter
+    pub mu: Vec<f64>,
+    /// the arcs on the bounds, by entry time
+    pub arcs: Vec<LimitArc>,
+    /// the cost r over the period
+    pub cost: f64,
+    /// ‖G‖∞ of the conditions (closure and tangency) at the result
+    pub residual: f64,
+    /// e = q(T) − q0
+    pub e: Vec<f64>,
+    /// the continuation steps taken
+    pub steps: usize,
+    /// the shots integrated
+    pub shots: usize,
+}
+
+/// The furthest the search came when no motion inside was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WithinReached {
+    /// the fraction of the way from the unconstrained peaks to the bounds
+    pub fraction: f64,
+    /// the joint (0-based) that could not be brought inside
+    pub joint: usize,
+    /// its side
+    pub side: Side,
+    /// how far outside it still was
+    pub excess: f64,
+}
+
+/// The state (q, q̇, r) of the motion from μ with `arcs`, integrated to T,
+/// observed by `obs`; `at_enter[k]` receives the state at arc k's entry.
+fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    obs: &mut O,
+    at_enter: &mut [Vec<f64>],
+) -> Result<Vec<f64>, PeriodicError> {
+    let n = p.chain().dof();
+    let period = p.task().period();
+    let qd0 = p.start().initial_velocity(mu);
+    let mut y = vec![0.0; 2 * n + 1];
+    y[..n].copy_from_slice(p.start().q0());
+    y[n..2 * n].copy_from_slice(&qd0[..n]);
+    let clamp = |t: f64| t.clamp(0.0, period);
+    let mut cuts: Vec<f64> = vec![0.0, period];
+    for a in arcs {
+        cuts.push(clamp(a.enter));
+        cuts.push(clamp(a.leave));
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let method = p.method();
+    let mut int = Integrator::new(method, y.len());
+    let opts = p.ode_options();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        for (k, arc) in arcs.iter().enumerate() {
+            if clamp(arc.enter) == a {
+                at_enter[k].clone_from(&y);
+            }
+        }
+        let mid = 0.5 * (a + b);
+        let mut held: Vec<usize> = arcs
+            .iter()
+            .filter(|arc| arc.enter <= mid && mid < arc.leave)
+            .map(|arc| arc.joint)
+            .collect();
+        held.sort_unstable();
+        held.dedup();
+        let mut sys = HeldLagrange::new(p.chain(), p.task(), p.cost(), &held);
+        crate::task::over_pieces(p.task(), method, (a, b), &opts, |t0, t1, o| {
+            int.integrate(&mut sys, t0, &mut y, t1, o, obs)
+        })
+        .map_err(|e| ode_error(e, n))?;
+    }
+    for (k, arc) in arcs.iter().enumerate() {
+        if clamp(arc.enter) == period {
+            at_enter[k].clone_from(&y);
+        }
+    }
+    Ok(y)
+}
+
+/// The states (q, q̇, r) at the ascending `times` of the motion from μ with
+/// `arcs`.
+pub fn trajectory_within<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    times: &[f64],
+) -> Result<Vec<Vec<f64>>, PeriodicError> {
+    p.check_mu(mu)?;
+    let mut sampler = Sampler::new(times.to_vec());
+    let mut at = vec![vec![]; arcs.len()];
+    let y = integrate_arcs(p, mu, arcs, &mut sampler, &mut at)?;
+    let mut out = sampler.values;
+    out.resize(times.len(), y);
+    Ok(out)
+}
+
+/// The shot of the motion from μ with `arcs`: its start, end, e, Nᵀe, H,
+/// cost, velocity mismatch and winding, as [`crate::shoot`] reports a free
+/// motion's.
+pub fn shot_within<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    arcs: &[LimitArc],
+) -> Result<crate::Shot, PeriodicError> {
+    p.check_mu(mu)?;
+    let n = p.chain().dof();
+    let mut at = vec![vec![]; arcs.len()];
+    let (y, winding) = match p.chain().winding_joints() {
+        Some((a, b)) => {
+            let mut w = crate::WindingCounter::new(a, b);
+            let y = integrate_arcs(p, mu, arcs, &mut w, &mut at)?;
+            (y, Some(w.turns()))
+        }
+        None => (integrate_arcs(p, mu, arcs, &mut NoObserver, &mut at)?, None),
+    };
+    let qd0 = p.start().initial_velocity(mu);
+    Ok(crate::shot::measure(
+        p.start(),
+        mu,
+        &qd0[..n],
+        &y,
+        Default::default(),
+        winding,
+    ))
+}
+
+/// q̈ at (t, q, q̇) of a motion with `arcs`: the joints resting on a bound at
+/// t held; `None` at a singular posture.
+pub fn accel_within<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    arcs: &[LimitArc],
+    t: f64,
+    q: &[f64],
+    qd: &[f64],
+) -> Option<Vector> {
+    let held = held_at(arcs, t);
+    HeldLagrange::new(p.chain(), p.task(), p.cost(), &held)
+        .accel(t, q, qd)
+        .map(|(a, _, _)| a)
+}
+
+fn held_at(arcs: &[LimitArc], t: f64) -> Vec<usize> {
+    let mut held: Vec<usize> = arcs
+        .iter()
+        .filter(|a| a.enter <= t && t < a.leave)
+        .map(|a| a.joint)
+        .collect();
+    held.sort_unstable();
+    held.dedup();
+    held
+}
+
+/// The holding force of each arc at `samples` times inside it, signed so
+/// that a true arc's is at least 0 (the smallest, per arc).
+pub fn least_holding_force<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    samples: usize,
+) -> Result<Vec<f64>, PeriodicError> {
+    let mut out = vec![f64::INFINITY; arcs.len()];
+    for (k, arc) in arcs.iter().enumerate() {
+        let times: Vec<f64> = (1..=samples)
+            .map(|i| arc.enter + (arc.leave - arc.enter) * i as f64 / (samples + 1) as f64)
+            .collect();
+        let states = trajectory_within(p, mu, arcs, &times)?;
+        let n = p.chain().dof();
+        for (&t, y) in times.iter().zip(&states) {
+            let held = held_at(arcs, t);
+            let h = held.iter().position(|&j| j == arc.joint).unwrap_or(0);
+            if let Some((_, _, eta)) = HeldLagrange::new(p.chain(), p.task(), p.cost(), &held)
+                .accel(t, &y[..n], &y[n..2 * n])
+            {
+                // the constraint force −η on the joint points outward at
+                // a stationary point of the cost (the action's sign)
+                out[k] = out[k].min(-arc.side.sign() * eta[h]);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// One arc to be found: its joint and side, and the bound it moves from
+/// (where the motion reached when the arc was added) to its target.
+#[derive(Clone, Copy, Debug)]
+struct Target {
+    joint: usize,
+    side: Side,
+    from: f64,
+    to: f64,
+}
+
+impl Target {
+    fn at(&self, s: f64) -> f64 {
+        self.from + s * (self.to - self.from)
+    }
+}
+
+/// The conditions G(z) at z = (μ, enter₁, leave₁, …): Nᵀe, then per arc
+/// q_j(enter) − b and T·q̇_j(enter); with the cost and e.
+fn conditions<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    targets: &[Target],
+    s: f64,
+    z: &[f64],
+) -> Result<(Vec<f64>, f64, Vec<f64>), PeriodicError> {
+    let n = p.chain().dof();
+    let r = p.redundancy();
+    let period = p.task().period();
+    let arcs = arcs_of(targets, &z[r..]);
+    let mut at = vec![vec![0.0; 2 * n + 1]; arcs.len()];
+    let y = integrate_arcs(p, &z[..r], &arcs, &mut NoObserver, &mut at)?;
+    let q0 = p.start().q0();
+    let e: Vec<f64> = (0..n).map(|i| y[i] - q0[i]).collect();
+    let null = p.start().null();
+    let mut g: Vec<f64> = (0..r)
+        .map(|c| (0..n).map(|i| null.cols[c][i] * e[i]).sum())
+        .collect();
+    for (t, st) in targets.iter().zip(&at) {
+        g.push(st[t.joint] - t.at(s));
+        g.push(period * st[n + t.joint]);
+    }
+    Ok((g, y[2 * n], e))
+}
+
+fn arcs_of(targets: &[Target], times: &[f64]) -> Vec<LimitArc> {
+    targets
+        .iter()
+        .zip(times.chunks(2))
+        .map(|(t, w)| LimitArc {
+            joint: t.joint,
+            side: t.side,
+            enter: w[0],
+            leave: w[1],
+        })
+        .collect()
+}
+
+/// Solves G(z) = 0 from `z0` by damped Newton with a central-difference
+/// Jacobian; the result when ‖G‖∞ ≤ `accept`.
+fn newton_at<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    targets: &[Target],
+    s: f64,
+    z0: &[f64],
+    accept: f64,
+    opts: &SearchOptions,
+    shots: &mut usize,
+) -> Option<Vec<f64>> {
+    let r = p.redundancy();
+    let period = p.task().period();
+    let k = z0.len();
+    let mut eval = |z: &[f64]| -> Result<NewtonPoint<()>, PeriodicError> {
+        *shots += 1 + 2 * k;
+        let (g, _, _) = conditions(p, targets, s, z)?;
+        let mut jac = vec![vec![0.0; k]; g.len()];
+        for c in 0..k {
+            let h = if c < r {
+                1e-6 * (1.0 + z[c].abs())
+            } else {
+                1e-6 * period
+            };
+            let (mut zp, mut zm) = (z.to_vec(), z.to_vec());
+            zp[c] += h;
+            zm[c] -= h;
+            let (gp, _, _) = conditions(p, targets, s, &zp)?;
+            let (gm, _, _) = conditions(p, targets, s, &zm)?;
+            for (row, (a, b)) in jac.iter_mut().zip(gp.iter().zip(&gm)) {
+                row[c] = (a - b) / (2.0 * h);
+            }
+        }
+        let merit = 0.5 * g.iter().map(|v| v * v).sum::<f64>();
+        Ok(NewtonPoint {
+            g,
+            merit,
+            jac,
+            data: (),
+        })
+    };
+    let run = damped_newton(z0.to_vec(), 0.5 * (0.01 * accept).powi(2), opts, &mut eval).ok()?;
+    let worst = run.point.g.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let ordered = run.z[r..].chunks(2).all(|w| w[1] >= w[0]);
+    (worst <= accept && ordered).then_some(run.z)
+}
+
+/// The excursions of the motion beyond the bounds: for each joint and side
+/// the maximal runs of samples outside, as (joint, side, first time, last
+/// time, peak value).
+fn excursions(
+    bounds: &JointBounds,
+    times: &[f64],
+    states: &[Vec<f64>],
+    n: usize,
+    slack: f64,
+) -> Vec<(usize, Side, f64, f64, f64)> {
+    let mut out = vec![];
+    for j in 0..n.min(bounds.lower.len()) {
+        for side in [Side::Lower, Side::Upper] {
+            let mut run: Option<(f64, f64, f64)> = None;
+            for (&t, y) in times.iter().zip(states) {
+                let v = y[j];
+                if bounds.excess(j, side, v) > slack {
+                    run = Some(match run {
+                        None => (t, t, v),
+                        Some((a, _, pk)) => {
+                            let worse = side.sign() * (v - pk) > 0.0;
+                            (a, t, if worse { v } else { pk })
+                        }
+                    });
+                } else if let Some((a, b, pk)) = run.take() {
+                    out.push((j, side, a, b, pk));
+                }
+            }
+            if let Some((a, b, pk)) = run {
+                out.push((j, side, a, b, pk));
+            }
+        }
+    }
+    out
+}
+
+/// The least-cost motion from the problem's start that closes (q(T) = q0)
+/// and keeps every joint inside `bounds`, continued from the unconstrained
+/// extremal at `mu` (see the module's essay). `Ok(Err(reached))` when the
+/// continuation cannot bring a joint inside.
+pub fn solve_within<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    bounds: &JointBounds,
+    mu: &[f64],
+    opts: &WithinOptions,
+) -> Result<Result<WithinSolution, WithinReached>, PeriodicError> {
+    p.check_mu(mu)?;
+    let n = p.chain().dof();
+    if bounds.lower().len() != n {
+        return Err(PeriodicError::Mismatch {
+            what: "the joint bounds",
+            expected: n,
+            got: bounds.lower().len(),
+        });
+    }
+    let r = p.redundancy();
+    let period = p.task().period();
+    let times = linspace(0.0, period, opts.samples.max(3));
+    let tol = p.tol();
+    // the accuracy the result is held to, and the looser one on the way
+    let (final_accept, step_accept) = ((1e3 * tol).max(1e-11), (1e5 * tol).max(1e-8));
+    let mut targets: Vec<Target> = vec![];
+    let mut z: Vec<f64> = mu.to_vec();
+    let (mut steps, mut shots) = (0, 0);
+    for _round in 0..=opts.max_rounds {
+        let arcs = arcs_of(&targets, &z[r..]);
+        let states = trajectory_within(p, &z[..r], &arcs, &times)?;
+        shots += 1;
+        // a joint is pushed out on a free part of the motion
+        let found: Vec<_> = excursions(bounds, &times, &states, n, 1e-9)
+            .into_iter()
+            .filter(|&(j, side, a, b, _)| {
+                !arcs.iter().any(|arc| {
+                    arc.joint == j && arc.side == side && arc.enter <= b && a <= arc.leave
+                })
+            })
+            .collect();
+        if found.is_empty() {
+            let (g, cost, e) = conditions(p, &targets, 1.0, &z)?;
+            let mut arcs = arcs_of(&targets, &z[r..]);
+            arcs.sort_by(|a, b| a.enter.total_cmp(&b.enter));
+            return Ok(Ok(WithinSolution {
+                mu: z[..r].to_vec(),
+                arcs,
+                cost,
+                residual: g.iter().fold(0.0f64, |a, v| a.max(v.abs())),
+                e,
+                steps,
+                shots,
+            }));
+        }
+        // the arcs found before stay at their bounds
+        for t in &mut targets {
+            t.from = t.to;
+        }
+        let first = targets.len();
+        for &(joint, side, a, b, peak) in &found {
+            targets.push(Target {
+                joint,
+                side,
+                from: peak,
+                to: bounds.of(joint, side),
+            });
+            z.push(a);
+            z.push(b);
+        }
+        // the continuation from the peaks (s = 0) to the bounds (s = 1);
+        // a new arc's first guess is where the motion crosses its next bound
+        let (mut s, mut ds) = (0.0f64, 1.0f64);
+        let base = z.clone();
+        let mut guessed = false;
+        while s < 1.0 {
+            let next = (s + ds).min(1.0);
+            let mut z0 = z.clone();
+            if !guessed {
+                // the new arcs' times: the crossings of the bound at `next`
+                for (k, t) in targets.iter().enumerate().skip(first) {
+                    let b = t.at(next);
+                    let inside = |y: &Vec<f64>| bounds_excess(t, y[t.joint], b) <= 0.0;
+                    let (lo, hi) = (base[r + 2 * k], base[r + 2 * k + 1]);
+                    let span: Vec<usize> = (0..times.len())
+                        .filter(|&i| times[i] >= lo && times[i] <= hi && !inside(&states[i]))
+                        .collect();
+                    if let (Some(&i0), Some(&i1)) = (span.first(), span.last()) {
+                        z0[r + 2 * k] = times[i0];
+                        z0[r + 2 * k + 1] = times[i1];
+                    }
+                }
+            }
+            let accept = if next >= 1.0 {
+                final_accept
+            } else {
+                step_accept
+            };
+            match newton_at(p, &targets, next, &z0, accept, &opts.search, &mut shots) {
+                Some(found) => {
+                    z = found;
+                    s = next;
+                    steps += 1;
+                    guessed = true;
+                    ds *= 2.0;
+                }
+                None => {
+                    ds *= 0.5;
+                    if ds < opts.min_step {
+                        // the bound the continuation held last, still
+                        // this far beyond the limit
+                        let t = targets[first];
+                        return Ok(Err(WithinReached {
+                            fraction: s,
+                            joint: t.joint,
+                            side: t.side,
+                            excess: bounds.excess(t.joint, t.side, t.at(s)),
+                        }));
+                    }
+                }
+            }
+        }
+    }
+    // arcs were added max_rounds times and a joint is still pushed out
+    let t = targets[targets.len() - 1];
+    Ok(Err(WithinReached {
+        fraction: 1.0,
+        joint: t.joint,
+        side: t.side,
+        excess: 0.0,
+    }))
+}
+
+fn bounds_excess(t: &Target, q: f64, b: f64) -> f64 {
+    t.side.sign() * (q - b)
+}

@@ -1,0 +1,271 @@
+//! The joint limits and what a result does with them: `limits = respect`
+//! (the least-cost closed motion inside them, [`respect_limits`]), `report`
+//! (the free motion, with a warning when it leaves them) or `ignore`; and
+//! the limits of a planar arm (`lower`, `upper`) and the margin.
+
+use crate::{Algorithms, Error, LimitsMode, ProblemSpec, SpecProblem, StartInfo};
+use cyclik_periodic::{
+    JointBounds, LimitArc, PeriodicError, Shot, Side, WithinOptions, WithinReached, WithinSolution,
+    human_vec,
+};
+
+impl ProblemSpec {
+    /// The mode of the joint limits (default: respect).
+    pub fn limits_mode(&self) -> LimitsMode {
+        self.limits.unwrap_or_default()
+    }
+
+    /// `limit_margin`, finite and at least 0 (default 0).
+    pub(crate) fn limit_margin_of(&self) -> Result<f64, Error> {
+        let m = self.limit_margin.unwrap_or(0.0);
+        if !(m.is_finite() && m >= 0.0) {
+            return Err(Error::BadInput {
+                what: "limit_margin",
+                message: format!(
+                    "is {m}: give a finite margin of at least 0 rad (how far inside its limits each joint must stay)"
+                ),
+            });
+        }
+        Ok(m)
+    }
+
+    /// A planar arm's limits from `lower` and `upper` (both or neither, n
+    /// finite values each, lower < upper); none without them.
+    pub(crate) fn planar_limits_of(&self, n: usize) -> Result<Vec<Option<(f64, f64)>>, Error> {
+        let bad = |message: String| Error::BadInput {
+            what: "lower/upper",
+            message,
+        };
+        match (&self.lower, &self.upper) {
+            (None, None) => Ok(vec![]),
+            (Some(_), None) | (None, Some(_)) => Err(bad(
+                "are given alone: give both lower L1,...,Ln and upper U1,...,Un (rad), or neither"
+                    .into(),
+            )),
+            (Some(l), Some(u)) => {
+                if l.len() != n || u.len() != n {
+                    return Err(bad(format!(
+                        "have {} and {} entries: give {n} of each, one per joint",
+                        l.len(),
+                        u.len()
+                    )));
+                }
+                if let Some(i) =
+                    (0..n).find(|&i| !(l[i].is_finite() && u[i].is_finite() && l[i] < u[i]))
+                {
+                    return Err(bad(format!(
+                        "give joint {} the limits [{}, {}]: each must be finite with lower < upper",
+                        i + 1,
+                        l[i],
+                        u[i]
+                    )));
+                }
+                Ok(l.iter().zip(u).map(|(&a, &b)| Some((a, b))).collect())
+            }
+        }
+    }
+
+    /// `lower` and `upper` belong to planar arms: a robot's limits are its
+    /// URDF's.
+    pub(crate) fn refuse_planar_limits(&self) -> Result<(), Error> {
+        if self.lower.is_some() || self.upper.is_some() {
+            return Err(Error::BadInput {
+                what: "lower/upper",
+                message: "are for planar arms; a robot's joint limits are its URDF's: drop lower and upper (limit_margin keeps a robot away from its limits)".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+impl StartInfo {
+    /// The bounds respect keeps the joints in: the limits narrowed by the
+    /// margin, ±∞ where a joint has none; `None` when no joint has limits.
+    pub fn joint_bounds(&self) -> Option<Result<JointBounds, Error>> {
+        if self.limits.iter().all(Option::is_none) {
+            return None;
+        }
+        let m = self.limit_margin;
+        let lower: Vec<f64> = self
+            .limits
+            .iter()
+            .map(|l| l.map_or(f64::NEG_INFINITY, |l| l.0 + m))
+            .collect();
+        let upper: Vec<f64> = self
+            .limits
+            .iter()
+            .map(|l| l.map_or(f64::INFINITY, |l| l.1 - m))
+            .collect();
+        Some(JointBounds::new(&lower, &upper).map_err(|_| Error::BadInput {
+            what: "limit_margin",
+            message: format!(
+                "{m} rad leaves a joint no room between its limits: give a margin under half of the narrowest joint range"
+            ),
+        }))
+    }
+
+    /// The limits narrowed by the margin, as the limits are given.
+    pub fn narrowed_limits(&self) -> Vec<Option<(f64, f64)>> {
+        let m = self.limit_margin;
+        self.limits
+            .iter()
+            .map(|l| l.map(|(a, b)| (a + m, b - m)))
+            .collect()
+    }
+}
+
+/// What respect did to a free extremal that leaves the bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Respected {
+    /// the motion inside, with its arcs on the bounds
+    Inside(WithinSolution),
+    /// no motion inside was found: how far the search came
+    Reached(WithinReached),
+}
+
+/// The least-cost closed motion inside the bounds of `info` (the limits
+/// narrowed by the margin), continued from the free extremal at μ; `None`
+/// when respect has nothing to do: the mode is not respect, the arm has no
+/// limits, or the free motion already stays inside (then it is the result,
+/// unchanged).
+pub fn respect_limits(
+    p: &SpecProblem,
+    info: &StartInfo,
+    mu: &[f64],
+) -> Result<Option<Respected>, Error> {
+    if info.limits_mode != LimitsMode::Respect {
+        return Ok(None);
+    }
+    // a start allowed outside the limits (allow_outside_limits, warned
+    // already) cannot be kept inside: the free motion is reported
+    if info.outside_limits.is_some() {
+        return Ok(None);
+    }
+    let Some(bounds) = info.joint_bounds() else {
+        return Ok(None);
+    };
+    let bounds = bounds?;
+    let outside = crate::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
+    if outside <= 0.0 {
+        return Ok(None);
+    }
+    let q0 = p.start().q0();
+    if let Some(i) =
+        (0..q0.len()).find(|&i| !(q0[i] > bounds.lower()[i] && q0[i] < bounds.upper()[i]))
+    {
+        return Err(Error::BadInput {
+            what: "q0",
+            message: format!(
+                "joint {} ({}) starts at {}, not strictly inside its limits narrowed by the margin [{}, {}]: the closed motion cannot stay inside; move q0 inside, or lower limit_margin",
+                i + 1,
+                info.joint_names[i],
+                cyclik_periodic::human(q0[i]),
+                cyclik_periodic::human(bounds.lower()[i]),
+                cyclik_periodic::human(bounds.upper()[i]),
+            ),
+        });
+    }
+    Ok(Some(
+        match p.solve_within(&bounds, mu, &WithinOptions::default())? {
+            Ok(w) => Respected::Inside(w),
+            Err(r) => Respected::Reached(r),
+        },
+    ))
+}
+
+/// The shot of a motion inside the bounds: its start, end, e, H, cost and
+/// velocity mismatch, as a free search's shot reports them.
+pub fn within_shot(p: &SpecProblem, w: &WithinSolution) -> Result<Shot, PeriodicError> {
+    p.shot_within(&w.mu, &w.arcs)
+}
+
+/// The arcs in one line: "joint 2 (q2) on its upper limit over [0.484,
+/// 0.537]", joined by "; ".
+pub fn arcs_line(arcs: &[LimitArc], names: &[String]) -> String {
+    arcs.iter()
+        .map(|a| {
+            format!(
+                "joint {} ({}) on its {} limit over {}",
+                a.joint + 1,
+                names.get(a.joint).map_or("?", String::as_str),
+                a.side.name(),
+                human_vec(&[a.enter, a.leave])
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// A joint that touches its limit: when it first comes within 1e-6 of it,
+/// and the arc it rests on it over, when respect made one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActiveLimit {
+    /// the joint, 0-based along the chain
+    pub joint: usize,
+    /// which limit
+    pub side: Side,
+    /// the first time within 1e-6 of the limit
+    pub t: f64,
+    /// the arc on it: entry and exit times
+    pub arc: Option<(f64, f64)>,
+}
+
+/// How close to a limit counts as touching it.
+pub const TOUCH: f64 = 1e-6;
+
+/// The joints of the motion from μ with `arcs` that come within [`TOUCH`]
+/// of `limits` (the narrowed limits of [`StartInfo::narrowed_limits`]),
+/// each side once, by joint: the first such time found on
+/// [`crate::PEAK_SAMPLES`] samples and refined by bisection between the
+/// sample before and it.
+pub fn active_limits(
+    p: &SpecProblem,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    limits: &[Option<(f64, f64)>],
+) -> Result<Vec<ActiveLimit>, PeriodicError> {
+    if limits.iter().all(Option::is_none) {
+        return Ok(vec![]);
+    }
+    let period = cyclik_periodic::Task::period(p.task());
+    let times = cyclik_periodic::linspace(0.0, period, crate::PEAK_SAMPLES);
+    let samples = crate::sample_motion_with(p, mu, arcs, &times)?;
+    let mut out = vec![];
+    for (j, l) in limits.iter().enumerate() {
+        let Some((lo, hi)) = *l else { continue };
+        for (side, bound) in [(Side::Lower, lo), (Side::Upper, hi)] {
+            let gap = |q: f64| match side {
+                Side::Lower => q - bound,
+                Side::Upper => bound - q,
+            };
+            let Some(k) = samples.iter().position(|s| gap(s.q[j]) <= TOUCH) else {
+                continue;
+            };
+            let mut t = times[k];
+            if k > 0 {
+                let (mut a, mut b) = (times[k - 1], times[k]);
+                for _ in 0..40 {
+                    let c = 0.5 * (a + b);
+                    let s = crate::sample_motion_with(p, mu, arcs, &[c])?;
+                    if gap(s[0].q[j]) <= TOUCH {
+                        b = c;
+                    } else {
+                        a = c;
+                    }
+                }
+                t = b;
+            }
+            let arc = arcs
+                .iter()
+                .find(|a| a.joint == j && a.side == side)
+                .map(|a| (a.enter, a.leave));
+            out.push(ActiveLimit {
+                joint: j,
+                side,
+                t,
+                arc,
+            });
+        }
+    }
+    Ok(out)
+}
