@@ -357,7 +357,7 @@ mod tests {
         let serde_json::Value::Object(keys) = serde_json::to_value(&spec).unwrap() else {
             panic!("a description serialises to an object");
         };
-        assert_eq!(keys.len(), 25, "every key given is written: {keys:?}");
+        assert_eq!(keys.len(), 29, "every key given is written: {keys:?}");
         let mut args = vec!["cyclik".to_string()];
         for (k, v) in &keys {
             let flag = format!("--{}", k.replace('_', "-"));

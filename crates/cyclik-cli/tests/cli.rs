@@ -279,7 +279,16 @@ fn periodic_says_what_kind_of_stationary_point_it_reached() {
     );
     let c = v["curvature"][0].as_f64().unwrap();
     assert!((c - 0.29614).abs() < 1e-4, "{c}");
-    let out = cyclik(&["periodic", "--problem", &panda, "--cost", "kinetic"]);
+    // (its minimum leaves the joint limits: report returns it)
+    let out = cyclik(&[
+        "periodic",
+        "--problem",
+        &panda,
+        "--cost",
+        "kinetic",
+        "--limits",
+        "report",
+    ]);
     ok(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(

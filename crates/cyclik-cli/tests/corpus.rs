@@ -161,6 +161,8 @@ fn problem(c: &Value) -> Vec<String> {
 fn with(cmd: &str, c: &Value, more: &[&str]) -> Vec<String> {
     let mut a = vec![cmd.to_string()];
     a.extend(problem(c));
+    // the free numerics: the motion as it is, its violation reported
+    a.extend(["--limits".to_string(), "report".to_string()]);
     a.extend(more.iter().map(|s| s.to_string()));
     a
 }

@@ -37,6 +37,7 @@
 //! command line.
 #![deny(missing_docs)]
 
+mod bounds;
 mod bracket;
 mod close;
 mod cost;

@@ -18,105 +18,13 @@
 //! [`solve_within`] returns the result with its arcs; [`trajectory_within`]
 //! samples it, [`accel_within`] gives q̈ on it.
 
+pub use crate::bounds::{JointBounds, LimitArc, Side};
 use crate::held::HeldLagrange;
 use crate::integrate::ode_error;
 use crate::newton::{NewtonPoint, damped_newton};
 use crate::{Metric, PeriodicError, Problem, SearchOptions, Task, linspace};
 use cyclik_kinematics::{Chain, Vector};
 use cyclik_ode::{Integrator, NoObserver, Observer, Sampler};
-
-/// Which limit of a joint.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Side {
-    /// the lower limit
-    Lower,
-    /// the upper limit
-    Upper,
-}
-
-impl Side {
-    /// "lower" or "upper".
-    pub fn name(self) -> &'static str {
-        match self {
-            Side::Lower => "lower",
-            Side::Upper => "upper",
-        }
-    }
-    /// +1 for the upper limit, −1 for the lower: s·(q − bound) > 0 outside.
-    fn sign(self) -> f64 {
-        match self {
-            Side::Lower => -1.0,
-            Side::Upper => 1.0,
-        }
-    }
-}
-
-/// The bounds [lower, upper] of each joint (±∞ where a joint has none),
-/// checked once.
-#[derive(Clone, Debug, PartialEq)]
-pub struct JointBounds {
-    lower: Vec<f64>,
-    upper: Vec<f64>,
-}
-
-impl JointBounds {
-    /// Bounds of equal length with lower < upper (either may be infinite,
-    /// none NaN).
-    pub fn new(lower: &[f64], upper: &[f64]) -> Result<Self, PeriodicError> {
-        if lower.len() != upper.len() {
-            return Err(PeriodicError::Mismatch {
-                what: "the upper bounds",
-                expected: lower.len(),
-                got: upper.len(),
-            });
-        }
-        for (&l, &u) in lower.iter().zip(upper) {
-            if l.is_nan() || u.is_nan() || !(l < u) {
-                return Err(PeriodicError::BadValue {
-                    what: "a joint's upper bound minus its lower bound",
-                    value: u - l,
-                    want: "positive",
-                });
-            }
-        }
-        Ok(Self {
-            lower: lower.to_vec(),
-            upper: upper.to_vec(),
-        })
-    }
-    /// The lower bounds.
-    pub fn lower(&self) -> &[f64] {
-        &self.lower
-    }
-    /// The upper bounds.
-    pub fn upper(&self) -> &[f64] {
-        &self.upper
-    }
-    /// One bound.
-    pub fn of(&self, joint: usize, side: Side) -> f64 {
-        match side {
-            Side::Lower => self.lower[joint],
-            Side::Upper => self.upper[joint],
-        }
-    }
-    /// How far `q` lies beyond the bound (negative inside).
-    fn excess(&self, joint: usize, side: Side, q: f64) -> f64 {
-        side.sign() * (q - self.of(joint, side))
-    }
-}
-
-/// An arc of the motion on which a joint rests on one of its bounds.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LimitArc {
-    /// the joint, 0-based along the chain
-    pub joint: usize,
-    /// which bound
-    pub side: Side,
-    /// the time the joint reaches it
-    pub enter: f64,
-    /// the time it leaves
-    pub leave: f64,
-}
 
 /// Options of [`solve_within`].
 #[derive(Clone, Debug)]
@@ -131,6 +39,9 @@ pub struct WithinOptions {
     pub min_step: f64,
     /// the Newton iterations and shots of each step
     pub search: SearchOptions,
+    /// the shots of the whole search (each Jacobian costs 1 + 2k for k
+    /// unknowns), beyond which it gives up with what it reached
+    pub max_shots: usize,
 }
 
 impl Default for WithinOptions {
@@ -139,9 +50,8 @@ impl Default for WithinOptions {
             samples: 2001,
             max_rounds: 6,
             min_step: 1.0 / 512.0,
-            search: SearchOptions::default()
-                .max_iterations(30)
-                .max_shots(100_000),
+            search: SearchOptions::default().max_iterations(12),
+            max_shots: 2000,
         }
     }
 }
@@ -178,6 +88,10 @@ pub struct WithinReached {
     pub excess: f64,
 }
 
+/// The step budget of one motion of the search (a free Panda circle takes
+/// some 300 steps).
+const MAX_STEPS_WITHIN: usize = 10_000;
+
 /// The state (q, q̇, r) of the motion from μ with `arcs`, integrated to T,
 /// observed by `obs`; `at_enter[k]` receives the state at arc k's entry.
 fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
@@ -203,7 +117,10 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     cuts.dedup();
     let method = p.method();
     let mut int = Integrator::new(method, y.len());
-    let opts = p.ode_options();
+    let mut opts = p.ode_options();
+    // a trial motion that runs into a posture the locked arm cannot follow
+    // fails within this many steps, not the problem's whole budget
+    opts.max_steps = opts.max_steps.min(MAX_STEPS_WITHIN);
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
         for (k, arc) in arcs.iter().enumerate() {
@@ -433,7 +350,8 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
             data: (),
         })
     };
-    let run = damped_newton(z0.to_vec(), 0.5 * (0.01 * accept).powi(2), opts, &mut eval).ok()?;
+    let run = damped_newton(z0.to_vec(), 0.5 * (0.01 * accept).powi(2), opts, &mut eval);
+    let run = run.ok()?;
     let worst = run.point.g.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let ordered = run.z[r..].chunks(2).all(|w| w[1] >= w[0]);
     (worst <= accept && ordered).then_some(run.z)
@@ -450,7 +368,7 @@ fn excursions(
     slack: f64,
 ) -> Vec<(usize, Side, f64, f64, f64)> {
     let mut out = vec![];
-    for j in 0..n.min(bounds.lower.len()) {
+    for j in 0..n.min(bounds.lower().len()) {
         for side in [Side::Lower, Side::Upper] {
             let mut run: Option<(f64, f64, f64)> = None;
             for (&t, y) in times.iter().zip(states) {
@@ -583,7 +501,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
                 }
                 None => {
                     ds *= 0.5;
-                    if ds < opts.min_step {
+                    if ds < opts.min_step || shots >= opts.max_shots {
                         // the bound the continuation held last, still
                         // this far beyond the limit
                         let t = targets[first];

@@ -192,3 +192,59 @@ fn bad_limits_are_one_line() {
         &["lower/upper", "planar arms"],
     );
 }
+
+/// A 7-joint arm of the corpus (Romeo's left arm, pose circle, kinetic
+/// cost): the free optimum leaves LWristYaw's upper limit by 0.14 rad;
+/// respect rests the joint on it over one arc, closes the motion to the
+/// integrator's tolerance, stays inside at every one of 20 000 samples
+/// (to 1e-9 rad) and costs more than the free motion.
+#[test]
+fn respect_on_a_seven_joint_arm() {
+    let args: Vec<String> = [
+        "solve",
+        "--robot",
+        &crate::data("robots/corpus/romeo.urdf"),
+        "--base",
+        "torso",
+        "--tip",
+        "l_gripper",
+        "--task-space",
+        "pose",
+        "--circle3",
+        "-0.027844214461641995,0.042281623106804174,-0.3538252931256463,0.05",
+        "--q0",
+        "1.414,-0.043,0.191,-1.216,-2.126,0.09,-0.195",
+        "--cost",
+        "kinetic",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "20000",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = cyclik(&argv);
+    ok(&out);
+    let v = json(&out);
+    let active = v["active_limits"].as_array().unwrap();
+    assert_eq!(active.len(), 1, "{}", v["active_limits"]);
+    assert_eq!(active[0]["joint"], "LWristYaw");
+    assert_eq!(active[0]["side"], "upper");
+    assert!(num(&v, "cost") > num(&v, "unconstrained_cost"));
+    assert!(num(&v, "h") < 1e-18, "{}", v["h"]);
+    assert!(num(&v, "max_limit_violation") < 1e-9);
+    // the URDF's upper limit of LWristYaw; its column follows t
+    let upper = 0.436332;
+    let names = v["joint_names"].as_array().unwrap();
+    let j = 1 + names.iter().position(|n| n == "LWristYaw").unwrap();
+    let worst = v["trajectory"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r[j].as_f64().unwrap() - upper)
+        .fold(f64::MIN, f64::max);
+    assert!(worst < 1e-6, "{worst}");
+}
