@@ -88,9 +88,10 @@ pub struct WithinReached {
     pub excess: f64,
 }
 
-/// The step budget of one motion of the search (a free Panda circle takes
-/// some 300 steps).
-const MAX_STEPS_WITHIN: usize = 10_000;
+/// The step budget of one trial motion of the search, in free motions'
+/// steps: a trial that runs into a posture the locked arm cannot follow
+/// fails within it, not the problem's whole budget (at least 1000 steps).
+const STEPS_PER_FREE: usize = 20;
 
 /// The state (q, q̇, r) of the motion from μ with `arcs`, integrated to T,
 /// observed by `obs`; `at_enter[k]` receives the state at arc k's entry.
@@ -100,6 +101,7 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     arcs: &[LimitArc],
     obs: &mut O,
     at_enter: &mut [Vec<f64>],
+    budget: usize,
 ) -> Result<Vec<f64>, PeriodicError> {
     let n = p.chain().dof();
     let period = p.task().period();
@@ -120,7 +122,7 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     let mut opts = p.ode_options();
     // a trial motion that runs into a posture the locked arm cannot follow
     // fails within this many steps, not the problem's whole budget
-    opts.max_steps = opts.max_steps.min(MAX_STEPS_WITHIN);
+    opts.max_steps = opts.max_steps.min(budget);
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
         for (k, arc) in arcs.iter().enumerate() {
@@ -161,7 +163,7 @@ pub fn trajectory_within<C: Chain, T: Task, K: Metric>(
     p.check_mu(mu)?;
     let mut sampler = Sampler::new(times.to_vec());
     let mut at = vec![vec![]; arcs.len()];
-    let y = integrate_arcs(p, mu, arcs, &mut sampler, &mut at)?;
+    let y = integrate_arcs(p, mu, arcs, &mut sampler, &mut at, p.max_steps())?;
     let mut out = sampler.values;
     out.resize(times.len(), y);
     Ok(out)
@@ -181,10 +183,13 @@ pub fn shot_within<C: Chain, T: Task, K: Metric>(
     let (y, winding) = match p.chain().winding_joints() {
         Some((a, b)) => {
             let mut w = crate::WindingCounter::new(a, b);
-            let y = integrate_arcs(p, mu, arcs, &mut w, &mut at)?;
+            let y = integrate_arcs(p, mu, arcs, &mut w, &mut at, p.max_steps())?;
             (y, Some(w.turns()))
         }
-        None => (integrate_arcs(p, mu, arcs, &mut NoObserver, &mut at)?, None),
+        None => (
+            integrate_arcs(p, mu, arcs, &mut NoObserver, &mut at, p.max_steps())?,
+            None,
+        ),
     };
     let qd0 = p.start().initial_velocity(mu);
     Ok(crate::shot::measure(
@@ -276,13 +281,14 @@ fn conditions<C: Chain, T: Task, K: Metric>(
     targets: &[Target],
     s: f64,
     z: &[f64],
+    budget: usize,
 ) -> Result<(Vec<f64>, f64, Vec<f64>), PeriodicError> {
     let n = p.chain().dof();
     let r = p.redundancy();
     let period = p.task().period();
     let arcs = arcs_of(targets, &z[r..]);
     let mut at = vec![vec![0.0; 2 * n + 1]; arcs.len()];
-    let y = integrate_arcs(p, &z[..r], &arcs, &mut NoObserver, &mut at)?;
+    let y = integrate_arcs(p, &z[..r], &arcs, &mut NoObserver, &mut at, budget)?;
     let q0 = p.start().q0();
     let e: Vec<f64> = (0..n).map(|i| y[i] - q0[i]).collect();
     let null = p.start().null();
@@ -319,13 +325,14 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
     accept: f64,
     opts: &SearchOptions,
     shots: &mut usize,
+    budget: usize,
 ) -> Option<Vec<f64>> {
     let r = p.redundancy();
     let period = p.task().period();
     let k = z0.len();
     let mut eval = |z: &[f64]| -> Result<NewtonPoint<()>, PeriodicError> {
         *shots += 1 + 2 * k;
-        let (g, _, _) = conditions(p, targets, s, z)?;
+        let (g, _, _) = conditions(p, targets, s, z, budget)?;
         let mut jac = vec![vec![0.0; k]; g.len()];
         for c in 0..k {
             let h = if c < r {
@@ -336,8 +343,8 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
             let (mut zp, mut zm) = (z.to_vec(), z.to_vec());
             zp[c] += h;
             zm[c] -= h;
-            let (gp, _, _) = conditions(p, targets, s, &zp)?;
-            let (gm, _, _) = conditions(p, targets, s, &zm)?;
+            let (gp, _, _) = conditions(p, targets, s, &zp, budget)?;
+            let (gm, _, _) = conditions(p, targets, s, &zm, budget)?;
             for (row, (a, b)) in jac.iter_mut().zip(gp.iter().zip(&gm)) {
                 row[c] = (a - b) / (2.0 * h);
             }
@@ -418,6 +425,10 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
     let tol = p.tol();
     // the accuracy the result is held to, and the looser one on the way
     let (final_accept, step_accept) = ((1e3 * tol).max(1e-11), (1e5 * tol).max(1e-8));
+    let free = crate::shoot(p, mu, crate::ShotOptions::default())?;
+    let budget = (STEPS_PER_FREE * (free.stats.accepted + free.stats.rejected))
+        .max(1000)
+        .min(p.max_steps());
     let mut targets: Vec<Target> = vec![];
     let mut z: Vec<f64> = mu.to_vec();
     let (mut steps, mut shots) = (0, 0);
@@ -435,7 +446,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
             })
             .collect();
         if found.is_empty() {
-            let (g, cost, e) = conditions(p, &targets, 1.0, &z)?;
+            let (g, cost, e) = conditions(p, &targets, 1.0, &z, p.max_steps())?;
             let mut arcs = arcs_of(&targets, &z[r..]);
             arcs.sort_by(|a, b| a.enter.total_cmp(&b.enter));
             return Ok(Ok(WithinSolution {
@@ -491,7 +502,15 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
             } else {
                 step_accept
             };
-            match newton_at(p, &targets, next, &z0, accept, &opts.search, &mut shots) {
+            // damped Newton counts evaluations, each 1 + 2k shots
+            let mut search = opts.search;
+            search.max_shots = opts.max_shots.saturating_sub(shots) / (1 + 2 * z0.len());
+            let found = if search.max_shots == 0 {
+                None
+            } else {
+                newton_at(p, &targets, next, &z0, accept, &search, &mut shots, budget)
+            };
+            match found {
                 Some(found) => {
                     z = found;
                     s = next;
