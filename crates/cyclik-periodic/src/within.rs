@@ -130,14 +130,8 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
                 at_enter[k].clone_from(&y);
             }
         }
-        let mid = 0.5 * (a + b);
-        let mut held: Vec<usize> = arcs
-            .iter()
-            .filter(|arc| arc.enter <= mid && mid < arc.leave)
-            .map(|arc| arc.joint)
-            .collect();
-        held.sort_unstable();
-        held.dedup();
+        // the joints resting on a bound over the whole segment
+        let held = held_at(arcs, 0.5 * (a + b));
         let mut sys = HeldLagrange::new(p.chain(), p.task(), p.cost(), &held);
         crate::task::over_pieces(p.task(), method, (a, b), &opts, |t0, t1, o| {
             int.integrate(&mut sys, t0, &mut y, t1, o, obs)
