@@ -312,9 +312,11 @@ pub struct PeriodicJson {
     pub limits: Option<&'static str>,
     /// each joint that touches its limit, with the first time within 1e-6
     pub active_limits: Vec<ActiveLimitJson>,
-    /// null: respect returns a periodic motion only where the free one
-    /// stays inside (else it exits 1)
+    /// the free fully periodic optimum's cost when respect kept the motion
+    /// inside the limits (null: the free one is the result)
     pub unconstrained_cost: Option<f64>,
+    /// how respect found the start inside the limits (null: it did not move it)
+    pub respect_search: Option<RespectSearchJson>,
     /// the least period at which this joint path meets the joints' velocity
     /// limits (the URDF's) and `--accel-limits` (null: no such limits)
     pub min_period: Option<f64>,
@@ -426,4 +428,20 @@ pub fn norm(v: &[f64]) -> f64 {
 pub fn line<T: Serialize>(v: &T) -> String {
     // the structs above hold nothing serde_json cannot write
     serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}
+
+/// How `periodic` under respect found its start inside the limits.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct RespectSearchJson {
+    /// the starts walked along the self-motion loop
+    pub starts: usize,
+    /// of them, the ones inside the limits with a closed motion inside
+    pub inside: usize,
+    /// constrained searches run (the walk's and the refinement's)
+    pub evaluations: usize,
+    /// the least lies at the edge of the loop's part inside the limits: the
+    /// start rests on a limit and the velocity jumps at the cycle boundary
+    pub at_edge: bool,
+    /// the cost of the free fixed-start extremal from the same start
+    pub fixed_start_free_cost: f64,
 }

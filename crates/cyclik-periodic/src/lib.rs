@@ -54,6 +54,7 @@ mod newton;
 mod observe;
 mod orientation;
 mod periodic;
+mod periodic_within;
 mod posture;
 mod problem;
 mod rhs;
@@ -81,6 +82,9 @@ pub use newton::solve_newton;
 pub use observe::{PathIntegral, WindingCounter, path_integral, trajectory};
 pub use orientation::{MAX_TURN, OrientationSpline};
 pub use periodic::{PeriodicOptions, PeriodicSolution, solve_periodic, solve_periodic_global};
+pub use periodic_within::{
+    PeriodicReached, PeriodicWithin, PeriodicWithinOptions, solve_periodic_within,
+};
 pub use posture::{JointLimits, NegManipulability, PostureCost};
 pub use problem::{
     DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES, check_reach,

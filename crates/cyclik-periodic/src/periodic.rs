@@ -243,34 +243,7 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
 ) -> Result<PeriodicSolution, PeriodicError> {
     problem.require_scalar("the global periodic search")?;
     let g_tol = opts.checked_g_tol(problem.tol())?;
-    let n = problem.chain().dof();
-    // walk the loop: a step along the continued basis, re-projected, each time
-    let mut loop_pts = vec![];
-    let first = *problem.start();
-    let mut cur = first;
-    let step = 0.2;
-    for i in 0..400 {
-        if i > 5 {
-            let d = (0..n)
-                .map(|j| wrap_angle(cur.q0()[j] - first.q0()[j]).powi(2))
-                .sum::<f64>()
-                .sqrt();
-            if d < 1.5 * step {
-                break;
-            }
-        }
-        loop_pts.push(cur);
-        let shift = cur.null().mul(&[step]);
-        let guess: Vec<f64> = (0..n).map(|j| cur.q0()[j] + shift[j]).collect();
-        let basis = Basis::ContinuedFrom(cur.null());
-        cur = Start::new(
-            problem.chain(),
-            problem.task(),
-            &guess,
-            basis,
-            f64::INFINITY,
-        )?;
-    }
+    let loop_pts = walk_loop(problem, *problem.start(), 0.2)?;
     let every = (loop_pts.len() / opts.seeds.max(1)).max(1);
     let candidates: Vec<&Start> = loop_pts.iter().step_by(every).collect();
     let results: Vec<Result<PeriodicSolution, PeriodicError>> = candidates
@@ -294,4 +267,40 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
             best,
         })?;
     settle(problem, winner, opts, g_tol)
+}
+
+/// The self-motion loop of x(t0) (redundancy 1) from `first`: steps of
+/// `step` rad along the continued basis, each re-projected onto x(t0), until
+/// the walk comes back within 1.5 steps of `first` (at most 400 postures).
+pub(crate) fn walk_loop<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    first: Start,
+    step: f64,
+) -> Result<Vec<Start>, PeriodicError> {
+    let n = problem.chain().dof();
+    let mut loop_pts = vec![];
+    let mut cur = first;
+    for i in 0..400 {
+        if i > 5 {
+            let d = (0..n)
+                .map(|j| wrap_angle(cur.q0()[j] - first.q0()[j]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if d < 1.5 * step {
+                break;
+            }
+        }
+        loop_pts.push(cur);
+        let shift = cur.null().mul(&[step]);
+        let guess: Vec<f64> = (0..n).map(|j| cur.q0()[j] + shift[j]).collect();
+        let basis = Basis::ContinuedFrom(cur.null());
+        cur = Start::new(
+            problem.chain(),
+            problem.task(),
+            &guess,
+            basis,
+            f64::INFINITY,
+        )?;
+    }
+    Ok(loop_pts)
 }

@@ -297,6 +297,20 @@ impl<C: Chain, T: Task, K: Metric> Problem<C, T, K> {
         }
     }
 
+    /// The same problem with at most `max_steps` steps a shot (a trial of a
+    /// search that should fail fast where the motion runs away).
+    pub(crate) fn with_step_budget(&self, max_steps: usize) -> Self
+    where
+        C: Clone,
+        T: Clone,
+        K: Clone,
+    {
+        Self {
+            max_steps: max_steps.clamp(1, self.max_steps),
+            ..self.clone()
+        }
+    }
+
     /// The integrator options of one shot: rtol = atol = tol, the step budget.
     pub fn ode_options(&self) -> cyclik_ode::Options {
         let mut o = cyclik_ode::Options::tol(self.tol);

@@ -17,8 +17,9 @@ use crate::{PlanarProblem, SpecProblem};
 use cyclik_kinematics::Vector;
 use cyclik_periodic::{
     Closed, EulerLagrange, Extremal, ExtremalOptions, JointBounds, LimitArc, PeriodicError,
-    PeriodicOptions, PeriodicSolution, SearchOptions, Shot, Solution, SweepSample, WithinOptions,
-    WithinReached, WithinSolution,
+    PeriodicOptions, PeriodicReached, PeriodicSolution, PeriodicWithin, PeriodicWithinOptions,
+    SearchOptions, Shot, Solution, Start, SweepSample, WithinOptions, WithinReached,
+    WithinSolution,
 };
 
 /// The searches, sweeps and samplings of a problem, compiled once in the
@@ -106,6 +107,14 @@ pub trait Algorithms {
     fn shot_within(&self, mu: &[f64], arcs: &[LimitArc]) -> Result<Shot, PeriodicError>;
     /// [`accel_within`](crate::accel_within): q̈ on a motion with arcs.
     fn accel_within(&self, arcs: &[LimitArc], t: f64, q: &[f64], qd: &[f64]) -> Option<Vector>;
+    /// [`solve_periodic_within`](crate::solve_periodic_within).
+    fn solve_periodic_within(
+        &self,
+        bounds: &JointBounds,
+        from: Start,
+        mu: &[f64],
+        opts: &PeriodicWithinOptions,
+    ) -> Result<Result<PeriodicWithin, PeriodicReached>, PeriodicError>;
 }
 
 macro_rules! compiled_here {
@@ -216,6 +225,15 @@ macro_rules! compiled_here {
                 qd: &[f64],
             ) -> Option<Vector> {
                 cyclik_periodic::accel_within(self, arcs, t, q, qd)
+            }
+            fn solve_periodic_within(
+                &self,
+                bounds: &JointBounds,
+                from: Start,
+                mu: &[f64],
+                opts: &PeriodicWithinOptions,
+            ) -> Result<Result<PeriodicWithin, PeriodicReached>, PeriodicError> {
+                cyclik_periodic::solve_periodic_within(self, bounds, from, mu, opts)
             }
         }
     };

@@ -70,7 +70,8 @@ pub use peaks::{PEAK_SAMPLES, max_limit_violation, max_limit_violation_with};
 pub use period::Period;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use respect::{
-    ActiveLimit, Respected, TOUCH, active_limits, arcs_line, respect_limits, within_shot,
+    ActiveLimit, PeriodicRespected, Respected, TOUCH, active_limits, arcs_line, respect_limits,
+    respect_periodic, within_shot,
 };
 pub use robot::SpecProblem;
 pub use spec::{
@@ -97,8 +98,9 @@ pub use cyclik_periodic::{
     solve_periodic, solve_periodic_global, sweep, trajectory,
 };
 pub use cyclik_periodic::{
-    JointBounds, LimitArc, Side, WithinOptions, WithinReached, WithinSolution, accel_within,
-    shot_within, solve_within, trajectory_within,
+    JointBounds, LimitArc, PeriodicReached, PeriodicWithin, PeriodicWithinOptions, Side,
+    WithinOptions, WithinReached, WithinSolution, accel_within, shot_within, solve_periodic_within,
+    solve_within, trajectory_within,
 };
 
 use std::path::PathBuf;

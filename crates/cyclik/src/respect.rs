@@ -5,8 +5,8 @@
 
 use crate::{Algorithms, Error, LimitsMode, ProblemSpec, SpecProblem, StartInfo};
 use cyclik_periodic::{
-    JointBounds, LimitArc, PeriodicError, Shot, Side, WithinOptions, WithinReached, WithinSolution,
-    human_vec,
+    JointBounds, LimitArc, PeriodicError, PeriodicReached, PeriodicWithin, PeriodicWithinOptions,
+    Shot, Side, WithinOptions, WithinReached, WithinSolution, human_vec,
 };
 
 impl ProblemSpec {
@@ -171,6 +171,62 @@ pub fn respect_limits(
             Err(r) => Respected::Reached(r),
         },
     ))
+}
+
+/// What respect did to a fully periodic optimum that leaves the bounds.
+#[derive(Clone, Debug)]
+pub enum PeriodicRespected {
+    /// the least-cost fully periodic motion inside: its problem (from its
+    /// start), μ in that problem's basis, and how it was found
+    Inside(Box<(SpecProblem, Vec<f64>, PeriodicWithin)>),
+    /// no start on the loop gave a closed motion inside
+    Reached(PeriodicReached),
+}
+
+/// The least-cost fully periodic motion inside the bounds of `info`, from
+/// the free fully periodic optimum (`from` starts at it, μ its fixed-start
+/// extremal there) along the self-motion loop (redundancy 1,
+/// [`crate::solve_periodic_within`]); `None` when respect has nothing to do
+/// (as for [`respect_limits`]) or the redundancy is not 1.
+pub fn respect_periodic(
+    from: &SpecProblem,
+    info: &StartInfo,
+    mu: &[f64],
+) -> Result<Option<PeriodicRespected>, Error> {
+    if info.limits_mode != LimitsMode::Respect
+        || info.outside_limits.is_some()
+        || from.redundancy() != 1
+    {
+        return Ok(None);
+    }
+    let Some(bounds) = info.joint_bounds() else {
+        return Ok(None);
+    };
+    let bounds = bounds?;
+    let outside = crate::max_limit_violation(from, mu, &info.narrowed_limits())?.unwrap_or(0.0);
+    if outside <= 0.0 {
+        return Ok(None);
+    }
+    let opts = PeriodicWithinOptions::default();
+    Ok(Some(
+        match from.solve_periodic_within(&bounds, *from.start(), mu, &opts)? {
+            Ok(w) => {
+                // the start again with its own basis, μ in it (q̇0 = J⁺ẋ − Nμ)
+                let p = from.with_start(w.start.q0())?;
+                let qd0 = w.start.initial_velocity(&w.within.mu);
+                let n = cyclik_kinematics::Chain::dof(from.chain());
+                let mu = -p.start().null().mul_t(&qd0[..n])[0];
+                Respected::periodic(p, vec![mu], w)
+            }
+            Err(r) => PeriodicRespected::Reached(r),
+        },
+    ))
+}
+
+impl Respected {
+    fn periodic(p: SpecProblem, mu: Vec<f64>, w: PeriodicWithin) -> PeriodicRespected {
+        PeriodicRespected::Inside(Box::new((p, mu, w)))
+    }
 }
 
 /// The shot of a motion inside the bounds: its start, end, e, H, cost and

@@ -91,6 +91,45 @@ pub(crate) fn not_inside(info: &StartInfo, r: &WithinReached, free_cost: f64) ->
     )
 }
 
+/// Why no fully periodic motion inside the limits was found, in one line.
+pub(crate) fn periodic_not_inside(
+    info: &StartInfo,
+    r: &cyclik::PeriodicReached,
+    free_cost: f64,
+) -> String {
+    let closest = match &r.closest {
+        Some(c) => format!(
+            "; the closest stayed {} rad beyond joint {} ({})'s {} limit",
+            human(c.excess.max(0.0)),
+            c.joint + 1,
+            info.joint_names[c.joint],
+            c.side.name()
+        ),
+        None => String::new(),
+    };
+    format!(
+        "no fully periodic motion inside the joint limits was found: of {} starts along the self-motion loop, {} lie inside the limits and none of them gave a closed motion inside{closest} (the free optimum costs {}); limits report returns the free motion with its violation, a larger period or a smaller limit_margin may fit inside",
+        r.points,
+        r.inside,
+        human(free_cost)
+    )
+}
+
+/// The text's stationary-kind line of a periodic motion respect kept inside.
+pub(crate) fn periodic_kind_line(w: &cyclik::PeriodicWithin) -> String {
+    if w.at_edge {
+        format!(
+            "minimum at the edge of the starts inside the limits (least of {} of {} starts along the self-motion loop, refined): the start rests on a limit",
+            w.feasible, w.points
+        )
+    } else {
+        format!(
+            "minimum inside the limits (least of {} of {} starts along the self-motion loop, refined)",
+            w.feasible, w.points
+        )
+    }
+}
+
 /// Under respect, why a fully periodic motion that leaves the limits
 /// (narrowed by the margin) is not returned; `None` when it stays inside
 /// or the mode is not respect.
@@ -106,7 +145,7 @@ pub(crate) fn periodic_outside(
     let v = cyclik::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
     Ok((v > 0.0).then(|| {
         format!(
-            "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for solve: run solve from a q0 inside (it returns the least-cost closed motion inside the limits), or limits report for this motion with its violation",
+            "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for redundancy 1: run solve from a q0 inside (it returns the least-cost closed motion inside the limits), or limits report for this motion with its violation",
             human(cost),
             human(v)
         )

@@ -75,13 +75,45 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     };
     // the motion again from the periodic start, μ in that start's own basis
     // (q̇0 = J⁺ẋ − Nμ with J⁺ẋ ⟂ N, so μ = −Nᵀq̇0)
-    let from = p.with_start(&s.shot.q0)?;
-    let mu = from.start().null().mul_t(&s.shot.qd0);
+    let free_from = p.with_start(&s.shot.q0)?;
+    let mu = free_from.start().null().mul_t(&s.shot.qd0);
     let mu: Vec<f64> = mu[..p.redundancy()].iter().map(|v| -v).collect();
+    // under respect, the least-cost periodic motion inside the limits when
+    // the free one leaves them
+    let (from, mu, inside) = match cyclik::respect_periodic(&free_from, &info, &mu)? {
+        None => (free_from, mu, None),
+        Some(cyclik::PeriodicRespected::Inside(b)) => {
+            let (q, m, w) = *b;
+            (q, m, Some(w))
+        }
+        Some(cyclik::PeriodicRespected::Reached(r)) => {
+            return Err(Failure::Search(super::limits::periodic_not_inside(
+                &info,
+                &r,
+                s.shot.cost,
+            )));
+        }
+    };
+    let arcs: Vec<cyclik::LimitArc> = inside
+        .as_ref()
+        .map(|w| w.within.arcs.clone())
+        .unwrap_or_default();
+    let shot = match &inside {
+        Some(_) => from.shot_within(&mu, &arcs)?,
+        None => s.shot.clone(),
+    };
+    let residual = match &inside {
+        // ½‖G‖² of the constrained motion, G = (Nᵀe, Nᵀ(q̇(t1) − q̇0))
+        Some(_) => {
+            let g2 = from.start().null().mul_t(&shot.qd_mismatch)[0];
+            0.5 * (shot.nte.iter().map(|v| v * v).sum::<f64>() + g2 * g2)
+        }
+        None => s.residual,
+    };
     let sampled = trajectory::run(
         &from,
         &info,
-        (&mu, &[]),
+        (&mu, &arcs),
         None,
         trajectory::Request {
             wanted: trajectory::Wanted::of(&a.trajectory),
@@ -90,25 +122,30 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         },
     )?;
     let seam = sampled.seam;
-    let mism = norm(&s.shot.qd_mismatch);
+    let mism = norm(&shot.qd_mismatch);
     let (columns, rows) = match sampled.rows {
         Some(t) => (Some(t.columns), Some(t.rows)),
         None => (None, None),
     };
-    let max_limit_violation = super::limit_violation(&from, &info, (&mu, &[]))?;
-    let min_period = super::min_period(&from, &info, (&mu, &[]))?;
-    if let Some(why) = super::limits::periodic_outside(&from, &info, &mu, s.shot.cost)? {
+    let max_limit_violation = super::limit_violation(&from, &info, (&mu, &arcs))?;
+    let min_period = super::min_period(&from, &info, (&mu, &arcs))?;
+    if inside.is_none()
+        && let Some(why) = super::limits::periodic_outside(&from, &info, &mu, shot.cost)?
+    {
         return Err(Failure::Search(why));
     }
     let (mut limits, mut active_limits) = (None, vec![]);
-    super::limits::fill(&mut limits, &mut active_limits, &from, &info, (&mu, &[]))?;
+    super::limits::fill(&mut limits, &mut active_limits, &from, &info, (&mu, &arcs))?;
     let mut warnings = super::warnings(&info);
     if let Some(w) = super::limits::report_warning(&info, max_limit_violation) {
         eprintln!("cyclik: warning: {w}");
         warnings.push(w);
     }
     warnings.extend(sampled.warning);
-    let (kind_line, not_minimum) = stationary_lines(&s);
+    let (kind_line, not_minimum) = match &inside {
+        Some(w) => (Some(super::limits::periodic_kind_line(w)), None),
+        None => stationary_lines(&s),
+    };
     if let Some(w) = not_minimum {
         eprintln!("cyclik: warning: {w}");
         warnings.push(w);
@@ -123,30 +160,47 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         max_limit_violation,
         limits,
         active_limits,
-        unconstrained_cost: None,
+        unconstrained_cost: inside.as_ref().map(|_| s.shot.cost),
+        respect_search: inside.as_ref().map(|w| crate::json::RespectSearchJson {
+            starts: w.points,
+            inside: w.feasible,
+            evaluations: w.evaluations,
+            at_edge: w.at_edge,
+            fixed_start_free_cost: w.free_cost,
+        }),
         min_period,
         period: cyclik::Task::period(from.task()),
         converged: s.converged,
-        q0: s.shot.q0.clone(),
-        alpha: s.alpha.clone(),
-        mu: s.shot.mu.clone(),
-        qd0: s.shot.qd0.clone(),
-        cost: s.shot.cost,
-        h: s.shot.h,
-        residual: s.residual,
-        qd_mismatch: s.shot.qd_mismatch.clone(),
+        q0: shot.q0.clone(),
+        alpha: if inside.is_some() {
+            vec![]
+        } else {
+            s.alpha.clone()
+        },
+        mu: shot.mu.clone(),
+        qd0: shot.qd0.clone(),
+        cost: shot.cost,
+        h: shot.h,
+        residual,
+        qd_mismatch: shot.qd_mismatch.clone(),
         qd_mismatch_norm: mism,
-        winding: s.shot.winding,
+        winding: shot.winding.or(s.shot.winding.filter(|_| inside.is_none())),
         iterations: s.iterations,
         shots: s.shots,
         global_search: a.global,
         stop: (!s.converged).then(|| s.stop.to_string()),
-        kind: s.stationary.as_ref().map(|st| st.kind.name()),
-        curvature: s
-            .stationary
-            .as_ref()
-            .map(|st| st.curvature.clone())
-            .unwrap_or_default(),
+        kind: match &inside {
+            Some(_) => Some("minimum"),
+            None => s.stationary.as_ref().map(|st| st.kind.name()),
+        },
+        curvature: match &inside {
+            Some(_) => vec![],
+            None => s
+                .stationary
+                .as_ref()
+                .map(|st| st.curvature.clone())
+                .unwrap_or_default(),
+        },
         descents: s.descents,
         start_source: info.source.name(),
         joint_names: info.joint_names.clone(),
@@ -172,14 +226,14 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         human_vec(p.start().q0()),
         start_note(&p, &info)
     );
-    let _ = writeln!(o, "  start posture q0   {} rad", human_vec(&s.shot.q0));
-    let _ = writeln!(o, "  mu                 {} rad/s", human_vec(&s.shot.mu));
-    let _ = writeln!(o, "  qd(t0)             {} rad/s", human_vec(&s.shot.qd0));
-    let _ = writeln!(o, "  cost r             {}", human(s.shot.cost));
+    let _ = writeln!(o, "  start posture q0   {} rad", human_vec(&shot.q0));
+    let _ = writeln!(o, "  mu                 {} rad/s", human_vec(&shot.mu));
+    let _ = writeln!(o, "  qd(t0)             {} rad/s", human_vec(&shot.qd0));
+    let _ = writeln!(o, "  cost r             {}", human(shot.cost));
     let _ = writeln!(
         o,
         "  |q(t1) - q(t0)|    {} rad",
-        human((2.0 * s.shot.h).sqrt())
+        human((2.0 * shot.h).sqrt())
     );
     let remark = if mism <= 1e3 * p.tol() {
         "  (no velocity jump at the cycle boundary)"
@@ -190,6 +244,12 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     if let Some(line) = kind_line {
         let _ = writeln!(o, "  stationary kind    {line}");
     }
+    o.push_str(&super::limits::arcs_text(
+        &info,
+        &arcs,
+        inside.as_ref().map(|_| s.shot.cost),
+        19,
+    ));
     if s.descents > 0 {
         let _ = writeln!(
             o,
