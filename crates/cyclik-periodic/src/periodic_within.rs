@@ -121,7 +121,7 @@ fn wrapped<C: Chain, T: Task, K: Metric>(
     let mut moved = false;
     for (j, v) in q.iter_mut().enumerate() {
         let (lo, hi) = (bounds.lower()[j], bounds.upper()[j]);
-        if !turns[j] || !(lo.is_finite() && hi.is_finite()) || (*v > lo && *v < hi) {
+        if !(turns[j] && lo.is_finite() && hi.is_finite()) || (*v > lo && *v < hi) {
             continue;
         }
         let k = ((lo - *v) / tau).ceil();
@@ -427,7 +427,11 @@ fn brent_min(
             e = if x < m { b - x } else { a - x };
             d = GOLD * e;
         }
-        let u = if d.abs() >= t { x + d } else { x + t.copysign(d) };
+        let u = if d.abs() >= t {
+            x + d
+        } else {
+            x + t.copysign(d)
+        };
         let fu = f(u)?;
         if fu <= fx {
             if u < x {

@@ -4,8 +4,9 @@
 
 use cyclik_kinematics::PlanarChain;
 use cyclik_periodic::{
-    Circle, JointBounds, Problem, SearchOptions, Side, WithinOptions, least_holding_force,
-    linspace, solve_newton, solve_within, trajectory_within,
+    Circle, JointBounds, PeriodicOptions, PeriodicWithinOptions, Problem, SearchOptions, Side,
+    WithinOptions, least_holding_force, linspace, shot_within, solve_newton, solve_periodic,
+    solve_periodic_within, solve_within, trajectory_within,
 };
 
 const A: [f64; 3] = [0.7854, -0.8488, -1.3143];
@@ -87,4 +88,69 @@ fn bad_bounds_are_refused() {
     let p = problem();
     let b = JointBounds::new(&[-1.0; 2], &[1.0; 2]).unwrap();
     assert!(solve_within(&p, &b, &[0.0], &WithinOptions::default()).is_err());
+}
+
+/// The fully periodic optimum inside q2 ≤ −0.45 (the free one reaches
+/// −0.33): one arc on the bound, closed to 1e3·tol, inside at 20 001
+/// samples, its velocity continuous across the cycle boundary to the
+/// refinement's accuracy (1e-6 rad/s), costlier than the free periodic
+/// optimum, cheaper than the constrained motion from posture A, and no
+/// start beside it on the self-motion loop (±0.01 and ±0.05 rad) does better.
+#[test]
+fn the_periodic_optimum_inside_the_bounds_is_the_least_over_the_starts() {
+    let p = problem();
+    let b = bounds(-0.45);
+    let free = solve_periodic(&p, &[0.0], PeriodicOptions::default()).unwrap();
+    let r = solve_periodic_within(
+        &p,
+        &b,
+        free.start,
+        &free.shot.mu,
+        &PeriodicWithinOptions::default(),
+    )
+    .unwrap()
+    .expect("a periodic motion inside");
+    assert!(!r.at_edge, "{r:?}");
+    let w = &r.within;
+    assert_eq!(w.arcs.len(), 1, "{w:?}");
+    assert_eq!((w.arcs[0].joint, w.arcs[0].side), (1, Side::Upper));
+    assert!(w.e.iter().all(|v| v.abs() < 1e3 * TOL), "{:?}", w.e);
+    // the same motion from the start with its own basis: μ = −Nᵀq̇0
+    let q = p.with_start(r.start.q0()).unwrap();
+    let qd0 = r.start.initial_velocity(&w.mu);
+    let mu = -q.start().null().mul_t(&qd0[..3])[0];
+    let shot = shot_within(&q, &[mu], &w.arcs).unwrap();
+    assert!(
+        (shot.cost - w.cost).abs() < 1e3 * TOL,
+        "{} vs {}",
+        shot.cost,
+        w.cost
+    );
+    let jump = shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!(jump < 1e-6, "velocity jump {jump}");
+    let t = linspace(0.0, 1.0, 20_001);
+    for y in trajectory_within(&q, &[mu], &w.arcs, &t).unwrap() {
+        assert!(y[1] <= -0.45 + 1e-9, "q2 = {}", y[1]);
+    }
+    assert!(w.cost > free.shot.cost, "{} vs {}", w.cost, free.shot.cost);
+    let at_a = solve_newton(&p, &[0.0], SearchOptions::default()).unwrap();
+    let from_a = solve_within(&p, &b, &at_a.shot.mu, &WithinOptions::default())
+        .unwrap()
+        .unwrap();
+    assert!(w.cost < from_a.cost, "{} vs {}", w.cost, from_a.cost);
+    let n0 = q.start().null().cols[0];
+    for d in [-0.05, -0.01, 0.01, 0.05] {
+        let guess: Vec<f64> = (0..3).map(|i| r.start.q0()[i] + d * n0[i]).collect();
+        let beside = p.with_start(&guess).unwrap();
+        let e = solve_newton(&beside, &[mu], SearchOptions::default()).unwrap();
+        let c = solve_within(&beside, &b, &e.shot.mu, &WithinOptions::default())
+            .unwrap()
+            .unwrap();
+        assert!(
+            c.cost > w.cost - 1e3 * TOL,
+            "at {d}: {} vs {}",
+            c.cost,
+            w.cost
+        );
+    }
 }

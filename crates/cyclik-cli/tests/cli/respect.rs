@@ -88,10 +88,10 @@ fn json_of(args: &[&str]) -> Value {
 }
 
 /// report returns the free motion with one warning line; ignore says
-/// nothing; periodic under respect refuses a motion that leaves them, in
-/// one line, exit 1.
+/// nothing; periodic under respect moves the start along the self-motion
+/// loop to the least-cost periodic motion inside, and says so.
 #[test]
-fn report_warns_ignore_is_silent_and_periodic_says_why() {
+fn report_warns_ignore_is_silent_and_periodic_moves_inside() {
     let free = json_of(&["solve", "--json"]);
     let out = cyclik(&[&["solve", "--limits", "report"][..], &BOUNDED[..]].concat());
     ok(&out);
@@ -111,11 +111,98 @@ fn report_warns_ignore_is_silent_and_periodic_says_why() {
     ok(&out);
     assert!(out.stderr.is_empty());
     assert_eq!(json(&out)["active_limits"].as_array().unwrap().len(), 0);
+    let periodic = json_of(&["periodic", "--json"]);
+    let v = json_of(&[
+        "periodic",
+        "--lower=-3,-3,-3",
+        "--upper=3,-0.45,3",
+        "--json",
+    ]);
+    assert_eq!(v["limits"], "respect");
+    assert_eq!(v["unconstrained_cost"], periodic["cost"]);
+    assert!(num(&v, "cost") > num(&periodic, "cost"));
+    assert!(
+        num(&v, "max_limit_violation") <= 1e-9,
+        "{}",
+        v["max_limit_violation"]
+    );
+    assert!(
+        num(&v, "qd_mismatch_norm") < 1e-6,
+        "{}",
+        v["qd_mismatch_norm"]
+    );
+    assert_eq!(v["respect_search"]["at_edge"], false);
+    assert_eq!(v["active_limits"][0]["joint"], "q2");
+    assert_eq!(v["kind"], "minimum");
     let out = cyclik(&["periodic", "--lower=-3,-3,-3", "--upper=3,-0.45,3"]);
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains("leaves the joint limits"), "{err}");
+    ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("on the limits      joint 2 (q2) on its upper limit"),
+        "{text}"
+    );
+    assert!(text.contains("minimum inside the limits"), "{text}");
+}
+
+/// The Panda's kinetic fully periodic optimum on data/panda-circle.toml
+/// leaves joint 2's lower limit by 0.24 rad; respect moves the start along
+/// the self-motion loop to a motion inside (20 000 samples, to 1e-6 rad)
+/// that rests joint 2 on its limit, its velocity continuous at the cycle
+/// boundary, costlier than the free one, and what solve finds from its
+/// start (the fixed-start optimum inside) to 1e-8 relative.
+#[test]
+fn periodic_respect_on_the_panda() {
+    let problem = crate::data("panda-circle.toml");
+    let v = json_of(&[
+        "periodic",
+        "--problem",
+        &problem,
+        "--cost",
+        "kinetic",
+        "--json",
+        "--trajectory",
+        "-",
+        "--rate",
+        "20000",
+    ]);
+    let active = v["active_limits"].as_array().unwrap();
+    assert_eq!(active.len(), 1, "{}", v["active_limits"]);
+    assert_eq!(active[0]["joint"], "panda_joint2");
+    assert_eq!(active[0]["side"], "lower");
+    let cost = num(&v, "cost");
+    assert!(cost > num(&v, "unconstrained_cost"));
+    assert!(
+        num(&v, "qd_mismatch_norm") < 1e-6,
+        "{}",
+        v["qd_mismatch_norm"]
+    );
+    assert!(num(&v, "max_limit_violation") < 1e-9);
+    let lower = -1.7628;
+    let worst = v["trajectory"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| lower - r[2].as_f64().unwrap())
+        .fold(f64::MIN, f64::max);
+    assert!(worst < 1e-6, "{worst}");
+    let q0: Vec<String> = v["q0"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| format!("{:e}", x.as_f64().unwrap()))
+        .collect();
+    let s = json_of(&[
+        "solve",
+        "--problem",
+        &problem,
+        "--cost",
+        "kinetic",
+        "--q0",
+        &q0.join(","),
+        "--json",
+    ]);
+    let fixed = num(&s, "cost");
+    assert!((fixed - cost).abs() < 1e-8 * cost, "{fixed} vs {cost}");
 }
 
 /// Limits no closed motion fits: exit 1, one line saying how far the
