@@ -20,6 +20,7 @@ use cyclik::{
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
 
+mod limits;
 pub mod motion;
 mod plots;
 pub mod robots;
@@ -68,6 +69,8 @@ pub struct Report {
     pub panda: robots::DemoReport,
     /// the UR5 torch demonstration (data/ur5-torch-circle.toml)
     pub ur5: robots::DemoReport,
+    /// joint limits respected (Fig. 13)
+    pub limits: limits::LimitsReport,
 }
 
 fn arm() -> PlanarChain {
@@ -123,6 +126,8 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
     let panda = robots::compute_demo(&robots::PANDA, robots::DEMO_SWEEP_SAMPLES)?;
     progress("the UR5 torch: sweep, extremals, drift");
     let ur5 = robots::compute_demo(&robots::UR5_TORCH, robots::DEMO_SWEEP_SAMPLES)?;
+    progress("joint limits respected");
+    let limits = limits::compute_limits()?;
     progress("trajectories");
     let times = linspace(0.0, 1.0, TIME_SAMPLES);
     let mut trajectories = vec![];
@@ -153,6 +158,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
         drift_global,
         panda,
         ur5,
+        limits,
     })
 }
 
@@ -359,6 +365,7 @@ impl Report {
         ];
         files.extend(self.panda.csv_files());
         files.extend(self.ur5.csv_files());
+        files.extend(self.limits.csv_files());
         files
     }
 
@@ -472,6 +479,7 @@ impl Report {
         );
         t.push_str(&self.panda.table_md());
         t.push_str(&self.ur5.table_md());
+        t.push_str(&self.limits.table_md());
         t
     }
 }

@@ -8,7 +8,7 @@ fn legends_clear_aspect_equal_and_curves_inside() {
     // a coarse sweep: the layout, not the numbers, is under test
     let report = reproduce::compute(201, &mut |_| {}).unwrap();
     let figures = report.figures().unwrap();
-    assert_eq!(figures.len(), 11);
+    assert_eq!(figures.len(), 12);
     for (name, fig) in &figures {
         assert!(fig.svg.starts_with("<svg"), "{name}");
         for (i, p) in fig.panels.iter().enumerate() {

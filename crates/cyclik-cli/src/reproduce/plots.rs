@@ -215,6 +215,7 @@ impl Report {
         }
         out.extend(self.panda.figures()?);
         out.extend(self.ur5.figures()?);
+        out.extend(self.limits.figures()?);
         Ok(out)
     }
 

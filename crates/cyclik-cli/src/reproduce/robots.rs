@@ -134,7 +134,13 @@ pub struct DemoReport {
 
 /// The problem of a demonstration from the compiled-in copies.
 pub fn demo_problem(demo: &RobotDemo) -> Result<(SpecProblem, StartInfo), Error> {
-    let spec = ProblemSpec::from_toml(demo.problem_text).map_err(|message| Error::ProblemFile {
+    demo_problem_of(demo, demo.problem_text)
+}
+
+/// The problem of a demonstration's URDF with another problem text (its
+/// own with a key added, say).
+pub fn demo_problem_of(demo: &RobotDemo, text: &str) -> Result<(SpecProblem, StartInfo), Error> {
+    let spec = ProblemSpec::from_toml(text).map_err(|message| Error::ProblemFile {
         path: demo.problem_path.into(),
         message,
     })?;
