@@ -240,6 +240,19 @@ pub struct ExtremalJson {
     /// the least period at which this joint path meets the joints' velocity
     /// limits (the URDF's) and `--accel-limits` (null: no such limits)
     pub min_period: Option<f64>,
+    /// what the joint limits did: "respect", "report" or "ignore"; null for
+    /// an arm without limits
+    pub limits: Option<&'static str>,
+    /// each joint that touches its limit, with the first time within 1e-6
+    pub active_limits: Vec<ActiveLimitJson>,
+    /// the free extremal's cost when respect replaced it by the least-cost
+    /// closed motion inside the limits from it (null: unchanged)
+    pub unconstrained_cost: Option<f64>,
+    /// under respect: "unchanged" (the free extremal stays inside),
+    /// "inside" (replaced by the motion inside) or "not_found" (no motion
+    /// inside was found from it: the free extremal, with its violation);
+    /// null in the other modes
+    pub respect: Option<&'static str>,
 }
 
 /// `extremals --json`.

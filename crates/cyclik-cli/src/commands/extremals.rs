@@ -6,7 +6,18 @@ use crate::args::ExtremalsArgs;
 use crate::format::{human, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
 use cyclik::Algorithms;
-use cyclik::{Error, ExtremalOptions};
+use cyclik::{Error, ExtremalOptions, LimitArc, LimitsMode, Shot};
+
+/// An extremal as returned: the free one, or under respect the motion
+/// inside the limits from it.
+struct Motion {
+    shot: Shot,
+    arcs: Vec<LimitArc>,
+    /// the free extremal's cost, when respect replaced it
+    free_cost: Option<f64>,
+    /// what respect did (null in the other modes)
+    respect: Option<&'static str>,
+}
 use std::fmt::Write;
 
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
@@ -24,24 +35,80 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     let mut opts = ExtremalOptions::default().range(lo, hi).samples(a.samples);
     opts.h_tol = a.h_tol;
     let found = p.extremals(opts)?;
-    let list: Vec<ExtremalJson> = found
+    // under respect, each extremal that leaves the limits is replaced by the
+    // least-cost closed motion inside them from it
+    let mut motions: Vec<Motion> = Vec::with_capacity(found.len());
+    for e in &found {
+        let respected = cyclik::respect_limits(&p, &info, &e.shot.mu)?;
+        let respect = (info.limits_mode == LimitsMode::Respect
+            && info.limits.iter().any(Option::is_some))
+        .then_some("unchanged");
+        motions.push(match respected {
+            Some(cyclik::Respected::Inside(w)) => Motion {
+                shot: cyclik::within_shot(&p, &w)?,
+                arcs: w.arcs,
+                free_cost: Some(e.shot.cost),
+                respect: Some("inside"),
+            },
+            Some(cyclik::Respected::Reached(_)) => Motion {
+                shot: e.shot.clone(),
+                arcs: vec![],
+                free_cost: None,
+                respect: Some("not_found"),
+            },
+            None => Motion {
+                shot: e.shot.clone(),
+                arcs: vec![],
+                free_cost: None,
+                respect,
+            },
+        });
+    }
+    // the least cost of the motions returned (under respect, those inside)
+    let least = motions
         .iter()
-        .map(|e| ExtremalJson {
-            max_limit_violation: super::limit_violation(&p, &info, (&e.shot.mu, &[]))
-                .ok()
-                .flatten(),
-            min_period: super::min_period(&p, &info, (&e.shot.mu, &[]))
-                .ok()
-                .flatten(),
-            mu: e.shot.mu.clone(),
-            cost: e.shot.cost,
-            winding: e.shot.winding,
-            h: e.shot.h,
-            global: e.global,
-            qd0: e.shot.qd0.clone(),
-            qd_mismatch: e.shot.qd_mismatch.clone(),
-        })
-        .collect();
+        .filter(|m| m.respect != Some("not_found"))
+        .map(|m| m.shot.cost)
+        .fold(f64::INFINITY, f64::min);
+    let mut list: Vec<ExtremalJson> = Vec::with_capacity(found.len());
+    for m in &motions {
+        let motion = (&m.shot.mu[..], &m.arcs[..]);
+        let (mut limits, mut active_limits) = (None, vec![]);
+        super::limits::fill(&mut limits, &mut active_limits, &p, &info, motion)?;
+        list.push(ExtremalJson {
+            max_limit_violation: super::limit_violation(&p, &info, motion).ok().flatten(),
+            min_period: super::min_period(&p, &info, motion).ok().flatten(),
+            mu: m.shot.mu.clone(),
+            cost: m.shot.cost,
+            winding: m.shot.winding,
+            h: m.shot.h,
+            global: m.respect != Some("not_found") && m.shot.cost == least,
+            qd0: m.shot.qd0.clone(),
+            qd_mismatch: m.shot.qd_mismatch.clone(),
+            limits,
+            active_limits,
+            unconstrained_cost: m.free_cost,
+            respect: m.respect,
+        });
+    }
+    let mut warnings = super::warnings(&info);
+    for j in list.iter().filter(|j| j.respect == Some("not_found")) {
+        let w = format!(
+            "the extremal at mu = {} leaves the joints' limits by {} rad and no closed motion inside them was found from it: it is returned free (limits report returns every extremal free)",
+            human(j.mu[0]),
+            human(j.max_limit_violation.unwrap_or(0.0))
+        );
+        eprintln!("cyclik: warning: {w}");
+        warnings.push(w);
+    }
+    for w in list
+        .iter()
+        .filter_map(|j| super::limits::report_warning(&info, j.max_limit_violation))
+        .take(1)
+    {
+        eprintln!("cyclik: warning: {w}");
+        warnings.push(w);
+    }
     let mut o = String::new();
     // writing into a String cannot fail
     let _ = writeln!(
@@ -69,7 +136,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             ""
         }
     );
-    for (e, j) in found.iter().zip(&list) {
+    for (e, j) in motions.iter().zip(&list) {
         let w = e.shot.winding.map_or("-".to_string(), |w| w.to_string());
         let outside = match j.max_limit_violation {
             Some(v) if limited => format!("  {:>6}{}", "", human(v)),
@@ -82,8 +149,24 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             human(e.shot.cost),
             w,
             human(e.shot.h),
-            if e.global { "yes" } else { "" }
+            if j.global { "yes" } else { "" }
         );
+        if let Some(c) = e.free_cost {
+            let _ = writeln!(
+                o,
+                "  {:>12}  inside the limits: {} (the free extremal costs {})",
+                "",
+                cyclik::arcs_line(&e.arcs, &info.joint_names),
+                human(c)
+            );
+        }
+        if e.respect == Some("not_found") {
+            let _ = writeln!(
+                o,
+                "  {:>12}  no closed motion inside the limits was found from this extremal: it is shown free, with its violation",
+                ""
+            );
+        }
     }
     // none found is a search that failed: exit 1, and why
     let failed = found.is_empty().then(|| {
@@ -118,7 +201,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             mu_range_source: range.source.name(),
             samples: a.samples,
             joint_names: info.joint_names.clone(),
-            warnings: super::warnings(&info),
+            warnings,
         },
         human: o,
         failed,

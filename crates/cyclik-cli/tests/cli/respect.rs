@@ -335,3 +335,40 @@ fn respect_on_a_seven_joint_arm() {
         .fold(f64::MIN, f64::max);
     assert!(worst < 1e-6, "{worst}");
 }
+
+/// extremals under respect: the extremal of winding 0 becomes the
+/// constrained optimum solve finds (the collocation's cost to 1e-6) and is
+/// the global one; the winding ones turn joint 2 through a whole turn, so no
+/// motion inside exists from them: returned free with their violation, a
+/// warning each.
+#[test]
+fn extremals_under_respect() {
+    let out = cyclik(&[&["extremals"][..], &BOUNDED[..]].concat());
+    ok(&out);
+    let v = json(&out);
+    let want = fixture()["cases"]["bounded"]["richardson_cost"]
+        .as_f64()
+        .unwrap();
+    let list = v["extremals"].as_array().unwrap();
+    let inside: Vec<&Value> = list.iter().filter(|e| e["respect"] == "inside").collect();
+    assert_eq!(inside.len(), 1, "{v}");
+    let e = inside[0];
+    assert!((num(e, "cost") - want).abs() < 1e-6 * want, "{}", e["cost"]);
+    assert_eq!(e["global"], true);
+    assert_eq!(e["limits"], "respect");
+    assert!(num(e, "unconstrained_cost") < num(e, "cost"));
+    assert_eq!(e["active_limits"][0]["joint"], "q2");
+    assert!(num(e, "max_limit_violation") <= 1e-9);
+    let free: Vec<&Value> = list
+        .iter()
+        .filter(|e| e["respect"] == "not_found")
+        .collect();
+    assert_eq!(free.len(), list.len() - 1, "{v}");
+    for e in &free {
+        assert!(num(e, "max_limit_violation") > 0.1, "{e}");
+        assert_eq!(e["global"], false);
+    }
+    assert_eq!(v["warnings"].as_array().unwrap().len(), free.len());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), free.len(), "{err}");
+}
