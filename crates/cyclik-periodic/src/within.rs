@@ -13,7 +13,7 @@
 //!
 //! The search follows the bounds from where the unconstrained optimum
 //! reaches (an arc of length zero at its peak) to the limits, in steps that
-//! Newton's method (the Jacobian by central differences) can follow, and
+//! Newton's method (the Jacobian by forward differences) can follow, and
 //! adds an arc for any joint the narrowed motion pushes out.
 //! [`solve_within`] returns the result with its arcs; [`trajectory_within`]
 //! samples it, [`accel_within`] gives q̈ on it.
@@ -23,7 +23,7 @@ use crate::held::HeldLagrange;
 use crate::integrate::ode_error;
 use crate::newton::{NewtonPoint, damped_newton};
 use crate::{Metric, PeriodicError, Problem, SearchOptions, Task, linspace};
-use cyclik_kinematics::{Chain, Vector};
+use cyclik_kinematics::{Chain, ChainVisitor, Vector};
 use cyclik_ode::{Integrator, NoObserver, Observer, Sampler};
 
 /// Options of [`solve_within`].
@@ -39,7 +39,7 @@ pub struct WithinOptions {
     pub min_step: f64,
     /// the Newton iterations and shots of each step
     pub search: SearchOptions,
-    /// the shots of the whole search (each Jacobian costs 1 + 2k for k
+    /// the shots of the whole search (each Jacobian costs 1 + k for k
     /// unknowns), beyond which it gives up with what it reached
     pub max_shots: usize,
 }
@@ -117,27 +117,65 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     }
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
-    let method = p.method();
-    let mut int = Integrator::new(method, y.len());
     let mut opts = p.ode_options();
     // a trial motion that runs into a posture the locked arm cannot follow
     // fails within this many steps, not the problem's whole budget
     opts.max_steps = opts.max_steps.min(budget);
-    for w in cuts.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        for (k, arc) in arcs.iter().enumerate() {
-            if clamp(arc.enter) == a {
-                at_enter[k].clone_from(&y);
+    // the segments between the arcs' ends, on the fastest twin of the chain
+    struct Run<'a, T: Task, K: Metric, O: Observer + ?Sized> {
+        task: &'a T,
+        cost: &'a crate::Cost<K>,
+        method: cyclik_ode::Method,
+        opts: cyclik_ode::Options,
+        cuts: &'a [f64],
+        arcs: &'a [LimitArc],
+        y: &'a mut Vec<f64>,
+        at_enter: &'a mut [Vec<f64>],
+        obs: &'a mut O,
+        period: f64,
+    }
+    impl<T: Task, K: Metric, O: Observer + ?Sized> ChainVisitor for Run<'_, T, K, O> {
+        type Out = Result<(), cyclik_ode::OdeError<crate::RhsFailure>>;
+        fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
+            let mut int = Integrator::new(self.method, self.y.len());
+            let clamp = |t: f64| t.clamp(0.0, self.period);
+            for w in self.cuts.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                for (k, arc) in self.arcs.iter().enumerate() {
+                    if clamp(arc.enter) == a {
+                        self.at_enter[k].clone_from(self.y);
+                    }
+                }
+                // the joints resting on a bound over the whole segment
+                let held = held_at(self.arcs, 0.5 * (a + b));
+                let mut sys = HeldLagrange::new(chain, self.task, self.cost, &held);
+                let y = &mut *self.y;
+                let obs = &mut *self.obs;
+                crate::task::over_pieces(
+                    self.task,
+                    self.method,
+                    (a, b),
+                    &self.opts,
+                    |t0, t1, o| int.integrate(&mut sys, t0, y, t1, o, obs),
+                )?;
             }
+            Ok(())
         }
-        // the joints resting on a bound over the whole segment
-        let held = held_at(arcs, 0.5 * (a + b));
-        let mut sys = HeldLagrange::new(p.chain(), p.task(), p.cost(), &held);
-        crate::task::over_pieces(p.task(), method, (a, b), &opts, |t0, t1, o| {
-            int.integrate(&mut sys, t0, &mut y, t1, o, obs)
+    }
+    p.chain()
+        .with_twin(Run {
+            task: p.task(),
+            cost: p.cost(),
+            method: p.method(),
+            opts,
+            cuts: &cuts,
+            arcs,
+            y: &mut y,
+            at_enter,
+            obs,
+            period,
         })
         .map_err(|e| ode_error(e, n))?;
-    }
     for (k, arc) in arcs.iter().enumerate() {
         if clamp(arc.enter) == period {
             at_enter[k].clone_from(&y);
@@ -309,7 +347,7 @@ fn arcs_of(targets: &[Target], times: &[f64]) -> Vec<LimitArc> {
         .collect()
 }
 
-/// Solves G(z) = 0 from `z0` by damped Newton with a central-difference
+/// Solves G(z) = 0 from `z0` by damped Newton with a forward-difference
 /// Jacobian; the result when ‖G‖∞ ≤ `accept`.
 fn newton_at<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
@@ -325,7 +363,7 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
     let period = p.task().period();
     let k = z0.len();
     let mut eval = |z: &[f64]| -> Result<NewtonPoint<()>, PeriodicError> {
-        *shots += 1 + 2 * k;
+        *shots += 1 + k;
         let (g, _, _) = conditions(p, targets, s, z, budget)?;
         let mut jac = vec![vec![0.0; k]; g.len()];
         for c in 0..k {
@@ -334,13 +372,14 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
             } else {
                 1e-6 * period
             };
-            let (mut zp, mut zm) = (z.to_vec(), z.to_vec());
+            // forward differences: at h = 1e-6 the integrator's own error
+            // (tol, not smooth in z) bounds the accuracy as it bounds a
+            // central difference's, at half the shots
+            let mut zp = z.to_vec();
             zp[c] += h;
-            zm[c] -= h;
             let (gp, _, _) = conditions(p, targets, s, &zp, budget)?;
-            let (gm, _, _) = conditions(p, targets, s, &zm, budget)?;
-            for (row, (a, b)) in jac.iter_mut().zip(gp.iter().zip(&gm)) {
-                row[c] = (a - b) / (2.0 * h);
+            for (row, (a, b)) in jac.iter_mut().zip(gp.iter().zip(&g)) {
+                row[c] = (a - b) / h;
             }
         }
         let merit = 0.5 * g.iter().map(|v| v * v).sum::<f64>();
@@ -496,9 +535,9 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
             } else {
                 step_accept
             };
-            // damped Newton counts evaluations, each 1 + 2k shots
+            // damped Newton counts evaluations, each 1 + k shots
             let mut search = opts.search;
-            search.max_shots = opts.max_shots.saturating_sub(shots) / (1 + 2 * z0.len());
+            search.max_shots = opts.max_shots.saturating_sub(shots) / (1 + z0.len());
             let found = if search.max_shots == 0 {
                 None
             } else {

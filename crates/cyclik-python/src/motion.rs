@@ -18,6 +18,20 @@ pub(crate) struct Motion {
     arcs: Vec<::cyclik::LimitArc>,
     joint_names: Vec<String>,
     base_frame: String,
+    /// what the joint limits say of it ([`Motion::measured`])
+    pub(crate) limits: LimitsData,
+}
+
+/// What the joint limits say of a motion: the mode, the true peak outside
+/// them, the least period within the rate limits, the joints that touch
+/// them and, when respect replaced a free motion, the free one's cost.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LimitsData {
+    pub(crate) mode: Option<&'static str>,
+    pub(crate) max_limit_violation: Option<f64>,
+    pub(crate) min_period: Option<f64>,
+    pub(crate) active: Vec<::cyclik::ActiveLimit>,
+    pub(crate) unconstrained_cost: Option<f64>,
 }
 
 impl Motion {
@@ -29,7 +43,37 @@ impl Motion {
             arcs: vec![],
             joint_names: info.joint_names.clone(),
             base_frame: info.base_frame.clone(),
+            limits: LimitsData::default(),
         }
+    }
+
+    /// The motion with what the limits of `info` say of it, and the free
+    /// motion's cost when respect replaced it.
+    pub(crate) fn measured(
+        mut self,
+        info: &StartInfo,
+        unconstrained_cost: Option<f64>,
+    ) -> Result<Self, ::cyclik::Error> {
+        let Ok(p) = &self.problem else {
+            return Ok(self);
+        };
+        let (mu, arcs) = (&self.mu[..], &self.arcs[..]);
+        let limited = info.limits.iter().any(Option::is_some);
+        let mode = limited.then(|| info.limits_mode.name());
+        let active = if limited && info.limits_mode != ::cyclik::LimitsMode::Ignore {
+            ::cyclik::active_limits(p, mu, arcs, &info.narrowed_limits())?
+        } else {
+            vec![]
+        };
+        self.limits = LimitsData {
+            mode,
+            max_limit_violation: ::cyclik::max_limit_violation_with(p, mu, arcs, &info.limits)?,
+            min_period: ::cyclik::min_period_with(p, mu, arcs, info.rate_limits())?
+                .map(|m| m.period),
+            active,
+            unconstrained_cost,
+        };
+        Ok(self)
     }
 
     /// The motion of `problem` from another start posture q0 with the
@@ -59,8 +103,28 @@ impl Motion {
                 arcs: vec![],
                 joint_names: info.joint_names.clone(),
                 base_frame: info.base_frame.clone(),
+                limits: LimitsData::default(),
             },
         }
+    }
+
+    /// The joints that touch their limits, as dicts: joint (name), side
+    /// ("lower" or "upper"), t (the first time within 1e-6), enter and
+    /// leave (the arc respect rests it on, else None).
+    pub(crate) fn active_limits<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.limits
+            .active
+            .iter()
+            .map(|a| {
+                let d = PyDict::new(py);
+                d.set_item("joint", &self.joint_names[a.joint])?;
+                d.set_item("side", a.side.name())?;
+                d.set_item("t", a.t)?;
+                d.set_item("enter", a.arc.map(|x| x.0))?;
+                d.set_item("leave", a.arc.map(|x| x.1))?;
+                Ok(d)
+            })
+            .collect()
     }
 
     /// The motion with arcs on the joint limits (a result of respect).

@@ -119,6 +119,43 @@ macro_rules! shot_class {
             fn winding(&self) -> Option<i64> {
                 self.shot.winding
             }
+            /// The most any joint leaves its limits along the motion, the
+            /// true maximum over the period (float, 0 inside; None without
+            /// limits).
+            #[getter]
+            fn max_limit_violation(&self) -> Option<f64> {
+                self.motion.limits.max_limit_violation
+            }
+            /// The least period at which this joint path meets the joints'
+            /// velocity limits (the URDF's) and accel_limits (float; None
+            /// without such limits).
+            #[getter]
+            fn min_period(&self) -> Option<f64> {
+                self.motion.limits.min_period
+            }
+            /// What the joint limits did: "respect", "report" or "ignore"
+            /// (None for an arm without limits).
+            #[getter]
+            fn limits(&self) -> Option<&'static str> {
+                self.motion.limits.mode
+            }
+            /// The joints that touch their limits: a list of dicts with
+            /// joint, side, t (the first time within 1e-6 of it), enter and
+            /// leave (the arc respect rests it on, else None).
+            #[getter]
+            fn active_limits<'py>(
+                &self,
+                py: Python<'py>,
+            ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+                self.motion.active_limits(py)
+            }
+            /// The free motion's cost when respect replaced it by the
+            /// least-cost motion inside the limits (float; None when the
+            /// limits changed nothing).
+            #[getter]
+            fn unconstrained_cost(&self) -> Option<f64> {
+                self.motion.limits.unconstrained_cost
+            }
             /// Right-hand-side evaluations of the shot (int).
             #[getter]
             fn evaluations(&self) -> usize {
@@ -272,6 +309,15 @@ impl PeriodicSolution {
                 .map_or_else(Vec::new, |st| st.curvature.clone()),
             descents: s.descents,
         }
+    }
+
+    /// The result as respect returns it when it moved the start inside the
+    /// limits: the least constrained cost over the starts along the loop
+    /// (kind "minimum", no curvature).
+    pub(crate) fn respected(mut self) -> Self {
+        self.kind = Some("minimum");
+        self.curvature = vec![];
+        self
     }
 }
 

@@ -27,8 +27,37 @@ def test_respect_is_the_constrained_optimum_and_report_the_free_one():
     assert abs(s.cost - bounded) <= 1e-6 * bounded
     q = np.asarray(s.trajectory(np.linspace(0.0, 1.0, 2001))["q"])
     assert q[:, 1].max() <= -0.45 + 1e-9
+    assert s.limits == "respect"
+    assert abs(s.unconstrained_cost - free) <= 1e-6 * free
+    assert s.max_limit_violation <= 1e-9
+    (a,) = s.active_limits
+    assert (a["joint"], a["side"]) == ("q2", "upper")
+    assert a["enter"] < a["leave"]
     r = cyclik.Problem(lower=[-3, -3, -3], upper=[3, -0.45, 3], limits="report").solve()
     assert abs(r.cost - free) <= 1e-6 * free
+    assert r.unconstrained_cost is None
+    assert r.max_limit_violation > 0.1
+    assert cyclik.Problem().solve().max_limit_violation is None
+
+
+def test_periodic_and_extremals_respect_the_limits_as_the_command_line_does():
+    bounds = dict(lower=[-3, -3, -3], upper=[3, -0.45, 3])
+    free = cyclik.Problem().periodic()
+    p = cyclik.Problem(**bounds).periodic()
+    assert p.cost > free.cost
+    assert abs(p.unconstrained_cost - free.cost) <= 1e-12 * free.cost
+    assert p.kind == "minimum"
+    assert p.qd_mismatch_norm < 1e-6
+    q = np.asarray(p.trajectory(np.linspace(0.0, 1.0, 2001))["q"])
+    assert q[:, 1].max() <= -0.45 + 1e-9
+    assert p.active_limits[0]["joint"] == "q2"
+    ref = json.loads(FIXTURE.read_text())["cases"]["bounded"]["richardson_cost"]
+    ex = cyclik.Problem(**bounds).extremals()
+    (best,) = [e for e in ex if e.is_global]
+    assert abs(best.cost - ref) <= 1e-6 * ref
+    assert best.unconstrained_cost < best.cost
+    others = [e for e in ex if not e.is_global]
+    assert others and all(e.max_limit_violation > 0.1 for e in others)
 
 
 def test_bad_limits_raise_one_line():

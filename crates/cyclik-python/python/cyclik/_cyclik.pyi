@@ -70,6 +70,26 @@ class _Shot:
     @property
     def winding(self) -> Optional[int]:
         """Turns of (θ2, θ3) about (0, 0); None unless a 3-link arm."""
+    @property
+    def max_limit_violation(self) -> Optional[float]:
+        """The most any joint leaves its limits along the motion, the true
+        maximum over the period (0 inside); None without limits."""
+    @property
+    def min_period(self) -> Optional[float]:
+        """The least period at which this joint path meets the joints'
+        velocity limits (the URDF's) and accel_limits; None without them."""
+    @property
+    def limits(self) -> Optional[Literal["respect", "report", "ignore"]]:
+        """What the joint limits did; None for an arm without limits."""
+    @property
+    def active_limits(self) -> List[Dict[str, Any]]:
+        """The joints that touch their limits: joint (name), side ("lower" or
+        "upper"), t (the first time within 1e-6 of it), enter and leave (the
+        arc respect rests it on, else None)."""
+    @property
+    def unconstrained_cost(self) -> Optional[float]:
+        """The free motion's cost when respect replaced it by the least-cost
+        motion inside the limits; None when the limits changed nothing."""
     def trajectory(self, times: Optional[ArrayLike] = None) -> Dict[str, Any]:
         """This result's motion, from its own start, at the times (ascending,
         in [0, period]; default 101 over the period): t, q, qd, qdd (rows of
