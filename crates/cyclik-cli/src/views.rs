@@ -70,12 +70,13 @@ pub fn task_path<C: Chain, T: Task, K: Metric>(p: &Problem<C, T, K>) -> Vec<[f64
         .collect()
 }
 
-/// `cycles` periods of the solution with null-space start `mu`, sampled
-/// `per_period` times a period: one period integrated and replayed (it
-/// closes: q(T) = q(0) to the search's tolerance). Times in periods.
+/// `cycles` periods of the solution with null-space start `mu` (and its
+/// arcs on the joint limits, none for a free motion), sampled `per_period`
+/// times a period: one period integrated and replayed (it closes: q(T) =
+/// q(0) to the search's tolerance). Times in periods.
 pub fn periodic_postures<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
-    mu: &[f64],
+    (mu, arcs): (&[f64], &[cyclik::LimitArc]),
     cycles: usize,
     per_period: usize,
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error>
@@ -83,7 +84,12 @@ where
     Problem<C, T, K>: Algorithms,
 {
     let per_period = per_period.max(2);
-    let one = p.trajectory(mu, &linspace(0.0, p.task().period(), per_period + 1))?;
+    let times = linspace(0.0, p.task().period(), per_period + 1);
+    let one = if arcs.is_empty() {
+        p.trajectory(mu, &times)?
+    } else {
+        p.trajectory_within(mu, arcs, &times)?
+    };
     let (mut times, mut qs) = (vec![], vec![]);
     for k in 0..cycles.max(1) {
         for (i, y) in one.iter().enumerate() {
@@ -121,17 +127,18 @@ fn mu_text(mu: &[f64]) -> String {
     s.replace('-', "−")
 }
 
-/// The solution from `mu` over `cycles` periods in three views.
+/// The solution from `mu` (with its arcs on the joint limits) over `cycles`
+/// periods in three views.
 pub fn motion_views<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
-    mu: &[f64],
+    (mu, arcs): (&[f64], &[cyclik::LimitArc]),
     cycles: usize,
     label: &str,
 ) -> Result<AnimatedSvg, Error>
 where
     Problem<C, T, K>: Algorithms,
 {
-    let (times, qs) = periodic_postures(p, mu, cycles, FRAMES_PER_PERIOD)?;
+    let (times, qs) = periodic_postures(p, (mu, arcs), cycles, FRAMES_PER_PERIOD)?;
     let title = if cycles > 1 {
         format!("cyclik: {label}, {cycles} cycles")
     } else {
@@ -162,7 +169,7 @@ where
     Problem<C, T, K>: Algorithms,
 {
     let cycles = cycles.max(1);
-    let (times, global) = periodic_postures(p, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
+    let (times, global) = periodic_postures(p, (mu, &[]), cycles, COMPARE_FRAMES_PER_PERIOD)?;
     let period = p.task().period();
     let abs: Vec<f64> = times.iter().map(|t| t * period).collect();
     let local = p.local_motion(&abs)?;

@@ -30,6 +30,14 @@ pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
     if spec.robot.is_some() {
         return run_spatial(a);
     }
+    // the planar drawing has no joint limits to keep
+    if spec.lower.is_some() || spec.upper.is_some() {
+        return Err(Error::BadInput {
+            what: "lower/upper",
+            message: "animate draws a planar arm's free motion and keeps no limits: drop lower and upper (solve --lower … --upper … --trajectory FILE.csv gives the motion inside them)".into(),
+        }
+        .into());
+    }
     let p = spec.build()?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     let cycles = cycles_of(&a)?;
@@ -52,14 +60,43 @@ pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
 /// overlaid with `--compare local`. The search is `solve`'s default: the
 /// gradient search, finished by Newton where it stops short.
 fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
-    let (p, _) = super::build(&a.problem)?;
+    let (p, info) = super::build(&a.problem)?;
     let mu0 = mu0_of(&p, &a.mu0)?;
     let cycles = cycles_of(&a)?;
     let sol = search(&p, &mu0, true)?;
-    let doc = match a.compare {
-        Some(CompareWith::Local) => crate::views::compare_views(&p, &sol.shot.mu, cycles)?,
-        None => crate::views::motion_views(&p, &sol.shot.mu, cycles, "periodic optimum")?,
+    // the joint limits, as solve keeps them: the motion drawn is the one
+    // inside them (the comparison with the local method draws the free one
+    // and says so)
+    let (mu, arcs) = match cyclik::respect_limits(&p, &info, &sol.shot.mu)? {
+        None => (sol.shot.mu.clone(), vec![]),
+        Some(cyclik::Respected::Inside(w)) => (w.mu, w.arcs),
+        Some(cyclik::Respected::Reached(r)) => {
+            return Err(Failure::Search(super::limits::not_inside(
+                &info,
+                &r,
+                sol.shot.cost,
+            )));
+        }
     };
+    let doc = match a.compare {
+        Some(CompareWith::Local) => {
+            if !arcs.is_empty() {
+                let w = format!(
+                    "the free motion drawn beside the local method leaves the joints' limits (respect rests {} in solve and in animate without --compare)",
+                    cyclik::arcs_line(&arcs, &info.joint_names)
+                );
+                eprintln!("cyclik: warning: {w}");
+            }
+            crate::views::compare_views(&p, &sol.shot.mu, cycles)?
+        }
+        None => crate::views::motion_views(&p, (&mu, &arcs), cycles, "periodic optimum")?,
+    };
+    if a.compare.is_none() && !arcs.is_empty() {
+        crate::format::outln(&format!(
+            "inside the limits: {}",
+            cyclik::arcs_line(&arcs, &info.joint_names)
+        ))?;
+    }
     write_atomic(&a.out, doc.svg.as_bytes())?;
     crate::format::outln(&format!(
         "wrote {} (three views, {} cycle{}, {} search, H = {}, mu = {} rad/s)",
@@ -68,7 +105,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
         if cycles == 1 { "" } else { "s" },
         sol.method.name(),
         human(sol.shot.h),
-        crate::format::human_vec(&sol.shot.mu)
+        crate::format::human_vec(&mu)
     ))?;
     Ok(())
 }
