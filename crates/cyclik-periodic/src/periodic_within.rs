@@ -11,10 +11,12 @@
 //! whole turns into its bounds where that brings it there), r_c evaluated at
 //! every start inside, in parallel, and the least refined by Brent's
 //! minimisation between its neighbours. Where the least lies inside the
-//! loop's feasible part, r_c is stationary there and the velocity is
-//! continuous across the cycle boundary (to the refinement's accuracy; the
-//! result's q̇ mismatch says how well); where it lies at the edge, the start
-//! rests on a bound and the velocity jumps (the result says so).
+//! loop's feasible part, r_c is stationary there, and its derivative along
+//! the loop is the null-space part g of q̇(t1) − q̇(t0): the cost places its
+//! least only to the square root of its accuracy, so the result is the root
+//! of g beside it (regula falsi), where the velocity is continuous across
+//! the cycle boundary. Where the least lies at the edge, the start rests on
+//! a bound and the velocity jumps (the result says so).
 
 use crate::periodic::walk_loop;
 use crate::search::SearchOptions;
@@ -88,6 +90,10 @@ struct Point {
     start: Start,
     mu: Option<Vec<f64>>,
 }
+
+/// A refinement's evaluation: u, the start, its motion inside (with the
+/// free cost) and g = Nᵀ(q̇(t1) − q̇(t0)).
+type Found = (f64, Point, (WithinSolution, f64), f64);
 
 /// The result of the constrained search at a start.
 type Eval = Option<Result<(WithinSolution, f64), WithinReached>>;
@@ -317,8 +323,11 @@ where
         let mu = extremal_at(&trial, start, &mu0, opts)?;
         Ok(Some(Point { start, mu }))
     };
-    let mut found: Vec<(f64, Point, (WithinSolution, f64))> = vec![];
-    let mut f = |u: f64, found: &mut Vec<_>| -> Result<f64, PeriodicError> {
+    // each evaluation with g = Nᵀ(q̇(t1) − q̇(t0)) of its motion, in the
+    // basis continued from the best point's (the derivative of r_c along u,
+    // up to a positive factor)
+    let mut found: Vec<Found> = vec![];
+    let mut f = |u: f64, found: &mut Vec<Found>| -> Result<f64, PeriodicError> {
         let Some(pt) = at(u)? else {
             return Ok(f64::INFINITY);
         };
@@ -326,7 +335,10 @@ where
         match evaluate(problem, bounds, &pt, opts)? {
             Some(Ok(w)) => {
                 let c = w.0.cost;
-                found.push((u, pt, w));
+                let p = problem.with_prepared_start(pt.start);
+                let shot = crate::shot_within(&p, &w.0.mu, &w.0.arcs)?;
+                let g = p.start().null().mul_t(&shot.qd_mismatch)[0];
+                found.push((u, pt, w, g));
                 Ok(c)
             }
             _ => Ok(f64::INFINITY),
@@ -351,16 +363,64 @@ where
     };
     let (lo, lo_edge) = edge(-1.0, prev, &mut found)?;
     let (hi, hi_edge) = edge(1.0, next, &mut found)?;
+    f(0.0, &mut found)?;
     brent_min(lo, hi, 0.0, cost_of(&evals[best]), 1e-6, opts.refine, |u| {
         f(u, &mut found)
     })?;
-    // the least evaluated (the best point itself when nothing beat it)
-    let (win_u, start, (within, free_cost)) = found
-        .into_iter()
-        .filter(|(_, _, w)| w.0.cost.is_finite())
+    // the cost cannot place its least closer than its own accuracy allows;
+    // where g changes sign beside it, the root of g can (regula falsi,
+    // Illinois): there the velocity is continuous across the cycle boundary
+    let g_tol = 10.0 * problem.tol();
+    let least = found
+        .iter()
         .min_by(|a, b| a.2.0.cost.total_cmp(&b.2.0.cost))
-        .filter(|(_, _, w)| w.0.cost < cost_of(&evals[best]))
-        .map(|(u, pt, w)| (u, pt.start, w))
+        .map_or(0.0, |x| x.0);
+    let mut sorted: Vec<(f64, f64)> = found.iter().map(|x| (x.0, x.3)).collect();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let bracket = sorted
+        .windows(2)
+        .filter(|w| w[0].1 * w[1].1 < 0.0)
+        .min_by(|a, b| {
+            let d = |w: &[(f64, f64)]| (0.5 * (w[0].0 + w[1].0) - least).abs();
+            d(a).total_cmp(&d(b))
+        })
+        .map(|w| (w[0], w[1]));
+    let mut root = None;
+    if let Some((mut a, mut b)) = bracket {
+        let mut side = 0i8;
+        for _ in 0..12 {
+            let u = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
+            if !f(u, &mut found)?.is_finite() {
+                break;
+            }
+            let g = found[found.len() - 1].3;
+            root = Some(found.len() - 1);
+            if g.abs() <= g_tol {
+                break;
+            }
+            if g * b.1 < 0.0 {
+                a = b;
+                b = (u, g);
+                side = 0;
+            } else {
+                b = (u, g);
+                // the end that stays: its g halved (Illinois)
+                if side == 1 {
+                    a.1 *= 0.5;
+                }
+                side = 1;
+            }
+        }
+    }
+    // the root of g where found, else the least evaluated
+    let chosen = root.filter(|&i| found[i].3.abs() <= g_tol).or_else(|| {
+        (0..found.len())
+            .filter(|&i| found[i].2.0.cost.is_finite())
+            .min_by(|&a, &b| found[a].2.0.cost.total_cmp(&found[b].2.0.cost))
+    });
+    let (win_u, start, (within, free_cost)) = chosen
+        .map(|i| found.swap_remove(i))
+        .map(|(u, pt, w, _)| (u, pt.start, w))
         .unwrap_or_else(|| {
             let Some(Ok(w)) = &evals[best] else {
                 unreachable!("the best point is feasible")

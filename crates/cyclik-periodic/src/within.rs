@@ -37,8 +37,9 @@ pub struct WithinOptions {
     /// the fewest fraction of the way to the bounds one continuation step
     /// may take before the search gives up
     pub min_step: f64,
-    /// the fraction of the way the first step of a round tries (each step
-    /// that converges doubles the next, each that fails halves it)
+    /// the fraction of the way a round tries when the whole way at once
+    /// fails (each step that converges doubles the next, each that fails
+    /// halves it)
     pub first_step: f64,
     /// the Newton iterations and shots of each step
     pub search: SearchOptions,
@@ -53,8 +54,6 @@ impl Default for WithinOptions {
             samples: 2001,
             max_rounds: 6,
             min_step: 1.0 / 512.0,
-            // a new arc starts at length zero, where Newton's matrix is
-            // singular: far steps from there fail more often than not
             first_step: 1.0 / 32.0,
             search: SearchOptions::default().max_iterations(12),
             max_shots: 2000,
@@ -515,7 +514,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
         }
         // the continuation from the peaks (s = 0) to the bounds (s = 1);
         // a new arc's first guess is where the motion crosses its next bound
-        let (mut s, mut ds) = (0.0f64, opts.first_step.clamp(opts.min_step, 1.0));
+        let (mut s, mut ds) = (0.0f64, 1.0f64);
         let base = z.clone();
         let mut guessed = false;
         while s < 1.0 {
@@ -558,7 +557,14 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
                     ds *= 2.0;
                 }
                 None => {
-                    ds *= 0.5;
+                    // the whole way at once failed: a short step next (a
+                    // new arc starts at length zero, where Newton's matrix
+                    // is singular, and halving from far rarely helps)
+                    ds = if !guessed && ds >= 1.0 {
+                        opts.first_step.clamp(opts.min_step, 0.5)
+                    } else {
+                        ds * 0.5
+                    };
                     if ds < opts.min_step || shots >= opts.max_shots {
                         // the bound the continuation held last, still
                         // this far beyond the limit

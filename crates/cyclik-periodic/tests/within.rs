@@ -92,8 +92,8 @@ fn bad_bounds_are_refused() {
 
 /// The fully periodic optimum inside q2 ≤ −0.45 (the free one reaches
 /// −0.33): one arc on the bound, closed to 1e3·tol, inside at 20 001
-/// samples, its velocity continuous across the cycle boundary to the
-/// refinement's accuracy (1e-6 rad/s), costlier than the free periodic
+/// samples, its velocity continuous across the cycle boundary (to 1e-8
+/// rad/s: the refinement's root of g is at 10·tol), costlier than the free periodic
 /// optimum, cheaper than the constrained motion from posture A, and no
 /// start beside it on the self-motion loop (±0.01 and ±0.05 rad) does better.
 #[test]
@@ -127,7 +127,7 @@ fn the_periodic_optimum_inside_the_bounds_is_the_least_over_the_starts() {
         w.cost
     );
     let jump = shot.qd_mismatch.iter().map(|v| v * v).sum::<f64>().sqrt();
-    assert!(jump < 1e-6, "velocity jump {jump}");
+    assert!(jump < 1e-8, "velocity jump {jump}");
     let t = linspace(0.0, 1.0, 20_001);
     for y in trajectory_within(&q, &[mu], &w.arcs, &t).unwrap() {
         assert!(y[1] <= -0.45 + 1e-9, "q2 = {}", y[1]);

@@ -47,7 +47,7 @@ def test_periodic_and_extremals_respect_the_limits_as_the_command_line_does():
     assert p.cost > free.cost
     assert abs(p.unconstrained_cost - free.cost) <= 1e-12 * free.cost
     assert p.kind == "minimum"
-    assert p.qd_mismatch_norm < 1e-6
+    assert p.qd_mismatch_norm < 1e-8
     q = np.asarray(p.trajectory(np.linspace(0.0, 1.0, 2001))["q"])
     assert q[:, 1].max() <= -0.45 + 1e-9
     assert p.active_limits[0]["joint"] == "q2"

@@ -148,7 +148,7 @@ fn report_warns_ignore_is_silent_and_periodic_moves_inside() {
 /// leaves joint 2's lower limit by 0.24 rad; respect moves the start along
 /// the self-motion loop to a motion inside (20 000 samples, to 1e-6 rad)
 /// that rests joint 2 on its limit, its velocity continuous at the cycle
-/// boundary, costlier than the free one, and what solve finds from its
+/// boundary (to 1e-8 rad/s), costlier than the free one, and what solve finds from its
 /// start (the fixed-start optimum inside) to 1e-8 relative.
 #[test]
 fn periodic_respect_on_the_panda() {
