@@ -23,6 +23,7 @@ mod args;
 mod errors;
 mod motion;
 mod problem;
+mod respect;
 mod results;
 
 use pyo3::prelude::*;

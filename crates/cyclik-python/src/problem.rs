@@ -296,48 +296,7 @@ impl Problem {
         opts.h_tol = h_tol;
         let p = &self.inner;
         let found = py.detach(|| p.extremals(opts)).map_err(value_error)?;
-        let info = &self.info;
-        py.detach(|| {
-            // under respect, an extremal that leaves the limits becomes the
-            // least-cost closed motion inside them from it (as solve does);
-            // one no motion inside was found from stays free, its violation
-            // shown, and is not the global one
-            let mut out = Vec::with_capacity(found.len());
-            for e in &found {
-                let mut e = e.clone();
-                let (motion, free_cost, inside) =
-                    match ::cyclik::respect_limits(p, info, &e.shot.mu)? {
-                        Some(::cyclik::Respected::Inside(w)) => {
-                            let free_cost = e.shot.cost;
-                            e.shot = p.shot_within(&w.mu, &w.arcs)?;
-                            (
-                                Motion::new(p, &w.mu, info).with_arcs(w.arcs),
-                                Some(free_cost),
-                                true,
-                            )
-                        }
-                        Some(::cyclik::Respected::Reached(_)) => {
-                            (Motion::new(p, &e.shot.mu, info), None, false)
-                        }
-                        None => (Motion::new(p, &e.shot.mu, info), None, true),
-                    };
-                out.push((e, motion.measured(info, free_cost)?, inside));
-            }
-            let least = out
-                .iter()
-                .filter(|o| o.2)
-                .map(|o| o.0.shot.cost)
-                .fold(f64::INFINITY, f64::min);
-            Ok::<_, ::cyclik::Error>(
-                out.into_iter()
-                    .map(|(mut e, m, inside)| {
-                        e.global = inside && e.shot.cost == least;
-                        Extremal::new(&e, m)
-                    })
-                    .collect(),
-            )
-        })
-        .map_err(value_error)
+        crate::respect::respected_extremals(py, p, &self.info, &found)
     }
 
     /// The fully periodic optimum (no velocity jump), from μ0 at the given
@@ -379,67 +338,14 @@ impl Problem {
         })?;
         let motion = Motion::from_start(p, &s.shot.q0, &s.shot.qd0, &self.info);
         if s.converged {
-            let info = &self.info;
-            // under respect, the least-cost periodic motion inside the limits
-            // when the free one leaves them (redundancy 1)
-            let inside = py
-                .detach(|| {
-                    let from = p.with_start(&s.shot.q0)?;
-                    let mu: Vec<f64> = from.start().null().mul_t(&s.shot.qd0)[..p.redundancy()]
-                        .iter()
-                        .map(|v| -v)
-                        .collect();
-                    let r = ::cyclik::respect_periodic(&from, info, &mu)?;
-                    let outside = match &r {
-                        None => ::cyclik::max_limit_violation(&from, &mu, &info.narrowed_limits())?
-                            .filter(|v| {
-                                *v > 0.0
-                                    && info.limits_mode == ::cyclik::LimitsMode::Respect
-                                    && info.outside_limits.is_none()
-                            }),
-                        Some(_) => None,
-                    };
-                    Ok::<_, ::cyclik::Error>((r, outside))
-                })
-                .map_err(value_error)?;
-            return match inside {
-                (None, None) => {
-                    let motion = py
-                        .detach(|| motion.measured(info, None))
-                        .map_err(value_error)?;
-                    Ok(PeriodicSolution::new(&s, global_search, motion))
-                }
-                (None, Some(v)) => Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                    "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for redundancy 1: solve from a q0 inside, or limits='report' for this motion with its violation",
-                    human(s.shot.cost),
-                    human(v)
-                ))),
-                (Some(::cyclik::PeriodicRespected::Inside(b)), _) => {
-                    let (q, m, w) = *b;
-                    let arcs = w.within.arcs.clone();
-                    let mut c = s.clone();
-                    c.shot = q
-                        .shot_within(&m, &arcs)
-                        .map_err(|e| value_error(::cyclik::Error::from(e)))?;
-                    c.alpha = vec![];
-                    let motion = py
-                        .detach(|| {
-                            Motion::new(&q, &m, info)
-                                .with_arcs(arcs)
-                                .measured(info, Some(s.shot.cost))
-                        })
-                        .map_err(value_error)?;
-                    Ok(PeriodicSolution::new(&c, global_search, motion).respected())
-                }
-                (Some(::cyclik::PeriodicRespected::Reached(r)), _) => {
-                    Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                        "no fully periodic motion inside the joint limits was found: of {} starts along the self-motion loop, {} lie inside the limits and none gave a closed motion inside (the free optimum costs {}); limits='report' returns the free motion with its violation",
-                        r.points,
-                        r.inside,
-                        human(s.shot.cost)
-                    )))
-                }
-            };
+            return crate::respect::respected_periodic(
+                py,
+                p,
+                &self.info,
+                &s,
+                global_search,
+                motion,
+            );
         }
         let partial = Py::new(py, PeriodicSolution::new(&s, global_search, motion))?.into_any();
         Err(search_failed(
