@@ -133,22 +133,9 @@ pub fn respect_limits(
     info: &StartInfo,
     mu: &[f64],
 ) -> Result<Option<Respected>, Error> {
-    if info.limits_mode != LimitsMode::Respect {
-        return Ok(None);
-    }
-    // a start allowed outside the limits (allow_outside_limits, warned
-    // already) cannot be kept inside: the free motion is reported
-    if info.outside_limits.is_some() {
-        return Ok(None);
-    }
-    let Some(bounds) = info.joint_bounds() else {
+    let Some(bounds) = bounds_to_keep(p, info, mu)? else {
         return Ok(None);
     };
-    let bounds = bounds?;
-    let outside = crate::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
-    if outside <= 0.0 {
-        return Ok(None);
-    }
     let q0 = p.start().q0();
     if let Some(i) =
         (0..q0.len()).find(|&i| !(q0[i] > bounds.lower()[i] && q0[i] < bounds.upper()[i]))
@@ -193,20 +180,12 @@ pub fn respect_periodic(
     info: &StartInfo,
     mu: &[f64],
 ) -> Result<Option<PeriodicRespected>, Error> {
-    if info.limits_mode != LimitsMode::Respect
-        || info.outside_limits.is_some()
-        || from.redundancy() != 1
-    {
+    if from.redundancy() != 1 {
         return Ok(None);
     }
-    let Some(bounds) = info.joint_bounds() else {
+    let Some(bounds) = bounds_to_keep(from, info, mu)? else {
         return Ok(None);
     };
-    let bounds = bounds?;
-    let outside = crate::max_limit_violation(from, mu, &info.narrowed_limits())?.unwrap_or(0.0);
-    if outside <= 0.0 {
-        return Ok(None);
-    }
     let opts = PeriodicWithinOptions::default();
     Ok(Some(
         match from.solve_periodic_within(&bounds, *from.start(), mu, &opts)? {
@@ -216,17 +195,31 @@ pub fn respect_periodic(
                 let qd0 = w.start.initial_velocity(&w.within.mu);
                 let n = cyclik_kinematics::Chain::dof(from.chain());
                 let mu = -p.start().null().mul_t(&qd0[..n])[0];
-                Respected::periodic(p, vec![mu], w)
+                PeriodicRespected::Inside(Box::new((p, vec![mu], w)))
             }
             Err(r) => PeriodicRespected::Reached(r),
         },
     ))
 }
 
-impl Respected {
-    fn periodic(p: SpecProblem, mu: Vec<f64>, w: PeriodicWithin) -> PeriodicRespected {
-        PeriodicRespected::Inside(Box::new((p, mu, w)))
+/// The bounds respect keeps the motion from μ in, when it has something
+/// to do: the mode is respect, the start is not one allowed outside the
+/// limits (allow_outside_limits, warned already: its free motion is
+/// reported), the arm has limits and the free motion leaves them.
+fn bounds_to_keep(
+    p: &SpecProblem,
+    info: &StartInfo,
+    mu: &[f64],
+) -> Result<Option<JointBounds>, Error> {
+    if info.limits_mode != LimitsMode::Respect || info.outside_limits.is_some() {
+        return Ok(None);
     }
+    let Some(bounds) = info.joint_bounds() else {
+        return Ok(None);
+    };
+    let bounds = bounds?;
+    let outside = crate::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
+    Ok((outside > 0.0).then_some(bounds))
 }
 
 /// The shot of a motion inside the bounds: its start, end, e, H, cost and
