@@ -8,6 +8,7 @@ mod cli {
     pub mod controller;
     pub mod limits;
     pub mod respect;
+    pub mod respect_panda;
     pub mod timing;
     pub mod weights;
 }
