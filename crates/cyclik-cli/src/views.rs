@@ -5,7 +5,9 @@
 
 use cyclik::Algorithms;
 use cyclik::{Chain, Error, Metric, Problem, Task, linspace};
-use cyclik_figures::{AnimatedSvg, PALETTE, SpatialTrack, ViewsAnimation, animate_views};
+use cyclik_figures::{
+    AnimatedSvg, JointStrip, PALETTE, SpatialTrack, ViewsAnimation, animate_views,
+};
 
 /// Frames per period of a one-arm animation.
 pub const FRAMES_PER_PERIOD: usize = 96;
@@ -128,23 +130,26 @@ fn mu_text(mu: &[f64]) -> String {
 }
 
 /// The solution from `mu` (with its arcs on the joint limits) over `cycles`
-/// periods in three views.
+/// periods in three views, and under them each joint's angle beside its
+/// limits (less `limit_margin`, what respect keeps), named as `info` names
+/// the joints.
 pub fn motion_views<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     (mu, arcs): (&[f64], &[cyclik::LimitArc]),
     cycles: usize,
-    label: &str,
+    info: &cyclik::StartInfo,
 ) -> Result<AnimatedSvg, Error>
 where
     Problem<C, T, K>: Algorithms,
 {
     let (times, qs) = periodic_postures(p, (mu, arcs), cycles, FRAMES_PER_PERIOD)?;
+    let label = "periodic optimum";
     let title = if cycles > 1 {
         format!("cyclik: {label}, {cycles} cycles")
     } else {
         format!("cyclik: {label}, one period")
     };
-    let a = ViewsAnimation::new(
+    let mut a = ViewsAnimation::new(
         &title,
         times,
         task_path(p),
@@ -154,6 +159,18 @@ where
             PALETTE[0],
         )],
     );
+    let m = info.limit_margin;
+    a.joints = (0..p.chain().dof())
+        .map(|j| {
+            let limit = info.limits.get(j).copied().flatten();
+            JointStrip::new(
+                info.joint_names.get(j).map_or("", String::as_str),
+                qs.iter().map(|q| q[j]).collect(),
+                limit.map(|(l, _)| l + m),
+                limit.map(|(_, u)| u - m),
+            )
+        })
+        .collect();
     animate_views(&a).map_err(figure_err)
 }
 

@@ -79,7 +79,9 @@ fn three_views(svg: &str, arms: usize) -> Vec<(Vec<(f64, f64)>, Vec<Vec<(f64, f6
     assert!(starts.windows(2).all(|w| w[0] < w[1]), "views in order");
     (0..3)
         .map(|v| {
-            let end = starts.get(v + 1).copied().unwrap_or(svg.len());
+            // the joint strips under the views come after the last one
+            let strips = svg.find("<g class=\"joint-strips\"").unwrap_or(svg.len());
+            let end = starts.get(v + 1).copied().unwrap_or(strips);
             let view = &svg[starts[v]..end];
             let points = attributes(view, "<polyline", "points");
             let widths = attributes(view, "<polyline", "stroke-width");
@@ -121,6 +123,57 @@ fn the_panda_plays_in_three_views_with_its_tip_on_the_path() {
             );
         }
     }
+    std::fs::remove_file(&out).unwrap();
+}
+
+/// Under the views, one strip per joint; from a start where the free
+/// optimum goes below joint 2's lower limit, the motion drawn (respect's)
+/// rests joint 2 on it: its strip alone shows the band beyond the limit,
+/// and its curve reaches the band's edge (to 0.05 px) without entering it.
+#[test]
+fn the_strips_show_joint_2_resting_on_its_limit() {
+    let file = root("data/panda-circle.toml");
+    let out = temp("panda-limits.svg");
+    let q0 = "-2.035062817858178,-1.756772698962299,0.6056492824676742,-2.205475597673802,1.0376799413449287,0.707097607726861,-0.466279135600924";
+    let o = ok(&[
+        "animate",
+        "--problem",
+        &file,
+        "--cost",
+        "velocity",
+        "--q0",
+        q0,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("panda_joint2"));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    three_views(&svg, 1);
+    let strips: Vec<&str> = svg.split("<g class=\"strip\">").skip(1).collect();
+    assert_eq!(strips.len(), 7);
+    let band = "fill=\"#f4c7c7\"";
+    for (j, strip) in strips.iter().enumerate() {
+        assert!(strip.contains(&format!(">panda_joint{}", j + 1)), "{j}");
+        assert_eq!(strip.contains(band), j == 1, "the band of joint {}", j + 1);
+    }
+    let band_top: f64 = strips[1]
+        .split(band)
+        .next()
+        .unwrap()
+        .rsplit("y=\"")
+        .next()
+        .unwrap()[..]
+        .split('"')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let curve = attributes(strips[1], "<polyline", "points");
+    let lowest = frames(curve[0])[0]
+        .iter()
+        .map(|p| p.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!((lowest - band_top).abs() < 0.05, "{lowest} vs {band_top}");
     std::fs::remove_file(&out).unwrap();
 }
 

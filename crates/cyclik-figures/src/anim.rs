@@ -64,6 +64,8 @@ pub struct AnimatedSvg {
     pub size: (f64, f64),
     /// the drawing area of each panel
     pub panels: Vec<Rect>,
+    /// the plot area of each joint strip (empty without strips)
+    pub strips: Vec<Rect>,
     /// display pixels per unit of length
     pub scale: f64,
     pub(crate) origin: Vec<(f64, f64)>,
@@ -190,6 +192,7 @@ pub fn animate(a: &Animation) -> Result<AnimatedSvg, FigureError> {
         svg: s,
         size: (width, height),
         panels,
+        strips: vec![],
         scale,
         origin,
     })

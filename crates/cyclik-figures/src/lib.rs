@@ -30,7 +30,8 @@
 //! task path, the tip's trace growing, a cycle counter. [`animate_views`]
 //! does the same for arms in space, in three orthographic views side by side
 //! ([`View`]: front x–z, side y–z, top x–y), at one common scale, with the
-//! arms overlaid in each view.
+//! arms overlaid in each view, and under them, when given, each joint's
+//! angle over the frames beside its limits ([`JointStrip`]).
 //!
 //! ```
 //! use cyclik_figures::{Axis, Figure, Panel, Series, render};
@@ -59,6 +60,7 @@ mod draw;
 mod geom;
 mod render;
 mod smil;
+mod strips;
 mod views;
 
 pub use anim::{AnimatedSvg, Animation, ArmTrack, animate};
@@ -66,4 +68,5 @@ pub use chart::{Axis, Figure, PALETTE, Panel, Rgb, Scale, Series, strobe};
 pub use geom::{Rect, format_tick, nice_ticks, power_of_ten, text_width};
 pub use render::{FONT, FigureError, PanelLayout, Rendered, SCALE, TICK_FONT, render};
 pub use smil::TIP;
+pub use strips::JointStrip;
 pub use views::{SpatialTrack, View, ViewsAnimation, animate_views};

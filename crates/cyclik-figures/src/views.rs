@@ -9,6 +9,7 @@ use crate::render::{FONT, FigureError, TICK_FONT};
 use crate::smil::{
     Clock, GHOST, Layers, PATH, TIP, arm_layers, counter_room, esc, footer, legend, pts,
 };
+use crate::strips::{self, JointStrip};
 use std::fmt::Write as _;
 
 /// An orthographic view onto a plane of the base frame. Each keeps the
@@ -104,6 +105,9 @@ pub struct ViewsAnimation {
     pub view_height: f64,
     /// the most the three views may take side by side, in display pixels
     pub max_width: f64,
+    /// joint-angle strips under the views, each beside its limits (none by
+    /// default)
+    pub joints: Vec<JointStrip>,
 }
 
 impl ViewsAnimation {
@@ -119,6 +123,7 @@ impl ViewsAnimation {
             start_at: 0.0,
             view_height: 400.0,
             max_width: 1200.0,
+            joints: vec![],
         }
     }
 }
@@ -200,6 +205,7 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
     if !(a.view_height > 0.0 && a.view_height.is_finite() && a.max_width > 0.0) {
         return bad("the view height and the width must be positive");
     }
+    strips::check(&a.joints, n).map_err(|m| FigureError(m.to_string()))?;
     let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
     for arm in &a.arms {
         let joints = arm.frames.first().map_or(0, |f| f.len());
@@ -254,9 +260,14 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
     if clock.cycles > 1 {
         entries.push(("posture after each cycle".into(), arm_colors, 0.4));
     }
+    if a.joints.iter().any(JointStrip::shows_a_limit) {
+        entries.push(("beyond a joint's limit".into(), vec![strips::BEYOND], 1.0));
+    }
     let legend = legend(entries, counter_room(clock.cycles), width);
     let foot = FONT * 0.9 + legend.rows as f64 * 1.4 * FONT;
-    let height = (top + box_h + foot).ceil();
+    let strips_h = strips::height(&a.joints, width - 2.0 * MARGIN);
+    let strips_top = top + box_h + if strips_h > 0.0 { 0.6 * FONT } else { 0.0 };
+    let height = (strips_top + strips_h + foot).ceil();
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -330,12 +341,19 @@ pub fn animate_views(a: &ViewsAnimation) -> Result<AnimatedSvg, FigureError> {
         panels.push(r);
         origin.push(o);
     }
-    footer(&mut s, top + box_h + 1.4 * FONT, &clock, &legend);
+    let strip_plots = strips::draw(
+        &mut s,
+        &a.joints,
+        (MARGIN, width - MARGIN, strips_top),
+        &clock,
+    );
+    footer(&mut s, strips_top + strips_h + 1.4 * FONT, &clock, &legend);
     s.push_str("</svg>\n");
     Ok(AnimatedSvg {
         svg: s,
         size: (width, height),
         panels,
+        strips: strip_plots,
         scale,
         origin,
     })
@@ -401,6 +419,50 @@ mod tests {
                 assert!(doc.panels[i].inflate(-1.0).contains(q), "{v:?}: {q:?}");
             }
         }
+    }
+
+    /// Strips under the views: one plot each, below the views and inside the
+    /// document; a band only where a limit lies in the range drawn, and a
+    /// cursor and a dot per strip on the views' clock.
+    #[test]
+    fn joint_strips_under_the_views() {
+        let mut a = spinning();
+        let wave: Vec<f64> = a
+            .times
+            .iter()
+            .map(|t| (std::f64::consts::TAU * t).sin())
+            .collect();
+        a.joints = vec![
+            JointStrip::new("near", wave.clone(), Some(-1.0), Some(5.0)),
+            JointStrip::new("far", wave.clone(), Some(-50.0), Some(50.0)),
+            JointStrip::new("none", wave, None, None),
+        ];
+        let doc = animate_views(&a).unwrap();
+        assert_eq!(doc.strips.len(), 3);
+        let bottom = doc.panels.iter().map(|p| p.y1).fold(0.0, f64::max);
+        for r in &doc.strips {
+            assert!(
+                r.y0 > bottom && r.y1 < doc.size.1 && r.x1 <= doc.size.0,
+                "{r:?}"
+            );
+        }
+        let band = format!("fill=\"{}\"", strips::BEYOND.hex());
+        assert_eq!(
+            doc.svg.matches(&band).count(),
+            1,
+            "one band: the near lower limit"
+        );
+        assert!(doc.svg.contains("beyond a joint"));
+        // the arm's tip in three views, a cursor and a dot per strip
+        assert_eq!(doc.svg.matches("<animateTransform").count(), 3 + 2 * 3);
+        let mut far = spinning();
+        far.joints = vec![a.joints[1].clone()];
+        let doc = animate_views(&far).unwrap();
+        assert!(!doc.svg.contains("beyond a joint"));
+        // a strip that does not match the frames is refused
+        let mut bad = spinning();
+        bad.joints = vec![JointStrip::new("short", vec![0.0], None, None)];
+        assert!(animate_views(&bad).is_err());
     }
 
     #[test]

@@ -89,7 +89,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
             }
             crate::views::compare_views(&p, &sol.shot.mu, cycles)?
         }
-        None => crate::views::motion_views(&p, (&mu, &arcs), cycles, "periodic optimum")?,
+        None => crate::views::motion_views(&p, (&mu, &arcs), cycles, &info)?,
     };
     if a.compare.is_none() && !arcs.is_empty() {
         crate::format::outln(&format!(
