@@ -39,6 +39,7 @@
 
 mod bounds;
 mod bracket;
+mod broyden;
 mod close;
 mod cost;
 mod display;
@@ -58,6 +59,7 @@ mod periodic_within;
 mod posture;
 mod problem;
 mod rhs;
+mod routes;
 mod search;
 mod shot;
 mod spline;
@@ -90,6 +92,7 @@ pub use problem::{
     DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES, check_reach,
 };
 pub use rhs::{EulerLagrange, RhsFailure};
+pub use routes::Route;
 pub use search::{SearchMethod, SearchOptions, Solution, Stop, default_h_tol};
 pub use shot::{SensitiveShot, Shot, ShotOptions, shoot, shoot_from, shoot_sensitive};
 pub use spline::{MAX_WAYPOINTS, Spline, Spline3, solve_cyclic_tridiagonal};

@@ -19,9 +19,9 @@
 //! samples it, [`accel_within`] gives q̈ on it.
 
 pub use crate::bounds::{JointBounds, LimitArc, Side};
+use crate::broyden::{Carried, broyden};
 use crate::held::HeldLagrange;
 use crate::integrate::ode_error;
-use crate::newton::{NewtonPoint, damped_newton};
 use crate::{Metric, PeriodicError, Problem, SearchOptions, Task, linspace};
 use cyclik_kinematics::{Chain, ChainVisitor, Vector};
 use cyclik_ode::{Integrator, NoObserver, Observer, Sampler};
@@ -352,54 +352,43 @@ fn arcs_of(targets: &[Target], times: &[f64]) -> Vec<LimitArc> {
         .collect()
 }
 
-/// Solves G(z) = 0 from `z0` by damped Newton with a forward-difference
-/// Jacobian; the result when ‖G‖∞ ≤ `accept`.
+/// Solves G(z) = 0 from `z0` by Newton with the Jacobian carried in `jac`
+/// (forward differences, then Broyden's updates: [`broyden`]); the result
+/// when ‖G‖∞ ≤ `accept` (polished towards `polish` while steps descend) and
+/// every arc leaves after it enters.
+#[allow(clippy::too_many_arguments)]
 fn newton_at<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     targets: &[Target],
     s: f64,
     z0: &[f64],
-    accept: f64,
-    opts: &SearchOptions,
+    accept: (f64, f64),
+    max_evals: usize,
+    jac: &mut Carried,
     shots: &mut usize,
     budget: usize,
 ) -> Option<Vec<f64>> {
     let r = p.redundancy();
     let period = p.task().period();
-    let k = z0.len();
-    let mut eval = |z: &[f64]| -> Result<NewtonPoint<()>, PeriodicError> {
-        *shots += 1 + k;
-        let (g, _, _) = conditions(p, targets, s, z, budget)?;
-        let mut jac = vec![vec![0.0; k]; g.len()];
-        for c in 0..k {
-            let h = if c < r {
-                1e-6 * (1.0 + z[c].abs())
+    // forward differences: at h = 1e-6 the integrator's own error (tol, not
+    // smooth in z) bounds the accuracy as it bounds a central difference's
+    let h: Vec<f64> = z0
+        .iter()
+        .enumerate()
+        .map(|(c, z)| {
+            if c < r {
+                1e-6 * (1.0 + z.abs())
             } else {
                 1e-6 * period
-            };
-            // forward differences: at h = 1e-6 the integrator's own error
-            // (tol, not smooth in z) bounds the accuracy as it bounds a
-            // central difference's, at half the shots
-            let mut zp = z.to_vec();
-            zp[c] += h;
-            let (gp, _, _) = conditions(p, targets, s, &zp, budget)?;
-            for (row, (a, b)) in jac.iter_mut().zip(gp.iter().zip(&g)) {
-                row[c] = (a - b) / h;
             }
-        }
-        let merit = 0.5 * g.iter().map(|v| v * v).sum::<f64>();
-        Ok(NewtonPoint {
-            g,
-            merit,
-            jac,
-            data: (),
         })
-    };
-    let run = damped_newton(z0.to_vec(), 0.5 * (0.01 * accept).powi(2), opts, &mut eval);
-    let run = run.ok()?;
-    let worst = run.point.g.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    let ordered = run.z[r..].chunks(2).all(|w| w[1] >= w[0]);
-    (worst <= accept && ordered).then_some(run.z)
+        .collect();
+    let run = broyden(z0, accept, &h, max_evals, jac, |z| {
+        conditions(p, targets, s, z, budget).map(|(g, _, _)| g)
+    });
+    *shots += run.evaluations;
+    let z = run.root?;
+    z[r..].chunks(2).all(|w| w[1] >= w[0]).then_some(z)
 }
 
 /// The excursions of the motion beyond the bounds: for each joint and side
@@ -517,9 +506,18 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
         let (mut s, mut ds) = (0.0f64, 1.0f64);
         let base = z.clone();
         let mut guessed = false;
+        let mut jac: Carried = None;
+        // the step before, for the secant predictor
+        let mut before: Option<(f64, Vec<f64>)> = None;
         while s < 1.0 {
             let next = (s + ds).min(1.0);
             let mut z0 = z.clone();
+            if let Some((s0, z_before)) = &before {
+                let w = (next - s) / (s - s0);
+                for (a, b) in z0.iter_mut().zip(z_before) {
+                    *a += w * (*a - b);
+                }
+            }
             if !guessed {
                 // the new arcs' times: the crossings of the bound at `next`
                 for (k, t) in targets.iter().enumerate().skip(first) {
@@ -535,22 +533,31 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
                     }
                 }
             }
+            // the last step is polished as far as Newton descends, to a
+            // hundredth of what it must reach (the steps on the way are not)
             let accept = if next >= 1.0 {
-                final_accept
+                (final_accept, 0.01 * final_accept)
             } else {
-                step_accept
+                (step_accept, step_accept)
             };
-            // damped Newton counts evaluations, each 1 + k shots
-            let mut search = opts.search;
-            search.max_shots = opts.max_shots.saturating_sub(shots) / (1 + z0.len());
-            let found = if search.max_shots == 0 {
+            // as many evaluations as the iterations of a Newton with a
+            // fresh Jacobian each time would take, within the shots left
+            let max_evals = (opts.search.max_iterations * (1 + z0.len()))
+                .min(opts.max_shots.saturating_sub(shots));
+            let found = if max_evals == 0 {
                 None
             } else {
-                newton_at(p, &targets, next, &z0, accept, &search, &mut shots, budget)
+                newton_at(
+                    p, &targets, next, &z0, accept, max_evals, &mut jac, &mut shots, budget,
+                )
             };
             match found {
                 Some(found) => {
-                    z = found;
+                    if guessed {
+                        before = Some((s, std::mem::replace(&mut z, found)));
+                    } else {
+                        z = found;
+                    }
                     s = next;
                     steps += 1;
                     guessed = true;
