@@ -457,4 +457,24 @@ pub struct RespectSearchJson {
     pub at_edge: bool,
     /// the cost of the free fixed-start extremal from the same start
     pub fixed_start_free_cost: f64,
+    /// the routes the limits leave on the self-motion loop: runs of
+    /// consecutive starts with a closed motion inside, in the walk's order
+    pub routes: Vec<RouteJson>,
+    /// the route taken (an index into `routes`): the one with the least cost
+    pub route: usize,
+}
+
+/// One route of `periodic` under respect.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct RouteJson {
+    /// where it begins and ends along the loop: arc length in joint space
+    /// (rad) from the free periodic optimum's start, in the walk's
+    /// direction; `from` is negative for a route through that start
+    pub from: f64,
+    /// where it ends (≥ `from`)
+    pub to: f64,
+    /// the starts walked on it (0.05 rad apart)
+    pub starts: usize,
+    /// the least cost among them, before the refinement between starts
+    pub least_cost: f64,
 }

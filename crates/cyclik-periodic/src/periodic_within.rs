@@ -19,6 +19,7 @@
 //! a bound and the velocity jumps (the result says so).
 
 use crate::periodic::walk_loop;
+use crate::routes::{Route, routes_of};
 use crate::search::SearchOptions;
 use crate::within::{JointBounds, WithinOptions, WithinReached, WithinSolution, solve_within};
 use crate::{Basis, Metric, PeriodicError, Problem, Start, Task, solve_newton};
@@ -70,6 +71,11 @@ pub struct PeriodicWithin {
     pub feasible: usize,
     /// constrained searches run (walk and refinement)
     pub evaluations: usize,
+    /// the routes: the runs of consecutive starts with a motion inside,
+    /// in the walk's order
+    pub routes: Vec<Route>,
+    /// the route the result lies on (an index into `routes`)
+    pub route: usize,
 }
 
 /// The furthest [`solve_periodic_within`] came when no start gave a closed
@@ -292,6 +298,9 @@ where
             closest,
         }));
     };
+    let costs: Vec<f64> = evals.iter().map(cost_of).collect();
+    let (routes, route_of) = routes_of(&costs, opts.step);
+    let route = route_of[best].expect("the best start has a motion inside");
     // refine between the neighbours: u ∈ [−1, 1] about the best point,
     // each side the chord to the neighbour projected onto x(t0)
     let len = points.len();
@@ -437,6 +446,8 @@ where
         points: len,
         feasible,
         evaluations,
+        routes,
+        route,
     }))
 }
 

@@ -167,6 +167,17 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
             evaluations: w.evaluations,
             at_edge: w.at_edge,
             fixed_start_free_cost: w.free_cost,
+            routes: w
+                .routes
+                .iter()
+                .map(|r| crate::json::RouteJson {
+                    from: r.from,
+                    to: r.to,
+                    starts: r.starts,
+                    least_cost: r.least_cost,
+                })
+                .collect(),
+            route: w.route,
         }),
         min_period,
         period: cyclik::Task::period(from.task()),

@@ -134,6 +134,15 @@ fn report_warns_ignore_is_silent_and_periodic_moves_inside() {
     assert_eq!(v["respect_search"]["at_edge"], false);
     assert_eq!(v["active_limits"][0]["joint"], "q2");
     assert_eq!(v["kind"], "minimum");
+    // q2 ≤ −0.45 cuts Task 1's loop into separate routes: the one taken
+    // is the least, and the result lies below its least start
+    let routes = v["respect_search"]["routes"].as_array().unwrap();
+    assert!(routes.len() >= 2, "{routes:?}");
+    let taken = &routes[v["respect_search"]["route"].as_u64().unwrap() as usize];
+    for r in routes {
+        assert!(num(taken, "least_cost") <= num(r, "least_cost"));
+    }
+    assert!(num(&v, "cost") <= num(taken, "least_cost") * (1.0 + 1e-9));
     let out = cyclik(&["periodic", "--lower=-3,-3,-3", "--upper=3,-0.45,3"]);
     ok(&out);
     let text = String::from_utf8_lossy(&out.stdout);
@@ -203,6 +212,24 @@ fn periodic_respect_on_the_panda() {
     ]);
     let fixed = num(&s, "cost");
     assert!((fixed - cost).abs() < 1e-8 * cost, "{fixed} vs {cost}");
+    // the routes: ordered and apart along the loop, their starts those
+    // inside; the one taken the least, its least start no cheaper than the
+    // refined result (to the integrator's tolerance)
+    let search = &v["respect_search"];
+    let routes = search["routes"].as_array().unwrap();
+    assert!(!routes.is_empty());
+    let starts: u64 = routes.iter().map(|r| r["starts"].as_u64().unwrap()).sum();
+    assert_eq!(starts, search["inside"].as_u64().unwrap());
+    for w in routes.windows(2) {
+        assert!(num(&w[0], "to") < num(&w[1], "from"), "{w:?}");
+    }
+    let taken = &routes[search["route"].as_u64().unwrap() as usize];
+    let least = routes
+        .iter()
+        .map(|r| num(r, "least_cost"))
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(num(taken, "least_cost"), least);
+    assert!(cost <= least * (1.0 + 1e-9), "{cost} vs {least}");
 }
 
 /// Limits no closed motion fits: exit 1, one line saying how far the
