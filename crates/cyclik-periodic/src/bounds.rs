@@ -1,5 +1,5 @@
-//! Joint bounds and the arcs of a motion that rest on them
-//! ([`crate::solve_within`]).
+//! Joint bounds, the arcs of a motion that rest on them
+//! ([`crate::solve_within`]) and the excursions of a motion beyond them.
 
 use crate::PeriodicError;
 
@@ -94,4 +94,40 @@ pub struct LimitArc {
     pub enter: f64,
     /// the time it leaves
     pub leave: f64,
+}
+
+/// The excursions of the motion beyond the bounds: for each joint and side
+/// the maximal runs of samples outside, as (joint, side, first time, last
+/// time, peak value).
+pub(crate) fn excursions(
+    bounds: &JointBounds,
+    times: &[f64],
+    states: &[Vec<f64>],
+    n: usize,
+    slack: f64,
+) -> Vec<(usize, Side, f64, f64, f64)> {
+    let mut out = vec![];
+    for j in 0..n.min(bounds.lower().len()) {
+        for side in [Side::Lower, Side::Upper] {
+            let mut run: Option<(f64, f64, f64)> = None;
+            for (&t, y) in times.iter().zip(states) {
+                let v = y[j];
+                if bounds.excess(j, side, v) > slack {
+                    run = Some(match run {
+                        None => (t, t, v),
+                        Some((a, _, pk)) => {
+                            let worse = side.sign() * (v - pk) > 0.0;
+                            (a, t, if worse { v } else { pk })
+                        }
+                    });
+                } else if let Some((a, b, pk)) = run.take() {
+                    out.push((j, side, a, b, pk));
+                }
+            }
+            if let Some((a, b, pk)) = run {
+                out.push((j, side, a, b, pk));
+            }
+        }
+    }
+    out
 }

@@ -18,6 +18,7 @@
 //! [`solve_within`] returns the result with its arcs; [`trajectory_within`]
 //! samples it, [`accel_within`] gives q̈ on it.
 
+use crate::bounds::excursions;
 pub use crate::bounds::{JointBounds, LimitArc, Side};
 use crate::broyden::{Carried, broyden};
 use crate::held::HeldLagrange;
@@ -389,42 +390,6 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
     *shots += run.evaluations;
     let z = run.root?;
     z[r..].chunks(2).all(|w| w[1] >= w[0]).then_some(z)
-}
-
-/// The excursions of the motion beyond the bounds: for each joint and side
-/// the maximal runs of samples outside, as (joint, side, first time, last
-/// time, peak value).
-fn excursions(
-    bounds: &JointBounds,
-    times: &[f64],
-    states: &[Vec<f64>],
-    n: usize,
-    slack: f64,
-) -> Vec<(usize, Side, f64, f64, f64)> {
-    let mut out = vec![];
-    for j in 0..n.min(bounds.lower().len()) {
-        for side in [Side::Lower, Side::Upper] {
-            let mut run: Option<(f64, f64, f64)> = None;
-            for (&t, y) in times.iter().zip(states) {
-                let v = y[j];
-                if bounds.excess(j, side, v) > slack {
-                    run = Some(match run {
-                        None => (t, t, v),
-                        Some((a, _, pk)) => {
-                            let worse = side.sign() * (v - pk) > 0.0;
-                            (a, t, if worse { v } else { pk })
-                        }
-                    });
-                } else if let Some((a, b, pk)) = run.take() {
-                    out.push((j, side, a, b, pk));
-                }
-            }
-            if let Some((a, b, pk)) = run {
-                out.push((j, side, a, b, pk));
-            }
-        }
-    }
-    out
 }
 
 /// The least-cost motion from the problem's start that closes (q(T) = q0)
