@@ -13,10 +13,10 @@ use cyclik_kinematics::linalg::solve_dense;
 /// differences at the next start).
 pub(crate) type Carried = Option<Vec<Vec<f64>>>;
 
-/// What [`broyden`] found: the root when ‖g‖∞ ≤ `accept`, and the
-/// evaluations it took.
+/// What [`broyden`] found: the root when ‖g‖∞ ≤ `accept` (with its ‖g‖∞),
+/// and the evaluations it took.
 pub(crate) struct Broyden {
-    pub(crate) root: Option<Vec<f64>>,
+    pub(crate) root: Option<(Vec<f64>, f64)>,
     pub(crate) evaluations: usize,
 }
 
@@ -46,8 +46,8 @@ pub(crate) fn broyden(
         g(z).ok().filter(|v| v.iter().all(|x| x.is_finite()))
     };
     // what has reached `accept` is returned however the polish ends
-    let mut good: Option<Vec<f64>> = None;
-    let fail = |evals, good: Option<Vec<f64>>| Broyden {
+    let mut good: Option<(Vec<f64>, f64)> = None;
+    let fail = |evals, good: Option<(Vec<f64>, f64)>| Broyden {
         root: good,
         evaluations: evals,
     };
@@ -60,7 +60,7 @@ pub(crate) fn broyden(
     loop {
         let worst = gz.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         if worst <= accept {
-            good = Some(z.clone());
+            good = Some((z.clone(), worst));
         }
         if worst <= polish {
             return fail(evals, good);
@@ -156,13 +156,13 @@ mod tests {
         let mut jac = None;
         let h = [1e-7, 1e-7];
         let a = broyden(&[1.2, 0.9], (1e-12, 1e-12), &h, 100, &mut jac, f(0.0));
-        let z = a.root.unwrap();
+        let (z, _) = a.root.unwrap();
         assert!(
             (z[0] - 1.0).abs() < 1e-10 && (z[1] - 1.0).abs() < 1e-10,
             "{z:?}"
         );
         let b = broyden(&z, (1e-12, 1e-12), &h, 100, &mut jac, f(0.01));
-        let w = b.root.unwrap();
+        let (w, _) = b.root.unwrap();
         assert!((w[0] * w[0] + w[1] - 2.01).abs() < 1e-12 && (w[0] - w[1].powi(3)).abs() < 1e-12);
         assert!(
             b.evaluations < a.evaluations,

@@ -100,7 +100,8 @@ pub struct WithinReached {
 const STEPS_PER_FREE: usize = 20;
 
 /// The state (q, q̇, r) of the motion from μ with `arcs`, integrated to T,
-/// observed by `obs`; `at_enter[k]` receives the state at arc k's entry.
+/// observed by `obs`, and the integrator's steps (accepted and rejected);
+/// `at_enter[k]` receives the state at arc k's entry.
 fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     p: &Problem<C, T, K>,
     mu: &[f64],
@@ -108,7 +109,7 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
     obs: &mut O,
     at_enter: &mut [Vec<f64>],
     budget: usize,
-) -> Result<Vec<f64>, PeriodicError> {
+) -> Result<(Vec<f64>, usize), PeriodicError> {
     let n = p.chain().dof();
     let period = p.task().period();
     let qd0 = p.start().initial_velocity(mu);
@@ -141,9 +142,10 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
         period: f64,
     }
     impl<T: Task, K: Metric, O: Observer + ?Sized> ChainVisitor for Run<'_, T, K, O> {
-        type Out = Result<(), cyclik_ode::OdeError<crate::RhsFailure>>;
+        type Out = Result<usize, cyclik_ode::OdeError<crate::RhsFailure>>;
         fn visit<C2: Chain>(self, chain: &C2) -> Self::Out {
             let mut int = Integrator::new(self.method, self.y.len());
+            let mut steps = 0;
             let clamp = |t: f64| t.clamp(0.0, self.period);
             for w in self.cuts.windows(2) {
                 let (a, b) = (w[0], w[1]);
@@ -157,18 +159,19 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
                 let mut sys = HeldLagrange::new(chain, self.task, self.cost, &held);
                 let y = &mut *self.y;
                 let obs = &mut *self.obs;
-                crate::task::over_pieces(
-                    self.task,
-                    self.method,
-                    (a, b),
-                    &self.opts,
-                    |t0, t1, o| int.integrate(&mut sys, t0, y, t1, o, obs),
-                )?;
+                let mut o = self.opts.clone();
+                o.max_steps = o.max_steps.saturating_sub(steps);
+                let st =
+                    crate::task::over_pieces(self.task, self.method, (a, b), &o, |t0, t1, o| {
+                        int.integrate(&mut sys, t0, y, t1, o, obs)
+                    })?;
+                steps += st.accepted + st.rejected;
             }
-            Ok(())
+            Ok(steps)
         }
     }
-    p.chain()
+    let steps = p
+        .chain()
         .with_twin(Run {
             task: p.task(),
             cost: p.cost(),
@@ -187,7 +190,24 @@ fn integrate_arcs<C: Chain, T: Task, K: Metric, O: Observer + ?Sized>(
             at_enter[k].clone_from(&y);
         }
     }
-    Ok(y)
+    Ok((y, steps))
+}
+
+/// The motion from μ with `arcs` sampled at `times` (ascending), its final
+/// state and the integrator's steps.
+fn sample_within<C: Chain, T: Task, K: Metric>(
+    p: &Problem<C, T, K>,
+    mu: &[f64],
+    arcs: &[LimitArc],
+    times: &[f64],
+) -> Result<(Vec<Vec<f64>>, Vec<f64>, usize), PeriodicError> {
+    p.check_mu(mu)?;
+    let mut sampler = Sampler::new(times.to_vec());
+    let mut at = vec![vec![]; arcs.len()];
+    let (y, steps) = integrate_arcs(p, mu, arcs, &mut sampler, &mut at, p.max_steps())?;
+    let mut out = sampler.values;
+    out.resize(times.len(), y.clone());
+    Ok((out, y, steps))
 }
 
 /// The states (q, q̇, r) at the ascending `times` of the motion from μ with
@@ -198,13 +218,7 @@ pub fn trajectory_within<C: Chain, T: Task, K: Metric>(
     arcs: &[LimitArc],
     times: &[f64],
 ) -> Result<Vec<Vec<f64>>, PeriodicError> {
-    p.check_mu(mu)?;
-    let mut sampler = Sampler::new(times.to_vec());
-    let mut at = vec![vec![]; arcs.len()];
-    let y = integrate_arcs(p, mu, arcs, &mut sampler, &mut at, p.max_steps())?;
-    let mut out = sampler.values;
-    out.resize(times.len(), y);
-    Ok(out)
+    sample_within(p, mu, arcs, times).map(|(states, _, _)| states)
 }
 
 /// The shot of the motion from μ with `arcs`: its start, end, e, Nᵀe, H,
@@ -221,11 +235,11 @@ pub fn shot_within<C: Chain, T: Task, K: Metric>(
     let (y, winding) = match p.chain().winding_joints() {
         Some((a, b)) => {
             let mut w = crate::WindingCounter::new(a, b);
-            let y = integrate_arcs(p, mu, arcs, &mut w, &mut at, p.max_steps())?;
+            let (y, _) = integrate_arcs(p, mu, arcs, &mut w, &mut at, p.max_steps())?;
             (y, Some(w.turns()))
         }
         None => (
-            integrate_arcs(p, mu, arcs, &mut NoObserver, &mut at, p.max_steps())?,
+            integrate_arcs(p, mu, arcs, &mut NoObserver, &mut at, p.max_steps())?.0,
             None,
         ),
     };
@@ -313,20 +327,20 @@ impl Target {
 }
 
 /// The conditions G(z) at z = (μ, enter₁, leave₁, …): Nᵀe, then per arc
-/// q_j(enter) − b and T·q̇_j(enter); with the cost and e.
+/// q_j(enter) − b and T·q̇_j(enter).
 fn conditions<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     targets: &[Target],
     s: f64,
     z: &[f64],
     budget: usize,
-) -> Result<(Vec<f64>, f64, Vec<f64>), PeriodicError> {
+) -> Result<Vec<f64>, PeriodicError> {
     let n = p.chain().dof();
     let r = p.redundancy();
     let period = p.task().period();
     let arcs = arcs_of(targets, &z[r..]);
     let mut at = vec![vec![0.0; 2 * n + 1]; arcs.len()];
-    let y = integrate_arcs(p, &z[..r], &arcs, &mut NoObserver, &mut at, budget)?;
+    let (y, _) = integrate_arcs(p, &z[..r], &arcs, &mut NoObserver, &mut at, budget)?;
     let q0 = p.start().q0();
     let e: Vec<f64> = (0..n).map(|i| y[i] - q0[i]).collect();
     let null = p.start().null();
@@ -337,7 +351,7 @@ fn conditions<C: Chain, T: Task, K: Metric>(
         g.push(st[t.joint] - t.at(s));
         g.push(period * st[n + t.joint]);
     }
-    Ok((g, y[2 * n], e))
+    Ok(g)
 }
 
 fn arcs_of(targets: &[Target], times: &[f64]) -> Vec<LimitArc> {
@@ -356,7 +370,7 @@ fn arcs_of(targets: &[Target], times: &[f64]) -> Vec<LimitArc> {
 /// Solves G(z) = 0 from `z0` by Newton with the Jacobian carried in `jac`
 /// (forward differences, then Broyden's updates: [`broyden`]); the result
 /// when ‖G‖∞ ≤ `accept` (polished towards `polish` while steps descend) and
-/// every arc leaves after it enters.
+/// every arc leaves after it enters, with its ‖G‖∞.
 #[allow(clippy::too_many_arguments)]
 fn newton_at<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
@@ -368,7 +382,7 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
     jac: &mut Carried,
     shots: &mut usize,
     budget: usize,
-) -> Option<Vec<f64>> {
+) -> Option<(Vec<f64>, f64)> {
     let r = p.redundancy();
     let period = p.task().period();
     // forward differences: at h = 1e-6 the integrator's own error (tol, not
@@ -385,11 +399,11 @@ fn newton_at<C: Chain, T: Task, K: Metric>(
         })
         .collect();
     let run = broyden(z0, accept, &h, max_evals, jac, |z| {
-        conditions(p, targets, s, z, budget).map(|(g, _, _)| g)
+        conditions(p, targets, s, z, budget)
     });
     *shots += run.evaluations;
-    let z = run.root?;
-    z[r..].chunks(2).all(|w| w[1] >= w[0]).then_some(z)
+    let (z, worst) = run.root?;
+    z[r..].chunks(2).all(|w| w[1] >= w[0]).then_some((z, worst))
 }
 
 /// The least-cost motion from the problem's start that closes (q(T) = q0)
@@ -417,17 +431,20 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
     let tol = p.tol();
     // the accuracy the result is held to, and the looser one on the way
     let (final_accept, step_accept) = ((1e3 * tol).max(1e-11), (1e5 * tol).max(1e-8));
-    let free = crate::shoot(p, mu, crate::ShotOptions::default())?;
-    let budget = (STEPS_PER_FREE * (free.stats.accepted + free.stats.rejected))
-        .max(1000)
-        .min(p.max_steps());
+    // the free motion, sampled: its excursions and its steps (the budget)
+    let (mut states, mut end, free_steps) = sample_within(p, mu, &[], &times)?;
+    let budget = (STEPS_PER_FREE * free_steps).max(1000).min(p.max_steps());
     let mut targets: Vec<Target> = vec![];
     let mut z: Vec<f64> = mu.to_vec();
-    let (mut steps, mut shots) = (0, 0);
-    for _round in 0..=opts.max_rounds {
+    let (mut steps, mut shots) = (0, 1);
+    // ‖G‖∞ where the last continuation ended
+    let mut residual = 0.0;
+    for round in 0..=opts.max_rounds {
         let arcs = arcs_of(&targets, &z[r..]);
-        let states = trajectory_within(p, &z[..r], &arcs, &times)?;
-        shots += 1;
+        if round > 0 {
+            (states, end, _) = sample_within(p, &z[..r], &arcs, &times)?;
+            shots += 1;
+        }
         // a joint is pushed out on a free part of the motion
         let found: Vec<_> = excursions(bounds, &times, &states, n, 1e-9)
             .into_iter()
@@ -438,14 +455,15 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
             })
             .collect();
         if found.is_empty() {
-            let (g, cost, e) = conditions(p, &targets, 1.0, &z, p.max_steps())?;
-            let mut arcs = arcs_of(&targets, &z[r..]);
+            let q0 = p.start().q0();
+            let e = (0..n).map(|i| end[i] - q0[i]).collect();
+            let mut arcs = arcs;
             arcs.sort_by(|a, b| a.enter.total_cmp(&b.enter));
             return Ok(Ok(WithinSolution {
                 mu: z[..r].to_vec(),
                 arcs,
-                cost,
-                residual: g.iter().fold(0.0f64, |a, v| a.max(v.abs())),
+                cost: end[2 * n],
+                residual,
                 e,
                 steps,
                 shots,
@@ -517,7 +535,8 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
                 )
             };
             match found {
-                Some(found) => {
+                Some((found, worst)) => {
+                    residual = worst;
                     if guessed {
                         before = Some((s, std::mem::replace(&mut z, found)));
                     } else {
