@@ -460,8 +460,10 @@ pub struct RespectSearchJson {
     /// the routes the limits leave on the self-motion loop: runs of
     /// consecutive starts with a closed motion inside, in the walk's order
     pub routes: Vec<RouteJson>,
-    /// the route taken (an index into `routes`): the one with the least cost
-    pub route: usize,
+    /// the route taken (an index into `routes`): the one with the least
+    /// cost; null above redundancy 1, where the search stays near the free
+    /// optimum's start and walks no routes (`routes` is empty)
+    pub route: Option<usize>,
 }
 
 /// One route of `periodic` under respect.

@@ -55,6 +55,7 @@ mod newton;
 mod observe;
 mod orientation;
 mod periodic;
+mod periodic_local;
 mod periodic_within;
 mod posture;
 mod problem;
@@ -84,6 +85,7 @@ pub use newton::solve_newton;
 pub use observe::{PathIntegral, WindingCounter, path_integral, trajectory};
 pub use orientation::{MAX_TURN, OrientationSpline};
 pub use periodic::{PeriodicOptions, PeriodicSolution, solve_periodic, solve_periodic_global};
+pub use periodic_local::solve_periodic_within_near;
 pub use periodic_within::{
     PeriodicReached, PeriodicWithin, PeriodicWithinOptions, solve_periodic_within,
 };

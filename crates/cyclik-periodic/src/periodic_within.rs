@@ -74,8 +74,15 @@ pub struct PeriodicWithin {
     /// the routes: the runs of consecutive starts with a motion inside,
     /// in the walk's order
     pub routes: Vec<Route>,
-    /// the route the result lies on (an index into `routes`)
-    pub route: usize,
+    /// what kind of stationary point of the constrained cost along the
+    /// self-motion set the start is: the walk's least is a minimum (at the
+    /// edge where `at_edge`); the search near a start classifies its root by
+    /// the Jacobian of g there
+    pub kind: crate::StationaryKind,
+    /// the route the result lies on (an index into `routes`); `None` for
+    /// the search near a start ([`crate::solve_periodic_within_near`]),
+    /// which walks no routes
+    pub route: Option<usize>,
 }
 
 /// The furthest [`solve_periodic_within`] came when no start gave a closed
@@ -92,9 +99,9 @@ pub struct PeriodicReached {
 }
 
 /// One start on the loop, with the fixed-start extremal's μ there.
-struct Point {
-    start: Start,
-    mu: Option<Vec<f64>>,
+pub(crate) struct Point {
+    pub(crate) start: Start,
+    pub(crate) mu: Option<Vec<f64>>,
 }
 
 /// A refinement's evaluation: u, the start, its motion inside (with the
@@ -102,7 +109,7 @@ struct Point {
 type Found = (f64, Point, (WithinSolution, f64), f64);
 
 /// The result of the constrained search at a start.
-type Eval = Option<Result<(WithinSolution, f64), WithinReached>>;
+pub(crate) type Eval = Option<Result<(WithinSolution, f64), WithinReached>>;
 
 /// The joints a whole turn (2π) of which leaves the tool where it is: the
 /// revolute joints, found from the chain's own forward kinematics at `q`.
@@ -159,7 +166,7 @@ fn wrapped<C: Chain, T: Task, K: Metric>(
 }
 
 /// Whether every joint of `q` lies strictly inside `bounds`.
-fn inside(bounds: &JointBounds, q: &[f64]) -> bool {
+pub(crate) fn inside(bounds: &JointBounds, q: &[f64]) -> bool {
     q.iter()
         .enumerate()
         .all(|(j, &v)| v > bounds.lower()[j] && v < bounds.upper()[j])
@@ -168,7 +175,7 @@ fn inside(bounds: &JointBounds, q: &[f64]) -> bool {
 /// The constrained search at a start: `None` when the start is outside the
 /// bounds or has no fixed-start extremal, else its motion inside (with the
 /// free cost) or how close it came.
-fn evaluate<C, T, K>(
+pub(crate) fn evaluate<C, T, K>(
     problem: &Problem<C, T, K>,
     bounds: &JointBounds,
     point: &Point,
@@ -194,7 +201,7 @@ where
 
 /// The fixed-start extremal at `start`, continued from μ; `None` when
 /// Newton does not converge there.
-fn extremal_at<C, T, K>(
+pub(crate) fn extremal_at<C, T, K>(
     problem: &Problem<C, T, K>,
     start: Start,
     mu: &[f64],
@@ -217,7 +224,9 @@ where
 /// The least-cost fully periodic motion inside `bounds` (redundancy 1): over
 /// the starts on the self-motion loop of x(t0) from `from` (the free
 /// periodic optimum's start, `mu` its fixed-start extremal), the least cost
-/// of a closed motion inside the bounds (see the module's essay).
+/// of a closed motion inside the bounds (see the module's essay). Above
+/// redundancy 1 the self-motion set is no loop: the search near `from`
+/// ([`crate::solve_periodic_within_near`]).
 /// `Ok(Err(reached))` when no start gives one.
 pub fn solve_periodic_within<C, T, K>(
     problem: &Problem<C, T, K>,
@@ -231,6 +240,9 @@ where
     T: Task + Clone + Sync,
     K: Metric + Clone + Sync,
 {
+    if problem.redundancy() != 1 {
+        return crate::solve_periodic_within_near(problem, bounds, from, mu, opts);
+    }
     problem.require_scalar("joint limits respected by the fully periodic optimum")?;
     problem.check_mu(mu)?;
     let n = problem.chain().dof();
@@ -446,8 +458,9 @@ where
         points: len,
         feasible,
         evaluations,
+        kind: crate::StationaryKind::Minimum,
         routes,
-        route,
+        route: Some(route),
     }))
 }
 

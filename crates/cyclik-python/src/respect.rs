@@ -68,7 +68,7 @@ pub(crate) fn respected_periodic(
     motion: Motion,
 ) -> PyResult<PeriodicSolution> {
     // under respect, the least-cost periodic motion inside the limits
-    // when the free one leaves them (redundancy 1)
+    // when the free one leaves them
     let inside = py
         .detach(|| {
             let from = p.with_start(&s.shot.q0)?;
@@ -76,33 +76,17 @@ pub(crate) fn respected_periodic(
                 .iter()
                 .map(|v| -v)
                 .collect();
-            let r = ::cyclik::respect_periodic(&from, info, &mu)?;
-            let outside = match &r {
-                None => ::cyclik::max_limit_violation(&from, &mu, &info.narrowed_limits())?.filter(
-                    |v| {
-                        *v > 0.0
-                            && info.limits_mode == ::cyclik::LimitsMode::Respect
-                            && info.outside_limits.is_none()
-                    },
-                ),
-                Some(_) => None,
-            };
-            Ok::<_, ::cyclik::Error>((r, outside))
+            ::cyclik::respect_periodic(&from, info, &mu)
         })
         .map_err(value_error)?;
     match inside {
-        (None, None) => {
+        None => {
             let motion = py
                 .detach(|| motion.measured(info, None))
                 .map_err(value_error)?;
             Ok(PeriodicSolution::new(s, global_search, motion))
         }
-        (None, Some(v)) => Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-            "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for redundancy 1: solve from a q0 inside, or limits='report' for this motion with its violation",
-            human(s.shot.cost),
-            human(v)
-        ))),
-        (Some(::cyclik::PeriodicRespected::Inside(b)), _) => {
+        Some(::cyclik::PeriodicRespected::Inside(b)) => {
             let (q, m, w) = *b;
             let arcs = w.within.arcs.clone();
             let mut c = s.clone();
@@ -119,9 +103,9 @@ pub(crate) fn respected_periodic(
                 .map_err(value_error)?;
             Ok(PeriodicSolution::new(&c, global_search, motion).respected())
         }
-        (Some(::cyclik::PeriodicRespected::Reached(r)), _) => {
+        Some(::cyclik::PeriodicRespected::Reached(r)) => {
             Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                "no fully periodic motion inside the joint limits was found: of {} starts along the self-motion loop, {} lie inside the limits and none gave a closed motion inside (the free optimum costs {}); limits='report' returns the free motion with its violation",
+                "no fully periodic motion inside the joint limits was found: of {} starts tried on the self-motion set, {} lie inside the limits and none gave a closed motion inside (the free optimum costs {}); limits='report' returns the free motion with its violation",
                 r.points,
                 r.inside,
                 human(s.shot.cost)

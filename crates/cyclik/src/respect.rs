@@ -173,16 +173,13 @@ pub enum PeriodicRespected {
 /// The least-cost fully periodic motion inside the bounds of `info`, from
 /// the free fully periodic optimum (`from` starts at it, μ its fixed-start
 /// extremal there) along the self-motion loop (redundancy 1,
-/// [`crate::solve_periodic_within`]); `None` when respect has nothing to do
-/// (as for [`respect_limits`]) or the redundancy is not 1.
+/// [`crate::solve_periodic_within`]; above it, near that start); `None`
+/// when respect has nothing to do (as for [`respect_limits`]).
 pub fn respect_periodic(
     from: &SpecProblem,
     info: &StartInfo,
     mu: &[f64],
 ) -> Result<Option<PeriodicRespected>, Error> {
-    if from.redundancy() != 1 {
-        return Ok(None);
-    }
     let Some(bounds) = bounds_to_keep(from, info, mu)? else {
         return Ok(None);
     };
@@ -194,8 +191,9 @@ pub fn respect_periodic(
                 let p = from.with_start(w.start.q0())?;
                 let qd0 = w.start.initial_velocity(&w.within.mu);
                 let n = cyclik_kinematics::Chain::dof(from.chain());
-                let mu = -p.start().null().mul_t(&qd0[..n])[0];
-                PeriodicRespected::Inside(Box::new((p, vec![mu], w)))
+                let nt = p.start().null().mul_t(&qd0[..n]);
+                let mu = (0..from.redundancy()).map(|c| -nt[c]).collect();
+                PeriodicRespected::Inside(Box::new((p, mu, w)))
             }
             Err(r) => PeriodicRespected::Reached(r),
         },

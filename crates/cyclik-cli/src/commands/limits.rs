@@ -108,7 +108,7 @@ pub(crate) fn periodic_not_inside(
         None => String::new(),
     };
     format!(
-        "no fully periodic motion inside the joint limits was found: of {} starts along the self-motion loop, {} lie inside the limits and none of them gave a closed motion inside{closest} (the free optimum costs {}); limits report returns the free motion with its violation, a larger period or a smaller limit_margin may fit inside",
+        "no fully periodic motion inside the joint limits was found: of {} starts tried on the self-motion set, {} lie inside the limits and none of them gave a closed motion inside{closest} (the free optimum costs {}); limits report returns the free motion with its violation, a larger period or a smaller limit_margin may fit inside",
         r.points,
         r.inside,
         human(free_cost)
@@ -117,7 +117,20 @@ pub(crate) fn periodic_not_inside(
 
 /// The text's stationary-kind line of a periodic motion respect kept inside.
 pub(crate) fn periodic_kind_line(w: &cyclik::PeriodicWithin) -> String {
-    if w.at_edge {
+    if w.route.is_none() {
+        // the search near the free optimum's start (redundancy above 1)
+        format!(
+            "{} inside the limits, near the free optimum's start ({} of {} starts tried gave a motion inside; g = 0 by Newton{})",
+            w.kind.name(),
+            w.feasible,
+            w.points,
+            if w.at_edge {
+                ", stopped where the start meets a limit"
+            } else {
+                ""
+            }
+        )
+    } else if w.at_edge {
         format!(
             "minimum at the edge of the starts inside the limits (least of {} of {} starts along the self-motion loop, refined): the start rests on a limit",
             w.feasible, w.points
@@ -128,26 +141,4 @@ pub(crate) fn periodic_kind_line(w: &cyclik::PeriodicWithin) -> String {
             w.feasible, w.points
         )
     }
-}
-
-/// Under respect, why a fully periodic motion that leaves the limits
-/// (narrowed by the margin) is not returned; `None` when it stays inside
-/// or the mode is not respect.
-pub(crate) fn periodic_outside(
-    p: &SpecProblem,
-    info: &StartInfo,
-    mu: &[f64],
-    cost: f64,
-) -> Result<Option<String>, Failure> {
-    if info.limits_mode != LimitsMode::Respect || info.limits.iter().all(Option::is_none) {
-        return Ok(None);
-    }
-    let v = cyclik::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
-    Ok((v > 0.0).then(|| {
-        format!(
-            "the fully periodic optimum (cost {}) leaves the joint limits by {} rad, and respect keeps a moving start inside only for redundancy 1: run solve from a q0 inside (it returns the least-cost closed motion inside the limits), or limits report for this motion with its violation",
-            human(cost),
-            human(v)
-        )
-    }))
 }

@@ -129,11 +129,6 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     };
     let max_limit_violation = super::limit_violation(&from, &info, (&mu, &arcs))?;
     let min_period = super::min_period(&from, &info, (&mu, &arcs))?;
-    if inside.is_none()
-        && let Some(why) = super::limits::periodic_outside(&from, &info, &mu, shot.cost)?
-    {
-        return Err(Failure::Search(why));
-    }
     let (mut limits, mut active_limits) = (None, vec![]);
     super::limits::fill(&mut limits, &mut active_limits, &from, &info, (&mu, &arcs))?;
     let mut warnings = super::warnings(&info);
@@ -143,7 +138,15 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     }
     warnings.extend(sampled.warning);
     let (kind_line, not_minimum) = match &inside {
-        Some(w) => (Some(super::limits::periodic_kind_line(w)), None),
+        Some(w) => (
+            Some(super::limits::periodic_kind_line(w)),
+            (w.kind != cyclik::StationaryKind::Minimum).then(|| {
+                format!(
+                    "the motion inside the limits is a {} of the constrained cost along the self-motion set, not a minimum: a start nearby costs less (give another --q0 or --seed to search from)",
+                    w.kind.name()
+                )
+            }),
+        ),
         None => stationary_lines(&s),
     };
     if let Some(w) = not_minimum {
@@ -201,7 +204,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         global_search: a.global,
         stop: (!s.converged).then(|| s.stop.to_string()),
         kind: match &inside {
-            Some(_) => Some("minimum"),
+            Some(w) => Some(w.kind.name()),
             None => s.stationary.as_ref().map(|st| st.kind.name()),
         },
         curvature: match &inside {

@@ -399,3 +399,54 @@ fn extremals_under_respect() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(err.lines().count(), free.len(), "{err}");
 }
+
+/// Above redundancy 1 (a 4-link planar arm, r = 2) the start moves on the
+/// self-motion set near the free optimum's to where g = 0: the motion stays
+/// inside q2 ≤ −0.05 (the free one reaches −0.0068), rests q2 on it, closes
+/// its velocity (to 1e-8 rad/s) and is a minimum: solve from starts beside
+/// it (joints 1 and 4 moved by 1.5 and 3 mrad, projected onto the path's
+/// start) costs no less, and from the start itself the same to 1e-8
+/// relative.
+#[test]
+fn periodic_respect_above_redundancy_one() {
+    let arm = [
+        "--links",
+        "2,2,2,2",
+        "--lower=-3,-3,-3,-3",
+        "--upper=3,-0.05,3,3",
+    ];
+    let v = json_of(&[&["periodic", "--json"][..], &arm[..]].concat());
+    assert_eq!(v["limits"], "respect");
+    assert_eq!(v["kind"], "minimum");
+    assert_eq!(v["respect_search"]["route"], Value::Null);
+    let cost = num(&v, "cost");
+    assert!(cost > num(&v, "unconstrained_cost"));
+    assert!(
+        num(&v, "qd_mismatch_norm") < 1e-8,
+        "{}",
+        v["qd_mismatch_norm"]
+    );
+    assert!(num(&v, "max_limit_violation") <= 1e-9);
+    assert_eq!(v["active_limits"][0]["joint"], "q2");
+    assert_eq!(v["active_limits"][0]["side"], "upper");
+    let q0: Vec<f64> = v["q0"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let solve_from = |q: &[f64]| {
+        let q: Vec<String> = q.iter().map(|x| format!("{x:e}")).collect();
+        let s = json_of(&[&["solve", "--json", "--q0", &q.join(",")][..], &arm[..]].concat());
+        num(&s, "cost")
+    };
+    let fixed = solve_from(&q0);
+    assert!((fixed - cost).abs() < 1e-8 * cost, "{fixed} vs {cost}");
+    // a tip moved at most 8 mm off the path start is projected back onto it
+    for (j, d) in [(0, 0.0015), (0, -0.0015), (3, 0.003), (3, -0.003)] {
+        let mut q = q0.clone();
+        q[j] += d;
+        let beside = solve_from(&q);
+        assert!(beside >= cost - 1e-9, "joint {j} {d}: {beside} < {cost}");
+    }
+}
