@@ -65,3 +65,15 @@ def test_bad_limits_raise_one_line():
         cyclik.Problem(lower=[-3, -3, -3]).solve()
     with pytest.raises(ValueError):
         cyclik.Problem(limits="sometimes")
+
+
+def test_periodic_respects_the_limits_above_redundancy_one():
+    # a 4-link arm (redundancy 2): the same motion inside as the command line
+    p = cyclik.Problem(links=[2, 2, 2, 2], lower=[-3] * 4, upper=[3, -0.05, 3, 3])
+    s = p.periodic()
+    assert s.limits == "respect"
+    assert s.cost > s.unconstrained_cost
+    assert [(a["joint"], a["side"]) for a in s.active_limits] == [("q2", "upper")]
+    q = np.asarray(s.trajectory(np.linspace(0.0, 1.0, 4001))["q"])
+    assert q[:, 1].max() <= -0.05 + 1e-9
+    assert np.allclose(q[-1], q[0], atol=1e-9)
