@@ -19,10 +19,12 @@ sum |q_k+1 - q_k|^2 / (2h), the action of the symmetric (midpoint)
 variational discretisation, whose error is a series in h^2. IPOPT runs with
 bound_relax_factor = 0 (its default lets points sit 2e-8 past a bound and
 lowers the cost by about 1e-7). The fixture records the cost on N = 200,
-400, 800 and 1600 intervals, Richardson's extrapolation in h^2 and then h^4
-(`cost`), the size of the last correction (`uncertainty`), and the active
-set on the finest grid: the first and last node where a bound's multiplier
-is positive (a limit arc's entry and exit lie within an interval of these).
+400, 800 and 1600 intervals, Richardson's extrapolation in h^2 of each pair
+(`richardson_h2`; the last is `cost`), the difference of the last two
+(`uncertainty`: with a limit arc the error after the h^2 term falls no
+faster, as the arc's ends fall between nodes), and the active set on the
+finest grid: the first and last node where a bound's multiplier is
+positive (a limit arc's entry and exit lie within an interval of these).
 
 Run: pip install casadi numpy pin; python3 scripts/casadi_panda_limits.py
 """
@@ -221,7 +223,7 @@ def active_set(qs, duals, n_int):
 
 
 def case(q0, res, bounded):
-    """The costs on every grid, Richardson in h^2 then h^4, the finest grid's active set."""
+    """The costs on every grid, Richardson in h^2 of each pair, the finest grid's active set."""
     runs, costs = [], []
     for n_int in INTERVALS:
         cost, iterations, qs, duals, worst = solve(n_int, q0, res, bounded)
@@ -230,8 +232,7 @@ def case(q0, res, bounded):
         costs.append(cost)
         print("bounded" if bounded else "unconstrained", runs[-1], file=sys.stderr, flush=True)
     once = [costs[i + 1] + (costs[i + 1] - costs[i]) / 3.0 for i in range(len(costs) - 1)]
-    twice = once[-1] + (once[-1] - once[-2]) / 15.0
-    return {"runs": runs, "richardson_h2": once, "cost": twice, "uncertainty": abs(twice - once[-1])}
+    return {"runs": runs, "richardson_h2": once, "cost": once[-1], "uncertainty": abs(once[-1] - once[-2])}
 
 
 def main():
@@ -243,7 +244,7 @@ def main():
         sys.exit(f"Q0 is {off} m off the circle's start")
     res = residual_function(r0)
     out = {
-        "source": "scripts/casadi_panda_limits.py (CasADi " + ca.__version__ + ", IPOPT, Hermite-Simpson, bound_relax_factor 0)",
+        "source": "scripts/casadi_panda_limits.py (CasADi " + ca.__version__ + ", IPOPT, direct transcription with the midpoint action, bound_relax_factor 0)",
         "problem": "data/panda-circle.toml",
         "cost": "velocity",
         "q0": Q0,

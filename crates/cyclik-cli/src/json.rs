@@ -458,7 +458,7 @@ pub struct RespectSearchJson {
     /// the cost of the free fixed-start extremal from the same start
     pub fixed_start_free_cost: f64,
     /// the routes the limits leave on the self-motion loop: runs of
-    /// consecutive starts with a closed motion inside, in the walk's order
+    /// consecutive starts with a closed motion inside, ordered by `from`
     pub routes: Vec<RouteJson>,
     /// the route taken (an index into `routes`): the one with the least
     /// cost; null above redundancy 1, where the search stays near the free

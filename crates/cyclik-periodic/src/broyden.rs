@@ -72,6 +72,10 @@ pub(crate) fn broyden(
             .as_ref()
             .is_none_or(|j| j.len() != gz.len() || j[0].len() != k)
         {
+            // differences and at least one trial step must fit the budget
+            if evals + k >= max_evals {
+                return fail(evals, good);
+            }
             let mut cols = vec![vec![0.0; k]; gz.len()];
             for c in 0..k {
                 let mut zp = z.clone();

@@ -269,9 +269,13 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
     settle(problem, winner, opts, g_tol)
 }
 
+/// The most postures [`walk_loop`] takes: a walk this long did not close.
+pub(crate) const WALK_MAX: usize = 400;
+
 /// The self-motion loop of x(t0) (redundancy 1) from `first`: steps of
 /// `step` rad along the continued basis, each re-projected onto x(t0), until
-/// the walk comes back within 1.5 steps of `first` (at most 400 postures).
+/// the walk comes back within 1.5 steps of `first` (at most [`WALK_MAX`]
+/// postures).
 pub(crate) fn walk_loop<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     first: Start,
@@ -280,7 +284,7 @@ pub(crate) fn walk_loop<C: Chain, T: Task, K: Metric>(
     let n = problem.chain().dof();
     let mut loop_pts = vec![];
     let mut cur = first;
-    for i in 0..400 {
+    for i in 0..WALK_MAX {
         if i > 5 {
             let d = (0..n)
                 .map(|j| wrap_angle(cur.q0()[j] - first.q0()[j]).powi(2))

@@ -17,9 +17,9 @@
 
 use crate::periodic_within::{PeriodicWithin, PeriodicWithinOptions, Point, evaluate, inside};
 use crate::within::{JointBounds, WithinSolution};
-use crate::{Basis, Metric, PeriodicError, PeriodicReached, Problem, Start, StationaryKind, Task};
-use cyclik_kinematics::Chain;
+use crate::{Basis, Metric, PeriodicError, PeriodicReached, Problem, Start, Task};
 use cyclik_kinematics::linalg::solve_dense;
+use cyclik_kinematics::{Chain, MAX_DOF};
 use std::cell::{Cell, RefCell};
 
 /// A start tried: σ, its motion inside (with the free cost) and g there.
@@ -229,35 +229,43 @@ where
             None => break,
         }
     }
-    // the root's kind: the symmetric part of g's Jacobian there (r_c's
-    // Hessian along the manifold up to a positive factor)
-    let mut jac = vec![vec![0.0; r]; r];
-    let mut resolved = true;
-    for c in 0..r {
-        let mut s = here.sigma.clone();
-        s[c] += h;
-        match at(&s, &last_mu)? {
-            Some(t) => {
-                for (row, (a, b)) in jac.iter_mut().zip(t.g.iter().zip(&here.g)) {
-                    row[c] = (a - b) / h;
+    // the root's kind: the gradient of r_c along σ is A g with A = NᵀMN
+    // (M the cost's metric at q0, positive definite: the same roots), so
+    // its Hessian there is A·J, J the Jacobian of g; away from a root no kind
+    let converged = norm(&here.g) <= g_tol;
+    let kind = if converged {
+        let mut jac = vec![vec![0.0; r]; r];
+        let mut resolved = true;
+        for c in 0..r {
+            let mut s = here.sigma.clone();
+            s[c] += h;
+            match at(&s, &last_mu)? {
+                Some(t) => {
+                    for (row, (a, b)) in jac.iter_mut().zip(t.g.iter().zip(&here.g)) {
+                        row[c] = (a - b) / h;
+                    }
                 }
+                None => resolved = false,
             }
-            None => resolved = false,
         }
-    }
-    let sym: Vec<Vec<f64>> = (0..r)
-        .map(|i| (0..r).map(|j| 0.5 * (jac[i][j] + jac[j][i])).collect())
-        .collect();
-    let (eig, _) = crate::stationary::symmetric_eigen(sym);
-    let big = eig.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    let kind = if !resolved || eig.iter().any(|v| v.abs() <= 1e-6 * big) {
-        StationaryKind::Flat
-    } else if eig.iter().all(|v| *v > 0.0) {
-        StationaryKind::Minimum
-    } else if eig.iter().all(|v| *v < 0.0) {
-        StationaryKind::Maximum
+        let a = metric_on_null(problem, &here.start);
+        let hess: Vec<Vec<f64>> = (0..r)
+            .map(|i| {
+                (0..r)
+                    .map(|j| (0..r).map(|k| a[i][k] * jac[k][j]).sum())
+                    .collect()
+            })
+            .collect();
+        let sym: Vec<Vec<f64>> = (0..r)
+            .map(|i| (0..r).map(|j| 0.5 * (hess[i][j] + hess[j][i])).collect())
+            .collect();
+        let (eig, _) = crate::stationary::symmetric_eigen(sym);
+        // a curvature the difference step cannot tell from zero: g's own
+        // accuracy (10·tol) over the step, times A's size
+        let big_a = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        resolved.then(|| crate::stationary::kind_of(&eig, 10.0 * g_tol / h * big_a))
     } else {
-        StationaryKind::Saddle
+        None
     };
     // Newton stopped short of g = 0 where the start meets the bounds
     let q = here.start.q0();
@@ -266,7 +274,7 @@ where
         let pad = 1e-2 * (hi - lo).min(1.0);
         q[j] - lo <= pad || hi - q[j] <= pad
     });
-    let at_edge = norm(&here.g) > g_tol && near;
+    let at_edge = !converged && near;
     let (within, free_cost) = here.within;
     Ok(Ok(PeriodicWithin {
         start: here.start,
@@ -277,7 +285,44 @@ where
         feasible: feasible.get(),
         evaluations: tried.get(),
         kind,
+        g_norm: norm(&here.g),
         routes: vec![],
         route: None,
     }))
+}
+
+/// A = NᵀM(q0)N at `start`: the cost's metric on the null space (I for the
+/// velocity norm).
+fn metric_on_null<C: Chain, T: Task, K: Metric>(
+    problem: &Problem<C, T, K>,
+    start: &Start,
+) -> Vec<Vec<f64>> {
+    let (n, r) = (problem.chain().dof(), problem.redundancy());
+    let metric = problem.cost().metric();
+    let mut m = [[0.0; MAX_DOF]; MAX_DOF];
+    if metric.identity() {
+        for (i, row) in m.iter_mut().enumerate().take(n) {
+            row[i] = 1.0;
+        }
+    } else {
+        let mut v = [0.0; MAX_DOF];
+        let qd = [0.0; MAX_DOF];
+        metric.evaluate_in(problem.chain(), start.q0(), &qd[..n], &mut m, &mut v);
+    }
+    let null = start.null();
+    (0..r)
+        .map(|c| {
+            (0..r)
+                .map(|d| {
+                    (0..n)
+                        .map(|i| {
+                            (0..n)
+                                .map(|j| null.cols[c][i] * m[i][j] * null.cols[d][j])
+                                .sum::<f64>()
+                        })
+                        .sum()
+                })
+                .collect()
+        })
+        .collect()
 }

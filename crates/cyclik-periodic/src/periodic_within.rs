@@ -72,13 +72,17 @@ pub struct PeriodicWithin {
     /// constrained searches run (walk and refinement)
     pub evaluations: usize,
     /// the routes: the runs of consecutive starts with a motion inside,
-    /// in the walk's order
+    /// ordered by where they begin along the loop
     pub routes: Vec<Route>,
     /// what kind of stationary point of the constrained cost along the
     /// self-motion set the start is: the walk's least is a minimum (at the
     /// edge where `at_edge`); the search near a start classifies its root by
-    /// the Jacobian of g there
-    pub kind: crate::StationaryKind,
+    /// the Hessian there; `None` where that search stopped before g = 0
+    /// away from the bounds (then `g_norm` says how far)
+    pub kind: Option<crate::StationaryKind>,
+    /// ‖g‖ at the result of the search near a start (0 for the walk, whose
+    /// result is the root of g or at the edge)
+    pub g_norm: f64,
     /// the route the result lies on (an index into `routes`); `None` for
     /// the search near a start ([`crate::solve_periodic_within_near`]),
     /// which walks no routes
@@ -311,7 +315,8 @@ where
         }));
     };
     let costs: Vec<f64> = evals.iter().map(cost_of).collect();
-    let (routes, route_of) = routes_of(&costs, opts.step);
+    let closed = points.len() < crate::periodic::WALK_MAX;
+    let (routes, route_of) = routes_of(&costs, opts.step, closed);
     let route = route_of[best].expect("the best start has a motion inside");
     // refine between the neighbours: u ∈ [−1, 1] about the best point,
     // each side the chord to the neighbour projected onto x(t0)
@@ -458,7 +463,8 @@ where
         points: len,
         feasible,
         evaluations,
-        kind: crate::StationaryKind::Minimum,
+        kind: Some(crate::StationaryKind::Minimum),
+        g_norm: 0.0,
         routes,
         route: Some(route),
     }))

@@ -21,12 +21,24 @@ pub struct Route {
     pub least_cost: f64,
 }
 
-/// The routes of a closed walk whose start i (at arc length i·step) has
-/// cost `costs[i]`, infinite where there is no motion inside; and the route
-/// of each start. Routes are in the order of their first start.
-pub(crate) fn routes_of(costs: &[f64], step: f64) -> (Vec<Route>, Vec<Option<usize>>) {
+/// The routes of a walk whose start i (at arc length i·step) has cost
+/// `costs[i]`, infinite where there is no motion inside, `closed` when its
+/// last start is followed by its first; and the route of each start.
+/// Routes are ordered by `from`.
+pub(crate) fn routes_of(
+    costs: &[f64],
+    step: f64,
+    closed: bool,
+) -> (Vec<Route>, Vec<Option<usize>>) {
     let len = costs.len();
     let mut of = vec![None; len];
+    // an open walk: as a closed one with a gap after its last start
+    if !closed {
+        let mut padded = costs.to_vec();
+        padded.push(f64::INFINITY);
+        let (routes, of) = routes_of(&padded, step, true);
+        return (routes, of[..len].to_vec());
+    }
     let Some(gap) = (0..len).find(|&i| !costs[i].is_finite()) else {
         if len == 0 {
             return (vec![], of);
@@ -93,7 +105,7 @@ mod tests {
     #[test]
     fn runs_of_a_closed_walk() {
         // a route through the walk's start (starts 5, 0, 1) and one between
-        let (routes, of) = routes_of(&[1.0, 2.0, X, 4.0, X, 0.5], 0.1);
+        let (routes, of) = routes_of(&[1.0, 2.0, X, 4.0, X, 0.5], 0.1, true);
         assert_eq!(routes.len(), 2);
         let through = &routes[0];
         assert!((through.from + 0.1).abs() < 1e-12 && (through.to - 0.1).abs() < 1e-12);
@@ -103,11 +115,17 @@ mod tests {
         assert_eq!((between.starts, between.least_cost), (1, 4.0));
         assert_eq!(of, vec![Some(0), Some(0), None, Some(1), None, Some(0)]);
         // the whole loop one route; none at all
-        let (all, of) = routes_of(&[3.0, 1.0, 2.0], 0.5);
+        let (all, of) = routes_of(&[3.0, 1.0, 2.0], 0.5, true);
         assert_eq!(all.len(), 1);
         assert_eq!((all[0].from, all[0].to, all[0].least_cost), (0.0, 1.0, 1.0));
         assert_eq!(of, vec![Some(0); 3]);
-        let (none, of) = routes_of(&[X, X], 0.5);
+        let (none, of) = routes_of(&[X, X], 0.5, true);
         assert!(none.is_empty() && of == vec![None, None]);
+        // a walk that did not close: its ends are separate routes
+        let (open, of) = routes_of(&[1.0, X, 2.0, 3.0], 0.1, false);
+        assert_eq!(open.len(), 2);
+        assert_eq!((open[0].from, open[0].starts), (0.0, 1));
+        assert!((open[1].from - 0.2).abs() < 1e-12 && (open[1].to - 0.3).abs() < 1e-12);
+        assert_eq!(of, vec![Some(0), None, Some(1), Some(1)]);
     }
 }

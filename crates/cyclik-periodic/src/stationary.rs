@@ -90,7 +90,7 @@ pub fn resolution(tol: f64, cost: f64, step: f64) -> f64 {
 }
 
 /// The kind of a stationary point from the Hessian's eigenvalues.
-fn kind_of(curvature: &[f64], resolved: f64) -> StationaryKind {
+pub(crate) fn kind_of(curvature: &[f64], resolved: f64) -> StationaryKind {
     let falls = curvature.iter().filter(|c| **c < -resolved).count();
     let rises = curvature.iter().filter(|c| **c > resolved).count();
     match (falls, rises) {

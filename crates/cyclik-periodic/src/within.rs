@@ -42,10 +42,13 @@ pub struct WithinOptions {
     /// fails (each step that converges doubles the next, each that fails
     /// halves it)
     pub first_step: f64,
-    /// the Newton iterations and shots of each step
+    /// the Newton iterations of each step (`max_iterations`: a step may
+    /// take (1 + k)·max_iterations shots for k unknowns, as many as Newton
+    /// with a Jacobian taken afresh every iteration)
     pub search: SearchOptions,
-    /// the shots of the whole search (each Jacobian costs 1 + k for k
-    /// unknowns), beyond which it gives up with what it reached
+    /// the shots of the whole search (a Jacobian taken by differences costs
+    /// k of them, a Broyden-updated one none), beyond which it gives up
+    /// with what it reached
     pub max_shots: usize,
 }
 
@@ -456,7 +459,12 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
             .collect();
         if found.is_empty() {
             let q0 = p.start().q0();
-            let e = (0..n).map(|i| end[i] - q0[i]).collect();
+            let e: Vec<f64> = (0..n).map(|i| end[i] - q0[i]).collect();
+            if targets.is_empty() {
+                // no arcs: G is the free closure Nᵀe
+                let nte = p.start().null().mul_t(&e);
+                residual = nte[..r].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            }
             let mut arcs = arcs;
             arcs.sort_by(|a, b| a.enter.total_cmp(&b.enter));
             return Ok(Ok(WithinSolution {

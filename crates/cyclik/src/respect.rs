@@ -216,9 +216,28 @@ fn bounds_to_keep(
         return Ok(None);
     };
     let bounds = bounds?;
+    // a sample outside settles it (the motion's q alone, on the chain's fast
+    // twin); the true maxima between samples are refined only where every
+    // sample is inside
+    let times = cyclik_periodic::linspace(
+        0.0,
+        cyclik_periodic::Task::period(p.task()),
+        OUTSIDE_SAMPLES,
+    );
+    let out = |q: &[f64]| {
+        (0..q.len().min(bounds.lower().len()))
+            .any(|j| q[j] < bounds.lower()[j] || q[j] > bounds.upper()[j])
+    };
+    if p.trajectory(mu, &times)?.iter().any(|y| out(y)) {
+        return Ok(Some(bounds));
+    }
     let outside = crate::max_limit_violation(p, mu, &info.narrowed_limits())?.unwrap_or(0.0);
     Ok((outside > 0.0).then_some(bounds))
 }
+
+/// Samples of the period on which [`bounds_to_keep`] looks for a posture
+/// outside before it refines the maxima between them.
+const OUTSIDE_SAMPLES: usize = 2001;
 
 /// The shot of a motion inside the bounds: its start, end, e, H, cost and
 /// velocity mismatch, as a free search's shot reports them.

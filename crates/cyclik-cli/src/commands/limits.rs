@@ -119,16 +119,20 @@ pub(crate) fn periodic_not_inside(
 pub(crate) fn periodic_kind_line(w: &cyclik::PeriodicWithin) -> String {
     if w.route.is_none() {
         // the search near the free optimum's start (redundancy above 1)
+        let (kind, how) = match w.kind {
+            Some(k) => (k.name().to_string(), "g = 0 by Newton".to_string()),
+            None if w.at_edge => (
+                "least found".to_string(),
+                "Newton stopped where the start meets a limit".to_string(),
+            ),
+            None => (
+                "no stationary point".to_string(),
+                format!("Newton stopped at |g| = {} before g = 0", human(w.g_norm)),
+            ),
+        };
         format!(
-            "{} inside the limits, near the free optimum's start ({} of {} starts tried gave a motion inside; g = 0 by Newton{})",
-            w.kind.name(),
-            w.feasible,
-            w.points,
-            if w.at_edge {
-                ", stopped where the start meets a limit"
-            } else {
-                ""
-            }
+            "{kind} inside the limits, near the free optimum's start ({} of {} starts tried gave a motion inside; {how})",
+            w.feasible, w.points
         )
     } else if w.at_edge {
         format!(

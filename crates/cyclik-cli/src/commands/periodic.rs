@@ -105,8 +105,9 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let residual = match &inside {
         // ½‖G‖² of the constrained motion, G = (Nᵀe, Nᵀ(q̇(t1) − q̇0))
         Some(_) => {
-            let g2 = from.start().null().mul_t(&shot.qd_mismatch)[0];
-            0.5 * (shot.nte.iter().map(|v| v * v).sum::<f64>() + g2 * g2)
+            let g = from.start().null().mul_t(&shot.qd_mismatch);
+            let g2: f64 = g[..from.redundancy()].iter().map(|v| v * v).sum();
+            0.5 * (shot.nte.iter().map(|v| v * v).sum::<f64>() + g2)
         }
         None => s.residual,
     };
@@ -140,12 +141,18 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let (kind_line, not_minimum) = match &inside {
         Some(w) => (
             Some(super::limits::periodic_kind_line(w)),
-            (w.kind != cyclik::StationaryKind::Minimum).then(|| {
-                format!(
-                    "the motion inside the limits is a {} of the constrained cost along the self-motion set, not a minimum: a start nearby costs less (give another --q0 or --seed to search from)",
-                    w.kind.name()
-                )
-            }),
+            match w.kind {
+                Some(cyclik::StationaryKind::Minimum) => None,
+                Some(k) => Some(format!(
+                    "the motion inside the limits is a {} of the constrained cost along the self-motion set, not a minimum: a start nearby may cost less (give another --q0 or --seed to search from)",
+                    k.name()
+                )),
+                None if w.at_edge => None,
+                None => Some(format!(
+                    "the search near the free optimum's start stopped at |g| = {} before g = 0, so the velocity jumps at the cycle boundary: give another --q0 or --seed to search from",
+                    human(w.g_norm)
+                )),
+            },
         ),
         None => stationary_lines(&s),
     };
@@ -204,7 +211,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         global_search: a.global,
         stop: (!s.converged).then(|| s.stop.to_string()),
         kind: match &inside {
-            Some(w) => Some(w.kind.name()),
+            Some(w) => w.kind.map(|k| k.name()),
             None => s.stationary.as_ref().map(|st| st.kind.name()),
         },
         curvature: match &inside {

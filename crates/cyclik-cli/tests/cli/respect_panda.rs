@@ -41,10 +41,10 @@ fn solve(f: &Value, limits: &str) -> Value {
     json(&out)
 }
 
-/// The reference's own error (its last Richardson correction) is below
-/// 1e-9 relative and the integrator's tolerance is 1e-10, so the costs
-/// agree to 1e-8 relative (the issue asks 1e-6), the free one and the one
-/// inside; joint 2 rests on its lower limit over one arc whose ends lie
+/// The reference's own error (the difference of its last two Richardson
+/// values) is below 1e-8 relative (7e-9 inside the limits, 4e-11 free) and
+/// the integrator's tolerance is 1e-10, so the costs agree to 2e-8
+/// relative (the issue asks 1e-6), the free one and the one inside; joint 2 rests on its lower limit over one arc whose ends lie
 /// within two of the finest grid's intervals (1/1600) of the nodes where
 /// the reference's bound carries a multiplier; the free motion leaves the
 /// limits and the one inside stays inside to 1e-6 rad.
@@ -55,16 +55,16 @@ fn respect_on_the_panda_agrees_with_the_collocation_reference() {
     let free = &f["cases"]["unconstrained"];
     for case in [bounded, free] {
         let (c, u) = (num(case, "cost"), num(case, "uncertainty"));
-        assert!(u < 1e-9 * c, "the reference's own error {u}");
+        assert!(u < 1e-8 * c, "the reference's own error {u}");
     }
     let inside = solve(&f, "respect");
     let want = num(bounded, "cost");
     let cost = num(&inside, "cost");
-    assert!((cost - want).abs() < 1e-8 * want, "{cost} vs {want}");
+    assert!((cost - want).abs() < 2e-8 * want, "{cost} vs {want}");
     let unconstrained = num(&inside, "unconstrained_cost");
     let want_free = num(free, "cost");
     assert!(
-        (unconstrained - want_free).abs() < 1e-8 * want_free,
+        (unconstrained - want_free).abs() < 2e-8 * want_free,
         "{unconstrained} vs {want_free}"
     );
     assert!(num(&inside, "max_limit_violation") < 1e-6, "{inside}");
@@ -84,7 +84,7 @@ fn respect_on_the_panda_agrees_with_the_collocation_reference() {
     let left = solve(&f, "ignore");
     let cost_free = num(&left, "cost");
     assert!(
-        (cost_free - want_free).abs() < 1e-8 * want_free,
+        (cost_free - want_free).abs() < 2e-8 * want_free,
         "{cost_free} vs {want_free}"
     );
     assert!(num(&left, "max_limit_violation") > 1e-3, "{left}");
