@@ -145,6 +145,10 @@ pub struct SolveJson {
     /// the cost of the unconstrained extremal where respect changed the
     /// motion; null where the limits changed nothing
     pub unconstrained_cost: Option<f64>,
+    /// under respect, where the free extremal solve found has no motion
+    /// inside the limits and another extremal of the default range does:
+    /// which (null otherwise)
+    pub respect_other_extremal: Option<OtherExtremalJson>,
     /// the period T this motion was solved at (with `--period auto`, the
     /// min_period of a first solve at T = 1)
     pub period: f64,
@@ -158,6 +162,20 @@ pub struct SolveJson {
     /// `allow_outside_limits` let through (the line stderr shows); empty
     /// otherwise
     pub warnings: Vec<String>,
+}
+
+/// The extremal respect continued inside the limits when the one solve
+/// found has no motion inside.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct OtherExtremalJson {
+    /// μ of the free extremal solve found (no motion inside from it)
+    pub first_mu: Vec<f64>,
+    /// μ of the free extremal the result was found from
+    pub extremal_mu: Vec<f64>,
+    /// that extremal's free cost
+    pub free_cost: f64,
+    /// the other extremals of the default range tried
+    pub tried: usize,
 }
 
 impl SolveJson {
@@ -194,6 +212,7 @@ impl SolveJson {
             limits: None,
             active_limits: vec![],
             unconstrained_cost: None,
+            respect_other_extremal: None,
             period: p.task().period(),
             seam: None,
             trajectory_columns: None,

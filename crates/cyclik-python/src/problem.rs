@@ -178,21 +178,28 @@ impl Problem {
             let info = &self.info;
             let free_cost = sol.shot.cost;
             let respected = py
-                .detach(|| ::cyclik::respect_limits(p, info, &sol.shot.mu))
+                .detach(|| ::cyclik::respect_solve(p, info, &sol.shot.mu))
                 .map_err(crate::errors::value_error)?;
             let mut unconstrained = None;
             match respected {
-                None => {}
-                Some(::cyclik::Respected::Inside(w)) => {
+                ::cyclik::SolveRespected::Unchanged => {}
+                ::cyclik::SolveRespected::Inside { mu, arcs, .. } => {
                     sol.shot = p
-                        .shot_within(&w.mu, &w.arcs)
+                        .shot_within(&mu, &arcs)
                         .map_err(|e| crate::errors::value_error(::cyclik::Error::from(e)))?;
-                    motion = Motion::new(p, &w.mu, info).with_arcs(w.arcs);
+                    motion = Motion::new(p, &mu, info).with_arcs(arcs);
                     unconstrained = Some(free_cost);
                 }
-                Some(::cyclik::Respected::Reached(r)) => {
+                ::cyclik::SolveRespected::NotFound(r, tried) => {
+                    let others = if tried > 0 {
+                        format!(
+                            ", nor from any of the other {tried} extremals of the default mu range"
+                        )
+                    } else {
+                        String::new()
+                    };
                     return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit; limits='report' returns the free motion with its violation",
+                        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit{others}; limits='report' returns the free motion with its violation",
                         r.joint + 1,
                         info.joint_names[r.joint],
                         human(r.excess.max(0.0)),

@@ -77,3 +77,16 @@ def test_periodic_respects_the_limits_above_redundancy_one():
     q = np.asarray(s.trajectory(np.linspace(0.0, 1.0, 4001))["q"])
     assert q[:, 1].max() <= -0.05 + 1e-9
     assert np.allclose(q[-1], q[0], atol=1e-9)
+
+
+def test_solve_tries_the_other_extremals_when_its_own_has_none_inside():
+    # from mu0 = 4.9 the free extremal winds joint 2 past its bound; the
+    # result is the one inside from the winding-0 extremal, as from mu0 = 0
+    p = cyclik.Problem(lower=[-3, -3, -3], upper=[3, -0.45, 3])
+    near = p.solve()
+    s = p.solve(mu0=[4.9])
+    assert abs(s.cost - near.cost) <= 1e-9 * near.cost
+    assert s.unconstrained_cost > 40.0
+    assert s.max_limit_violation <= 1e-9
+    with pytest.raises(RuntimeError, match="nor from any of the other 4 extremals"):
+        cyclik.Problem(lower=[-3, -3, -1.36], upper=[3, 3, -1.26]).solve()

@@ -70,8 +70,8 @@ pub use peaks::{PEAK_SAMPLES, max_limit_violation, max_limit_violation_with};
 pub use period::Period;
 pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
 pub use respect::{
-    ActiveLimit, PeriodicRespected, Respected, TOUCH, active_limits, arcs_line, respect_limits,
-    respect_periodic, within_shot,
+    ActiveLimit, FromOtherExtremal, PeriodicRespected, Respected, SolveRespected, TOUCH,
+    active_limits, arcs_line, respect_limits, respect_periodic, respect_solve, within_shot,
 };
 pub use robot::SpecProblem;
 pub use spec::{

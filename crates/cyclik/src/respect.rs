@@ -160,6 +160,107 @@ pub fn respect_limits(
     ))
 }
 
+/// A motion inside the limits found from another extremal of the default
+/// μ range, when the free extremal's own continuation found none.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FromOtherExtremal {
+    /// μ of the free extremal first continued
+    pub first_mu: Vec<f64>,
+    /// how far its continuation came
+    pub first_reached: WithinReached,
+    /// μ of the free extremal the motion was found from
+    pub extremal_mu: Vec<f64>,
+    /// that free extremal's cost
+    pub free_cost: f64,
+    /// the other extremals of the range tried
+    pub tried: usize,
+}
+
+/// What respect made of `solve`'s free extremal.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolveRespected {
+    /// the free motion is the result: respect has nothing to do
+    Unchanged,
+    /// the motion inside: μ, its arcs on the bounds (none when it is
+    /// another extremal that stays inside as it is), the shots of the
+    /// constrained searches, and where it came from another extremal
+    Inside {
+        /// μ of the motion
+        mu: Vec<f64>,
+        /// its arcs on the bounds
+        arcs: Vec<LimitArc>,
+        /// the shots the constrained searches integrated
+        shots: usize,
+        /// set where it came from another extremal
+        other: Option<FromOtherExtremal>,
+    },
+    /// none was found: how far the free extremal's continuation came, and
+    /// the other extremals of the default range tried after it
+    NotFound(WithinReached, usize),
+}
+
+/// The least-cost closed motion inside the limits for `solve` (and
+/// `animate`): continued from the free extremal at μ ([`respect_limits`]);
+/// where that finds none, the least inside from the other free extremals of
+/// the default μ range (redundancy 1), each taken as it is when it stays
+/// inside, else continued inside.
+pub fn respect_solve(
+    p: &SpecProblem,
+    info: &StartInfo,
+    mu: &[f64],
+) -> Result<SolveRespected, Error> {
+    let first = match respect_limits(p, info, mu)? {
+        None => return Ok(SolveRespected::Unchanged),
+        Some(Respected::Inside(w)) => {
+            return Ok(SolveRespected::Inside {
+                mu: w.mu,
+                arcs: w.arcs,
+                shots: w.shots,
+                other: None,
+            });
+        }
+        Some(Respected::Reached(r)) => r,
+    };
+    if p.redundancy() != 1 {
+        return Ok(SolveRespected::NotFound(first, 0));
+    }
+    let range = crate::mu_range(p, info, None, None)?;
+    let found =
+        p.extremals(cyclik_periodic::ExtremalOptions::default().range(range.lo, range.hi))?;
+    // the same extremal (to the search's accuracy in μ) is not tried again
+    let same = |m: &[f64]| (m[0] - mu[0]).abs() <= 1e-6 * (1.0 + mu[0].abs());
+    let (mut best, mut tried, mut shots) = (None::<(f64, Vec<f64>, Vec<LimitArc>, usize)>, 0, 0);
+    for (k, e) in found.iter().enumerate().filter(|(_, e)| !same(&e.shot.mu)) {
+        tried += 1;
+        let (m, arcs, cost) = match respect_limits(p, info, &e.shot.mu)? {
+            None => (e.shot.mu.clone(), vec![], e.shot.cost),
+            Some(Respected::Inside(w)) => {
+                shots += w.shots;
+                (w.mu, w.arcs, w.cost)
+            }
+            Some(Respected::Reached(_)) => continue,
+        };
+        if best.as_ref().is_none_or(|b| cost < b.0) {
+            best = Some((cost, m, arcs, k));
+        }
+    }
+    Ok(match best {
+        None => SolveRespected::NotFound(first, tried),
+        Some((_, m, arcs, k)) => SolveRespected::Inside {
+            mu: m,
+            arcs,
+            shots,
+            other: Some(FromOtherExtremal {
+                first_mu: mu.to_vec(),
+                first_reached: first,
+                extremal_mu: found[k].shot.mu.clone(),
+                free_cost: found[k].shot.cost,
+                tried,
+            }),
+        },
+    })
+}
+
 /// What respect did to a fully periodic optimum that leaves the bounds.
 #[derive(Clone, Debug)]
 pub enum PeriodicRespected {

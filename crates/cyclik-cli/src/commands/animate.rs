@@ -67,14 +67,15 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
     // the joint limits, as solve keeps them: the motion drawn is the one
     // inside them (the comparison with the local method draws the free one
     // and says so)
-    let (mu, arcs) = match cyclik::respect_limits(&p, &info, &sol.shot.mu)? {
-        None => (sol.shot.mu.clone(), vec![]),
-        Some(cyclik::Respected::Inside(w)) => (w.mu, w.arcs),
-        Some(cyclik::Respected::Reached(r)) => {
+    let (mu, arcs) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
+        cyclik::SolveRespected::Unchanged => (sol.shot.mu.clone(), vec![]),
+        cyclik::SolveRespected::Inside { mu, arcs, .. } => (mu, arcs),
+        cyclik::SolveRespected::NotFound(r, tried) => {
             return Err(Failure::Search(super::limits::not_inside(
                 &info,
                 &r,
                 sol.shot.cost,
+                tried,
             )));
         }
     };

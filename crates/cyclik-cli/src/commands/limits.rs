@@ -74,10 +74,16 @@ pub(crate) fn arcs_text(
     o
 }
 
-/// Why no motion inside the limits was found, in one line.
-pub(crate) fn not_inside(info: &StartInfo, r: &WithinReached, free_cost: f64) -> String {
+/// Why no motion inside the limits was found, in one line (`others`: the
+/// other extremals tried after the free one).
+pub(crate) fn not_inside(
+    info: &StartInfo,
+    r: &WithinReached,
+    free_cost: f64,
+    others: usize,
+) -> String {
     format!(
-        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit {}of the way from the free extremal's peaks (cost {}) to the limits; limits report returns the free motion with its violation, a larger period or another q0 may fit inside",
+        "no closed motion inside the joint limits was found: joint {} ({}) stays {} rad beyond its {} limit {}of the way from the free extremal's peaks (cost {}) to the limits{}; limits report returns the free motion with its violation, a larger period or another q0 may fit inside",
         r.joint + 1,
         info.joint_names[r.joint],
         human(r.excess.max(0.0)),
@@ -87,7 +93,12 @@ pub(crate) fn not_inside(info: &StartInfo, r: &WithinReached, free_cost: f64) ->
         } else {
             "at the start ".to_string()
         },
-        human(free_cost)
+        human(free_cost),
+        if others > 0 {
+            format!(", nor from any of the other {others} extremals of the default mu range")
+        } else {
+            String::new()
+        }
     )
 }
 

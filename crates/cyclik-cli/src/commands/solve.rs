@@ -4,7 +4,7 @@ use super::{Ran, build, mu0_of, start_note, trajectory};
 use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
 use crate::format::{human, human_vec, one_line};
-use crate::json::{FailureJson, SearchFailedJson, SolveJson, norm};
+use crate::json::{FailureJson, OtherExtremalJson, SearchFailedJson, SolveJson, norm};
 use cyclik::Algorithms;
 use cyclik::{SearchOptions, Solution, SpecProblem, Stop, default_h_tol};
 use serde::Serialize;
@@ -120,16 +120,21 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     }
     // the joint limits: respect replaces a free motion that leaves them
     let free_cost = sol.shot.cost;
-    let (sol, arcs) = match cyclik::respect_limits(&p, &info, &sol.shot.mu)? {
-        None => (sol, vec![]),
-        Some(cyclik::Respected::Inside(w)) => {
+    let (sol, arcs, other) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
+        cyclik::SolveRespected::Unchanged => (sol, vec![], None),
+        cyclik::SolveRespected::Inside {
+            mu,
+            arcs,
+            shots,
+            other,
+        } => {
             let mut s = sol;
-            s.shot = cyclik::within_shot(&p, &w)?;
-            s.shots += w.shots;
-            (s, w.arcs)
+            s.shot = p.shot_within(&mu, &arcs)?;
+            s.shots += shots;
+            (s, arcs, other)
         }
-        Some(cyclik::Respected::Reached(r)) => {
-            let why = super::limits::not_inside(&info, &r, free_cost);
+        cyclik::SolveRespected::NotFound(r, tried) => {
+            let why = super::limits::not_inside(&info, &r, free_cost, tried);
             return Ok(Ran {
                 json: SolveOut::Failed(SearchFailedJson {
                     converged: false,
@@ -180,7 +185,13 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         &info,
         (&sol.shot.mu, &arcs),
     )?;
-    json.unconstrained_cost = (!arcs.is_empty()).then_some(free_cost);
+    json.unconstrained_cost = (!arcs.is_empty() || other.is_some()).then_some(free_cost);
+    json.respect_other_extremal = other.as_ref().map(|o| OtherExtremalJson {
+        first_mu: o.first_mu.clone(),
+        extremal_mu: o.extremal_mu.clone(),
+        free_cost: o.free_cost,
+        tried: o.tried,
+    });
     if let Some(w) = super::limits::report_warning(&info, json.max_limit_violation) {
         eprintln!("cyclik: warning: {w}");
         json.warnings.push(w);
@@ -205,6 +216,29 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         json.unconstrained_cost,
         18,
     ));
+    if let Some(o) = &other {
+        let r = &o.first_reached;
+        let _ = writeln!(
+            text,
+            "  {:<18}mu = {} (free cost {}): from the free extremal at mu = {} no motion inside was found (joint {} stayed {} rad beyond its {} limit); the least inside of the {} other extremals of the default range",
+            "other extremal",
+            human_vec(&o.extremal_mu),
+            human(o.free_cost),
+            human_vec(&o.first_mu),
+            r.joint + 1,
+            human(r.excess.max(0.0)),
+            r.side.name(),
+            o.tried
+        );
+        if arcs.is_empty() {
+            let _ = writeln!(
+                text,
+                "  {:<18}{}  (the free extremal solve found, which leaves the limits)",
+                "free cost",
+                human(free_cost)
+            );
+        }
+    }
     let failed = (!sol.converged).then(|| {
         format!(
             "the {} search did not converge: {} (H = {}, mu = {})",

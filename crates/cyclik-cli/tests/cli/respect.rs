@@ -81,6 +81,44 @@ fn inside_unchanged_and_the_text_names_the_arc() {
     assert!(text.contains("free cost"), "{text}");
 }
 
+/// Where no closed motion inside comes from the extremal solve found (the
+/// winding one from μ0 = 4.9, whose joint 2 turns past the bound), solve
+/// tries the other extremals of the default range and returns the least
+/// inside: here the one continued from the winding-0 extremal, the same
+/// motion as solve from μ0 = 0 (cost and μ to the continuation's accuracy),
+/// and says which; with no extremal inside it exits 1 saying how many it
+/// tried.
+#[test]
+fn solve_tries_the_other_extremals_when_its_own_has_none_inside() {
+    let near = json_of(&[&["solve"][..], &BOUNDED[..]].concat());
+    let v = json_of(&[&["solve", "--mu0", "4.9"][..], &BOUNDED[..]].concat());
+    let o = &v["respect_other_extremal"];
+    let first = |v: &Value, k: &str| v[k][0].as_f64().unwrap();
+    assert!(first(o, "first_mu") > 4.0, "{o}");
+    assert!(first(o, "extremal_mu").abs() < 1.0, "{o}");
+    assert_eq!(o["tried"], 4, "{o}");
+    let (c, c0) = (num(&v, "cost"), num(&near, "cost"));
+    assert!((c - c0).abs() <= 1e-9 * c0, "{c} against {c0}");
+    assert!((first(&v, "mu") - first(&near, "mu")).abs() < 1e-6);
+    assert!(num(&v, "unconstrained_cost") > 40.0, "the first extremal's");
+    assert!(num(&v, "max_limit_violation") < 1e-6);
+    assert_eq!(near["respect_other_extremal"], Value::Null);
+    let out = cyclik(&[
+        "solve",
+        "--mu0",
+        "4.9",
+        "--lower=-3,-3,-3",
+        "--upper=3,-0.45,3",
+    ]);
+    ok(&out);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("other extremal"));
+    // joint 3 held within 0.05 rad of its start: no extremal fits inside
+    let out = cyclik(&["solve", "--lower=-3,-3,-1.36", "--upper=3,3,-1.26"]);
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("nor from any of the other"), "{err}");
+}
+
 fn json_of(args: &[&str]) -> Value {
     let out = cyclik(args);
     ok(&out);
