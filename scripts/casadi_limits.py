@@ -24,6 +24,7 @@ import sys
 
 import casadi as ca
 import numpy as np
+from atomic import write_json  # scripts/atomic.py
 
 LINKS = [3.0, 2.5, 2.0]
 CENTER = (6.0, 0.0)
@@ -165,11 +166,7 @@ def main():
         print(name, c2, c4, runs[1]["active"], file=sys.stderr)
     here = os.path.dirname(os.path.abspath(__file__))
     dest = os.path.join(here, "..", "crates", "cyclik-cli", "tests", "fixtures", "casadi_limits.json")
-    tmp = dest + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(out, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, dest)
+    write_json(dest, out)
 
 
 if __name__ == "__main__":

@@ -36,6 +36,7 @@ import xml.etree.ElementTree as ET
 
 import casadi as ca
 import numpy as np
+from atomic import write_json  # scripts/atomic.py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 URDF = os.path.join(HERE, "..", "data", "robots", "panda.urdf")
@@ -254,11 +255,7 @@ def main():
     for name, bounded in (("unconstrained", False), ("bounded", True)):
         out["cases"][name] = case(Q0, res, bounded)
     dest = os.path.join(HERE, "..", "crates", "cyclik-cli", "tests", "fixtures", "casadi_panda_limits.json")
-    tmp = dest + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(out, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, dest)
+    write_json(dest, out)
 
 
 if __name__ == "__main__":

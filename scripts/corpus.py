@@ -46,6 +46,7 @@ import numpy as np
 import pinocchio as pin
 
 from importlib.metadata import distribution
+from atomic import write_text  # scripts/atomic.py
 
 # the package has no Python module: its files sit under cmeel.prefix/
 ERD = str(distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data"))
@@ -530,8 +531,7 @@ def write_licences(chains, refused):
         "```",
         "",
     ]
-    with open(os.path.join(OUT, "LICENSES.md"), "w") as f:
-        f.write("\n".join(lines))
+    write_text(os.path.join(OUT, "LICENSES.md"), "\n".join(lines))
 
 
 def tree_state():
@@ -655,8 +655,7 @@ def write_doc(chains, results, found, refused):
         "mirror and is left out.",
         "",
     ]
-    with open(DOC, "w") as f:
-        f.write("\n".join(lines))
+    write_text(DOC, "\n".join(lines))
 
 
 def main():
@@ -713,15 +712,14 @@ def main():
         "gravity": [0.0, 0.0, -9.81],
         "chains": chains,
     }
-    with open(os.path.join(OUT, "fixtures.json"), "w") as f:
-        # one state a line: small enough to read and to diff
-        text = json.dumps({**fixtures, "chains": []}, indent=1)[:-len("[]\n}")]
-        parts = []
-        for c in chains:
-            head = json.dumps({k: v for k, v in c.items() if k != "states"}, ensure_ascii=False)
-            body = ",\n".join("   " + json.dumps(st) for st in c["states"])
-            parts.append("  " + head[:-1] + ', "states": [\n' + body + "\n  ]}")
-        f.write(text + "[\n" + ",\n".join(parts) + "\n ]\n}\n")
+    # one state a line: small enough to read and to diff
+    text = json.dumps({**fixtures, "chains": []}, indent=1)[:-len("[]\n}")]
+    parts = []
+    for c in chains:
+        head = json.dumps({k: v for k, v in c.items() if k != "states"}, ensure_ascii=False)
+        body = ",\n".join("   " + json.dumps(st) for st in c["states"])
+        parts.append("  " + head[:-1] + ', "states": [\n' + body + "\n  ]}")
+    write_text(os.path.join(OUT, "fixtures.json"), text + "[\n" + ",\n".join(parts) + "\n ]\n}\n")
     write_licences(chains, refused)
     results = {}
     if os.path.exists(BIN):

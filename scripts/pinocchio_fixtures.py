@@ -27,6 +27,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
+from atomic import write_json  # scripts/atomic.py
 
 ROBOTS = [
     ("data/robots/panda.urdf", "panda_hand_tcp"),
@@ -107,9 +108,7 @@ def main():
             }
         )
     os.makedirs(os.path.dirname(OUT), exist_ok=True)
-    with open(OUT, "w") as f:
-        json.dump(out, f, indent=1)
-        f.write("\n")
+    write_json(OUT, out)
     print("wrote", OUT)
 
 

@@ -78,6 +78,7 @@ Problems:
 import csv
 import json
 import math
+from atomic import write_json, write_text  # scripts/atomic.py
 import os
 import sys
 import time
@@ -259,11 +260,12 @@ def write_waypoints(robot, q0):
             rk = r0 @ pin.exp3(np.array([0.25 * math.sin(th), 0.15 * (1.0 - math.cos(th)), 0.0]))
             rv = pin.log3(rk)
         lines.append(",".join(repr(float(x)) for x in list(p) + list(rv)))
-    with open(WAYPOINTS_CSV, "w") as f:
-        f.write("# A 5 cm loop of the Panda's tool centre point with 2 cm of height, tilting the tool by up to 0.3 rad\n")
-        f.write("# (scripts/pinocchio_tasks.py): 8 waypoints, base frame, metres and rotation vectors, passed at equal times.\n")
-        f.write("x,y,z,rx,ry,rz\n")
-        f.write("\n".join(lines) + "\n")
+    write_text(
+        WAYPOINTS_CSV,
+        "# A 5 cm loop of the Panda's tool centre point with 2 cm of height, tilting the tool by up to 0.3 rad\n"
+        "# (scripts/pinocchio_tasks.py): 8 waypoints, base frame, metres and rotation vectors, passed at equal times.\n"
+        "x,y,z,rx,ry,rz\n" + "\n".join(lines) + "\n",
+    )
 
 
 def read_waypoints():
@@ -425,9 +427,7 @@ def main():
         print(fn.__name__, flush=True)
         out["problems"].append(fn())
     os.makedirs(os.path.dirname(OUT), exist_ok=True)
-    with open(OUT, "w") as f:
-        json.dump(out, f, indent=1)
-        f.write("\n")
+    write_json(OUT, out)
     print(f"wrote {WAYPOINTS_CSV} and {OUT} ({time.time() - t0:.0f} s)")
 
 

@@ -9,6 +9,7 @@ Used once to make data/robots/*.urdf from the example-robot-data package
 """
 import sys
 import xml.etree.ElementTree as ET
+from atomic import write_text  # scripts/atomic.py
 
 KEEP_ROBOT = {"link", "joint"}
 KEEP_LINK = {"inertial"}
@@ -29,8 +30,7 @@ def main():
                     child.remove(sub)
     ET.indent(root, space="  ")
     body = ET.tostring(root, encoding="unicode")
-    with open(dst, "w") as f:
-        f.write('<?xml version="1.0"?>\n<!--\n' + header.strip() + "\n-->\n" + body + "\n")
+    write_text(dst, '<?xml version="1.0"?>\n<!--\n' + header.strip() + "\n-->\n" + body + "\n")
 
 if __name__ == "__main__":
     main()

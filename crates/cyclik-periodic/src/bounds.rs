@@ -62,6 +62,18 @@ impl JointBounds {
             upper: upper.to_vec(),
         })
     }
+    /// Bounds for a chain of `n` joints: one pair per joint, else
+    /// [`PeriodicError::Mismatch`].
+    pub(crate) fn check_len(&self, n: usize) -> Result<(), PeriodicError> {
+        if self.lower.len() != n {
+            return Err(PeriodicError::Mismatch {
+                what: "the joint bounds",
+                expected: n,
+                got: self.lower.len(),
+            });
+        }
+        Ok(())
+    }
     /// The lower bounds.
     pub fn lower(&self) -> &[f64] {
         &self.lower

@@ -17,7 +17,7 @@
 
 use crate::periodic_within::{PeriodicWithin, PeriodicWithinOptions, Point, evaluate, inside};
 use crate::within::{JointBounds, WithinSolution};
-use crate::{Basis, Metric, PeriodicError, PeriodicReached, Problem, Start, Task};
+use crate::{Metric, PeriodicError, PeriodicReached, Problem, Start, Task};
 use cyclik_kinematics::linalg::solve_dense;
 use cyclik_kinematics::{Chain, MAX_DOF};
 use std::cell::{Cell, RefCell};
@@ -48,13 +48,7 @@ where
 {
     problem.check_mu(mu)?;
     let n = problem.chain().dof();
-    if bounds.lower().len() != n {
-        return Err(PeriodicError::Mismatch {
-            what: "the joint bounds",
-            expected: n,
-            got: bounds.lower().len(),
-        });
-    }
+    bounds.check_len(n)?;
     let r = problem.redundancy();
     let base = from;
     let tried = Cell::new(0usize);
@@ -62,18 +56,7 @@ where
     let closest: RefCell<Option<crate::WithinReached>> = RefCell::new(None);
     let mut last_mu = mu.to_vec();
     // the start at σ: projected, its basis continued from the base's
-    let start_at = |sigma: &[f64]| -> Option<Start> {
-        let step = base.null().mul(sigma);
-        let guess: Vec<f64> = (0..n).map(|i| base.q0()[i] + step[i]).collect();
-        Start::new(
-            problem.chain(),
-            problem.task(),
-            &guess,
-            Basis::ContinuedFrom(base.null()),
-            f64::INFINITY,
-        )
-        .ok()
-    };
+    let start_at = |sigma: &[f64]| crate::stationary::start_near(problem, &base, sigma).ok();
     // into the bounds: each joint outside to 1e-3 of its range inside
     let mut sigma = vec![0.0; r];
     let mut start = base;
@@ -178,28 +161,29 @@ where
     let g_tol = 10.0 * problem.tol();
     let norm = |g: &[f64]| g.iter().map(|v| v * v).sum::<f64>().sqrt();
     let h = 1e-4;
+    // the Jacobian of g in σ at `t`, forward differences; `None` when a
+    // probe leaves the bounds or gives no motion inside
+    let jacobian = |t: &Tried, mu0: &[f64]| -> Result<Option<Vec<Vec<f64>>>, PeriodicError> {
+        let mut jac = vec![vec![0.0; r]; r];
+        for c in 0..r {
+            let mut s = t.sigma.clone();
+            s[c] += h;
+            let Some(probe) = at(&s, mu0)? else {
+                return Ok(None);
+            };
+            for (row, (a, b)) in jac.iter_mut().zip(probe.g.iter().zip(&t.g)) {
+                row[c] = (a - b) / h;
+            }
+        }
+        Ok(Some(jac))
+    };
     for _ in 0..opts.search.max_iterations {
         if norm(&here.g) <= g_tol {
             break;
         }
-        // the Jacobian of g in σ, forward differences
-        let mut jac = vec![vec![0.0; r]; r];
-        let mut ok = true;
-        for c in 0..r {
-            let mut s = here.sigma.clone();
-            s[c] += h;
-            match at(&s, &last_mu)? {
-                Some(t) => {
-                    for (row, (a, b)) in jac.iter_mut().zip(t.g.iter().zip(&here.g)) {
-                        row[c] = (a - b) / h;
-                    }
-                }
-                None => ok = false,
-            }
-        }
-        if !ok {
+        let Some(jac) = jacobian(&here, &last_mu)? else {
             break;
-        }
+        };
         let minus: Vec<f64> = here.g.iter().map(|v| -v).collect();
         let Some(step) = solve_dense(&jac, &minus) else {
             break;
@@ -234,20 +218,9 @@ where
     // its Hessian there is A·J, J the Jacobian of g; away from a root no kind
     let converged = norm(&here.g) <= g_tol;
     let kind = if converged {
-        let mut jac = vec![vec![0.0; r]; r];
-        let mut resolved = true;
-        for c in 0..r {
-            let mut s = here.sigma.clone();
-            s[c] += h;
-            match at(&s, &last_mu)? {
-                Some(t) => {
-                    for (row, (a, b)) in jac.iter_mut().zip(t.g.iter().zip(&here.g)) {
-                        row[c] = (a - b) / h;
-                    }
-                }
-                None => resolved = false,
-            }
-        }
+        let jac = jacobian(&here, &last_mu)?;
+        let resolved = jac.is_some();
+        let jac = jac.unwrap_or_else(|| vec![vec![0.0; r]; r]);
         let a = metric_on_null(problem, &here.start);
         let hess: Vec<Vec<f64>> = (0..r)
             .map(|i| {

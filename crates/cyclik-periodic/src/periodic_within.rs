@@ -250,13 +250,7 @@ where
     problem.require_scalar("joint limits respected by the fully periodic optimum")?;
     problem.check_mu(mu)?;
     let n = problem.chain().dof();
-    if bounds.lower().len() != n {
-        return Err(PeriodicError::Mismatch {
-            what: "the joint bounds",
-            expected: n,
-            got: bounds.lower().len(),
-        });
-    }
+    bounds.check_len(n)?;
     if !(opts.step > 0.0 && opts.step.is_finite()) {
         return Err(PeriodicError::BadValue {
             what: "the loop's step",

@@ -103,7 +103,7 @@ pub(crate) fn kind_of(curvature: &[f64], resolved: f64) -> StationaryKind {
 
 /// The start at β along the self-motion set from `center`: q_c + N_c β
 /// projected back onto x(t0), its basis continued from N_c.
-fn start_near<C: Chain, T: Task, K: Metric>(
+pub(crate) fn start_near<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     center: &Start,
     beta: &[f64],

@@ -421,13 +421,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
 ) -> Result<Result<WithinSolution, WithinReached>, PeriodicError> {
     p.check_mu(mu)?;
     let n = p.chain().dof();
-    if bounds.lower().len() != n {
-        return Err(PeriodicError::Mismatch {
-            what: "the joint bounds",
-            expected: n,
-            got: bounds.lower().len(),
-        });
-    }
+    bounds.check_len(n)?;
     let r = p.redundancy();
     let period = p.task().period();
     let times = linspace(0.0, period, opts.samples.max(3));
