@@ -38,8 +38,9 @@ impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
 }
 
 /// ‖q(kT) − q0‖ after each of `cycles` cycles of resolved-rate control from
-/// the problem's (projected) start posture, integrated by DOP853 at the
-/// problem's tolerance cycle after cycle, stopping at the task's knots.
+/// the problem's (projected) start posture, integrated by the problem's
+/// method ([`Problem::method`]) at its tolerance cycle after cycle,
+/// stopping at the task's knots.
 pub fn drift<C: Chain, T: Task, K: Metric>(
     problem: &Problem<C, T, K>,
     cycles: usize,
@@ -83,7 +84,7 @@ pub fn drift<C: Chain, T: Task, K: Metric>(
 
 /// The postures of resolved-rate control from the problem's (projected)
 /// start posture at `times` (ascending, from 0, possibly over many periods):
-/// one DOP853 run at the problem's tolerance over all of them (stopping at
+/// one run of the problem's method at its tolerance over all of them (stopping at
 /// the task's knots, as [`drift`] does), sampled from its dense output. What
 /// an animation of the local method plays.
 pub fn local_motion<C: Chain, T: Task, K: Metric>(

@@ -5,7 +5,8 @@ use crate::task::{finite, positive};
 use crate::{PeriodicError, Task};
 use cyclik_kinematics::{MAX_TASK, TaskVector};
 
-/// Most waypoints a [`Spline`] takes (its set-up solves a dense system).
+/// Most waypoints a [`Spline`] takes (its set-up solves a cyclic
+/// tridiagonal system per coordinate, O(N)).
 pub const MAX_WAYPOINTS: usize = 2000;
 
 /// The closed C² periodic cubic spline through waypoints P₀ … P_{N−1} in
