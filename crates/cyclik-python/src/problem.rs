@@ -427,7 +427,8 @@ impl Problem {
 
     /// The kinematics and dynamics at posture `q` (and velocity `qd`,
     /// zeros by default), as the command line's `inspect`: a dict of
-    /// `joints` (names), `position` (the tip, x = f(q)), `rotation` (3×3,
+    /// `base` and `tip` (the chain's links, None for a planar arm), `joints`
+    /// (names), `limits` (per joint a (lower, upper) tuple or None), `position` (the tip, x = f(q)), `rotation` (3×3,
     /// None for a planar arm), `jacobian` (m×n), `jdot_qd` (J̇q̇),
     /// `manipulability`, `mass_matrix` M(q) (n×n), `coriolis` C(q, q̇)q̇,
     /// `gravity` g(q) (along −z for a robot, −y for a planar arm), and
@@ -451,7 +452,12 @@ impl Problem {
             matrix(py, v.len(), cols, |r, c| v[r][c])
         };
         let d = PyDict::new(py);
+        d.set_item("base", i.base.clone())?;
+        d.set_item("tip", i.tip.clone())?;
         d.set_item("joints", i.joints.clone())?;
+        let limits: Vec<Option<(f64, f64)>> =
+            i.limits.iter().map(|l| l.map(|[a, b]| (a, b))).collect();
+        d.set_item("limits", limits)?;
         d.set_item("position", PyArray1::from_slice(py, &i.position))?;
         match &i.rotation {
             Some(r) => d.set_item("rotation", matrix(py, 3, 3, |a, b| r[a][b])?)?,

@@ -1,5 +1,5 @@
 """The Python package against the numbers of the Rust tests (the paper's
-section IV, crates/cyclik-periodic/tests/paper.rs and beyond.rs)."""
+section IV, crates/cyclik-periodic/tests/it/paper.rs and beyond.rs)."""
 
 import math
 from pathlib import Path
@@ -380,6 +380,9 @@ def test_panda_inspect_has_the_spatial_fields():
     m = d["mass_matrix"]
     assert abs(m - m.T).max() < 1e-12
     assert len(d["joints"]) == 7
+    assert (d["base"], d["tip"]) == ("panda_link0", "panda_hand_tcp")
+    lo, hi = d["limits"][3]
+    assert abs(lo + 3.0718) < 1e-9 and abs(hi + 0.0698) < 1e-9
 
 
 def test_a_urdf_error_is_a_value_error():

@@ -16,8 +16,15 @@ pub(crate) const PLANAR_GRAVITY: [f64; 2] = [0.0, -9.81];
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[non_exhaustive]
 pub struct Inspection {
+    /// the chain's base link (`None` for a planar arm)
+    pub base: Option<String>,
+    /// the chain's tip link (`None` for a planar arm)
+    pub tip: Option<String>,
     /// the moving joints' names (`q1`, … for a planar arm)
     pub joints: Vec<String>,
+    /// each joint's position limits [lower, upper] (a robot's URDF, a planar
+    /// arm's `lower` and `upper`); `None` for a joint without limits
+    pub limits: Vec<Option<[f64; 2]>>,
     /// the tip position (x, y, z in the base frame for a robot; x, y for a
     /// planar arm)
     pub position: Vec<f64>,
@@ -109,7 +116,15 @@ impl ProblemSpec {
         let k = chain.kinematics_in(q, qd);
         let (m, c) = masses.inertia_and_coriolis(&chain, q, qd);
         let g = masses.gravity(&chain, q, &PLANAR_GRAVITY);
+        let limits = self.planar_limits_of(n)?;
         Ok(Inspection {
+            base: None,
+            tip: None,
+            limits: if limits.is_empty() {
+                vec![None; n]
+            } else {
+                limits.iter().map(|l| l.map(|(a, b)| [a, b])).collect()
+            },
             joints: crate::planar::planar_names(n),
             position: k.x[..2].to_vec(),
             rotation: None,
@@ -127,6 +142,13 @@ impl ProblemSpec {
 fn of_robot(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<Inspection, Error> {
     let i = robot.inspect(q, qd)?;
     Ok(Inspection {
+        base: Some(robot.base().to_string()),
+        tip: Some(robot.tip().to_string()),
+        limits: robot
+            .limits()
+            .iter()
+            .map(|l| l.as_ref().map(|l| [l.lower, l.upper]))
+            .collect(),
         manipulability: manipulability(&robot.chain().holding_axis_at(q).jacobian(q)),
         joints: i.joints,
         position: i.position.to_vec(),

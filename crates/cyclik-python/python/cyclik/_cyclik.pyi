@@ -305,7 +305,9 @@ class Problem:
         A result's own motion (a periodic one starts elsewhere) is
         result.trajectory(times)."""
     def inspect(self, q: ArrayLike, qd: Optional[ArrayLike] = None) -> Dict[str, Any]:
-        """joints, position, rotation (3×3; None for a planar arm), jacobian
+        """base and tip (the chain's links; None for a planar arm), joints,
+        limits (per joint (lower, upper) or None), position, rotation (3×3;
+        None for a planar arm), jacobian
         (m×n), jdot_qd, manipulability, mass_matrix (n×n), coriolis, gravity
         (along −z for a robot, −y for a planar arm), kinetic_energy."""
     @property
