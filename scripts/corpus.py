@@ -560,7 +560,7 @@ def write_doc(chains, results, found, refused):
         "the task rows) of the package's SRDF posture (if any), the middle of the",
         "limits and 400 seeded random postures in the middle 60 % of the limits,",
         "among those whose circle stays within 0.9 of the farthest tip seen.",
-        "`crates/cyclik-cli/tests/corpus.rs` checks on each: `inspect` against",
+        "`crates/cyclik-cli/tests/it/corpus.rs` checks on each: `inspect` against",
         "Pinocchio to 1e-12 (relative to max(1, |reference|)), `solve --method newton`",
         "for both costs closing the cycle to ‖e‖ ≤ 1e-9, `extremals` (default range)",
         "containing Newton's μ (to 1e-6) for both costs, and `periodic` converging",

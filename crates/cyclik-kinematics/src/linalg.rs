@@ -29,7 +29,7 @@ use crate::{MAX_DOF, MAX_TASK, Real};
 /// alone would also forget the rotation: a row that tends to zero while
 /// staying independent of the others (the paper's arm stretching along a
 /// base axis, where ∂x/∂q → 0) would look like a row in smaller units, and
-/// the motion of tests/beyond.rs into that posture would spend its step
+/// the motion of tests/it/beyond.rs into that posture would spend its step
 /// budget (at t = 0.499998) instead of being named.
 ///
 /// The threshold: Ĝ has mean diagonal 1, so λ_max(Ĝ) ≤ m and det Ĝ <
@@ -39,7 +39,7 @@ use crate::{MAX_DOF, MAX_TASK, Real};
 /// Sluis; Demmel 1989), still has about five digits (m·ε·κ ≈ 1e-5), and a
 /// rank-deficient J, whose computed ratio is a few ε, is far below it. The
 /// largest κ the integrator follows sets τ from above: a motion into the
-/// stretched posture of the paper's arm (tests/beyond.rs, DOP853 at tol
+/// stretched posture of the paper's arm (tests/it/beyond.rs, DOP853 at tol
 /// 1e-10) takes 229, 2092 and 20849 steps to reach τ = 1e-6, 1e-8 and 1e-10
 /// (the distance to the posture goes like √τ, the steps like 1/√τ) and is
 /// stopped and named at t = 0.499991 of 0.5; at τ = 1e-12 its budget of 1e5

@@ -1,15 +1,13 @@
 //! `cyclik animate` of a robot: the Franka Panda of data/panda-circle.toml in
 //! three orthographic views, alone and with the local method overlaid.
 
-mod common;
-
-use common::{cyclik, ok, root};
+use crate::common::{cyclik, ok, root};
 use cyclik::{Chain, ProblemSpec};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 fn temp(name: &str) -> PathBuf {
-    common::tmp("test-views", name)
+    crate::common::tmp("test-views", name)
 }
 
 /// Numbers of an attribute list "a,b c,d;..." split into frames of points.

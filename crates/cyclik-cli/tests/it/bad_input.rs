@@ -1,13 +1,11 @@
 //! Every bad input: exit 2 and one line naming the input; every failure during
 //! a search: exit 1 with what was reached. Run through the binary.
 
-mod common;
-
-use common::cyclik;
+use crate::common::cyclik;
 use serde_json::Value;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    common::tmp("bad", name)
+    crate::common::tmp("bad", name)
 }
 
 /// Exit 2, exactly one line on stderr, containing `needle`; nothing on stdout.

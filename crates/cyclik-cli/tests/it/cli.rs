@@ -1,19 +1,16 @@
 //! The `cyclik` binary run as a user runs it: JSON parsed, exit codes checked.
 
-mod common;
-// the controller output, the weighted cost and the tasks of real cells: tests/cli/*.rs
-mod cli {
-    pub mod cell_inputs;
-    pub mod cell_tasks;
-    pub mod controller;
-    pub mod limits;
-    pub mod respect;
-    pub mod respect_panda;
-    pub mod timing;
-    pub mod weights;
-}
+// the controller output, the weighted cost and the tasks of real cells: tests/it/cli/*.rs
+pub mod cell_inputs;
+pub mod cell_tasks;
+pub mod controller;
+pub mod limits;
+pub mod respect;
+pub mod respect_panda;
+pub mod timing;
+pub mod weights;
 
-use common::cyclik;
+use crate::common::cyclik;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Output;

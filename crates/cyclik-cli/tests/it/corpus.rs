@@ -10,9 +10,7 @@
 //! check is run and must still fail (so that a fix shows up here and the
 //! entry is removed). `SLOW` checks are not run (debug time).
 
-mod common;
-
-use common::{nums, root};
+use crate::common::{nums, root};
 use serde_json::Value;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -173,7 +171,7 @@ fn inspect_agrees(c: &Value) {
     let (base, tip) = (c["base"].as_str().unwrap(), c["tip"].as_str().unwrap());
     for (i, s) in c["states"].as_array().unwrap().iter().enumerate() {
         let (q, qd) = (join(&s["q"]), join(&s["qd"]));
-        let v = common::json(&[
+        let v = crate::common::json(&[
             "inspect", "--robot", &urdf, "--base", base, "--tip", tip, "--q", &q, "--qd", &qd,
             "--json",
         ]);

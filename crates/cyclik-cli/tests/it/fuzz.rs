@@ -1,7 +1,7 @@
 //! The problem-file loader (planar arms and robots), the waypoint reader and
 //! the command line's value parsers never panic: any input is a problem or a
 //! typed error. Run longer with
-//! `PROPTEST_CASES=100000 cargo test --release -p cyclik --test fuzz`.
+//! `PROPTEST_CASES=100000 cargo test --release -p cyclik-cli --test it fuzz`.
 
 use cyclik::ProblemSpec;
 use proptest::prelude::*;

@@ -5,9 +5,7 @@
 //! and links are made by the tests in their own temporary folder, never the
 //! system's.
 
-mod common;
-
-use common::{cyclik, ok, refused, root};
+use crate::common::{cyclik, ok, refused, root};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 

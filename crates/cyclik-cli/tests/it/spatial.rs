@@ -1,9 +1,7 @@
 //! Spatial arms from the command line: the Franka Panda of data/robots
 //! drawing a circle with its orientation held (data/panda-circle.toml).
 
-mod common;
-
-use common::{json, nums, refused, root, rotation_offset};
+use crate::common::{json, nums, refused, root, rotation_offset};
 use serde_json::Value;
 
 #[test]
@@ -165,6 +163,60 @@ fn inspect_gives_pinocchios_numbers() {
     assert_eq!(p["rotation"], Value::Null);
     assert_eq!(nums(&p["position"]).len(), 2);
     assert_eq!(p["jacobian"].as_array().unwrap().len(), 2);
+    assert_eq!((&p["base"], &p["tip"]), (&Value::Null, &Value::Null));
+    assert_eq!(p["limits"], serde_json::json!([null, null, null]));
+    // the chain and its limits (the URDF's, panda_joint4's [-3.0718, -0.0698])
+    assert_eq!(v["base"], "panda_link0");
+    assert_eq!(v["tip"], tip);
+    let j4 = nums(&v["limits"][3]);
+    assert!(
+        (j4[0] + 3.0718).abs() < 1e-9 && (j4[1] + 0.0698).abs() < 1e-9,
+        "{j4:?}"
+    );
+}
+
+/// inspect's human output is a table of the chain, not indented JSON; it
+/// asks for a missing posture by the joints' names and refuses a flag of a
+/// problem's task or start, naming it.
+#[test]
+fn inspect_reads_as_a_table_and_takes_only_the_arm() {
+    let urdf = root("data/robots/panda.urdf");
+    let out = crate::common::ok(&[
+        "inspect",
+        "--robot",
+        &urdf,
+        "--tip",
+        "panda_hand_tcp",
+        "--q",
+        "0,0,0,-1.5,0,1.5,0",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.starts_with("cyclik inspect: panda_link0 -> panda_hand_tcp, 7 joints"),
+        "{text}"
+    );
+    assert!(text.contains("(-3.0718, -0.0698)"), "{text}");
+    assert!(text.contains("M(q) (7x7)"), "{text}");
+    assert!(!text.contains('{'), "not JSON: {text}");
+    assert!(text.lines().count() < 40, "{text}");
+    refused(
+        &["inspect", "--robot", &urdf, "--tip", "panda_hand_tcp"],
+        &["--q Q1,...,Q7", "panda_joint7"],
+    );
+    refused(
+        &["inspect", "--q0", "1,2,3", "--q", "0,0,0"],
+        &["--q0", "drop it"],
+    );
+    // a problem file's task is that problem's: its arm is inspected
+    let file = root("data/panda-circle.toml");
+    json(&[
+        "inspect",
+        "--problem",
+        &file,
+        "--q",
+        "0,0,0,-1.5,0,1.5,0",
+        "--json",
+    ]);
 }
 
 #[test]
@@ -303,7 +355,7 @@ fn extremals_on_a_robot_search_the_velocity_limited_range() {
         found.iter().any(|m| (m - mu).abs() < 1e-6),
         "Newton's {mu} not among {found:?}"
     );
-    let narrow = common::cyclik(&[
+    let narrow = crate::common::cyclik(&[
         "extremals",
         "--problem",
         &problem,

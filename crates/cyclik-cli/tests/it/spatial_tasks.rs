@@ -3,9 +3,7 @@
 //! (data/panda-waypoints.toml), and start postures outside the joint limits
 //! (refused, or run with `--allow-outside-limits` and a warning).
 
-mod common;
-
-use common::{json_and_stderr, nums, refused, root, rotation_offset};
+use crate::common::{json_and_stderr, nums, refused, root, rotation_offset};
 use serde_json::Value;
 use std::f64::consts::TAU;
 use std::path::PathBuf;
@@ -22,7 +20,7 @@ const EVALS_PER_STEP: f64 = 12.0;
 const REACH: f64 = 1.2;
 
 fn tmp(name: &str) -> PathBuf {
-    common::tmp("tasks3", name)
+    crate::common::tmp("tasks3", name)
 }
 
 /// The JSON of a run that must succeed and say nothing on stderr.
@@ -369,7 +367,7 @@ fn a_start_outside_the_joint_limits_is_refused_unless_allowed() {
         format!("{{\"command\":\"sweep\",\"problem\":\"{problem}\",\"samples\":2}}\n")
     };
     std::fs::write(&input, line(allowed.to_str().unwrap()) + &line(&file)).unwrap();
-    common::ok(&[
+    crate::common::ok(&[
         "batch",
         "--in",
         input.to_str().unwrap(),

@@ -2,9 +2,7 @@
 //! trajectory out, the one-line failures, clap's tips, the fallback to Newton,
 //! output independent of the thread count.
 
-mod common;
-
-use common::cyclik;
+use crate::common::cyclik;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};

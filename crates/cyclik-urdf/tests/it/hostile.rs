@@ -5,8 +5,7 @@
 
 use cyclik_urdf::{ChainOptions, MAX_DEPTH, MAX_FILE_BYTES, Robot, UrdfErrorKind};
 
-mod common;
-use common::{PANDA, UR5, nested, panda, toy};
+use crate::common::{PANDA, UR5, nested, panda, toy};
 
 /// A file in the temporary directory, removed on drop.
 struct TempFile(std::path::PathBuf);

@@ -4,8 +4,7 @@ use cyclik_kinematics::{JointKind, TaskSpace};
 use cyclik_urdf::{ChainOptions, LinkRole, MAX_DEPTH, Robot, UrdfErrorKind};
 use proptest::prelude::*;
 
-mod common;
-use common::{PANDA, UR5, nested, panda, toy};
+use crate::common::{PANDA, UR5, nested, panda, toy};
 
 #[test]
 fn the_toy_chain_folds_fixed_joints_and_locks_the_side_joint() {

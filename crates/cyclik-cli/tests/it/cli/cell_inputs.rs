@@ -3,8 +3,8 @@
 //! that repeat or turn too far, and the combinations that are refused, each
 //! in one line.
 
+use super::{data, json, num, ok};
 use crate::common::{cyclik, nums, refused, tmp};
-use crate::{data, json, num, ok};
 
 const UR5_Q0: &str = "0.2,-1.3,1.7,-1.9,-1.4,0.3";
 const PANDA_Q0: &str = "0,-0.785398,0,-2.356194,0.5,1.570796,0.785398";

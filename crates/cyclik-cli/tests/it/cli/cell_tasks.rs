@@ -9,8 +9,8 @@
 //! stay near 1e-10, so 1e-8 leaves a hundredfold margin and still catches
 //! any wrong row, basis or rate (those move the results by 1e-4 and more).
 
+use super::{data, json, num, ok};
 use crate::common::{cyclik, nums};
-use crate::{data, json, num, ok};
 use serde_json::Value;
 
 fn fixture() -> Value {

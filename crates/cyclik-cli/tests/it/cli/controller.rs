@@ -1,7 +1,7 @@
 //! `--trajectory FILE.yaml`: the ROS 2 message a controller takes.
 
+use super::{json, ok};
 use crate::common::{cyclik, nums};
-use crate::{json, ok};
 use std::path::PathBuf;
 
 /// `--trajectory FILE.yaml --trajectory-cycles K` (README, "To a controller"): the ROS 2

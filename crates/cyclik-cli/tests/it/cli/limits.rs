@@ -2,8 +2,8 @@
 //! samples too, and every output says it: a Panda whose first joint is held
 //! within ±0.05 rad while its circle swings that joint further.
 
+use super::{data, json, num, ok};
 use crate::common::{cyclik, nums, tmp};
-use crate::{data, json, num, ok};
 
 /// data/robots/panda.urdf with panda_joint1 limited to ±`limit` rad.
 fn narrow_panda(limit: f64) -> String {

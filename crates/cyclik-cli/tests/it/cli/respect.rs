@@ -3,8 +3,8 @@
 //! tests/fixtures/casadi_limits.json): the paper's Task 1 with joint 2 at
 //! most −0.45 rad.
 
+use super::{json, num, ok};
 use crate::common::{cyclik, refused};
-use crate::{json, num, ok};
 use serde_json::Value;
 
 fn fixture() -> Value {
@@ -199,7 +199,7 @@ fn report_warns_ignore_is_silent_and_periodic_moves_inside() {
 /// start (the fixed-start optimum inside) to 1e-8 relative.
 #[test]
 fn periodic_respect_on_the_panda() {
-    let problem = crate::data("panda-circle.toml");
+    let problem = super::data("panda-circle.toml");
     let v = json_of(&[
         "periodic",
         "--problem",
@@ -336,7 +336,7 @@ fn bad_limits_are_one_line() {
         &[
             "solve",
             "--robot",
-            &crate::data("robots/panda.urdf"),
+            &super::data("robots/panda.urdf"),
             "--tip",
             "panda_hand_tcp",
             "--lower=0",
@@ -355,7 +355,7 @@ fn respect_on_a_seven_joint_arm() {
     let args: Vec<String> = [
         "solve",
         "--robot",
-        &crate::data("robots/corpus/romeo.urdf"),
+        &super::data("robots/corpus/romeo.urdf"),
         "--base",
         "torso",
         "--tip",

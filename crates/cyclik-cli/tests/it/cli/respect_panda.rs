@@ -4,8 +4,8 @@
 //! data/panda-circle.toml, velocity cost, from a start where the free
 //! optimum goes below joint 2's lower limit.
 
+use super::{json, num, ok};
 use crate::common::cyclik;
-use crate::{json, num, ok};
 use serde_json::Value;
 
 fn fixture() -> Value {
@@ -24,7 +24,7 @@ fn solve(f: &Value, limits: &str) -> Value {
         .iter()
         .map(|v| format!("{:.17}", v.as_f64().unwrap()))
         .collect();
-    let problem = crate::data("panda-circle.toml");
+    let problem = super::data("panda-circle.toml");
     let out = cyclik(&[
         "solve",
         "--problem",

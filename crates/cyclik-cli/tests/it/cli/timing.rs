@@ -5,8 +5,8 @@
 //! the binding limit exactly: its own min_period is T_min again, to the
 //! integrator's tolerance (1e-9 relative is ten times tol 1e-10).
 
+use super::{data, json, num, ok};
 use crate::common::{cyclik, nums};
-use crate::{data, json, num, ok};
 use serde_json::Value;
 
 fn run(args: &[&str]) -> Value {

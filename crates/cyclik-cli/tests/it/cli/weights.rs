@@ -1,7 +1,7 @@
 //! `--weights`: the velocity cost ½q̇ᵀWq̇.
 
+use super::{json, num, ok};
 use crate::common::{cyclik, nums};
-use crate::{json, num, ok};
 use serde_json::Value;
 
 /// ∫ ½q̇ᵀWq̇ dt over the rows (t, q, q̇, …) of `--trajectory -` of n

@@ -1,0 +1,5 @@
+//! The integration tests of cyclik-figures: one test binary (rust-analyzer's habit: one link of the crate
+//! for all of them, shared helpers in `common`), a module per concern.
+
+mod browser;
+mod layout;

@@ -1,0 +1,7 @@
+//! The integration tests of cyclik-kinematics: one test binary (rust-analyzer's habit: one link of the crate
+//! for all of them, shared helpers in `common`), a module per concern.
+
+mod linalg;
+mod paper;
+mod properties;
+mod spatial;
