@@ -1,34 +1,11 @@
 //! Parsing, dispatch and exit codes.
 
 use crate::args::{Cli, Cmd};
+use crate::failure::Failure;
 use crate::format::one_line;
 use clap::Parser;
 use cyclik::{Error, PeriodicError};
 use std::process::ExitCode;
-
-/// What went wrong, and with which exit status.
-pub(crate) enum Failure {
-    /// bad input: exit 2, one line on stderr
-    Input(Error),
-    /// a search or shot that failed: exit 1, the output already printed,
-    /// this one-line reason goes to stderr
-    Search(String),
-    /// the reader of standard output went away (`cyclik sweep | head`): stop
-    /// quietly, exit 0, as ripgrep and the coreutils' filters do
-    Closed,
-}
-
-impl From<Error> for Failure {
-    fn from(e: Error) -> Self {
-        Failure::Input(e)
-    }
-}
-
-impl From<PeriodicError> for Failure {
-    fn from(e: PeriodicError) -> Self {
-        Failure::Input(e.into())
-    }
-}
 
 /// Parses the arguments (the first is the program name) and checks the
 /// problem they describe, without running anything: what the fuzz tests call.

@@ -1,6 +1,6 @@
 //! Numbers and lines as a person reads them.
 
-use crate::app::Failure;
+use crate::failure::Failure;
 use cyclik::SweepSample;
 pub use cyclik::{human, human_vec};
 

@@ -23,6 +23,7 @@
 mod app;
 mod args;
 mod commands;
+mod failure;
 mod format;
 pub mod json;
 pub mod reproduce;

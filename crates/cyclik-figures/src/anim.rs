@@ -3,10 +3,10 @@
 
 use crate::chart::Rgb;
 use crate::geom::Rect;
-use crate::render::{FONT, FigureError};
 use crate::smil::{
     Clock, GHOST, Layers, PATH, TIP, arm_layers, counter_room, esc, footer, legend, pts,
 };
+use crate::style::{FONT, FigureError};
 use std::fmt::Write as _;
 
 /// One arm's motion: the joint positions (base to tip) of every frame.

@@ -2,9 +2,8 @@
 
 use crate::chart::{Rgb, Series};
 use crate::geom::{Rect, text_width};
-use crate::render::{
-    FONT, FigureError, KEY, PAD, Placed, ROW, SCALE, TICK, TICK_FONT, err, legend_entries,
-};
+use crate::layout::{Placed, legend_entries};
+use crate::style::{FONT, FigureError, KEY, PAD, ROW, SCALE, TICK, TICK_FONT, err};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};

@@ -5,7 +5,7 @@
 
 use crate::chart::Rgb;
 use crate::geom::text_width;
-use crate::render::{FONT, TICK_FONT};
+use crate::style::{FONT, TICK_FONT};
 use std::fmt::Write as _;
 
 /// The colour of the tip and its trace.

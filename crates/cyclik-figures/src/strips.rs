@@ -4,8 +4,8 @@
 
 use crate::chart::Rgb;
 use crate::geom::{Rect, format_tick, nice_ticks, text_width};
-use crate::render::TICK_FONT;
 use crate::smil::{Clock, esc, pts};
+use crate::style::TICK_FONT;
 use std::fmt::Write as _;
 
 /// One joint's angle at every frame of an animation, and its limits.

@@ -5,11 +5,11 @@
 use crate::anim::AnimatedSvg;
 use crate::chart::Rgb;
 use crate::geom::{Rect, text_width};
-use crate::render::{FONT, FigureError, TICK_FONT};
 use crate::smil::{
     Clock, GHOST, Layers, PATH, TIP, arm_layers, counter_room, esc, footer, legend, pts,
 };
 use crate::strips::{self, JointStrip};
+use crate::style::{FONT, FigureError, TICK_FONT};
 use std::fmt::Write as _;
 
 /// An orthographic view onto a plane of the base frame. Each keeps the

@@ -9,7 +9,7 @@
 //! the `Dual`'s value.
 
 use crate::Real;
-use crate::real::sin_cos;
+use crate::trig::sin_cos;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// a + Σ_d b_d ε_d with ε_d ε_e = 0: `re` is the value, `eps[d]` the

@@ -14,7 +14,7 @@
 //! not used with lanes.
 
 use crate::Real;
-use crate::real::{kernel_cos, kernel_sin};
+use crate::trig::sin_cos_lanes;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// K values evaluated side by side: lane l of every result depends only on
@@ -120,46 +120,6 @@ impl<const K: usize> Real for Lanes<K> {
     fn with_tangent(re: f64, _eps: f64) -> Self {
         Self::splat(re)
     }
-}
-
-/// [`sin_cos`](crate::sin_cos) of each lane, branch-free: the same reduction
-/// and kernels, the quadrant taken from the low bits of the rounding trick's
-/// sum and applied by selects and sign flips (exact), so each lane is bit for
-/// bit the scalar result. When any lane has |x| ≥ 2¹⁹ or is not finite, every
-/// lane goes through the scalar function.
-#[inline(always)]
-pub fn sin_cos_lanes<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
-    const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
-    const PIO2_1: f64 = 1.570_796_326_734_125_6;
-    const PIO2_1T: f64 = 6.077_100_506_506_192e-11;
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let (mut s, mut c) = ([0.0; K], [0.0; K]);
-    let mut wide = false;
-    for v in &x {
-        wide |= !(v.abs() < 524_288.0);
-    }
-    if wide {
-        for l in 0..K {
-            (s[l], c[l]) = crate::sin_cos(x[l]);
-        }
-        return (s, c);
-    }
-    for l in 0..K {
-        // SHIFT + n has unit ulp, so its low mantissa bits are n mod 4
-        let shifted = x[l] * FRAC_2_PI + SHIFT;
-        let n = shifted - SHIFT;
-        let quad = shifted.to_bits();
-        let r = (x[l] - n * PIO2_1) - n * PIO2_1T;
-        let (ks, kc) = (kernel_sin(r), kernel_cos(r));
-        let odd = quad & 1 == 1;
-        let (a, b) = if odd { (kc, ks) } else { (ks, kc) };
-        // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s)
-        let sign_s = (quad & 2) << 62;
-        let sign_c = (quad.wrapping_add(1) & 2) << 62;
-        s[l] = f64::from_bits(a.to_bits() ^ sign_s);
-        c[l] = f64::from_bits(b.to_bits() ^ sign_c);
-    }
-    (s, c)
 }
 
 #[cfg(test)]

@@ -50,6 +50,7 @@ mod spatial;
 mod spatial_chain;
 mod tip;
 mod tool_axis;
+mod trig;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
@@ -57,7 +58,7 @@ pub use duals::Duals;
 pub use error::{KinematicsError, check_len};
 pub use frames::{Frames, JointKind};
 pub use jacobian::{Jacobian, NullBasis, POINT_ROWS};
-pub use lanes::{Lanes, sin_cos_lanes};
+pub use lanes::Lanes;
 pub use linalg::{RowUnits, SINGULAR_RATIO, Square, wrap_angle};
 pub use null::{null_basis, null_basis_svd};
 pub use pinv::{
@@ -66,12 +67,14 @@ pub use pinv::{
 };
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
-pub use real::{Dual, Real, sin_cos};
+pub use real::{Dual, Real};
 pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
 pub use so3::{exp_so3, exp_so3_rates, log_so3};
 pub use spatial::{
-    JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, Tip, ToolAxis, UNIT_TOL,
+    JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, ToolAxis, UNIT_TOL,
 };
+pub use tip::Tip;
+pub use trig::{sin_cos, sin_cos_lanes};
 
 /// Largest number of joints the fixed-size path supports.
 pub const MAX_DOF: usize = 8;

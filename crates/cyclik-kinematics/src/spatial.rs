@@ -10,7 +10,7 @@
 
 use crate::frames::{Frames, JointKind};
 use crate::so3::log_so3;
-use crate::tip::{Gather, TipRates, Visit};
+use crate::tip::{Gather, Tip, TipRates, Visit};
 pub use crate::tool_axis::ToolAxis;
 use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
@@ -226,12 +226,6 @@ pub struct Spatial<const N: usize = 0, const M: usize = 0> {
     task: TaskSpace,
     reach: f64,
 }
-
-/// Tip kinematics: position, rotation (tip → base), the Jacobian (m×n, rows
-/// 0–2 linear velocity of the tip point, 3–5 angular velocity, base frame)
-/// and J̇q̇ (classical acceleration of the tip point, then the angular
-/// acceleration, at q̈ = 0).
-pub type Tip<T> = (V3<T>, M3<T>, Jacobian<T>, [T; MAX_TASK]);
 
 /// A spatial chain sized at run time.
 pub type SpatialChain = Spatial<0, 0>;

@@ -9,9 +9,14 @@
 //! side needs only J and J̇q̇): one formula, the same bits either way.
 
 use crate::placement::Placement;
-use crate::spatial::Tip;
 use crate::vec3::{self, M3, V3};
 use crate::{Frames, Jacobian, JointKind, MAX_DOF, MAX_TASK, Real};
+
+/// Tip kinematics: position, rotation (tip → base), the Jacobian (m×n, rows
+/// 0–2 linear velocity of the tip point, 3–5 angular velocity, base frame)
+/// and J̇q̇ (classical acceleration of the tip point, then the angular
+/// acceleration, at q̈ = 0).
+pub type Tip<T> = (V3<T>, M3<T>, Jacobian<T>, [T; MAX_TASK]);
 
 /// What the forward pass over a spatial chain hands on, joint by joint (a
 /// trait rather than a closure, so that its body inlines into the unrolled

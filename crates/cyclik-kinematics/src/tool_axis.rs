@@ -9,7 +9,7 @@
 //! angular acceleration. The task's value on those rows is the rotation
 //! vector that turns a₀ into a(q), along e₁ and e₂: zero on the task.
 
-use crate::spatial::Tip;
+use crate::tip::Tip;
 use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_TASK, Real};
 

@@ -4,10 +4,10 @@
 
 use crate::adaptive::{Pair, fsal_stages};
 use crate::dop853_tableau::{A, C, D, E3, E5};
-use crate::integrator::Work;
-use crate::kernel::Runner;
 use crate::observer::DenseRef;
+use crate::stage::Runner;
 use crate::system::eval;
+use crate::work::Work;
 use crate::{OdeError, Stats, System};
 
 /// The DOP853 pair.

@@ -3,9 +3,9 @@
 
 use crate::Stats;
 use crate::adaptive::{Pair, fsal_stages};
-use crate::integrator::Work;
-use crate::kernel::Runner;
 use crate::observer::DenseRef;
+use crate::stage::Runner;
+use crate::work::Work;
 use crate::{OdeError, System};
 
 const DOPRI5_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -121,7 +121,7 @@ impl Pair for Dopri5 {
     }
 
     fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
-        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::adaptive::Row::Dense(&DOPRI5_E))
+        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::stage::Row::Dense(&DOPRI5_E))
     }
 
     fn new_point_finite<const DIM: usize>(&self, w: &Work) -> bool {

@@ -22,81 +22,9 @@
 //! that lane again alone (failures are rare; that keeps the lanes simple).
 
 use crate::adaptive::{Pair, StepControl, initial_step};
-use crate::integrator::Work;
-use crate::kernel::{ByLanes, Kernel};
+use crate::lane_system::{ByLanes, LaneStops, LaneSystem};
+use crate::work::Work;
 use crate::{Flow, Integrator, Method, OdeError, Options, Stats, System};
-
-/// A system evaluated on K lanes at once.
-pub trait LaneSystem<const K: usize> {
-    /// Why a lane may be stopped.
-    type Stop;
-    /// The state's dimension when it is known at compile time (a system on a
-    /// fixed-size chain), else 0. With it the stage loops of the common sizes
-    /// run over a trip count known at compile time, fully unrolled.
-    const DIM: usize = 0;
-    /// Writes f(t, y) of each lane into `dy` (row i: component i of every
-    /// lane). Lanes not [`LaneStops::live`] may hold any finite values and
-    /// their derivatives are ignored; a lane that cannot be evaluated is
-    /// stopped with [`LaneStops::stop`]. A live lane's state is finite but
-    /// where a stage's state overflowed: its derivative, or the step's new
-    /// state, is then not finite, and the lane is masked.
-    fn rhs(
-        &mut self,
-        t: f64,
-        y: &[[f64; K]],
-        dy: &mut [[f64; K]],
-        stops: &mut LaneStops<Self::Stop, K>,
-    );
-    /// Runs `kernel`, a piece of the integrator's arithmetic over the lanes
-    /// (a stage's sum). A system may run it under an instruction set it
-    /// detects at run time, with `kernel.run()` inlined into a function
-    /// compiled for that set; the default runs it as compiled
-    /// ([`Kernel::run_as_compiled`]).
-    #[inline(always)]
-    fn run_kernel<F: Kernel>(kernel: F) -> F::Output {
-        kernel.run_as_compiled()
-    }
-}
-
-/// Which lanes are live, and why the others were stopped.
-#[derive(Debug)]
-pub struct LaneStops<S, const K: usize> {
-    t: f64,
-    live: [bool; K],
-    why: [Option<OdeError<S>>; K],
-}
-
-impl<S, const K: usize> LaneStops<S, K> {
-    fn new() -> Self {
-        Self {
-            t: 0.0,
-            live: [true; K],
-            why: std::array::from_fn(|_| None),
-        }
-    }
-    /// Whether lane `l` is still integrated.
-    #[inline(always)]
-    pub fn live(&self, l: usize) -> bool {
-        self.live[l]
-    }
-    /// Stops lane `l` at the time of this evaluation, for `reason`.
-    pub fn stop(&mut self, l: usize, reason: S) {
-        let t = self.t;
-        self.end(l, OdeError::Stopped { t, reason });
-    }
-    fn end(&mut self, l: usize, e: OdeError<S>) {
-        if self.live[l] {
-            self.live[l] = false;
-            self.why[l] = Some(e);
-        }
-    }
-    fn any_live(&self) -> bool {
-        self.live.iter().any(|&v| v)
-    }
-    fn first_live(&self) -> Option<usize> {
-        self.live.iter().position(|&v| v)
-    }
-}
 
 /// What a lane solve returns: the shared statistics and each lane's outcome.
 #[derive(Debug)]

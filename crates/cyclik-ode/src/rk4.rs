@@ -1,7 +1,7 @@
 //! Classical 4th-order Runge–Kutta with a fixed number of equal steps.
 
-use crate::integrator::Work;
 use crate::system::eval;
+use crate::work::Work;
 use crate::{Observer, OdeError, Stats, StepView, System};
 
 /// `steps` equal RK4 steps from (t0, y) to t1; no error control, no dense output.

@@ -20,10 +20,10 @@
 //! other pairs.
 
 use crate::adaptive::Pair;
-use crate::integrator::Work;
-use crate::kernel::{AsCompiled, Runner};
 use crate::observer::DenseRef;
+use crate::stage::{AsCompiled, Runner};
 use crate::system::eval;
+use crate::work::Work;
 use crate::{OdeError, Stats, System};
 use crate::{verner7_tableau as v7, verner9_tableau as v9};
 
@@ -81,7 +81,7 @@ fn combine<const DIM: usize, X: Runner>(
     n: usize,
 ) {
     if DIM > 0 {
-        return X::stage_sum::<DIM>(out, y, h, crate::adaptive::Row::Sparse(row), k);
+        return X::stage_sum::<DIM>(out, y, h, crate::stage::Row::Sparse(row), k);
     }
     let out = &mut out[..n];
     let y = &y[..n];
@@ -162,7 +162,7 @@ impl<const P: usize> Pair for Verner<P> {
     }
 
     fn errors<const DIM: usize, const K: usize>(&self, w: &Work, h: f64) -> [f64; K] {
-        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::adaptive::Row::Sparse(self.e))
+        crate::adaptive::rms_errors::<DIM, K>(w, h, crate::stage::Row::Sparse(self.e))
     }
 
     fn new_point_finite<const DIM: usize>(&self, _w: &Work) -> bool {

@@ -63,14 +63,15 @@ pub enum PeriodicError {
     },
     /// A waypoint's orientation turns too far from the first waypoint's.
     #[error(
-        "the orientation of waypoint {index} turns {turn} rad from the first waypoint's, at most {} rad (just under π, where the spline's logarithm is unique): split the loop, or give orientations closer to the first",
-        crate::orientation::MAX_TURN
+        "the orientation of waypoint {index} turns {turn} rad from the first waypoint's, at most {max} rad (just under π, where the spline's logarithm is unique): split the loop, or give orientations closer to the first"
     )]
     TurnTooLarge {
         /// 1-based waypoint
         index: usize,
         /// ‖log(R₀ᵀRₖ)‖
         turn: f64,
+        /// the most it may turn
+        max: f64,
     },
     /// The path leaves the arm's workspace.
     #[error(

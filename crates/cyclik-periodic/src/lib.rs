@@ -48,14 +48,17 @@ mod error;
 mod extremals;
 mod gradient;
 mod held;
+mod inside;
 mod integrate;
 mod isa;
 mod lanes;
+mod linspace;
 mod newton;
 mod observe;
 mod orientation;
 mod periodic;
 mod periodic_local;
+mod periodic_newton;
 mod periodic_within;
 mod posture;
 mod problem;
@@ -66,6 +69,7 @@ mod shot;
 mod spline;
 mod start;
 mod stationary;
+mod stationary_kind;
 mod sweep;
 mod task;
 mod task3;
@@ -78,17 +82,18 @@ pub use drift::{drift, local_motion, repeat_solution};
 pub use error::PeriodicError;
 pub use extremals::{Extremal, ExtremalOptions, extremals};
 pub use gradient::solve_gradient;
+pub use inside::solve_periodic_within;
 pub use integrate::{Variational, integrate_sensitive, integrate_state};
 pub use isa::{InstructionSet, lane_instruction_set};
 pub use lanes::{LANES, shoot_lanes};
+pub use linspace::{linspace, linspace_at};
 pub use newton::solve_newton;
 pub use observe::{PathIntegral, WindingCounter, path_integral, trajectory};
 pub use orientation::{MAX_TURN, OrientationSpline};
-pub use periodic::{PeriodicOptions, PeriodicSolution, solve_periodic, solve_periodic_global};
+pub use periodic::{solve_periodic, solve_periodic_global};
 pub use periodic_local::solve_periodic_within_near;
-pub use periodic_within::{
-    PeriodicReached, PeriodicWithin, PeriodicWithinOptions, solve_periodic_within,
-};
+pub use periodic_newton::{PeriodicOptions, PeriodicSolution};
+pub use periodic_within::{PeriodicReached, PeriodicWithin, PeriodicWithinOptions};
 pub use posture::{JointLimits, NegManipulability, PostureCost};
 pub use problem::{
     DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES, check_reach,
@@ -103,7 +108,7 @@ pub use stationary::{
     FIRST_WALK_STEP, MAX_WALK_STEP, Stationary, StationaryKind, classify_periodic, difference_step,
     resolution,
 };
-pub use sweep::{SweepSample, linspace, linspace_at, sweep};
+pub use sweep::{SweepSample, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};
 pub use task3::{Circle3, Ellipse3, HoldOrientation};
 pub use within::{

@@ -49,7 +49,11 @@ impl OrientationSpline {
             let sk = log_so3(&vec3::mul_mm(&r0t, &exp_so3(w)));
             let turn = vec3::dot(&sk, &sk).sqrt();
             if !(turn < MAX_TURN) {
-                return Err(PeriodicError::TurnTooLarge { index: k + 1, turn });
+                return Err(PeriodicError::TurnTooLarge {
+                    index: k + 1,
+                    turn,
+                    max: MAX_TURN,
+                });
             }
             s.push(sk);
         }

@@ -225,14 +225,12 @@ where
     }
 }
 
-/// The least-cost fully periodic motion inside `bounds` (redundancy 1): over
-/// the starts on the self-motion loop of x(t0) from `from` (the free
+/// The least-cost fully periodic motion inside `bounds` for redundancy 1:
+/// over the starts on the self-motion loop of x(t0) from `from` (the free
 /// periodic optimum's start, `mu` its fixed-start extremal), the least cost
-/// of a closed motion inside the bounds (see the module's essay). Above
-/// redundancy 1 the self-motion set is no loop: the search near `from`
-/// ([`crate::solve_periodic_within_near`]).
+/// of a closed motion inside the bounds (see the module's essay).
 /// `Ok(Err(reached))` when no start gives one.
-pub fn solve_periodic_within<C, T, K>(
+pub(crate) fn walk_within<C, T, K>(
     problem: &Problem<C, T, K>,
     bounds: &JointBounds,
     from: Start,
@@ -244,9 +242,6 @@ where
     T: Task + Clone + Sync,
     K: Metric + Clone + Sync,
 {
-    if problem.redundancy() != 1 {
-        return crate::solve_periodic_within_near(problem, bounds, from, mu, opts);
-    }
     problem.require_scalar("joint limits respected by the fully periodic optimum")?;
     problem.check_mu(mu)?;
     let n = problem.chain().dof();

@@ -9,9 +9,10 @@
 //! but maxima and saddles too. The Hessian of r* tells them apart.
 
 use crate::newton::solve_newton;
-use crate::periodic::{PeriodicOptions, PeriodicSolution, periodic_newton};
+use crate::periodic_newton::{PeriodicOptions, PeriodicSolution, periodic_newton};
 use crate::search::SearchOptions;
 use crate::start::{Basis, Start};
+pub use crate::stationary_kind::{Stationary, StationaryKind};
 use crate::{Metric, PeriodicError, Problem, Task};
 use cyclik_kinematics::Chain;
 
@@ -26,48 +27,6 @@ pub const MAX_WALK_STEP: f64 = 0.4;
 const MAX_WALK: usize = 24;
 /// The most shots of one fixed-start Newton solve of the check or the walk.
 const PROBE_SHOTS: usize = 50;
-
-/// What kind of stationary point of r* along the self-motion set a fully
-/// periodic solution is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum StationaryKind {
-    /// every curvature positive beyond what the step resolves
-    Minimum,
-    /// every curvature negative beyond what the step resolves
-    Maximum,
-    /// some curvature negative beyond what the step resolves, not all: r*
-    /// falls along some directions (redundancy above 1)
-    Saddle,
-    /// no curvature negative, and some too small to resolve: neither a
-    /// resolved minimum nor a point to descend from
-    Flat,
-}
-
-impl StationaryKind {
-    /// "minimum", "maximum", "saddle" or "flat".
-    pub fn name(self) -> &'static str {
-        match self {
-            StationaryKind::Minimum => "minimum",
-            StationaryKind::Maximum => "maximum",
-            StationaryKind::Saddle => "saddle",
-            StationaryKind::Flat => "flat",
-        }
-    }
-}
-
-/// The second-order condition at a fully periodic solution.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Stationary {
-    /// what kind of stationary point of r* it is
-    pub kind: StationaryKind,
-    /// the eigenvalues of the Hessian of r* along the self-motion set,
-    /// ascending, per rad² (coordinates β along the orthonormal null-space
-    /// basis at the periodic start posture)
-    pub curvature: Vec<f64>,
-    /// the difference step δ in β (rad), [`difference_step`]
-    pub step: f64,
-}
 
 /// The step δ of the central differences of r*: 2000·√tol, within [1e-3,
 /// [`FIRST_WALK_STEP`]] (0.02 rad at tol = 1e-10).

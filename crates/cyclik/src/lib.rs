@@ -40,6 +40,7 @@ mod respect;
 mod robot;
 mod space;
 mod spec;
+mod start_info;
 mod timing;
 mod waypoints;
 
@@ -74,9 +75,8 @@ pub use respect::{
     active_limits, arcs_line, respect_limits, respect_periodic, respect_solve, within_shot,
 };
 pub use robot::SpecProblem;
-pub use spec::{
-    CostKind, LimitsMode, POSTURE_A, ProblemSpec, StartInfo, StartSource, TaskSpaceKind,
-};
+pub use spec::{CostKind, LimitsMode, POSTURE_A, ProblemSpec, StartSource, TaskSpaceKind};
+pub use start_info::StartInfo;
 pub use timing::{Binding, MinPeriod, RateLimits, min_period, min_period_with};
 pub use waypoints::Waypoints;
 

@@ -2,7 +2,8 @@
 //! ellipse or waypoints), the start posture (given, from the seed, or the
 //! best) and the cost ([`ProblemSpec::build_with_start`]).
 
-use crate::spec::{CostKind, PAPER_LINKS, POSTURE_A, StartInfo, StartSource, weights_with_kinetic};
+use crate::spec::{CostKind, PAPER_LINKS, POSTURE_A, StartSource, weights_with_kinetic};
+use crate::start_info::StartInfo;
 use crate::{AnyMetric, Error, Path, PlanarProblem, ProblemSpec};
 use cyclik_dynamics::PointMasses;
 use cyclik_kinematics::{Chain, PROJECTION_TOL, PlanarChain, seek};

@@ -2,7 +2,8 @@
 //! `robot` with a task in space ([`ProblemSpec::build_any`]).
 
 use crate::space::Reference;
-use crate::spec::{CostKind, StartInfo, StartSource, TaskSpaceKind};
+use crate::spec::{CostKind, StartSource, TaskSpaceKind};
+use crate::start_info::StartInfo;
 use crate::{AnyChain, AnyMetric, Error, Path, ProblemSpec};
 use cyclik_kinematics::{
     Chain, KinematicsError, PROJECTION_TOL, Placement, SpatialChain, TaskSpace, ToolAxis, exp_so3,

@@ -154,3 +154,14 @@ fn check_accel_limits(a: &[f64], n: usize) -> Result<(), Error> {
     }
     Ok(())
 }
+
+impl crate::StartInfo {
+    /// The velocity and acceleration limits the least period is taken
+    /// against ([`crate::min_period`]).
+    pub fn rate_limits(&self) -> RateLimits<'_> {
+        RateLimits {
+            velocity: &self.velocity_limits,
+            acceleration: self.accel_limits.as_deref(),
+        }
+    }
+}

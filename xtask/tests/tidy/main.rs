@@ -1,6 +1,9 @@
 //! Tidy tests (rust-analyzer's habit): they fail on structure, not on
 //! numbers, and each says how to fix what it found.
 
+mod circles;
+mod paths;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 

@@ -3,8 +3,8 @@
 //! views.
 
 use super::mu0_of;
-use crate::app::Failure;
 use crate::args::{AnimateArgs, CompareWith};
+use crate::failure::Failure;
 use crate::format::{human, one_line};
 use cyclik::Algorithms;
 use cyclik::{

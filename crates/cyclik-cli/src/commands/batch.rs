@@ -1,8 +1,9 @@
 //! `cyclik batch`: one problem per JSON line in, one result per JSON line
 //! out, in input order, in chunks run in parallel (docs/batch.md).
 
-use crate::app::{Failure, clap_line};
+use crate::app::clap_line;
 use crate::args::{BatchArgs, Cli, Cmd};
+use crate::failure::Failure;
 use crate::format::one_line;
 use crate::json::{BatchErrorJson, line};
 use clap::Parser;

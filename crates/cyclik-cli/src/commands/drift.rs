@@ -1,8 +1,8 @@
 //! `cyclik drift`: the local pseudo-inverse method over K cycles.
 
 use super::{Ran, build};
-use crate::app::Failure;
 use crate::args::DriftArgs;
+use crate::failure::Failure;
 use crate::format::{human, one_line};
 use crate::json::{DriftFailedJson, DriftJson, FailureJson};
 use cyclik::Algorithms;

@@ -1,8 +1,8 @@
 //! `cyclik extremals`: every periodic extremal in a μ range.
 
 use super::{Ran, build};
-use crate::app::Failure;
 use crate::args::ExtremalsArgs;
+use crate::failure::Failure;
 use crate::format::{human, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
 use cyclik::Algorithms;

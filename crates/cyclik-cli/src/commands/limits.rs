@@ -2,7 +2,7 @@
 //! their limits in the JSON, the warning of `report`, the arcs of `respect`
 //! in the text, and the one line when no motion inside was found.
 
-use crate::app::Failure;
+use crate::failure::Failure;
 use crate::format::human;
 use crate::json::ActiveLimitJson;
 use cyclik::{LimitArc, LimitsMode, SpecProblem, StartInfo, WithinReached};

@@ -11,10 +11,11 @@ mod reproduce;
 mod ros;
 pub(crate) mod solve;
 pub(crate) mod sweep;
+mod table;
 mod trajectory;
 
-use crate::app::Failure;
 use crate::args::{Cmd, ProblemArgs};
+use crate::failure::Failure;
 use cyclik::{Error, SpecProblem, StartInfo};
 use serde::Serialize;
 

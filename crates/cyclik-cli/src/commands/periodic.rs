@@ -2,8 +2,8 @@
 //! stationary point of r* along the self-motion set it is.
 
 use super::{Ran, build, mu0_of, start_note, trajectory};
-use crate::app::Failure;
 use crate::args::PeriodicArgs;
+use crate::failure::Failure;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
 use cyclik::Algorithms;

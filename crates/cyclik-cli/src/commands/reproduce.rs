@@ -1,7 +1,7 @@
 //! `cyclik reproduce`: the paper's figures and table into one folder.
 
-use crate::app::Failure;
 use crate::args::ReproduceArgs;
+use crate::failure::Failure;
 
 pub(super) fn run(a: ReproduceArgs) -> Result<(), Failure> {
     use std::io::IsTerminal;

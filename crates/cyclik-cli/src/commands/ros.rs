@@ -2,12 +2,19 @@
 //! `trajectory_msgs/msg/JointTrajectory` ([`cyclik::JointTrajectory`]),
 //! written atomically, and the warning for a velocity step at its seams.
 
-use super::trajectory::{RosFormat, Trajectory};
-use crate::app::Failure;
+use super::table::Trajectory;
+use crate::failure::Failure;
 use crate::json::SeamJson;
 use cyclik::{Chain, Error, JointSample, JointTrajectory, Output, SpecProblem, StartInfo, Task};
 use std::io::Write;
 use std::path::Path;
+
+/// How a ROS 2 JointTrajectory file is written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RosFormat {
+    Yaml,
+    Json,
+}
 
 /// The message of the sampled cycle `tr` (rows t, q, q̇, q̈, x) repeated
 /// `cycles` times.

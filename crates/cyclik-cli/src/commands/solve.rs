@@ -1,8 +1,8 @@
 //! `cyclik solve`: the periodic extremal from μ0.
 
 use super::{Ran, build, mu0_of, start_note, trajectory};
-use crate::app::Failure;
 use crate::args::{MethodArg, SolveArgs};
+use crate::failure::Failure;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, OtherExtremalJson, SearchFailedJson, SolveJson, norm};
 use cyclik::Algorithms;

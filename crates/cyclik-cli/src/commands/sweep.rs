@@ -2,8 +2,8 @@
 //! chunks and streamed: memory does not grow with `--samples`.
 
 use super::{Ran, build};
-use crate::app::Failure;
 use crate::args::SweepArgs;
+use crate::failure::Failure;
 use crate::format::{fmt_num, one_line};
 use crate::json::{SweepJson, SweepSampleJson, line};
 use cyclik::Algorithms;

@@ -1,20 +1,14 @@
 //! Samples of one period of a motion (`--trajectory`, `--rate`) and the seam
 //! of the cycle: what jumps from its end back to its start.
 
-use crate::app::Failure;
+use super::ros::RosFormat;
+pub(crate) use super::table::Trajectory;
+use crate::failure::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
 use cyclik::{Chain, Error, Output, Shot, SpecProblem, StartInfo, Task};
 use std::io::Write;
 use std::path::Path;
-
-/// One period sampled uniformly: its column names and rows.
-pub(crate) struct Trajectory {
-    /// t, q1…qn, qd1…qdn, qdd1…qddn, x1…xm
-    pub(crate) columns: Vec<String>,
-    /// one row per time, t = 0 and t = T included
-    pub(crate) rows: Vec<Vec<f64>>,
-}
 
 /// Most rows of a trajectory carried inside one JSON object
 /// (`--trajectory -`); a file streams its rows, up to 1e7
@@ -169,13 +163,6 @@ pub(crate) enum Wanted<'a> {
     Json,
     /// a ROS 2 JointTrajectory (`.yaml`, `.yml` or `.json`)
     Ros(&'a Path, RosFormat),
-}
-
-/// How a ROS 2 JointTrajectory file is written.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum RosFormat {
-    Yaml,
-    Json,
 }
 
 impl<'a> Wanted<'a> {

@@ -6,7 +6,7 @@
 //! optimum on data/panda-circle.toml, which leaves joint 2's lower limit
 //! (`cyclik periodic --problem data/panda-circle.toml --cost kinetic`).
 
-use super::plots::plot_err;
+use super::figure_error::plot_err;
 use super::{csv_of, robots};
 use crate::fmt_num;
 use cyclik::Algorithms;

@@ -2,7 +2,7 @@
 //! q̇ = J⁺ẋ sampled over K cycles, and both as animated SVG (`cyclik animate`,
 //! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
 
-use super::plots::plot_err;
+use super::figure_error::plot_err;
 use cyclik::Algorithms;
 use cyclik::Error;
 use cyclik::PlanarProblem as Problem;

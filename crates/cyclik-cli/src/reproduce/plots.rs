@@ -1,6 +1,7 @@
 //! The paper's Figures 2 to 8 as `cyclik-figures` charts: which data, which
 //! axes, which names; the drawing itself is that crate's.
 
+use super::figure_error::plot_err;
 use super::{DRIFT_CYCLES, Report, STROBE, arm, motion};
 use cyclik::Error;
 use cyclik::{Circle, linspace};
@@ -26,13 +27,6 @@ pub(super) fn drift_figure(title: &str, local: &[f64], label: &str, global: &[f6
             ],
         )],
     )
-}
-
-pub(super) fn plot_err<E: std::fmt::Display>(e: E) -> Error {
-    Error::BadInput {
-        what: "figure",
-        message: e.to_string(),
-    }
 }
 
 const LENGTH_X: &str = "x (length unit)";

@@ -10,10 +10,7 @@
 //! reproduce` runs from any folder; the numbers are those of `cyclik
 //! sweep|extremals|drift --problem data/…` (the tests compare them).
 
-use super::{
-    csv_of,
-    plots::{drift_figure, plot_err},
-};
+use super::{csv_of, figure_error::plot_err, plots::drift_figure};
 use crate::fmt_num;
 use cyclik::Algorithms;
 use cyclik::{
