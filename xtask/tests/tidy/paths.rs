@@ -87,3 +87,48 @@ fn documents_name_only_files_that_exist() {
         "documents name files that do not exist (renamed or removed): {stale:#?}; name the file as it is now, or drop the mention"
     );
 }
+
+/// The section of docs/ARCHITECTURE.md headed by `### \`crates/NAME\``.
+fn section<'a>(arch: &'a str, crate_dir: &str) -> &'a str {
+    let head = format!("### `crates/{crate_dir}`");
+    let Some(at) = arch.find(&head) else {
+        return "";
+    };
+    let body = &arch[at + head.len()..];
+    &body[..body.find("\n### ").unwrap_or(body.len())]
+}
+
+#[test]
+fn every_source_file_has_its_concept_in_the_architecture() {
+    let root = root();
+    let arch = std::fs::read_to_string(root.join("docs/ARCHITECTURE.md")).unwrap();
+    let mut missing = vec![];
+    for dir in std::fs::read_dir(root.join("crates"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+    {
+        let src = dir.path().join("src");
+        if !src.is_dir() {
+            continue;
+        }
+        let name = dir.file_name().to_string_lossy().into_owned();
+        let sec = section(&arch, &name);
+        let mut files = vec![];
+        super::rust_files(&src, &mut files);
+        for f in files {
+            let file = f.file_name().unwrap().to_string_lossy().into_owned();
+            if ["lib.rs", "main.rs", "mod.rs"].contains(&file.as_str()) {
+                continue;
+            }
+            let rel = f.strip_prefix(&src).unwrap().to_string_lossy().into_owned();
+            if !sec.contains(&format!("`{file}`")) && !sec.contains(&rel) {
+                missing.push(format!("crates/{name}/src/{rel}"));
+            }
+        }
+    }
+    missing.sort();
+    assert!(
+        missing.is_empty(),
+        "docs/ARCHITECTURE.md's code map does not name {missing:?} in its crate's section: say in a line what each file is for (one concept per file)"
+    );
+}
