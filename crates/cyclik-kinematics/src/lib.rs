@@ -68,7 +68,7 @@ pub use pinv::{
 pub use planar::{Planar, PlanarChain};
 pub use project::{PROJECTION_MAX_ITER, PROJECTION_TOL, Projection, project_onto};
 pub use real::{Dual, Real};
-pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, Sought, seek};
+pub use seek::{SEEK_MAX_STEP, SEEK_MAX_TRIALS, seek};
 pub use so3::{exp_so3, exp_so3_rates, log_so3};
 pub use spatial::{
     JointSpec, Placement, Spatial, SpatialChain, SpatialError, TaskSpace, ToolAxis, UNIT_TOL,

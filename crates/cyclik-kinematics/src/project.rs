@@ -2,16 +2,18 @@
 
 use crate::{Chain, KinematicsError, MAX_DOF, Vector, check_len, pinv_apply};
 
-/// Result of [`project_onto`].
+/// A posture brought onto a task point: the result of [`project_onto`]
+/// (Newton from a posture near it) and of [`crate::seek`] (damped least
+/// squares from a seed far from it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Projection {
-    /// the projected posture, f(q) = target to the tolerance
+    /// the posture found, f(q) = target (‖target ⊖ f(q)‖ ≤ the tolerance)
     pub q: Vector,
-    /// ‖target − f(q)‖ of the posture given, before any correction
+    /// ‖target ⊖ f(q)‖ at the posture given or the seed, before any step
     pub first_residual: f64,
-    /// ‖target − f(q)‖ at the end
+    /// ‖target ⊖ f(q)‖ at the end
     pub residual: f64,
-    /// corrections made
+    /// steps taken (corrections, or accepted steps of the seek)
     pub iterations: usize,
 }
 

@@ -3,20 +3,7 @@
 //! safeguard, for any [`Chain`].
 
 use crate::linalg::{cholesky_in_place, cholesky_solve_in_place};
-use crate::{Chain, KinematicsError, MAX_DOF, MAX_TASK, Vector, check_len};
-
-/// Result of [`seek`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sought {
-    /// the posture found, ‖target ⊖ f(q)‖ ≤ the tolerance
-    pub q: Vector,
-    /// ‖target ⊖ f(q)‖ at the seed
-    pub first_residual: f64,
-    /// ‖target ⊖ f(q)‖ at the end
-    pub residual: f64,
-    /// accepted steps
-    pub iterations: usize,
-}
+use crate::{Chain, KinematicsError, MAX_DOF, MAX_TASK, Projection, Vector, check_len};
 
 /// Most trial steps of [`seek`], accepted and rejected.
 pub const SEEK_MAX_TRIALS: usize = 500;
@@ -39,7 +26,7 @@ pub fn seek<C: Chain>(
     target: &[f64],
     seed: &[f64],
     tol: f64,
-) -> Result<Sought, KinematicsError> {
+) -> Result<Projection, KinematicsError> {
     let n = chain.dof();
     let m = chain.task_dim();
     check_len("seed", seed, n)?;
@@ -63,7 +50,7 @@ pub fn seek<C: Chain>(
     let (mut accepted, mut bends) = (0, 0);
     for _ in 0..SEEK_MAX_TRIALS {
         if norm <= tol {
-            return Ok(Sought {
+            return Ok(Projection {
                 q,
                 first_residual: first,
                 residual: norm,

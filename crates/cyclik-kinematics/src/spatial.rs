@@ -505,24 +505,24 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// The tip position.
     pub fn position(&self, q: &[f64]) -> V3<f64> {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.dof()]).0
+        self.tip(q, &zero[..self.dof()]).position
     }
 
     /// The tip rotation (tip → base).
     pub fn rotation(&self, q: &[f64]) -> M3<f64> {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.dof()]).1
+        self.tip(q, &zero[..self.dof()]).rotation
     }
 
     /// The tip Jacobian (m×n).
     pub fn jacobian(&self, q: &[f64]) -> Jacobian {
         let zero = [0.0; MAX_DOF];
-        self.tip(q, &zero[..self.dof()]).2
+        self.tip(q, &zero[..self.dof()]).jacobian
     }
 
     /// J̇q̇ of the tip (length m).
     pub fn jdot_qdot(&self, q: &[f64], qd: &[f64]) -> TaskVector {
-        self.tip(q, qd).3
+        self.tip(q, qd).jdot_qd
     }
 
     /// The orientation error log(R_target R(q)ᵀ), base frame: the rotation
@@ -537,7 +537,11 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// tool-axis task the position's, then minus the axis's deviation from
     /// its held direction ([`ToolAxis::deviation`]; `r_target` unused).
     pub fn task_error(&self, p_target: &V3<f64>, r_target: &M3<f64>, q: &[f64]) -> TaskVector {
-        let (p, r, _, _) = self.tip(q, &[0.0; MAX_DOF][..self.dof()]);
+        let Tip {
+            position: p,
+            rotation: r,
+            ..
+        } = self.tip(q, &[0.0; MAX_DOF][..self.dof()]);
         let mut e = [0.0; MAX_TASK];
         for k in 0..3 {
             e[k] = p_target[k] - p[k];

@@ -102,7 +102,7 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
     fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
         let n = Spatial::dof(self);
         let f = self.frames_in(q);
-        let tip = self.tip_of(&f, qd).0;
+        let tip = self.tip_of(&f, qd).position;
         let point = |i: usize| if i + 1 < n { f.origin[i + 1] } else { tip };
         // ω of each body, and the velocity of each joint origin
         let mut omega = [vec3::zero::<T>(); MAX_DOF];
@@ -165,7 +165,8 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
 
 /// J and J̇q̇ with x = (p, 0), from the tip.
 #[inline(always)]
-fn motion_of<T: Real>((p, _, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
+fn motion_of<T: Real>(tip: Tip<T>) -> TaskKinematics<T> {
+    let (p, jac, jdot_qdot) = (tip.position, tip.jacobian, tip.jdot_qd);
     let mut x = [T::zero(); MAX_TASK];
     x[..3].copy_from_slice(&p);
     TaskKinematics { x, jac, jdot_qdot }
@@ -175,7 +176,8 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// x = (p, log R) for a pose task, p for a position task, (p, the axis's
     /// deviation) for a tool-axis task, from the tip.
     #[inline(always)]
-    fn task_kinematics<T: Real>(&self, (p, r, jac, jdot_qdot): Tip<T>) -> TaskKinematics<T> {
+    fn task_kinematics<T: Real>(&self, tip: Tip<T>) -> TaskKinematics<T> {
+        let (p, r, jac, jdot_qdot) = (tip.position, tip.rotation, tip.jacobian, tip.jdot_qd);
         let mut x = [T::zero(); MAX_TASK];
         x[..3].copy_from_slice(&p);
         let value = || {

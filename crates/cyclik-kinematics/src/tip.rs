@@ -16,7 +16,17 @@ use crate::{Frames, Jacobian, JointKind, MAX_DOF, MAX_TASK, Real};
 /// 0–2 linear velocity of the tip point, 3–5 angular velocity, base frame)
 /// and J̇q̇ (classical acceleration of the tip point, then the angular
 /// acceleration, at q̈ = 0).
-pub type Tip<T> = (V3<T>, M3<T>, Jacobian<T>, [T; MAX_TASK]);
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tip<T> {
+    /// the tip point, base frame
+    pub position: V3<T>,
+    /// the tip's rotation, tip → base
+    pub rotation: M3<T>,
+    /// J, m rows of n
+    pub jacobian: Jacobian<T>,
+    /// J̇q̇ (m entries)
+    pub jdot_qd: [T; MAX_TASK],
+}
 
 /// What the forward pass over a spatial chain hands on, joint by joint (a
 /// trait rather than a closure, so that its body inlines into the unrolled
@@ -163,6 +173,11 @@ impl<T: Real> TipRates<T> {
         if m == 6 {
             jdqd[3..6].copy_from_slice(alpha);
         }
-        (pt, rt, jac, jdqd)
+        Tip {
+            position: pt,
+            rotation: rt,
+            jacobian: jac,
+            jdot_qd: jdqd,
+        }
     }
 }

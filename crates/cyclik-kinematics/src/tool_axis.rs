@@ -106,7 +106,8 @@ impl ToolAxis {
     /// A pose tip's rates (J with 6 rows, J̇q̇ with 6 entries) as the tool
     /// axis task's: the angular rows along e₁ and e₂.
     #[inline(always)]
-    pub(crate) fn rows<T: Real>(&self, (p, r, jac6, a6): Tip<T>) -> Tip<T> {
+    pub(crate) fn rows<T: Real>(&self, tip: Tip<T>) -> Tip<T> {
+        let (jac6, a6) = (&tip.jacobian, &tip.jdot_qd);
         let n = jac6.cols;
         let mut jac = Jacobian::zeros(5, n);
         let e = [vec3::lift::<T>(&self.e1), vec3::lift::<T>(&self.e2)];
@@ -123,7 +124,11 @@ impl ToolAxis {
         let alpha = [a6[3], a6[4], a6[5]];
         a[3] = vec3::dot(&e[0], &alpha);
         a[4] = vec3::dot(&e[1], &alpha);
-        (p, r, jac, a)
+        Tip {
+            jacobian: jac,
+            jdot_qd: a,
+            ..tip
+        }
     }
 }
 

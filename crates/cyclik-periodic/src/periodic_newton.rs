@@ -11,7 +11,7 @@ use crate::stationary_kind::Stationary;
 use crate::{Metric, PeriodicError, Problem, Task};
 use cyclik_kinematics::{Chain, MAX_DOF, Vector};
 
-/// Options of [`solve_periodic`] and [`solve_periodic_global`].
+/// Options of [`solve_periodic`](crate::solve_periodic) and [`solve_periodic_global`](crate::solve_periodic_global).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct PeriodicOptions {
@@ -19,7 +19,7 @@ pub struct PeriodicOptions {
     pub g_tol: Option<f64>,
     /// most shots of one search (each with its sensitivities)
     pub max_shots: usize,
-    /// seeds along the manifold for [`solve_periodic_global`]
+    /// seeds along the manifold for [`solve_periodic_global`](crate::solve_periodic_global)
     pub seeds: usize,
     /// the most descents from a converged solution that is not a minimum of
     /// r* along the self-motion set (0: classify only)
@@ -105,7 +105,7 @@ pub struct PeriodicSolution {
     pub descents: usize,
 }
 
-/// [`solve_periodic`]'s Newton alone: no classification, no descent.
+/// [`solve_periodic`](crate::solve_periodic)'s Newton alone: no classification, no descent.
 pub(crate) fn periodic_newton<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     mu0: &[f64],

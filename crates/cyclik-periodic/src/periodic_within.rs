@@ -26,7 +26,7 @@ use crate::{Basis, Metric, PeriodicError, Problem, Start, Task, solve_newton};
 use cyclik_kinematics::Chain;
 use rayon::prelude::*;
 
-/// Options of [`solve_periodic_within`].
+/// Options of [`solve_periodic_within`](crate::solve_periodic_within).
 #[derive(Clone, Debug)]
 #[non_exhaustive]
 pub struct PeriodicWithinOptions {
@@ -89,7 +89,7 @@ pub struct PeriodicWithin {
     pub route: Option<usize>,
 }
 
-/// The furthest [`solve_periodic_within`] came when no start gave a closed
+/// The furthest [`solve_periodic_within`](crate::solve_periodic_within) came when no start gave a closed
 /// motion inside the bounds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PeriodicReached {

@@ -40,6 +40,6 @@ pub struct Stationary {
     /// ascending, per rad² (coordinates β along the orthonormal null-space
     /// basis at the periodic start posture)
     pub curvature: Vec<f64>,
-    /// the difference step δ in β (rad), [`difference_step`]
+    /// the difference step δ in β (rad), [`difference_step`](crate::difference_step)
     pub step: f64,
 }

@@ -22,9 +22,52 @@ pub(crate) fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// Bad input: a `ValueError` with the one-line Display of `cyclik::Error`.
+/// Bad input: a `ValueError` with the one-line Display of `cyclik::Error`,
+/// in Python's idiom ([`pythonic`]).
 pub(crate) fn value_error(e: impl Into<Error>) -> PyErr {
-    PyValueError::new_err(one_line(&e.into().to_string()))
+    PyValueError::new_err(pythonic(&one_line(&e.into().to_string())))
+}
+
+/// A message of the library in Python's idiom: the command line's hints in
+/// parentheses (`(--seed)`, `(--robot FILE.urdf)`) and `, flag --links`
+/// dropped, a remaining flag `--some-name` named as the keyword
+/// `some_name=...`, and TOML's `= true` as `=True`.
+pub(crate) fn pythonic(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    let mut rest = s;
+    while let Some(at) = rest.find(" (--").or_else(|| rest.find(", flag --")) {
+        out.push_str(&rest[..at]);
+        let tail = &rest[at..];
+        rest = if tail.starts_with(" (--") {
+            tail.find(')').map_or("", |end| &tail[end + 1..])
+        } else {
+            let after = &tail[", flag --".len()..];
+            let end = after
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+                .unwrap_or(after.len());
+            &after[end..]
+        };
+    }
+    out.push_str(rest);
+    let mut named = String::with_capacity(out.len());
+    let mut tail = out.as_str();
+    while let Some(at) = tail.find("--") {
+        let after = &tail[at + 2..];
+        let end = after
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+            .unwrap_or(after.len());
+        let boundary = at == 0 || tail[..at].ends_with([' ', '(']);
+        if boundary && after.starts_with(|c: char| c.is_ascii_lowercase()) {
+            named.push_str(&tail[..at]);
+            named.push_str(&after[..end].replace('-', "_"));
+            named.push_str("=...");
+        } else {
+            named.push_str(&tail[..at + 2 + end]);
+        }
+        tail = &after[end..];
+    }
+    named.push_str(tail);
+    named.replace(" = true", "=True")
 }
 
 /// A `cyclik::Error::BadInput` as a `ValueError`.

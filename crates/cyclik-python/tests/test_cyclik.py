@@ -531,3 +531,16 @@ def test_weights_and_a_tool_frame_are_keys_too():
         cyclik.Problem(weights=[1, 2])
     tool = panda(tcp=[0, 0, 0.05, 0, 0, 0])
     assert np.abs(tool.inspect(READY)["position"] - panda().inspect(READY)["position"]).max() > 0.04
+
+
+def test_errors_speak_python_not_the_command_line():
+    with pytest.raises(ValueError) as e:
+        cyclik.Problem.from_urdf(PANDA, [0.4, 0.0, 0.45, 0.05])
+    msg = str(e.value)
+    assert "choose one with tip=" in msg and "--" not in msg, msg
+    with pytest.raises(ValueError) as e:
+        cyclik.Problem.from_urdf(
+            PANDA, [0.4, 0.0, 0.45, 0.05], tip="panda_hand_tcp", q0=[3, 0, 0, -1.5, 0, 1.5, 0]
+        )
+    msg = str(e.value)
+    assert "--" not in msg, msg

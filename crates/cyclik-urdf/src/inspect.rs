@@ -42,7 +42,8 @@ impl Robot {
         // a tool axis is held where it points at q: the axis rows at q
         let chain = self.chain().holding_axis_at(q);
         let f = chain.frames(q);
-        let (p, r, j, a) = chain.tip_of(&f, qd);
+        let t = chain.tip_of(&f, qd);
+        let (p, r, j, a) = (t.position, t.rotation, t.jacobian, t.jdot_qd);
         let (m, c) = self.bodies().mass_and_bias_in(&f, qd);
         let g = self.bodies().gravity(&f, GRAVITY);
         let rows = |mat: &[[f64; MAX_DOF]], k: usize| -> Vec<Vec<f64>> {

@@ -83,7 +83,7 @@ pub use waypoints::Waypoints;
 pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
 pub use cyclik_kinematics::{
     ArmView, Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK,
-    PlanarChain, Real, Sought, Square, TaskKinematics, TaskVector, Vector, manipulability,
+    PlanarChain, Projection, Real, Square, TaskKinematics, TaskVector, Vector, manipulability,
     null_basis, pinv_apply, project_onto, seek,
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};

@@ -5,7 +5,7 @@
 use crate::{LimitsMode, OutsideLimits, StartSource};
 
 /// Where a built problem's start posture came from
-/// ([`ProblemSpec::build_with_start`]).
+/// ([`crate::ProblemSpec::build_with_start`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StartInfo {
     /// given, from the seed, or the best

@@ -34,7 +34,8 @@ fn the_planar_arm_is_a_spatial_chain() {
     assert_eq!(spatial.reach(), 8.5);
     let k = planar.kinematics_in(&q, &qd);
     let (x, jp, ap) = (k.x, k.jac, k.jdot_qdot);
-    let (p, r, js, a) = spatial.tip(&q, &qd);
+    let t = spatial.tip(&q, &qd);
+    let (p, r, js, a) = (t.position, t.rotation, t.jacobian, t.jdot_qd);
     let phi: f64 = q.iter().sum();
     assert!((r[0][0] - phi.cos()).abs() < 1e-15 && (r[1][0] - phi.sin()).abs() < 1e-15);
     for k in 0..2 {

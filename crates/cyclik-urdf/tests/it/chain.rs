@@ -50,7 +50,7 @@ fn link_points_match_finite_differences() {
         }
     }
     // the last point is the tip
-    let tip = chain.tip(&Q, &QD).0;
+    let tip = chain.tip(&Q, &QD).position;
     for k in 0..3 {
         assert_eq!(f.pos[6][k], tip[k]);
     }
@@ -61,7 +61,8 @@ fn the_trait_gives_the_inherent_kinematics_and_dynamics() {
     let robot = panda();
     let chain = robot.chain();
     let k = chain.kinematics_in(&Q, &QD);
-    let (p, _, jac, a) = chain.tip(&Q, &QD);
+    let t = chain.tip(&Q, &QD);
+    let (p, jac, a) = (t.position, t.jacobian, t.jdot_qd);
     assert_eq!(k.jac, jac);
     assert_eq!(&k.x[..3], &p[..]);
     assert_eq!(k.jdot_qdot, a);

@@ -86,7 +86,8 @@ fn tip_pose_jacobian_and_jdot_qdot_match_pinocchio() {
     let mut max = [0.0f64; 4];
     each_state(|name, robot, s, _| {
         let n = robot.dof();
-        let (p, r, j, a) = robot.chain().tip(&s.q, &s.qd);
+        let t = robot.chain().tip(&s.q, &s.qd);
+        let (p, r, j, a) = (t.position, t.rotation, t.jacobian, t.jdot_qd);
         let rot: Vec<f64> = r.iter().flatten().copied().collect();
         let jac: Vec<f64> = (0..6).flat_map(|k| j.a[k][..n].to_vec()).collect();
         let errs = [

@@ -319,7 +319,8 @@ proptest! {
         let n = chain.dof();
         let qe: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dq[i])).collect();
         let zero = vec![Dual::new(0.0, 0.0); n];
-        let (p, r, _, _) = chain.tip_in(&qe, &zero);
+        let t = chain.tip_in(&qe, &zero);
+        let (p, r) = (t.position, t.rotation);
         let jdq = chain.jacobian(&q).mul(&dq);
         let rot: M3<f64> = r.map(|row| row.map(|x| x.re));
         let w = [jdq[3], jdq[4], jdq[5]];

@@ -470,11 +470,16 @@ fn a_tool_frame_is_a_fixed_joint_below_the_tip() {
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max)
     };
-    assert!(gap(&a.0, &b.0) < 1e-15 && gap(&a.0, &c.0) > 0.1);
-    assert!(gap(a.1.as_flattened(), b.1.as_flattened()) < 1e-15);
-    assert!(gap(a.2.a.as_flattened(), b.2.a.as_flattened()) < 1e-14);
-    assert!(gap(&a.3, &b.3) < 1e-14);
+    assert!(gap(&a.position, &b.position) < 1e-15 && gap(&a.position, &c.position) > 0.1);
+    assert!(gap(a.rotation.as_flattened(), b.rotation.as_flattened()) < 1e-15);
+    assert!(gap(a.jacobian.a.as_flattened(), b.jacobian.a.as_flattened()) < 1e-14);
+    assert!(gap(&a.jdot_qd, &b.jdot_qd) < 1e-14);
     // and the tool's point moves with the tip link as a rigid offset
-    let offset = cyclik_kinematics::vec3::mul_mv(&c.1, &xyz);
-    assert!(gap(&cyclik_kinematics::vec3::add(&c.0, &offset), &b.0) < 1e-15);
+    let offset = cyclik_kinematics::vec3::mul_mv(&c.rotation, &xyz);
+    assert!(
+        gap(
+            &cyclik_kinematics::vec3::add(&c.position, &offset),
+            &b.position
+        ) < 1e-15
+    );
 }
