@@ -95,6 +95,8 @@ pub struct WithinReached {
     pub side: Side,
     /// how far outside it still was
     pub excess: f64,
+    /// the shots the search integrated before it gave up
+    pub shots: usize,
 }
 
 /// The step budget of one trial motion of the search, in free motions'
@@ -567,6 +569,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
                             joint: t.joint,
                             side: t.side,
                             excess: bounds.excess(t.joint, t.side, t.at(s)),
+                            shots,
                         }));
                     }
                 }
@@ -580,6 +583,7 @@ pub fn solve_within<C: Chain, T: Task, K: Metric>(
         joint: t.joint,
         side: t.side,
         excess: 0.0,
+        shots,
     }))
 }
 

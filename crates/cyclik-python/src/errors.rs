@@ -39,7 +39,14 @@ pub(crate) fn pythonic(s: &str) -> String {
         out.push_str(&rest[..at]);
         let tail = &rest[at..];
         rest = if tail.starts_with(" (--") {
-            tail.find(')').map_or("", |end| &tail[end + 1..])
+            match tail.find(')') {
+                Some(end) => &tail[end + 1..],
+                // no closing parenthesis: keep the rest as it is
+                None => {
+                    out.push_str(tail);
+                    ""
+                }
+            }
         } else {
             let after = &tail[", flag --".len()..];
             let end = after
@@ -57,14 +64,29 @@ pub(crate) fn pythonic(s: &str) -> String {
             .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
             .unwrap_or(after.len());
         let boundary = at == 0 || tail[..at].ends_with([' ', '(']);
+        let mut next = &after[end..];
         if boundary && after.starts_with(|c: char| c.is_ascii_lowercase()) {
             named.push_str(&tail[..at]);
             named.push_str(&after[..end].replace('-', "_"));
-            named.push_str("=...");
+            // a value given after the flag (a path, or a placeholder such
+            // as FILE.urdf) becomes the keyword's value
+            let value = next.strip_prefix(' ').map(|v| {
+                let n = v.find([' ', ')', ',', ';']).unwrap_or(v.len());
+                &v[..n]
+            });
+            match value {
+                Some(v)
+                    if v.starts_with(['/', '.']) || v.chars().any(|c| c.is_ascii_uppercase()) =>
+                {
+                    named.push_str(&format!("='{v}'"));
+                    next = &next[1 + v.len()..];
+                }
+                _ => named.push_str("=..."),
+            }
         } else {
             named.push_str(&tail[..at + 2 + end]);
         }
-        tail = &after[end..];
+        tail = next;
     }
     named.push_str(tail);
     named.replace(" = true", "=True")

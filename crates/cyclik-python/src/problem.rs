@@ -183,14 +183,20 @@ impl Problem {
             let mut unconstrained = None;
             match respected {
                 ::cyclik::SolveRespected::Unchanged => {}
-                ::cyclik::SolveRespected::Inside { mu, arcs, .. } => {
+                ::cyclik::SolveRespected::Inside {
+                    mu, arcs, other, ..
+                } => {
                     sol.shot = p
                         .shot_within(&mu, &arcs)
                         .map_err(|e| crate::errors::value_error(::cyclik::Error::from(e)))?;
                     motion = Motion::new(p, &mu, info).with_arcs(arcs);
-                    unconstrained = Some(free_cost);
+                    // the price of the limits: against the free extremal
+                    // the motion came from
+                    unconstrained = Some(other.map_or(free_cost, |o| o.free_cost));
                 }
-                ::cyclik::SolveRespected::NotFound(r, tried) => {
+                ::cyclik::SolveRespected::NotFound {
+                    first: r, tried, ..
+                } => {
                     let others = if tried > 0 {
                         format!(
                             ", nor from any of the other {tried} extremals of the default mu range"

@@ -86,7 +86,8 @@ def test_solve_tries_the_other_extremals_when_its_own_has_none_inside():
     near = p.solve()
     s = p.solve(mu0=[4.9])
     assert abs(s.cost - near.cost) <= 1e-9 * near.cost
-    assert s.unconstrained_cost > 40.0
+    # the price of the limits against the extremal the motion came from
+    assert near.unconstrained_cost == pytest.approx(s.unconstrained_cost, rel=1e-9)
     assert s.max_limit_violation <= 1e-9
     with pytest.raises(RuntimeError, match="nor from any of the other 4 extremals"):
         cyclik.Problem(lower=[-3, -3, -1.36], upper=[3, 3, -1.26]).solve()

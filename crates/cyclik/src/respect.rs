@@ -182,8 +182,9 @@ pub enum SolveRespected {
     /// the free motion is the result: respect has nothing to do
     Unchanged,
     /// the motion inside: μ, its arcs on the bounds (none when it is
-    /// another extremal that stays inside as it is), the shots of the
-    /// constrained searches, and where it came from another extremal
+    /// another extremal that stays inside as it is), the shots of every
+    /// constrained search tried (not the sweep's samples), and where it came
+    /// from another extremal
     Inside {
         /// μ of the motion
         mu: Vec<f64>,
@@ -194,9 +195,15 @@ pub enum SolveRespected {
         /// set where it came from another extremal
         other: Option<FromOtherExtremal>,
     },
-    /// none was found: how far the free extremal's continuation came, and
-    /// the other extremals of the default range tried after it
-    NotFound(WithinReached, usize),
+    /// none was found
+    NotFound {
+        /// how far the free extremal's continuation came
+        first: WithinReached,
+        /// the other extremals of the default range tried after it
+        tried: usize,
+        /// the shots of every constrained search tried
+        shots: usize,
+    },
 }
 
 /// The least-cost closed motion inside the limits for `solve` (and
@@ -221,31 +228,49 @@ pub fn respect_solve(
         }
         Some(Respected::Reached(r)) => r,
     };
+    let mut shots = first.shots;
+    let not_found = |first: WithinReached, tried, shots| SolveRespected::NotFound {
+        first,
+        tried,
+        shots,
+    };
     if p.redundancy() != 1 {
-        return Ok(SolveRespected::NotFound(first, 0));
+        return Ok(not_found(first, 0, shots));
     }
-    let range = crate::mu_range(p, info, None, None)?;
-    let found =
-        p.extremals(cyclik_periodic::ExtremalOptions::default().range(range.lo, range.hi))?;
+    // the other extremals of the default range; a range or a sweep that
+    // fails leaves none to try
+    let found = match crate::mu_range(p, info, None, None).and_then(|range| {
+        p.extremals(cyclik_periodic::ExtremalOptions::default().range(range.lo, range.hi))
+            .map_err(Error::from)
+    }) {
+        Ok(found) => found,
+        Err(_) => return Ok(not_found(first, 0, shots)),
+    };
     // the same extremal (to the search's accuracy in μ) is not tried again
     let same = |m: &[f64]| (m[0] - mu[0]).abs() <= 1e-6 * (1.0 + mu[0].abs());
-    let (mut best, mut tried, mut shots) = (None::<(f64, Vec<f64>, Vec<LimitArc>, usize)>, 0, 0);
+    let mut best = None::<(f64, Vec<f64>, Vec<LimitArc>, usize)>;
+    let mut tried = 0;
     for (k, e) in found.iter().enumerate().filter(|(_, e)| !same(&e.shot.mu)) {
         tried += 1;
-        let (m, arcs, cost) = match respect_limits(p, info, &e.shot.mu)? {
-            None => (e.shot.mu.clone(), vec![], e.shot.cost),
-            Some(Respected::Inside(w)) => {
+        // a continuation that fails, or errs, gives no motion inside
+        let (m, arcs, cost) = match respect_limits(p, info, &e.shot.mu) {
+            Ok(None) => (e.shot.mu.clone(), vec![], e.shot.cost),
+            Ok(Some(Respected::Inside(w))) => {
                 shots += w.shots;
                 (w.mu, w.arcs, w.cost)
             }
-            Some(Respected::Reached(_)) => continue,
+            Ok(Some(Respected::Reached(r))) => {
+                shots += r.shots;
+                continue;
+            }
+            Err(_) => continue,
         };
         if best.as_ref().is_none_or(|b| cost < b.0) {
             best = Some((cost, m, arcs, k));
         }
     }
     Ok(match best {
-        None => SolveRespected::NotFound(first, tried),
+        None => not_found(first, tried, shots),
         Some((_, m, arcs, k)) => SolveRespected::Inside {
             mu: m,
             arcs,

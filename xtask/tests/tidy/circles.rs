@@ -30,7 +30,8 @@ fn modules(src: &Path) -> BTreeMap<String, String> {
             name = parent.to_string();
         }
         let text = std::fs::read_to_string(&f).unwrap();
-        let text = text.split("#[cfg(test)]").next().unwrap_or("");
+        // a unit-test module (not a test-only method) ends the file's code
+        let text = text.split("#[cfg(test)]\nmod ").next().unwrap_or("");
         let code: String = text
             .lines()
             .map(|l| l.split("//").next().unwrap_or(""))
@@ -277,6 +278,7 @@ fn circles(edges: &BTreeMap<String, BTreeSet<String>>) -> Vec<Vec<String>> {
 fn no_import_circle_between_files() {
     let mut found: BTreeSet<(String, Vec<String>)> = BTreeSet::new();
     let mut why = vec![];
+    let (mut crates, mut named) = (0, 0);
     for dir in std::fs::read_dir(root().join("crates"))
         .unwrap()
         .filter_map(|e| e.ok())
@@ -287,6 +289,8 @@ fn no_import_circle_between_files() {
         }
         let name = dir.file_name().to_string_lossy().into_owned();
         let e = edges(&modules(&src));
+        crates += 1;
+        named += e.values().map(BTreeSet::len).sum::<usize>();
         for c in circles(&e) {
             let set: BTreeSet<&String> = c.iter().collect();
             let how: Vec<String> = c
@@ -300,6 +304,11 @@ fn no_import_circle_between_files() {
             found.insert((name.clone(), c));
         }
     }
+    // not vacuous: the crates were found and their files name each other
+    assert!(
+        crates >= 8 && named >= 200,
+        "{crates} crates, {named} edges: the scan found too little"
+    );
     let known: BTreeSet<(String, Vec<String>)> = KNOWN
         .iter()
         .map(|(c, files)| (c.to_string(), files.iter().map(|f| f.to_string()).collect()))

@@ -64,9 +64,11 @@ fn documents_name_only_files_that_exist() {
     let mut files = vec![];
     names(&root, &mut files);
     let mut stale = vec![];
+    let mut checked = 0;
     for doc in docs {
         let text = std::fs::read_to_string(&doc).unwrap();
         for p in named_paths(&text) {
+            checked += 1;
             let exists = if p.contains('/') {
                 root.join(&p).exists()
             } else {
@@ -82,6 +84,10 @@ fn documents_name_only_files_that_exist() {
     }
     stale.sort();
     stale.dedup();
+    assert!(
+        checked >= 100,
+        "only {checked} paths found in the documents: the scan is broken"
+    );
     assert!(
         stale.is_empty(),
         "documents name files that do not exist (renamed or removed): {stale:#?}; name the file as it is now, or drop the mention"

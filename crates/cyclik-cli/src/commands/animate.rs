@@ -67,13 +67,13 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
     // the joint limits, as solve keeps them: the motion drawn is the one
     // inside them (the comparison with the local method draws the free one
     // and says so)
-    let (mu, arcs) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
-        cyclik::SolveRespected::Unchanged => (sol.shot.mu.clone(), vec![]),
-        cyclik::SolveRespected::Inside { mu, arcs, .. } => (mu, arcs),
-        cyclik::SolveRespected::NotFound(r, tried) => {
+    let (mu, arcs, changed) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
+        cyclik::SolveRespected::Unchanged => (sol.shot.mu.clone(), vec![], false),
+        cyclik::SolveRespected::Inside { mu, arcs, .. } => (mu, arcs, true),
+        cyclik::SolveRespected::NotFound { first, tried, .. } => {
             return Err(Failure::Search(super::limits::not_inside(
                 &info,
-                &r,
+                &first,
                 sol.shot.cost,
                 tried,
             )));
@@ -81,10 +81,17 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
     };
     let doc = match a.compare {
         Some(CompareWith::Local) => {
-            if !arcs.is_empty() {
+            if changed {
+                let inside = if arcs.is_empty() {
+                    format!(
+                        "takes the extremal at mu = {}",
+                        crate::format::human_vec(&mu)
+                    )
+                } else {
+                    format!("rests {}", cyclik::arcs_line(&arcs, &info.joint_names))
+                };
                 let w = format!(
-                    "the free motion drawn beside the local method leaves the joints' limits (respect rests {} in solve and in animate without --compare)",
-                    cyclik::arcs_line(&arcs, &info.joint_names)
+                    "the free motion drawn beside the local method leaves the joints' limits (respect {inside} in solve and in animate without --compare)"
                 );
                 eprintln!("cyclik: warning: {w}");
             }
@@ -99,14 +106,26 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
         ))?;
     }
     write_atomic(&a.out, doc.svg.as_bytes())?;
+    // what is drawn: the free search's motion, or respect's inside the limits
+    let what = if changed && a.compare.is_none() {
+        format!(
+            "the motion inside the limits from the {} search's, mu = {} rad/s",
+            sol.method.name(),
+            crate::format::human_vec(&mu)
+        )
+    } else {
+        format!(
+            "{} search, H = {}, mu = {} rad/s",
+            sol.method.name(),
+            human(sol.shot.h),
+            crate::format::human_vec(&sol.shot.mu)
+        )
+    };
     crate::format::outln(&format!(
-        "wrote {} (three views, {} cycle{}, {} search, H = {}, mu = {} rad/s)",
+        "wrote {} (three views, {} cycle{}, {what})",
         a.out.display(),
         cycles,
         if cycles == 1 { "" } else { "s" },
-        sol.method.name(),
-        human(sol.shot.h),
-        crate::format::human_vec(&mu)
     ))?;
     Ok(())
 }

@@ -71,6 +71,23 @@ fn refuse_problem_options(spec: &ProblemSpec) -> Result<(), Error> {
         ("--limits", spec.limits.is_some()),
         ("--limit-margin", spec.limit_margin.is_some()),
     ];
+    // a robot's links, masses and limits are its URDF's
+    if spec.robot.is_some() {
+        let planar: [(&str, bool); 4] = [
+            ("--links", spec.links.is_some()),
+            ("--masses", spec.masses.is_some()),
+            ("--lower", spec.lower.is_some()),
+            ("--upper", spec.upper.is_some()),
+        ];
+        if let Some((flag, _)) = planar.iter().find(|(_, set)| *set) {
+            return Err(Error::BadInput {
+                what: "inspect",
+                message: format!(
+                    "{flag} is a planar arm's: a robot's links, masses and limits come from its URDF; drop {flag}, or drop --robot to inspect a planar arm"
+                ),
+            });
+        }
+    }
     match given.iter().find(|(_, set)| *set) {
         Some((flag, _)) => Err(Error::BadInput {
             what: "inspect",

@@ -133,14 +133,18 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             s.shots += shots;
             (s, arcs, other)
         }
-        cyclik::SolveRespected::NotFound(r, tried) => {
-            let why = super::limits::not_inside(&info, &r, free_cost, tried);
+        cyclik::SolveRespected::NotFound {
+            first,
+            tried,
+            shots,
+        } => {
+            let why = super::limits::not_inside(&info, &first, free_cost, tried);
             return Ok(Ran {
                 json: SolveOut::Failed(SearchFailedJson {
                     converged: false,
                     mu: sol.shot.mu.clone(),
                     iterations: sol.iterations,
-                    shots: sol.shots,
+                    shots: sol.shots + shots,
                     error: why.clone(),
                     failure: FailureJson {
                         kind: "outside_limits",
@@ -185,7 +189,12 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
         &info,
         (&sol.shot.mu, &arcs),
     )?;
-    json.unconstrained_cost = (!arcs.is_empty() || other.is_some()).then_some(free_cost);
+    // the price of the limits: against the free extremal the motion came
+    // from (another one's, when respect took another)
+    json.unconstrained_cost = match &other {
+        Some(o) => Some(o.free_cost),
+        None => (!arcs.is_empty()).then_some(free_cost),
+    };
     json.respect_other_extremal = other.as_ref().map(|o| OtherExtremalJson {
         first_mu: o.first_mu.clone(),
         extremal_mu: o.extremal_mu.clone(),

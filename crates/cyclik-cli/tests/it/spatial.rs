@@ -207,6 +207,23 @@ fn inspect_reads_as_a_table_and_takes_only_the_arm() {
         &["inspect", "--q0", "1,2,3", "--q", "0,0,0"],
         &["--q0", "drop it"],
     );
+    let limits = ["--lower=-1,-1,-1,-1,-1,-1,-1", "--upper=1,1,1,1,1,1,1"];
+    refused(
+        &[
+            &[
+                "inspect",
+                "--robot",
+                &urdf,
+                "--tip",
+                "panda_hand_tcp",
+                "--q",
+                "0,0,0,-1,0,1,0",
+            ][..],
+            &limits[..],
+        ]
+        .concat(),
+        &["--lower", "URDF"],
+    );
     // a problem file's task is that problem's: its arm is inspected
     let file = root("data/panda-circle.toml");
     json(&[

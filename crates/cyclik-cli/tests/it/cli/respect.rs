@@ -100,7 +100,12 @@ fn solve_tries_the_other_extremals_when_its_own_has_none_inside() {
     let (c, c0) = (num(&v, "cost"), num(&near, "cost"));
     assert!((c - c0).abs() <= 1e-9 * c0, "{c} against {c0}");
     assert!((first(&v, "mu") - first(&near, "mu")).abs() < 1e-6);
-    assert!(num(&v, "unconstrained_cost") > 40.0, "the first extremal's");
+    // the price of the limits against the extremal the motion came from
+    let taken = o["free_cost"].as_f64().unwrap();
+    assert_eq!(num(&v, "unconstrained_cost"), taken);
+    assert!(taken < c && c < 1.1 * taken, "{taken} against {c}");
+    // every constrained search's shots: more than the near solve's
+    assert!(num(&v, "shots") > num(&near, "shots"), "{v}");
     assert!(num(&v, "max_limit_violation") < 1e-6);
     assert_eq!(near["respect_other_extremal"], Value::Null);
     let out = cyclik(&[
