@@ -45,54 +45,58 @@ pub(super) fn run(a: InspectArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// inspect describes the arm at one state: the flags of a problem's task,
-/// start, cost and limits handling do not apply, and one given is refused
-/// rather than taken and ignored (a problem file may hold them: inspect
+/// The keys of the one problem description that describe the arm: all
+/// inspect takes besides the state.
+const ARM_KEYS: [&str; 10] = [
+    "robot",
+    "base",
+    "tip",
+    "tcp",
+    "task_space",
+    "tool_axis",
+    "links",
+    "masses",
+    "lower",
+    "upper",
+];
+
+/// Of [`ARM_KEYS`], a planar arm's: a robot's come from its URDF.
+const PLANAR_KEYS: [&str; 4] = ["links", "masses", "lower", "upper"];
+
+/// inspect describes the arm at one state: every other key of the problem
+/// description given as a flag (its task, start, cost, limits handling, and
+/// any key added later) is refused rather than taken and ignored, as are a
+/// planar arm's keys beside a robot (a problem file may hold them: inspect
 /// shows that problem's arm).
-fn refuse_problem_options(spec: &ProblemSpec) -> Result<(), Error> {
-    let given: [(&str, bool); 19] = [
-        ("--circle", spec.circle.is_some()),
-        ("--ellipse", spec.ellipse.is_some()),
-        ("--waypoints", spec.waypoints.is_some()),
-        ("--q0", spec.q0.is_some()),
-        ("--seed", spec.seed.is_some()),
-        ("--start", spec.start.is_some()),
-        ("--cost", spec.cost.is_some()),
-        ("--tol", spec.tol.is_some()),
-        ("--period", spec.period.is_some()),
-        ("--max-steps", spec.max_steps.is_some()),
-        ("--circle3", spec.circle3.is_some()),
-        ("--normal", spec.normal.is_some()),
-        ("--ellipse3", spec.ellipse3.is_some()),
-        ("--weights", spec.weights.is_some()),
-        ("--start-at-tool", spec.start_at_tool),
-        ("--accel-limits", spec.accel_limits.is_some()),
-        ("--allow-outside-limits", spec.allow_outside_limits),
-        ("--limits", spec.limits.is_some()),
-        ("--limit-margin", spec.limit_margin.is_some()),
-    ];
-    // a robot's links, masses and limits are its URDF's
-    if spec.robot.is_some() {
-        let planar: [(&str, bool); 4] = [
-            ("--links", spec.links.is_some()),
-            ("--masses", spec.masses.is_some()),
-            ("--lower", spec.lower.is_some()),
-            ("--upper", spec.upper.is_some()),
-        ];
-        if let Some((flag, _)) = planar.iter().find(|(_, set)| *set) {
-            return Err(Error::BadInput {
-                what: "inspect",
-                message: format!(
-                    "{flag} is a planar arm's: a robot's links, masses and limits come from its URDF; drop {flag}, or drop --robot to inspect a planar arm"
-                ),
-            });
-        }
-    }
-    match given.iter().find(|(_, set)| *set) {
-        Some((flag, _)) => Err(Error::BadInput {
+fn refuse_problem_options(flags: &ProblemSpec) -> Result<(), Error> {
+    // the flags given: the description's keys that are set (not null, not
+    // a false switch)
+    let value = serde_json::to_value(flags).unwrap_or_default();
+    let given: Vec<&str> = value
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(_, v)| !(v.is_null() || *v == false))
+        .map(|(k, _)| k.as_str())
+        .collect();
+    let flag = |key: &str| format!("--{}", key.replace('_', "-"));
+    if flags.robot.is_some()
+        && let Some(key) = given.iter().find(|k| PLANAR_KEYS.contains(k))
+    {
+        let f = flag(key);
+        return Err(Error::BadInput {
             what: "inspect",
             message: format!(
-                "takes the arm and one state, not a problem: {flag} is an option of the task, start, cost or limits, which inspect does not use; drop it (inspect takes --problem, --robot, --base, --tip, --tcp, --task-space, --tool-axis, --links, --masses, --lower/--upper, --q and --qd)"
+                "{f} is a planar arm's: a robot's links, masses and limits come from its URDF; drop {f}, or drop --robot to inspect a planar arm"
+            ),
+        });
+    }
+    match given.iter().find(|k| !ARM_KEYS.contains(k)) {
+        Some(key) => Err(Error::BadInput {
+            what: "inspect",
+            message: format!(
+                "takes the arm and one state, not a problem: {} is an option of the task, start, cost or limits, which inspect does not use; drop it (inspect takes --problem, --robot, --base, --tip, --tcp, --task-space, --tool-axis, --links, --masses, --lower/--upper, --q and --qd)",
+                flag(key)
             ),
         }),
         None => Ok(()),
