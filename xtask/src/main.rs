@@ -33,7 +33,7 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-fn figures() -> Result<(), cyclik::Error> {
+fn figures() -> Result<(), cyclik_cli::CliError> {
     use cyclik_cli::reproduce;
     let report = reproduce::compute(reproduce::SWEEP_SAMPLES, &mut |stage| {
         eprintln!("  {stage}")

@@ -61,17 +61,16 @@ where
         return ExitCode::from(2);
     }
     crate::signals::install();
-    match crate::commands::dispatch(cli.cmd) {
-        Ok(()) | Err(Failure::Closed) => ExitCode::SUCCESS,
-        Err(Failure::Search(why)) => {
-            eprintln!("cyclik: {}", one_line(&why));
-            ExitCode::from(1)
-        }
-        Err(Failure::Input(e)) => {
-            eprintln!("cyclik: error: {}", input_line(&e));
-            ExitCode::from(2)
-        }
+    let Err(failure) = crate::commands::dispatch(cli.cmd) else {
+        return ExitCode::SUCCESS;
+    };
+    match &failure {
+        Failure::Closed => {}
+        Failure::Search(why) => eprintln!("cyclik: {}", one_line(why)),
+        Failure::Input(e) => eprintln!("cyclik: error: {}", input_line(e)),
+        Failure::Internal(why) => eprintln!("cyclik: {}", one_line(why)),
     }
+    ExitCode::from(failure.exit_code())
 }
 
 /// clap's first line, and its "did you mean" / possible values tip.

@@ -7,7 +7,9 @@
 //! field is documented in docs/json.md and comes from the typed structs of
 //! [`json`]). Exit status: 0 on success, 1 when a search did not converge or
 //! a shot failed on the way (the output still says what was reached, and
-//! stderr says why in one line), 2 on bad input (one line on stderr).
+//! stderr says why in one line), 2 on bad input (one line on stderr), 3 on
+//! an internal error ([`CliError::Figure`]: a figure that could not be drawn,
+//! a bug in cyclik and not in the input).
 //!
 //! ```
 //! // parse and check a command line without running it
@@ -23,6 +25,7 @@
 mod app;
 mod args;
 mod commands;
+mod error;
 mod failure;
 mod format;
 pub mod json;
@@ -32,4 +35,5 @@ pub mod views;
 
 pub use app::{check_args, run};
 pub use commands::batch::check_line as check_batch_line;
+pub use error::CliError;
 pub use format::{fmt_num, sweep_csv};

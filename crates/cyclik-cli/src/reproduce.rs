@@ -20,7 +20,6 @@ use cyclik::{
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
 
-mod figure_error;
 mod limits;
 pub mod motion;
 mod plots;

@@ -3,6 +3,7 @@
 //! point), a periodic solution replayed over K cycles, the local method
 //! q̇ = J⁺ẋ over the same cycles, and both as three orthographic views.
 
+use crate::CliError;
 use cyclik::Algorithms;
 use cyclik::{Chain, Error, Metric, Problem, Task, linspace};
 use cyclik_figures::{
@@ -13,13 +14,6 @@ use cyclik_figures::{
 pub const FRAMES_PER_PERIOD: usize = 96;
 /// Frames per period of a comparison (many cycles: a smaller file).
 pub const COMPARE_FRAMES_PER_PERIOD: usize = 48;
-
-fn figure_err(e: cyclik_figures::FigureError) -> Error {
-    Error::BadInput {
-        what: "figure",
-        message: e.to_string(),
-    }
-}
 
 /// The base-frame origin, the origin of every joint's frame and the tip
 /// point of `chain` at posture `q`: the polyline drawn as the arm (a planar
@@ -138,7 +132,7 @@ pub fn motion_views<C: Chain, T: Task, K: Metric>(
     (mu, arcs): (&[f64], &[cyclik::LimitArc]),
     cycles: usize,
     info: &cyclik::StartInfo,
-) -> Result<AnimatedSvg, Error>
+) -> Result<AnimatedSvg, CliError>
 where
     Problem<C, T, K>: Algorithms,
 {
@@ -171,7 +165,7 @@ where
             )
         })
         .collect();
-    animate_views(&a).map_err(figure_err)
+    Ok(animate_views(&a)?)
 }
 
 /// Overlaid in each view over `cycles` periods: the periodic solution from
@@ -181,7 +175,7 @@ pub fn compare_views<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
     mu: &[f64],
     cycles: usize,
-) -> Result<AnimatedSvg, Error>
+) -> Result<AnimatedSvg, CliError>
 where
     Problem<C, T, K>: Algorithms,
 {
@@ -226,5 +220,5 @@ where
             },
         ],
     );
-    animate_views(&a).map_err(figure_err)
+    Ok(animate_views(&a)?)
 }

@@ -193,6 +193,7 @@ fn one(n: usize, keys: &Keys) -> Outcome {
         },
         Err(Failure::Input(e)) => error(n, crate::app::input_line(&e), "bad_input"),
         Err(Failure::Search(why)) => error(n, why, "search_failed"),
+        Err(Failure::Internal(why)) => error(n, why, "internal_error"),
         // a batch line writes no standard output of its own
         Err(Failure::Closed) => error(n, "standard output closed".into(), "bad_input"),
     }

@@ -6,8 +6,8 @@
 //! optimum on data/panda-circle.toml, which leaves joint 2's lower limit
 //! (`cyclik periodic --problem data/panda-circle.toml --cost kinetic`).
 
-use super::figure_error::plot_err;
 use super::{csv_of, robots};
+use crate::CliError;
 use crate::fmt_num;
 use cyclik::Algorithms;
 use cyclik::{
@@ -250,7 +250,7 @@ impl LimitsReport {
     }
 
     /// Fig. 13.
-    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, Error> {
+    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, CliError> {
         let fig = Figure::new(
             "Fig. 13: joint limits respected, the free optimum (dashed) and the least-cost motion inside the limits (solid)",
             vec![
@@ -259,7 +259,7 @@ impl LimitsReport {
             ],
         )
         .width(1280.0);
-        Ok(vec![("fig13.svg", render(&fig).map_err(plot_err)?)])
+        Ok(vec![("fig13.svg", render(&fig)?)])
     }
 
     /// The section of table.md.

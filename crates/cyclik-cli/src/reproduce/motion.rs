@@ -2,7 +2,7 @@
 //! q̇ = J⁺ẋ sampled over K cycles, and both as animated SVG (`cyclik animate`,
 //! and `motion-a.svg`, `drift-compare.svg` of `cyclik reproduce`).
 
-use super::figure_error::plot_err;
+use crate::CliError;
 use cyclik::Algorithms;
 use cyclik::Error;
 use cyclik::PlanarProblem as Problem;
@@ -70,7 +70,7 @@ pub fn motion_svg(
     mu: &[f64],
     cycles: usize,
     label: &str,
-) -> Result<AnimatedSvg, Error> {
+) -> Result<AnimatedSvg, CliError> {
     let (times, frames) = periodic_frames(problem, mu, cycles.max(1), FRAMES_PER_PERIOD)?;
     let mut a = Animation::new(
         &format!("cyclik: {label}, one period"),
@@ -91,12 +91,12 @@ pub fn motion_svg(
         a.title = format!("cyclik: {label}, {cycles} cycles");
     }
     a.panel_width = 640.0;
-    animate(&a).map_err(plot_err)
+    Ok(animate(&a)?)
 }
 
 /// Side by side over `cycles` periods: resolved-rate control, whose posture
 /// wanders, and the periodic solution from `mu`, which closes.
-pub fn compare_svg(problem: &Problem, mu: &[f64], cycles: usize) -> Result<AnimatedSvg, Error> {
+pub fn compare_svg(problem: &Problem, mu: &[f64], cycles: usize) -> Result<AnimatedSvg, CliError> {
     let cycles = cycles.max(1);
     let (times, global) = periodic_frames(problem, mu, cycles, COMPARE_FRAMES_PER_PERIOD)?;
     let period = problem.task().period();
@@ -123,5 +123,5 @@ pub fn compare_svg(problem: &Problem, mu: &[f64], cycles: usize) -> Result<Anima
             },
         ],
     );
-    animate(&a).map_err(plot_err)
+    Ok(animate(&a)?)
 }

@@ -1,9 +1,8 @@
 //! The paper's Figures 2 to 8 as `cyclik-figures` charts: which data, which
 //! axes, which names; the drawing itself is that crate's.
 
-use super::figure_error::plot_err;
 use super::{DRIFT_CYCLES, Report, STROBE, arm, motion};
-use cyclik::Error;
+use crate::CliError;
 use cyclik::{Circle, linspace};
 use cyclik_figures::{Axis, Figure, PALETTE, Panel, Rendered, Series, render, strobe};
 
@@ -112,7 +111,7 @@ impl Report {
     }
 
     /// Every figure drawn, with where its legend went.
-    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, Error> {
+    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, CliError> {
         let ok = |s: &super::SweepSample| s.result.as_ref().ok().map(|r| (s.mu, *r));
         let sweep_h = self
             .sweep
@@ -205,7 +204,7 @@ impl Report {
             ("fig7.svg", fig7),
             ("fig8.svg", fig8),
         ] {
-            out.push((name, render(&f).map_err(plot_err)?));
+            out.push((name, render(&f)?));
         }
         out.extend(self.panda.figures()?);
         out.extend(self.ur5.figures()?);
@@ -215,7 +214,7 @@ impl Report {
 
     /// (file name, contents) of every SVG: the figures, the motion of
     /// solution A and the drift comparison (both animated).
-    pub fn svg_files(&self) -> Result<Vec<(&'static str, String)>, Error> {
+    pub fn svg_files(&self) -> Result<Vec<(&'static str, String)>, CliError> {
         let mut out: Vec<(&'static str, String)> = self
             .figures()?
             .into_iter()

@@ -10,7 +10,8 @@
 //! reproduce` runs from any folder; the numbers are those of `cyclik
 //! sweep|extremals|drift --problem data/…` (the tests compare them).
 
-use super::{csv_of, figure_error::plot_err, plots::drift_figure};
+use super::{csv_of, plots::drift_figure};
+use crate::CliError;
 use crate::fmt_num;
 use cyclik::Algorithms;
 use cyclik::{
@@ -214,7 +215,7 @@ impl DemoReport {
     }
 
     /// The sweep's figure (two panels: H and r) and the drift's.
-    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, Error> {
+    pub fn figures(&self) -> Result<Vec<(&'static str, Rendered)>, CliError> {
         let ok: Vec<(f64, f64, f64)> = self
             .sweep
             .iter()
@@ -274,8 +275,8 @@ impl DemoReport {
             &self.drift_closed,
         );
         Ok(vec![
-            (self.demo.svg.0, render(&fig9).map_err(plot_err)?),
-            (self.demo.svg.1, render(&fig10).map_err(plot_err)?),
+            (self.demo.svg.0, render(&fig9)?),
+            (self.demo.svg.1, render(&fig10)?),
         ])
     }
 
