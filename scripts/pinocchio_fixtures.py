@@ -8,7 +8,7 @@ Needs Pinocchio and NumPy; this script installs nothing:
 
 For each robot it loads the URDF with Pinocchio, locks every joint that is not
 on the base-to-tip chain at q = 0 (buildReducedModel: the Panda's fingers), and
-writes, at 20 seeded random states (q uniform within the joint limits, q̇
+writes, at 20 seeded random states (5 for the snake's chains) (q uniform within the joint limits, q̇
 uniform in [-2, 2] rad/s), to crates/cyclik-urdf/tests/fixtures/pinocchio.json:
 
 - position, rotation: oMf of the tip frame (rotation tip -> base, by rows);
@@ -20,7 +20,9 @@ uniform in [-2, 2] rad/s), to crates/cyclik-urdf/tests/fixtures/pinocchio.json:
 - gravity: computeGeneralizedGravity for gravity (0, 0, -9.81).
 
 The tip frames: panda_hand_tcp (the Panda's tool centre point, 0.1034 m past
-the hand flange) and tool0 (the UR5's tool flange).
+the hand flange), tool0 (the UR5's tool flange) and link_5 ... link_8 of
+data/robots/snake16.urdf (chains of 5 ... 8 joints: a rail, a lift and
+revolute joints).
 """
 import json
 import os
@@ -29,11 +31,13 @@ import numpy as np
 import pinocchio as pin
 from atomic import write_json  # scripts/atomic.py
 
+# (URDF, tip frame, states): the Panda and the UR5, and the chains of
+# n = 5 ... 8 joints (MAX_DOF) of cyclik's own 16-joint arm
+# (scripts/snake_urdf.py: a rail, a lift, revolute joints)
 ROBOTS = [
-    ("data/robots/panda.urdf", "panda_hand_tcp"),
-    ("data/robots/ur5.urdf", "tool0"),
-]
-STATES = 20
+    ("data/robots/panda.urdf", "panda_hand_tcp", 20),
+    ("data/robots/ur5.urdf", "tool0", 20),
+] + [("data/robots/snake16.urdf", f"link_{n}", 5) for n in range(5, 9)]
 SEED = 20261214
 OUT = "crates/cyclik-urdf/tests/fixtures/pinocchio.json"
 
@@ -59,7 +63,7 @@ def main():
         "gravity": [0.0, 0.0, -9.81],
         "robots": [],
     }
-    for path, tip in ROBOTS:
+    for path, tip, count in ROBOTS:
         full = pin.buildModelFromUrdf(path)
         keep = chain_joints(full, tip)
         lock = [j for j in range(1, full.njoints) if j not in keep]
@@ -71,7 +75,7 @@ def main():
         fid = model.getFrameId(tip)
         lower, upper = model.lowerPositionLimit, model.upperPositionLimit
         states = []
-        for _ in range(STATES):
+        for _ in range(count):
             q = lower + (upper - lower) * rng.random(model.nq)
             v = rng.uniform(-2.0, 2.0, model.nv)
             zero = np.zeros(model.nv)

@@ -4,7 +4,13 @@
 //! `inspect` against Pinocchio to 1e-12, `solve --method newton` on a 5 cm
 //! circle for both costs closing the cycle to ‖e‖ ≤ 1e-9, `extremals`
 //! (default range) containing Newton's μ, and `periodic` converging (to a
-//! minimum, once its JSON says so).
+//! minimum, once its JSON says so). Newton's motion is also checked against
+//! a shooting reference of Pinocchio and SciPy
+//! (crates/cyclik-cli/tests/fixtures/pinocchio_shoot.json,
+//! scripts/pinocchio_shoot.py, DOP853 at 1e-13): its cost to 1e-8 relative
+//! and q̇(t0) to 1e-7, the solve's integrator tolerance 1e-10 with a
+//! hundredfold margin (the cost moves with μ to first order, and μ is found
+//! to about tol).
 //!
 //! What fails today is listed in `EXPECTED`, each with the open item: such a
 //! check is run and must still fail (so that a fix shows up here and the
@@ -98,7 +104,7 @@ fn chain(name: &str) -> Value {
         .clone()
 }
 
-fn join(v: &Value) -> String {
+pub(crate) fn join(v: &Value) -> String {
     nums(v)
         .iter()
         .map(|x| format!("{x:?}"))
@@ -210,7 +216,51 @@ fn verdict(name: &str, check: &str, outcome: Result<(), String>) {
     }
 }
 
-fn closure(v: &Value) -> f64 {
+fn shoot_fixtures() -> Value {
+    let text = std::fs::read_to_string(root(
+        "crates/cyclik-cli/tests/fixtures/pinocchio_shoot.json",
+    ))
+    .unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+/// The shooting reference of the chain `name` (pinocchio_shoot.json).
+pub(crate) fn reference(name: &str) -> Value {
+    shoot_fixtures()["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == name)
+        .unwrap_or_else(|| {
+            panic!("{name} not in pinocchio_shoot.json: rerun scripts/pinocchio_shoot.py")
+        })
+        .clone()
+}
+
+/// A solve's cost and q̇(t0) against the reference's roots of one cost (a
+/// list: the root from μ = 0 first, then any other found): the solve must
+/// be one of them.
+pub(crate) fn agrees_with_reference(v: &Value, roots: &Value) -> Result<(), String> {
+    let (cost, qd0) = (v["cost"].as_f64().unwrap(), nums(&v["qd0"]));
+    let mut seen = Vec::new();
+    for r in roots.as_array().unwrap() {
+        let (want, want_qd0) = (r["cost"].as_f64().unwrap(), nums(&r["qd0"]));
+        let off = qd0
+            .iter()
+            .zip(&want_qd0)
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+        if qd0.len() == want_qd0.len() && (cost - want).abs() <= 1e-8 * want.abs() && off <= 1e-7 {
+            return Ok(());
+        }
+        seen.push(format!("cost {want} (q̇(t0) off by {off:e})"));
+    }
+    Err(format!(
+        "cost {cost} is none of Pinocchio's roots: {} (1e-8 relative, q̇(t0) to 1e-7)",
+        seen.join(", ")
+    ))
+}
+
+pub(crate) fn closure(v: &Value) -> f64 {
     nums(&v["e"]).iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
@@ -224,6 +274,7 @@ fn check(name: &str) {
             Ok(v) if v["converged"] == Value::Bool(true) => Some(nums(&v["mu"])),
             _ => None,
         };
+        let reference = &reference(name)[cost];
         let closed = solved.and_then(|v| {
             let e = closure(&v);
             if v["converged"] != Value::Bool(true) {
@@ -231,7 +282,7 @@ fn check(name: &str) {
             } else if e > 1e-9 {
                 Err(format!("closure ‖e‖ = {e:e} > 1e-9"))
             } else {
-                Ok(())
+                agrees_with_reference(&v, reference)
             }
         });
         verdict(name, &format!("solve {cost}"), closed);

@@ -14,6 +14,7 @@ mod json_doc;
 mod robot_figures;
 mod robustness;
 mod simd;
+mod snake;
 mod spatial;
 mod spatial_tasks;
 mod usable;

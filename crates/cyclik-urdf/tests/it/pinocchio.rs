@@ -1,5 +1,7 @@
 //! Kinematics and dynamics of the committed robots against Pinocchio 4.1
-//! (fixtures from scripts/pinocchio_fixtures.py, 20 random states per robot).
+//! (fixtures from scripts/pinocchio_fixtures.py, 20 random states per robot;
+//! 5 per chain of 5 to 8 joints of data/robots/snake16.urdf, whose rail and
+//! lift are prismatic and whose links carry full inertia tensors).
 //!
 //! Tolerance: 1e-12 on |ours − Pinocchio's| scaled by max(1, ‖reference‖∞)
 //! of each quantity (absolute for the O(1) kinematics, relative for the
@@ -69,12 +71,29 @@ fn flat(m: &[Vec<f64>]) -> Vec<f64> {
 
 fn each_state(mut check: impl FnMut(&str, &Robot, &State, [f64; 3])) {
     let fx = fixtures();
-    assert_eq!(fx.robots.len(), 2);
+    // the Panda, the UR5, and the snake's chains of 5, 6, 7 and 8 joints
+    let tips: Vec<&str> = fx.robots.iter().map(|r| r.tip.as_str()).collect();
+    assert_eq!(
+        tips,
+        [
+            "panda_hand_tcp",
+            "tool0",
+            "link_5",
+            "link_6",
+            "link_7",
+            "link_8"
+        ]
+    );
     for r in &fx.robots {
         let robot = load(r);
         assert_eq!(robot.joint_names(), r.joints.as_slice(), "{}", r.urdf);
         assert_eq!(robot.locked_joints(), r.locked.as_slice(), "{}", r.urdf);
-        assert_eq!(r.states.len(), 20);
+        let snake = r.urdf.ends_with("snake16.urdf");
+        assert_eq!(r.states.len(), if snake { 5 } else { 20 }, "{}", r.tip);
+        if snake {
+            let n: usize = r.tip["link_".len()..].parse().unwrap();
+            assert_eq!(robot.joint_names().len(), n, "{}", r.tip);
+        }
         for s in &r.states {
             check(&r.urdf, &robot, s, fx.gravity);
         }
