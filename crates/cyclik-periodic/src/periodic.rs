@@ -45,8 +45,13 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
     problem.require_scalar("the global periodic search")?;
     let g_tol = opts.checked_g_tol(problem.tol())?;
     let loop_pts = walk_loop(problem, *problem.start(), 0.2)?;
-    let every = (loop_pts.len() / opts.seeds.max(1)).max(1);
-    let candidates: Vec<&Start> = loop_pts.iter().step_by(every).collect();
+    // exactly `opts.seeds` starts (or every posture of a shorter loop),
+    // evenly spread round the loop (a step of ⌊len/seeds⌋ took up to
+    // 2·seeds − 1)
+    let seeds = opts.seeds.max(1).min(loop_pts.len());
+    let candidates: Vec<&Start> = (0..seeds)
+        .map(|k| &loop_pts[k * loop_pts.len() / seeds])
+        .collect();
     let results: Vec<Result<PeriodicSolution, PeriodicError>> = candidates
         .par_iter()
         .map(|s| {
