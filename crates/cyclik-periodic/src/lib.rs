@@ -94,7 +94,9 @@ pub use periodic::{solve_periodic, solve_periodic_global};
 pub use periodic_local::solve_periodic_within_near;
 pub use periodic_newton::{PeriodicOptions, PeriodicSolution};
 pub use periodic_within::{PeriodicReached, PeriodicWithin, PeriodicWithinOptions};
-pub use posture::{JointLimits, NegManipulability, PostureCost};
+#[allow(deprecated)]
+pub use posture::JointLimits;
+pub use posture::{LimitPenalty, NegManipulability, PostureCost};
 pub use problem::{
     DEFAULT_MAX_STEPS, OFF_PATH_LIMIT, Problem, ProblemBuilder, REACH_SAMPLES, check_reach,
 };

@@ -62,14 +62,23 @@ impl PostureCost for NegManipulability {
 }
 
 /// g = Σ ((qᵢ − cᵢ)/hᵢ)²: a smooth penalty growing towards the joint limits
-/// cᵢ ± hᵢ (equal to 1 per joint at a limit).
+/// cᵢ ± hᵢ (equal to 1 per joint at a limit), a [`PostureCost`]. (The limits
+/// themselves, a URDF joint's, are `cyclik_urdf::JointLimits`; the hard
+/// bounds a motion keeps inside are [`crate::JointBounds`].)
 #[derive(Clone, Debug, PartialEq)]
-pub struct JointLimits {
+pub struct LimitPenalty {
     center: Vec<f64>,
     half_range: Vec<f64>,
 }
 
-impl JointLimits {
+/// The former name of [`LimitPenalty`].
+#[deprecated(
+    since = "0.1.0",
+    note = "renamed LimitPenalty (a posture cost); cyclik_urdf::JointLimits is a URDF joint's limits"
+)]
+pub type JointLimits = LimitPenalty;
+
+impl LimitPenalty {
     /// The penalty for ranges [cᵢ − hᵢ, cᵢ + hᵢ]: finite centres, finite
     /// positive half-ranges, one each per joint.
     pub fn new(center: &[f64], half_range: &[f64]) -> Result<Self, PeriodicError> {
@@ -93,7 +102,7 @@ impl JointLimits {
     }
 }
 
-impl PostureCost for JointLimits {
+impl PostureCost for LimitPenalty {
     fn check(&self, dof: usize) -> Result<(), PeriodicError> {
         if self.center.len() != dof {
             return Err(PeriodicError::Mismatch {

@@ -87,9 +87,11 @@ pub use cyclik_kinematics::{
     null_basis, pinv_apply, project_onto, seek,
 };
 pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
+#[allow(deprecated)]
+pub use cyclik_periodic::JointLimits;
 pub use cyclik_periodic::{
-    Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalOptions, InstructionSet, JointLimits,
-    Kinetic, Metric, NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution,
+    Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalOptions, InstructionSet, Kinetic,
+    LimitPenalty, Metric, NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution,
     PostureCost, Problem, ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Solution,
     Spline, Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm,
     WeightedVelocity, closing_h_tol, default_h_tol, drift, extremals, human, human_vec,

@@ -328,7 +328,7 @@ fn a_fixed_step_method_is_refused() {
 #[test]
 fn joint_limits_of_the_wrong_length_are_refused_by_the_build() {
     use std::sync::Arc;
-    let two = JointLimits::new(&[0.0, 0.0], &[1.0, 1.0]).unwrap();
+    let two = LimitPenalty::new(&[0.0, 0.0], &[1.0, 1.0]).unwrap();
     let cost = Cost::velocity().with_posture(0.05, Arc::new(two)).unwrap();
     let r = Problem::builder(arm(), Circle::paper())
         .cost(cost)
@@ -348,7 +348,7 @@ fn joint_limits_of_the_wrong_length_are_refused_by_the_build() {
     );
     // and the limits themselves check their parts
     assert!(matches!(
-        JointLimits::new(&[0.0, 0.0, 0.0], &[1.0, 1.0]),
+        LimitPenalty::new(&[0.0, 0.0, 0.0], &[1.0, 1.0]),
         Err(PeriodicError::Mismatch {
             expected: 3,
             got: 2,
@@ -356,11 +356,11 @@ fn joint_limits_of_the_wrong_length_are_refused_by_the_build() {
         })
     ));
     assert!(matches!(
-        JointLimits::new(&[0.0, 0.0], &[1.0, -1.0]),
+        LimitPenalty::new(&[0.0, 0.0], &[1.0, -1.0]),
         Err(PeriodicError::BadValue { value, .. }) if value == -1.0
     ));
     assert!(matches!(
-        JointLimits::new(&[f64::NAN, 0.0], &[1.0, 1.0]),
+        LimitPenalty::new(&[f64::NAN, 0.0], &[1.0, 1.0]),
         Err(PeriodicError::BadValue { value, .. }) if value.is_nan()
     ));
     // a non-finite weight ρ is refused by the cost

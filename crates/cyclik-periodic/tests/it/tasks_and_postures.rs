@@ -143,7 +143,7 @@ fn the_fig2_sweep_at_tol_1e_10_is_within_1e_6_of_a_tol_1e_13_reference() {
 #[test]
 fn posture_terms_shape_the_motion_and_enter_the_cost() {
     use std::sync::Arc;
-    let limits = JointLimits::new(&[0.8, -0.8, -1.3], &[1.5, 1.5, 1.5]).unwrap();
+    let limits = LimitPenalty::new(&[0.8, -0.8, -1.3], &[1.5, 1.5, 1.5]).unwrap();
     for g in [
         Arc::new(limits) as Arc<dyn PostureCost>,
         Arc::new(NegManipulability),
@@ -185,7 +185,7 @@ fn posture_terms_shape_the_motion_and_enter_the_cost() {
 #[test]
 fn posture_gradients_match_central_differences() {
     let chain = arm();
-    let limits = JointLimits::new(&[0.1, 0.2, 0.3], &[1.0, 2.0, 3.0]).unwrap();
+    let limits = LimitPenalty::new(&[0.1, 0.2, 0.3], &[1.0, 2.0, 3.0]).unwrap();
     let q = [0.7, -0.9, -1.2];
     for g in [&limits as &dyn PostureCost, &NegManipulability] {
         let grad = g.gradient(&chain, &q);
@@ -201,4 +201,14 @@ fn posture_gradients_match_central_differences() {
             );
         }
     }
+}
+
+/// `JointLimits`, the penalty's former name, still compiles (deprecated):
+/// the same type as `LimitPenalty`.
+#[test]
+#[allow(deprecated)]
+fn the_former_name_joint_limits_is_the_limit_penalty() {
+    let old: JointLimits = LimitPenalty::new(&[0.0, 0.0], &[1.0, 2.0]).unwrap();
+    let arm = PlanarChain::new(&[1.0, 1.0]).unwrap();
+    assert_eq!(old.value(&arm, &[1.0, 1.0]), 1.25);
 }
