@@ -36,8 +36,11 @@ pub fn solve_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
 /// x(t0) (redundancy 1): the manifold is walked from the start posture along N
 /// (steps of 0.2 rad, re-projected) until it closes, `opts.seeds` postures along
 /// it start the periodic Newton, and the converged solution of least cost
-/// wins. It is classified like [`solve_periodic`]'s (and, should it be no
-/// minimum, left downhill: it can only get lower).
+/// wins. Each seed's shots are held to a step budget of 20 free motions
+/// from the start (at least 1000): a seed that wanders near a singular
+/// posture fails fast. The winner is classified like [`solve_periodic`]'s
+/// (and, should it be no minimum, left downhill, with the whole budget: it
+/// can only get lower).
 pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     opts: PeriodicOptions,
@@ -52,10 +55,18 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
     let candidates: Vec<&Start> = (0..seeds)
         .map(|k| &loop_pts[k * loop_pts.len() / seeds])
         .collect();
+    // each seed's shots within a step budget of 20 free motions from the
+    // start (at least 1000), as the constrained searches' trials: a seed
+    // whose Newton wanders near a singular posture, where one shot can take
+    // seventy times the steps, fails fast instead of taking the search's time
+    let budget = match crate::shoot(problem, &[0.0], crate::ShotOptions::default()) {
+        Ok(free) => (20 * (free.stats.accepted + free.stats.rejected)).max(1000),
+        Err(_) => problem.max_steps(),
+    };
     let results: Vec<Result<PeriodicSolution, PeriodicError>> = candidates
         .par_iter()
         .map(|s| {
-            let p = problem.with_start(s.q0())?;
+            let p = problem.with_start(s.q0())?.with_step_budget(budget);
             periodic_newton(&p, &[0.0], opts, g_tol)
         })
         .collect();
