@@ -8,7 +8,7 @@
 //! holds (MAX_DOF = 8) is refused in one line that names the count, the
 //! joints and the way out.
 
-use crate::common::{cyclik, json, nums, root};
+use crate::common::{json, nums, refused, root};
 use crate::corpus::{agrees_with_reference, closure, join, reference};
 
 fn solve(name: &str, cost: &str) {
@@ -56,18 +56,15 @@ fn a_chain_of_more_than_eight_joints_is_refused_in_one_true_line() {
     let urdf = root("data/robots/snake16.urdf");
     for n in [9, 12, 16] {
         let tip = format!("link_{n}");
-        let out = cyclik(&["inspect", "--robot", &urdf, "--tip", &tip]);
-        assert_eq!(out.status.code(), Some(2), "{tip}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-        for needle in [
-            &format!("the chain has {n} moving joints") as &str,
-            "'joint_1', 'joint_2'",
-            &format!("'joint_{n}'"),
-            "at most 8 are supported",
-            "choose a nearer tip or a farther base",
-        ] {
-            assert!(err.contains(needle), "{tip}: {needle:?} not in {err}");
-        }
+        refused(
+            &["inspect", "--robot", &urdf, "--tip", &tip],
+            &[
+                &format!("the chain has {n} moving joints"),
+                "'joint_1', 'joint_2'",
+                &format!("'joint_{n}'"),
+                "at most 8 are supported",
+                "choose a nearer tip or a farther base",
+            ],
+        );
     }
 }
