@@ -7,12 +7,13 @@
 //!   side of `shared/bench/sweep.c` (arm l = (3, 2.5, 2), circle C = (6, 0),
 //!   R = 1, ω = 2π), from q0 on the path with q̇0 = J⁺ẋ(0) − μN, μ = −0.0345,
 //!   over t ∈ [0, 1] at 1e-8, 1e-10, 1e-12; error of q(1) against DOP853 at
-//!   1e-13 printed.
+//!   1e-13 printed. The arm runs as `OfLength::<7, _>`, on the driver compiled
+//!   for its length as cyclik's shots do; the orbit on the run-time-sized one.
 //!
 //! `cargo bench -p cyclik-ode --bench methods -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use cyclik_ode::{Integrator, Method, NoObserver, Options, Stats};
+use cyclik_ode::{Integrator, Method, NoObserver, OfLength, Options, Stats, System};
 use std::hint::black_box;
 
 const MU: f64 = 0.012277471;
@@ -117,23 +118,16 @@ fn arm_start() -> [f64; 7] {
     y
 }
 
-fn solve(
+fn solve<S: System<Stop = std::convert::Infallible>>(
     m: Method,
-    f: fn(f64, &[f64], &mut [f64]),
+    mut f: S,
     y0: &[f64],
     t1: f64,
     tol: f64,
 ) -> (Vec<f64>, Stats) {
     let mut y = y0.to_vec();
     let stats = Integrator::new(m, y.len())
-        .integrate(
-            &mut { f },
-            0.0,
-            &mut y,
-            t1,
-            &Options::tol(tol),
-            &mut NoObserver,
-        )
+        .integrate(&mut f, 0.0, &mut y, t1, &Options::tol(tol), &mut NoObserver)
         .unwrap();
     (y, stats)
 }
@@ -223,11 +217,11 @@ fn bench(c: &mut Criterion) {
         }
     }
     let y0 = arm_start();
-    let (yref, _) = solve(Method::Dop853, arm, &y0, 1.0, 1e-13);
+    let (yref, _) = solve(Method::Dop853, OfLength::<7, _>(arm), &y0, 1.0, 1e-13);
     let arm_methods = [("dopri5", Method::Dopri5)].into_iter().chain(METHODS);
     for tol in [1e-8, 1e-10, 1e-12] {
         for (name, m) in arm_methods.clone() {
-            let (y, stats) = solve(m, arm, &y0, 1.0, tol);
+            let (y, stats) = solve(m, OfLength::<7, _>(arm), &y0, 1.0, tol);
             eprintln!(
                 "arm3/{name}/{tol:e}: {} evaluations ({} accepted, {} rejected), |q(1) − ref| {:.2e}",
                 stats.evaluations,
@@ -240,7 +234,7 @@ fn bench(c: &mut Criterion) {
             let ns = min_ns(|| {
                 let mut y = y0;
                 int.integrate(
-                    &mut arm,
+                    &mut OfLength::<7, _>(arm),
                     0.0,
                     black_box(&mut y),
                     1.0,
@@ -254,7 +248,7 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     let mut y = y0;
                     int.integrate(
-                        &mut arm,
+                        &mut OfLength::<7, _>(arm),
                         0.0,
                         black_box(&mut y),
                         1.0,

@@ -3,6 +3,7 @@
 //! to the method.
 
 use crate::adaptive::{self, Pair};
+use crate::sizes::{names, sized};
 use crate::work::Work;
 use crate::{Method, Observer, OdeError, Options, Stats, System};
 
@@ -74,6 +75,10 @@ impl Integrator {
             return Err(OdeError::NonFinite { t: t0 });
         }
         let w = &mut self.w;
+        // the observer behind one virtual call per accepted step, so that
+        // the drivers are compiled once per system, not once per observer
+        let mut obs = obs;
+        let obs: &mut dyn Observer = &mut obs;
         match self.method {
             Method::Rk4 { steps } => crate::rk4::integrate(w, sys, t0, y, t1, steps, obs),
             Method::Dopri5 => run(&crate::dopri5::Dopri5, w, sys, t0, y, t1, opts, obs),
@@ -84,8 +89,10 @@ impl Integrator {
     }
 }
 
-/// Validates the options, then runs the adaptive driver with `pair`.
-fn run<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
+/// Validates the options, then runs the adaptive driver with `pair`: the
+/// copy compiled for the state's length when the system names it
+/// ([`System::SIZES`]), else the one sized at run time.
+fn run<P: Pair, S: System + ?Sized>(
     pair: &P,
     w: &mut Work,
     sys: &mut S,
@@ -93,18 +100,12 @@ fn run<P: Pair, S: System + ?Sized, O: Observer + ?Sized>(
     y: &mut [f64],
     t1: f64,
     opts: &Options,
-    obs: &mut O,
+    obs: &mut dyn Observer,
 ) -> Result<Stats, OdeError<S::Stop>> {
     opts.validate(w.dim)?;
-    // the dimensions of the shots cyclik runs most (a 3-link planar arm
-    // plain and with one or two sensitivity columns; a 7-joint arm plain and
-    // with one), each with its own compile-time-sized copy of the driver
-    match w.dim {
-        7 => adaptive::integrate::<7, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
-        13 => adaptive::integrate::<13, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
-        15 => adaptive::integrate::<15, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
-        19 => adaptive::integrate::<19, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
-        29 => adaptive::integrate::<29, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
-        _ => adaptive::integrate::<0, P, S, O>(pair, w, sys, t0, y, t1, opts, obs),
+    if const { !S::SIZES.is_empty() } {
+        sized!(D => names(S::SIZES, D), w.dim,
+            adaptive::integrate::<D, P, S, dyn Observer>(pair, w, sys, t0, y, t1, opts, obs));
     }
+    adaptive::integrate::<0, P, S, dyn Observer>(pair, w, sys, t0, y, t1, opts, obs)
 }

@@ -23,6 +23,7 @@
 
 use crate::adaptive::{Pair, StepControl, initial_step};
 use crate::lane_system::{ByLanes, LaneStops, LaneSystem};
+use crate::sizes::sized;
 use crate::work::Work;
 use crate::{Flow, Integrator, Method, OdeError, Options, Stats, System};
 
@@ -180,22 +181,6 @@ impl<const K: usize> LaneIntegrator<K> {
         };
         let method = self.inner.method();
         let w = &mut self.inner.w;
-        // the flattened size, a constant after monomorphisation: the sizes
-        // listed (3-, 4- and 7-joint chains' states on 4 or 8 lanes) get a
-        // driver of their own, the match on a constant keeps only one arm
-        macro_rules! sized {
-            ($pair:expr) => {
-                match L::DIM * K {
-                    28 => drive::<_, _, K, 28>($pair, w, &mut ad, t0, y, t1, opts),
-                    36 => drive::<_, _, K, 36>($pair, w, &mut ad, t0, y, t1, opts),
-                    56 => drive::<_, _, K, 56>($pair, w, &mut ad, t0, y, t1, opts),
-                    60 => drive::<_, _, K, 60>($pair, w, &mut ad, t0, y, t1, opts),
-                    72 => drive::<_, _, K, 72>($pair, w, &mut ad, t0, y, t1, opts),
-                    120 => drive::<_, _, K, 120>($pair, w, &mut ad, t0, y, t1, opts),
-                    _ => drive::<_, _, K, 0>($pair, w, &mut ad, t0, y, t1, opts),
-                }
-            };
-        }
         if L::DIM != 0 && L::DIM != dim {
             return Err(OdeError::BadProblem {
                 what: "state length differs from the system's compile-time dimension",
@@ -205,11 +190,11 @@ impl<const K: usize> LaneIntegrator<K> {
             Method::Dopri5 => {
                 drive::<_, _, K, 0>(&crate::dopri5::Dopri5, w, &mut ad, t0, y, t1, opts)
             }
-            Method::Dop853 => sized!(&crate::dop853::Dop853),
+            Method::Dop853 => sized_drive(&crate::dop853::Dop853, w, &mut ad, t0, y, t1, opts),
             Method::Vern7 => {
                 drive::<_, _, K, 0>(&crate::verner::VERN7, w, &mut ad, t0, y, t1, opts)
             }
-            Method::Vern9 => sized!(&crate::verner::VERN9),
+            Method::Vern9 => sized_drive(&crate::verner::VERN9, w, &mut ad, t0, y, t1, opts),
             _ => {
                 return Err(OdeError::BadProblem {
                     what: "lanes need a method with step control",
@@ -225,6 +210,23 @@ impl<const K: usize> LaneIntegrator<K> {
             }),
         })
     }
+}
+
+/// [`drive`] compiled for the flattened length `L::DIM · K` when the system
+/// fixes `L::DIM` (see [`crate::sizes`]), else sized at run time.
+fn sized_drive<P: Pair, L: LaneSystem<K>, const K: usize>(
+    pair: &P,
+    w: &mut Work,
+    ad: &mut Adapter<'_, L, K>,
+    t0: f64,
+    y: &mut [[f64; K]],
+    t1: f64,
+    opts: &Options,
+) -> Stats {
+    if const { L::DIM != 0 } {
+        sized!(N => L::DIM * K == N, L::DIM * K, drive::<P, L, K, N>(pair, w, ad, t0, y, t1, opts));
+    }
+    drive::<P, L, K, 0>(pair, w, ad, t0, y, t1, opts)
 }
 
 /// The step loop of `adaptive::integrate` with the lanes' step control (see

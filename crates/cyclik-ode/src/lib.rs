@@ -65,6 +65,7 @@ mod lanes;
 mod observer;
 mod options;
 mod rk4;
+mod sizes;
 mod stage;
 mod system;
 mod verner;
@@ -79,7 +80,7 @@ pub use lane_system::{LaneStops, LaneSystem};
 pub use lanes::{LaneIntegrator, LaneRun};
 pub use observer::{NoObserver, Observer, Sampler, StepView};
 pub use options::{Atol, Options};
-pub use system::{Flow, System};
+pub use system::{Flow, OfLength, System};
 
 /// The integration method.
 ///

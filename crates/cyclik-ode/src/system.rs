@@ -24,6 +24,14 @@ pub trait System {
     /// Why this system may stop an integration
     /// ([`std::convert::Infallible`] when it never does).
     type Stop;
+    /// The state lengths this system runs at most, when its type fixes them
+    /// (a system on a compile-time-sized chain), else none (the default).
+    /// The adaptive methods compile a driver of their own for each length
+    /// named (up to 160): its loops have trip counts known at compile time
+    /// and unroll. Each length named is one more copy of the driver to
+    /// compile; a state of a length not named runs the driver sized at run
+    /// time, with the same results.
+    const SIZES: &'static [usize] = &[];
     /// Writes f(t, y) into `dy` (same length as `y`), or says why it cannot.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop>;
 }
@@ -34,6 +42,33 @@ impl<F: FnMut(f64, &[f64], &mut [f64]) + ?Sized> System for F {
     #[inline]
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop> {
         self(t, y, dy);
+        Flow::Continue
+    }
+}
+
+/// A closure `|t, y, dy|` whose state has `N` components, a length known
+/// at compile time: the adaptive methods run the driver compiled for it
+/// ([`System::SIZES`]). A plain closure runs the one sized at run time.
+///
+/// ```
+/// use cyclik_ode::{Integrator, Method, NoObserver, OfLength, Options};
+/// let mut sys = OfLength::<2, _>(|_t: f64, y: &[f64], dy: &mut [f64]| {
+///     dy[0] = y[1];
+///     dy[1] = -y[0];
+/// });
+/// let mut y = [0.0, 1.0];
+/// let mut int = Integrator::new(Method::Dop853, 2);
+/// int.integrate(&mut sys, 0.0, &mut y, 1.0, &Options::tol(1e-12), &mut NoObserver).unwrap();
+/// assert!((y[0] - 1f64.sin()).abs() < 1e-10);
+/// ```
+pub struct OfLength<const N: usize, F>(pub F);
+
+impl<const N: usize, F: FnMut(f64, &[f64], &mut [f64])> System for OfLength<N, F> {
+    type Stop = std::convert::Infallible;
+    const SIZES: &'static [usize] = &[N];
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop> {
+        (self.0)(t, y, dy);
         Flow::Continue
     }
 }

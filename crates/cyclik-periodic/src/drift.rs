@@ -14,6 +14,12 @@ struct ResolvedRate<'a, C: Chain, T: Task + ?Sized> {
 
 impl<C: Chain, T: Task + ?Sized> System for ResolvedRate<'_, C, T> {
     type Stop = RhsFailure;
+    /// q
+    const SIZES: &'static [usize] = if C::FIXED_DOF == 0 {
+        &[]
+    } else {
+        &[C::FIXED_DOF]
+    };
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.chain.dof();
         let m = self.chain.task_dim();

@@ -68,6 +68,14 @@ impl<C: Chain, T: Task + ?Sized, K: Metric> Variational<'_, C, T, K> {
 
 impl<C: Chain, T: Task + ?Sized, K: Metric> System for Variational<'_, C, T, K> {
     type Stop = RhsFailure;
+    /// the state with no, one or two tangent pairs: a plain shot, a
+    /// redundancy-1 Newton step, a fully periodic Newton step (redundancy 1)
+    const SIZES: &'static [usize] = if C::FIXED_DOF == 0 {
+        &[]
+    } else {
+        let n = C::FIXED_DOF;
+        &[2 * n + 1, 4 * n + 1, 6 * n + 1]
+    };
     #[inline]
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.el.chain().dof();

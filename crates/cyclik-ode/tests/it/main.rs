@@ -3,5 +3,6 @@
 
 mod lane_masking;
 mod methods;
+mod sizes;
 mod verner;
 mod verner_control;
