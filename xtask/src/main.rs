@@ -3,7 +3,8 @@
 //! `cargo xtask figures` recomputes the paper's section IV and writes the
 //! figure data into `data/figures/` (CSV) and the figures and the table into
 //! `docs/figures/` (SVG, table.md). Both folders are committed; the test
-//! `figures_are_fresh` in crates/cyclik-cli fails when they are stale.
+//! `reproduce_writes_every_file_each_the_committed_one` in crates/cyclik-cli
+//! fails when they are stale.
 
 use std::path::PathBuf;
 use std::process::ExitCode;

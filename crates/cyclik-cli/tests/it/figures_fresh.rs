@@ -1,9 +1,12 @@
-//! Fails when a committed generated file is stale against the code: every
+//! What `cyclik reproduce` writes, as a reader gets it: every file of the
+//! report and no temporary file left behind, each one the committed copy
+//! (fails when a committed generated file is stale against the code): every
 //! CSV in data/figures (numerically, to 1e-12 relative), every SVG and the
 //! table in docs/figures (to the byte), and the README's copy of the table.
-//! The whole report is recomputed (a few seconds).
+//! One run of the command serves both checks: it is the heaviest test of the
+//! suite, run once.
 
-use cyclik_cli::reproduce::{SWEEP_SAMPLES, compute, splice_table};
+use cyclik_cli::reproduce::splice_table;
 use std::collections::BTreeSet;
 use std::path::PathBuf;
 
@@ -39,8 +42,8 @@ fn same_csv(name: &str, committed: &str, fresh: &str) {
     }
 }
 
-fn listed(dir: &str, ext: &str) -> BTreeSet<String> {
-    std::fs::read_dir(root().join(dir))
+fn listed(dir: &std::path::Path, ext: &str) -> BTreeSet<String> {
+    std::fs::read_dir(dir)
         .unwrap()
         .filter_map(|e| e.ok())
         .map(|e| e.file_name().to_string_lossy().into_owned())
@@ -49,41 +52,7 @@ fn listed(dir: &str, ext: &str) -> BTreeSet<String> {
 }
 
 #[test]
-fn every_generated_file_is_fresh() {
-    let report = compute(SWEEP_SAMPLES, &mut |_| {}).unwrap();
-    let csv = report.csv_files();
-    for (name, fresh) in &csv {
-        same_csv(name, &read(&format!("data/figures/{name}")), fresh);
-    }
-    let wanted: BTreeSet<String> = csv.iter().map(|(n, _)| n.to_string()).collect();
-    assert_eq!(
-        listed("data/figures", ".csv"),
-        wanted,
-        "data/figures holds files the report does not write, or lacks some: {FIX}"
-    );
-    let svg = report.svg_files().unwrap();
-    for (name, fresh) in &svg {
-        assert!(
-            read(&format!("docs/figures/{name}")) == *fresh,
-            "docs/figures/{name} {FIX}"
-        );
-    }
-    let table = report.table_md();
-    assert_eq!(
-        read("docs/figures/table.md"),
-        table,
-        "docs/figures/table.md {FIX}"
-    );
-    let readme = read("README.md");
-    assert_eq!(
-        splice_table(&readme, &table).as_deref(),
-        Some(readme.as_str()),
-        "the README's table {FIX}"
-    );
-}
-
-#[test]
-fn reproduce_writes_every_file() {
+fn reproduce_writes_every_file_each_the_committed_one() {
     let dir = std::env::temp_dir().join(format!("cyclik-test-reproduce-{}", std::process::id()));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_cyclik"))
         .args(["reproduce", "--out", dir.to_str().unwrap()])
@@ -95,20 +64,51 @@ fn reproduce_writes_every_file() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let report = compute(201, &mut |_| {}).unwrap();
-    let mut names: Vec<&str> = report.csv_files().iter().map(|(n, _)| *n).collect();
-    names.extend(report.svg_files().unwrap().iter().map(|(n, _)| *n));
-    names.push("table.md");
-    for f in names {
-        let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} not written"));
-        assert!(meta.len() > 100, "{f} is empty");
-    }
     // no temporary files left behind
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(|e| e.ok())
         .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
         .collect();
-    assert!(leftovers.is_empty());
+    assert!(leftovers.is_empty(), "left behind: {leftovers:?}");
+    let fresh = |name: &str| {
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        assert!(text.len() > 100, "{name} is all but empty");
+        text
+    };
+    let csv = listed(&dir, ".csv");
+    assert!(!csv.is_empty(), "reproduce wrote no CSV");
+    assert_eq!(
+        listed(&root().join("data/figures"), ".csv"),
+        csv,
+        "data/figures holds files reproduce does not write, or lacks some: {FIX}"
+    );
+    for name in &csv {
+        same_csv(name, &read(&format!("data/figures/{name}")), &fresh(name));
+    }
+    let svg = listed(&dir, ".svg");
+    assert_eq!(
+        listed(&root().join("docs/figures"), ".svg"),
+        svg,
+        "docs/figures holds figures reproduce does not draw, or lacks some: {FIX}"
+    );
+    for name in &svg {
+        assert!(
+            read(&format!("docs/figures/{name}")) == fresh(name),
+            "docs/figures/{name} {FIX}"
+        );
+    }
+    let table = fresh("table.md");
+    assert_eq!(
+        read("docs/figures/table.md"),
+        table,
+        "docs/figures/table.md {FIX}"
+    );
+    let readme = read("README.md");
+    assert_eq!(
+        splice_table(&readme, &table).as_deref(),
+        Some(readme.as_str()),
+        "the README's table {FIX}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
