@@ -510,6 +510,18 @@ pub fn splice_table(readme: &str, table: &str) -> Option<String> {
     ))
 }
 
+/// Makes `dir` (and its parents) and checks that a file can be written in
+/// it, so that an unwritable folder is refused before the report is
+/// computed, not after. Nothing is left in `dir`.
+pub fn check_writable(dir: &FsPath) -> Result<(), Error> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    // an output dropped uncommitted removes its temporary file
+    cyclik::Output::create(&dir.join("table.md")).map(drop)
+}
+
 /// Writes every file of the report into `dir` (created if missing), each
 /// atomically.
 pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> {

@@ -6,6 +6,7 @@ use crate::failure::Failure;
 pub(super) fn run(a: ReproduceArgs) -> Result<(), Failure> {
     use std::io::IsTerminal;
     let started = std::time::Instant::now();
+    crate::reproduce::check_writable(&a.out)?;
     // indicatif on a terminal, quiet otherwise (CI logs, pipes)
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new_spinner();
