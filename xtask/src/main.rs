@@ -57,7 +57,7 @@ fn figures() -> Result<(), cyclik_cli::CliError> {
             message: "has no <!-- table:start --> / <!-- table:end --> markers".into(),
         }
     })?;
-    cyclik::write_atomic(&readme, updated.as_bytes())?;
+    cyclik::output::write_atomic(&readme, updated.as_bytes())?;
     eprintln!("wrote data/figures/*.csv, docs/figures/*.svg, table.md and the README's table");
     Ok(())
 }

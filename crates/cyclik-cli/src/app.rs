@@ -4,7 +4,8 @@ use crate::args::{Cli, Cmd};
 use crate::failure::Failure;
 use crate::format::one_line;
 use clap::Parser;
-use cyclik::{Error, PeriodicError};
+use cyclik::Error;
+use cyclik::periodic::PeriodicError;
 use std::process::ExitCode;
 
 /// Parses the arguments (the first is the program name) and checks the

@@ -141,13 +141,13 @@ impl ProblemArgs {
 
     /// Whether the problem's period is `auto`.
     pub(crate) fn auto_period(&self) -> Result<bool, Error> {
-        Ok(self.spec()?.period == Some(cyclik::Period::Auto))
+        Ok(self.spec()?.period == Some(cyclik::sampling::Period::Auto))
     }
 
     /// The same problem at period `t` seconds (the flag over the file's).
     pub(crate) fn at_period(&self, t: f64) -> Self {
         let mut a = self.clone();
-        a.flags.period = Some(cyclik::Period::Seconds(t));
+        a.flags.period = Some(cyclik::sampling::Period::Seconds(t));
         a
     }
 }
@@ -322,7 +322,7 @@ mod tests {
             start: Some(StartSource::Best),
             cost: Some(CostKind::Kinetic),
             tol: Some(1e-9),
-            period: Some(cyclik::Period::Auto),
+            period: Some(cyclik::sampling::Period::Auto),
             max_steps: Some(1234),
             robot: Some("arm.urdf".into()),
             base: Some("b".into()),

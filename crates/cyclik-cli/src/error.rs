@@ -19,8 +19,8 @@ pub enum CliError {
     Figure(#[from] FigureError),
 }
 
-impl From<cyclik::PeriodicError> for CliError {
-    fn from(e: cyclik::PeriodicError) -> Self {
+impl From<cyclik::periodic::PeriodicError> for CliError {
+    fn from(e: cyclik::periodic::PeriodicError) -> Self {
         CliError::Cyclik(e.into())
     }
 }

@@ -1,7 +1,8 @@
 //! What went wrong in a command, and with which exit status.
 
 use crate::CliError;
-use cyclik::{Error, PeriodicError};
+use cyclik::Error;
+use cyclik::periodic::PeriodicError;
 
 /// What went wrong, and with which exit status.
 pub(crate) enum Failure {

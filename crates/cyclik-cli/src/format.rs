@@ -2,7 +2,7 @@
 
 use crate::failure::Failure;
 use cyclik::SweepSample;
-pub use cyclik::{human, human_vec};
+pub use cyclik::periodic::{human, human_vec};
 
 /// A number for CSV: shortest round-trip form; never NaN or inf (empty instead).
 pub fn fmt_num(v: f64) -> String {
@@ -83,7 +83,7 @@ pub(crate) fn stdout_error(e: std::io::Error) -> Failure {
 
 /// What a failed write to an output means: [`stdout_error`] for standard
 /// output, else an error naming the file.
-pub(crate) fn write_error(out: &cyclik::Output, e: std::io::Error) -> Failure {
+pub(crate) fn write_error(out: &cyclik::output::Output, e: std::io::Error) -> Failure {
     if out.is_stdout() {
         stdout_error(e)
     } else {
@@ -91,8 +91,8 @@ pub(crate) fn write_error(out: &cyclik::Output, e: std::io::Error) -> Failure {
     }
 }
 
-/// [`cyclik::Output::commit`], a closed standard output stopping quietly.
-pub(crate) fn commit(out: cyclik::Output) -> Result<(), Failure> {
+/// [`cyclik::output::Output::commit`], a closed standard output stopping quietly.
+pub(crate) fn commit(out: cyclik::output::Output) -> Result<(), Failure> {
     let stdout = out.is_stdout();
     out.commit().map_err(|e| match e {
         cyclik::Error::Io { source, .. } if stdout => stdout_error(source),
@@ -102,7 +102,7 @@ pub(crate) fn commit(out: cyclik::Output) -> Result<(), Failure> {
 
 #[cfg(test)]
 mod tests {
-    use cyclik::human;
+    use cyclik::periodic::human;
 
     #[test]
     fn numbers_keep_their_digits() {

@@ -4,7 +4,9 @@
 //! `null` (serde_json's rule), never as NaN.
 
 use crate::format::one_line;
-use cyclik::{Chain, Metric, OdeError, PeriodicError, Problem, Solution, Task};
+use cyclik::ode::OdeError;
+use cyclik::periodic::{Metric, PeriodicError};
+use cyclik::{Chain, Problem, Solution, Task};
 use serde::Serialize;
 
 /// What a failed shot reached (the `failure` object).

@@ -12,11 +12,12 @@
 
 use crate::fmt_num;
 use cyclik::Algorithms;
-use cyclik::{AnyMetric, Error, Kinetic, Path, PlanarProblem as Problem, VelocityNorm};
-use cyclik::{
-    Chain, Circle, Cost, PlanarChain, PointMasses, SearchOptions, Solution, SweepSample, Task,
-    default_h_tol, linspace,
-};
+use cyclik::dynamics::PointMasses;
+use cyclik::kinematics::PlanarChain;
+use cyclik::periodic::{Circle, Cost, default_h_tol, linspace};
+use cyclik::periodic::{Kinetic, VelocityNorm};
+use cyclik::{AnyMetric, Error, Path, PlanarProblem as Problem};
+use cyclik::{Chain, SearchOptions, Solution, SweepSample, Task};
 use std::fmt::Write as _;
 use std::path::Path as FsPath;
 
@@ -169,7 +170,7 @@ pub fn compute(sweep_samples: usize, progress: &mut dyn FnMut(&str)) -> Result<R
 pub fn self_motion_set(chain: &PlanarChain, x: [f64; 2], samples: usize) -> Vec<Vec<(f64, f64)>> {
     let l = chain.lengths();
     let (l1, l2, l3) = (l[0], l[1], l[2]);
-    let wrap = cyclik::wrap_angle;
+    let wrap = cyclik::kinematics::wrap_angle;
     // cos θ2 of the elbow for the wrist of orientation φ; |c2| ≤ 1 where reachable
     let c2_of = |phi: f64| {
         let (wx, wy) = (x[0] - l3 * phi.cos(), x[1] - l3 * phi.sin());
@@ -301,7 +302,12 @@ impl Report {
             curves.push((
                 format!("path {l}"),
                 ys.iter()
-                    .map(|y| (cyclik::wrap_angle(y[1]), cyclik::wrap_angle(y[2])))
+                    .map(|y| {
+                        (
+                            cyclik::kinematics::wrap_angle(y[1]),
+                            cyclik::kinematics::wrap_angle(y[2]),
+                        )
+                    })
                     .collect(),
             ));
         }
@@ -374,7 +380,7 @@ impl Report {
         let mut t = String::new();
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let chain = arm();
-        let wc = cyclik::manipulability(&chain.jacobian(self.problem_c.start().q0()));
+        let wc = cyclik::kinematics::manipulability(&chain.jacobian(self.problem_c.start().q0()));
         let _ = writeln!(
             t,
             "# Section IV of Choi, Won and Chung (1991), reproduced\n"
@@ -519,7 +525,7 @@ pub fn check_writable(dir: &FsPath) -> Result<(), Error> {
         source,
     })?;
     // an output dropped uncommitted removes its temporary file
-    cyclik::Output::create(&dir.join("table.md")).map(drop)
+    cyclik::output::Output::create(&dir.join("table.md")).map(drop)
 }
 
 /// Writes every file of the report into `dir` (created if missing), each
@@ -530,7 +536,7 @@ pub fn write_files(dir: &FsPath, files: &[(&str, String)]) -> Result<(), Error> 
         source,
     })?;
     for (name, text) in files {
-        cyclik::write_atomic(&dir.join(name), text.as_bytes())?;
+        cyclik::output::write_atomic(&dir.join(name), text.as_bytes())?;
     }
     Ok(())
 }

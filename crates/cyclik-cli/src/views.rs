@@ -5,7 +5,8 @@
 
 use crate::CliError;
 use cyclik::Algorithms;
-use cyclik::{Chain, Error, Metric, Problem, Task, linspace};
+use cyclik::periodic::{Metric, linspace};
+use cyclik::{Chain, Error, Problem, Task};
 use cyclik_figures::{
     AnimatedSvg, JointStrip, PALETTE, SpatialTrack, ViewsAnimation, animate_views,
 };
@@ -72,7 +73,7 @@ pub fn task_path<C: Chain, T: Task, K: Metric>(p: &Problem<C, T, K>) -> Vec<[f64
 /// q(0) to the search's tolerance). Times in periods.
 pub fn periodic_postures<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
-    (mu, arcs): (&[f64], &[cyclik::LimitArc]),
+    (mu, arcs): (&[f64], &[cyclik::periodic::LimitArc]),
     cycles: usize,
     per_period: usize,
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error>
@@ -129,7 +130,7 @@ fn mu_text(mu: &[f64]) -> String {
 /// the joints.
 pub fn motion_views<C: Chain, T: Task, K: Metric>(
     p: &Problem<C, T, K>,
-    (mu, arcs): (&[f64], &[cyclik::LimitArc]),
+    (mu, arcs): (&[f64], &[cyclik::periodic::LimitArc]),
     cycles: usize,
     info: &cyclik::StartInfo,
 ) -> Result<AnimatedSvg, CliError>

@@ -10,7 +10,8 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use cyclik::{AnyChain, CostKind, ProblemSpec, ShotOptions, SpecProblem, shoot};
+use cyclik::periodic::{ShotOptions, shoot};
+use cyclik::{AnyChain, CostKind, ProblemSpec, SpecProblem};
 use cyclik_ode::System;
 use cyclik_periodic::EulerLagrange;
 use std::hint::black_box;

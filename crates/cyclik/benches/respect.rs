@@ -13,9 +13,9 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use cyclik::bounds::{respect_limits, respect_periodic};
 use cyclik::{
     Algorithms, CostKind, PeriodicOptions, ProblemSpec, SearchOptions, SpecProblem, StartInfo,
-    respect_limits, respect_periodic,
 };
 use std::hint::black_box;
 

@@ -3,10 +3,9 @@
 //!
 //!     cargo run --release -p cyclik --example figure_eight
 
-use cyclik::{
-    Chain, MAX_TASK, PlanarChain, Problem, SearchOptions, Task, TaskVector, linspace, solve_newton,
-    trajectory,
-};
+use cyclik::kinematics::{MAX_TASK, PlanarChain, TaskVector};
+use cyclik::periodic::{linspace, solve_newton, trajectory};
+use cyclik::{Chain, Problem, SearchOptions, Task};
 use std::f64::consts::TAU;
 
 /// x(t) = (cx + a sin ωt, cy + b sin 2ωt), ω = 2π/T: a figure-eight through

@@ -5,10 +5,12 @@
 //!
 //!     cargo run --release -p cyclik --example own_arm
 
-use cyclik::{
-    Chain, Circle, Cost, ExtremalOptions, Jacobian, LinkFrames, MAX_DOF, MAX_TASK, PointMasses,
-    Problem, Real, SearchOptions, TaskKinematics, extremals, linspace, solve_newton, trajectory,
+use cyclik::dynamics::PointMasses;
+use cyclik::kinematics::{Jacobian, LinkFrames, MAX_DOF, MAX_TASK, Real, TaskKinematics};
+use cyclik::periodic::{
+    Circle, Cost, ExtremalOptions, extremals, linspace, solve_newton, trajectory,
 };
+use cyclik::{Chain, Problem, SearchOptions};
 
 /// q = (θ1, d, θ2): link 1 points along θ1 with length l1 + d (its fixed
 /// sleeve, of length `sleeve`, carries a mass too), link 2 of length l2 at

@@ -4,10 +4,11 @@
 //!
 //!     cargo run --release -p cyclik --example own_cost
 
-use cyclik::{
-    ArmView, Chain, Circle, Cost, MAX_DOF, Metric, PeriodicError, PlanarChain, PostureCost,
-    Problem, Real, SearchOptions, ShotOptions, Square, TaskKinematics, Vector, shoot, solve_newton,
+use cyclik::kinematics::{ArmView, MAX_DOF, PlanarChain, Real, Square, TaskKinematics, Vector};
+use cyclik::periodic::{
+    Circle, Cost, Metric, PeriodicError, PostureCost, ShotOptions, shoot, solve_newton,
 };
+use cyclik::{Chain, Problem, SearchOptions};
 use std::sync::Arc;
 
 /// M = diag(w): a constant metric, V = 0.

@@ -7,7 +7,8 @@
 //! binary, its JSON and the figures live in the `cyclik-cli` crate.
 //!
 //! ```
-//! use cyclik::{ProblemSpec, SearchOptions, solve_gradient};
+//! use cyclik::periodic::solve_gradient;
+//! use cyclik::{ProblemSpec, SearchOptions};
 //! let spec = ProblemSpec::default(); // the paper's Task 1 from posture A
 //! let problem = spec.build().unwrap();
 //! let sol = solve_gradient(&problem, &[0.0], SearchOptions::default()).unwrap();
@@ -44,66 +45,126 @@ mod start_info;
 mod timing;
 mod waypoints;
 
+// The door: a problem described (a file, flags, Python's keywords), built,
+// solved through `Algorithms`, and what comes back. The rest is grouped in
+// the modules below; its former root paths stay, hidden, so that nothing a
+// user wrote stops compiling.
 pub use algorithms::Algorithms;
 pub use chain::AnyChain;
-pub use cyclik_dynamics::RigidBodies;
-pub use cyclik_kinematics::{SpatialChain, TaskSpace, check_len as check_len_of, wrap_angle};
+pub use cyclik_kinematics::Chain;
+pub use cyclik_ode::Method;
 pub use cyclik_periodic::{
-    Circle3, Ellipse3, HoldOrientation, OrientationSpline, Spline3, local_motion,
+    Extremal, PeriodicOptions, PeriodicSolution, Problem, ProblemBuilder, SearchOptions, Shot,
+    Solution, SweepSample, Task,
 };
-pub use cyclik_urdf::{ChainOptions, Robot, UrdfError, UrdfErrorKind};
-pub use files::{
-    Waypoints3, read_waypoints, read_waypoints_of, read_waypoints_space, read_waypoints3,
-};
+pub use cyclik_urdf::{ChainOptions, Robot};
 pub use inspect::Inspection;
-pub use joint_trajectory::{
-    JointSample, JointTrajectory, JointTrajectoryPoint, RosHeader, RosTime,
-};
-pub use limits::OutsideLimits;
 pub use metric::AnyMetric;
-pub use motion::{
-    MotionSample, sample_intervals, sample_motion, sample_motion_with, sample_time, sample_times,
-    samples_at, samples_at_with,
-};
-pub use output::{Output, write_atomic};
-pub use path::{Orientation, Path, Position3, SpacePath};
-pub use peaks::{PEAK_SAMPLES, max_limit_violation, max_limit_violation_with};
-pub use period::Period;
-pub use range::{MuRange, RangeSource, manipulability_range, mu_range};
-pub use respect::{
-    ActiveLimit, FromOtherExtremal, PeriodicRespected, Respected, SolveRespected, TOUCH,
-    active_limits, arcs_line, respect_limits, respect_periodic, respect_solve, within_shot,
-};
+pub use path::Path;
+pub use range::{MuRange, RangeSource};
 pub use robot::SpecProblem;
 pub use spec::{CostKind, LimitsMode, POSTURE_A, ProblemSpec, StartSource, TaskSpaceKind};
 pub use start_info::StartInfo;
-pub use timing::{Binding, MinPeriod, RateLimits, min_period, min_period_with};
 pub use waypoints::Waypoints;
 
-pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses};
-pub use cyclik_kinematics::{
-    ArmView, Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK,
-    PlanarChain, Projection, Real, Square, TaskKinematics, TaskVector, Vector, manipulability,
-    null_basis, pinv_apply, project_onto, seek,
+pub mod kinematics {
+    //! The arms: the [`Chain`] trait a user's own arm implements, the planar
+    //! and URDF chains, Jacobians, null spaces and the small linear algebra
+    //! they are read with (`cyclik-kinematics`).
+    pub use cyclik_kinematics::{
+        ArmView, Chain, ChainVisitor, Jacobian, KinematicsError, LinkFrames, MAX_DOF, MAX_TASK,
+        PlanarChain, Projection, Real, SpatialChain, Square, TaskKinematics, TaskSpace, TaskVector,
+        Vector, check_len as check_len_of, manipulability, null_basis, pinv_apply, project_onto,
+        seek, wrap_angle,
+    };
+}
+
+pub mod dynamics {
+    //! Masses and inertias: M(q), the Coriolis and gravity terms
+    //! (`cyclik-dynamics`).
+    pub use cyclik_dynamics::{Cholesky, DynamicsError, Inertia, PointMasses, RigidBodies};
+}
+
+pub mod ode {
+    //! The integrators (`cyclik-ode`).
+    pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
+}
+
+pub mod urdf {
+    //! Chains read from a URDF (`cyclik-urdf`).
+    pub use cyclik_urdf::{ChainOptions, Robot, UrdfError, UrdfErrorKind};
+}
+
+pub mod periodic {
+    //! The method as free functions over any [`Problem`]:
+    //! shots, searches, sweeps, extremals, the fully periodic optimum, the
+    //! motions inside joint limits, and their costs, tasks and options
+    //! (`cyclik-periodic`). The command line and Python call them through
+    //! [`Algorithms`](crate::Algorithms), compiled once in this crate.
+    #[allow(deprecated)]
+    pub use cyclik_periodic::JointLimits;
+    pub use cyclik_periodic::{
+        Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalOptions, InstructionSet,
+        JointBounds, Kinetic, LimitArc, LimitPenalty, Metric, NegManipulability, PeriodicError,
+        PeriodicOptions, PeriodicReached, PeriodicSolution, PeriodicWithin, PeriodicWithinOptions,
+        PostureCost, Problem, ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Side,
+        Solution, Spline, Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm,
+        WeightedVelocity, WithinOptions, WithinReached, WithinSolution, accel_within,
+        closing_h_tol, default_h_tol, drift, extremals, human, human_vec, lane_instruction_set,
+        linspace, linspace_at, local_motion, path_integral, repeat_solution, shoot, shoot_from,
+        shoot_sensitive, shot_within, solve_closed, solve_gradient, solve_newton,
+        solve_newton_closed, solve_periodic, solve_periodic_global, solve_periodic_within,
+        solve_within, sweep, trajectory, trajectory_within,
+    };
+}
+
+pub mod paths {
+    //! The paths a problem file can name in space: circles, ellipses,
+    //! splines through waypoints, with the orientation held or following
+    //! them, and the waypoint files they are read from.
+    pub use crate::files::{
+        Waypoints3, read_waypoints, read_waypoints_of, read_waypoints_space, read_waypoints3,
+    };
+    pub use crate::path::{Orientation, Path, Position3, SpacePath};
+    pub use cyclik_periodic::{Circle3, Ellipse3, HoldOrientation, OrientationSpline, Spline3};
+}
+
+pub mod sampling {
+    //! A solved motion sampled in time, its period, and the ROS 2
+    //! `trajectory_msgs/JointTrajectory` it is written as.
+    pub use crate::joint_trajectory::{
+        JointSample, JointTrajectory, JointTrajectoryPoint, RosHeader, RosTime,
+    };
+    pub use crate::motion::{
+        MotionSample, sample_intervals, sample_motion, sample_motion_with, sample_time,
+        sample_times, samples_at, samples_at_with,
+    };
+    pub use crate::period::Period;
+}
+
+pub mod bounds {
+    //! Joint limits and rate limits: a motion's true peak violation, the
+    //! least-cost motion inside the limits, the shortest period the rate
+    //! limits allow, and the range of μ the velocity limits give.
+    pub use crate::limits::OutsideLimits;
+    pub use crate::peaks::{PEAK_SAMPLES, max_limit_violation, max_limit_violation_with};
+    pub use crate::range::{manipulability_range, mu_range};
+    pub use crate::respect::{
+        ActiveLimit, FromOtherExtremal, PeriodicRespected, Respected, SolveRespected, TOUCH,
+        active_limits, arcs_line, respect_limits, respect_periodic, respect_solve, within_shot,
+    };
+    pub use crate::timing::{Binding, MinPeriod, RateLimits, min_period, min_period_with};
+}
+
+// the former root paths of everything in the modules above
+#[doc(hidden)]
+pub use crate::{
+    bounds::*, dynamics::*, kinematics::*, ode::*, paths::*, periodic::*, sampling::*, urdf::*,
 };
-pub use cyclik_ode::{Integrator, Method, OdeError, Options, Stats};
-#[allow(deprecated)]
-pub use cyclik_periodic::JointLimits;
-pub use cyclik_periodic::{
-    Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalOptions, InstructionSet, Kinetic,
-    LimitPenalty, Metric, NegManipulability, PeriodicError, PeriodicOptions, PeriodicSolution,
-    PostureCost, Problem, ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Solution,
-    Spline, Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm,
-    WeightedVelocity, closing_h_tol, default_h_tol, drift, extremals, human, human_vec,
-    lane_instruction_set, linspace, linspace_at, path_integral, repeat_solution, shoot, shoot_from,
-    shoot_sensitive, solve_closed, solve_gradient, solve_newton, solve_newton_closed,
-    solve_periodic, solve_periodic_global, sweep, trajectory,
-};
-pub use cyclik_periodic::{
-    JointBounds, LimitArc, PeriodicReached, PeriodicWithin, PeriodicWithinOptions, Side,
-    WithinOptions, WithinReached, WithinSolution, accel_within, shot_within, solve_periodic_within,
-    solve_within, trajectory_within,
-};
+#[doc(hidden)]
+pub use output::Output;
+#[doc(hidden)]
+pub use output::write_atomic;
 
 use std::path::PathBuf;
 use thiserror::Error;

@@ -2,6 +2,7 @@
 //! numbers, and each says how to fix what it found.
 
 mod circles;
+mod facade;
 mod paths;
 
 use std::collections::{BTreeMap, BTreeSet};

@@ -7,9 +7,9 @@ use crate::args::{AnimateArgs, CompareWith};
 use crate::failure::Failure;
 use crate::format::{human, one_line};
 use cyclik::Algorithms;
-use cyclik::{
-    Chain, Error, Metric, Problem, SearchOptions, Solution, Task, default_h_tol, write_atomic,
-};
+use cyclik::output::write_atomic;
+use cyclik::periodic::{Metric, default_h_tol};
+use cyclik::{Chain, Error, Problem, SearchOptions, Solution, Task};
 
 pub(super) fn run(a: AnimateArgs) -> Result<(), Failure> {
     use crate::reproduce::motion;
@@ -67,10 +67,10 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
     // the joint limits, as solve keeps them: the motion drawn is the one
     // inside them (the comparison with the local method draws the free one
     // and says so)
-    let (mu, arcs, changed) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
-        cyclik::SolveRespected::Unchanged => (sol.shot.mu.clone(), vec![], false),
-        cyclik::SolveRespected::Inside { mu, arcs, .. } => (mu, arcs, true),
-        cyclik::SolveRespected::NotFound { first, tried, .. } => {
+    let (mu, arcs, changed) = match cyclik::bounds::respect_solve(&p, &info, &sol.shot.mu)? {
+        cyclik::bounds::SolveRespected::Unchanged => (sol.shot.mu.clone(), vec![], false),
+        cyclik::bounds::SolveRespected::Inside { mu, arcs, .. } => (mu, arcs, true),
+        cyclik::bounds::SolveRespected::NotFound { first, tried, .. } => {
             return Err(Failure::Search(super::limits::not_inside(
                 &info,
                 &first,
@@ -88,7 +88,10 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
                         crate::format::human_vec(&mu)
                     )
                 } else {
-                    format!("rests {}", cyclik::arcs_line(&arcs, &info.joint_names))
+                    format!(
+                        "rests {}",
+                        cyclik::bounds::arcs_line(&arcs, &info.joint_names)
+                    )
                 };
                 let w = format!(
                     "the free motion drawn beside the local method leaves the joints' limits (respect {inside} in solve and in animate without --compare)"
@@ -102,7 +105,7 @@ fn run_spatial(a: AnimateArgs) -> Result<(), Failure> {
     if a.compare.is_none() && !arcs.is_empty() {
         crate::format::outln(&format!(
             "inside the limits: {}",
-            cyclik::arcs_line(&arcs, &info.joint_names)
+            cyclik::bounds::arcs_line(&arcs, &info.joint_names)
         ))?;
     }
     write_atomic(&a.out, doc.svg.as_bytes())?;

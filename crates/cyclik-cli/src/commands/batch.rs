@@ -286,8 +286,8 @@ pub(crate) fn run(a: BatchArgs) -> Result<(), Failure> {
     };
     // opened first: a directory or an unwritable folder fails before the work
     let mut out = match &a.out {
-        Some(p) => cyclik::Output::create(p)?,
-        None => cyclik::Output::stdout(),
+        Some(p) => cyclik::output::Output::create(p)?,
+        None => cyclik::output::Output::stdout(),
     };
     let (mut next, mut failed) = (a.first_line - 1, 0);
     // which line first wrote each trajectory file

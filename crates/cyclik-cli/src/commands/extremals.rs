@@ -6,7 +6,8 @@ use crate::failure::Failure;
 use crate::format::{human, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
 use cyclik::Algorithms;
-use cyclik::{Error, ExtremalOptions, LimitArc, LimitsMode, Shot};
+use cyclik::periodic::{ExtremalOptions, LimitArc};
+use cyclik::{Error, LimitsMode, Shot};
 
 /// An extremal as returned: the free one, or under respect the motion
 /// inside the limits from it.
@@ -23,7 +24,7 @@ use std::fmt::Write;
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
     let (p, info) = build(&a.problem)?;
     p.require_scalar("extremals")?;
-    let range = cyclik::mu_range(&p, &info, a.mu_min, a.mu_max)?;
+    let range = cyclik::bounds::mu_range(&p, &info, a.mu_min, a.mu_max)?;
     let (lo, hi) = (range.lo, range.hi);
     if a.samples < 3 {
         return Err(Error::BadInput {
@@ -39,18 +40,18 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     // least-cost closed motion inside them from it
     let mut motions: Vec<Motion> = Vec::with_capacity(found.len());
     for e in &found {
-        let respected = cyclik::respect_limits(&p, &info, &e.shot.mu)?;
+        let respected = cyclik::bounds::respect_limits(&p, &info, &e.shot.mu)?;
         let respect = (info.limits_mode == LimitsMode::Respect
             && info.limits.iter().any(Option::is_some))
         .then_some("unchanged");
         motions.push(match respected {
-            Some(cyclik::Respected::Inside(w)) => Motion {
-                shot: cyclik::within_shot(&p, &w)?,
+            Some(cyclik::bounds::Respected::Inside(w)) => Motion {
+                shot: cyclik::bounds::within_shot(&p, &w)?,
                 arcs: w.arcs,
                 free_cost: Some(e.shot.cost),
                 respect: Some("inside"),
             },
-            Some(cyclik::Respected::Reached(_)) => Motion {
+            Some(cyclik::bounds::Respected::Reached(_)) => Motion {
                 shot: e.shot.clone(),
                 arcs: vec![],
                 free_cost: None,
@@ -156,7 +157,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
                 o,
                 "  {:>12}  inside the limits: {} (the free extremal costs {})",
                 "",
-                cyclik::arcs_line(&e.arcs, &info.joint_names),
+                cyclik::bounds::arcs_line(&e.arcs, &info.joint_names),
                 human(c)
             );
         }
@@ -221,7 +222,7 @@ fn failed_samples(
     while start < samples {
         let end = (start + 1024).min(samples);
         let mus: Vec<f64> = (start..end)
-            .map(|k| cyclik::linspace_at(lo, hi, samples, k))
+            .map(|k| cyclik::periodic::linspace_at(lo, hi, samples, k))
             .collect();
         for s in p.sweep(&mus).unwrap_or_default() {
             if let Err(e) = &s.result {

@@ -5,7 +5,8 @@
 use crate::failure::Failure;
 use crate::format::human;
 use crate::json::ActiveLimitJson;
-use cyclik::{LimitArc, LimitsMode, SpecProblem, StartInfo, WithinReached};
+use cyclik::periodic::{LimitArc, WithinReached};
+use cyclik::{LimitsMode, SpecProblem, StartInfo};
 
 /// The JSON's `limits` (the mode; null for an arm without limits) and
 /// `active_limits` of a motion.
@@ -23,7 +24,7 @@ pub(crate) fn fill(
     if info.limits_mode == LimitsMode::Ignore {
         return Ok(());
     }
-    *active = cyclik::active_limits(p, mu, arcs, &info.narrowed_limits())?
+    *active = cyclik::bounds::active_limits(p, mu, arcs, &info.narrowed_limits())?
         .into_iter()
         .map(|a| ActiveLimitJson {
             joint: info.joint_names[a.joint].clone(),
@@ -62,7 +63,7 @@ pub(crate) fn arcs_text(
     let mut o = format!(
         "  {:<width$}{}\n",
         "on the limits",
-        cyclik::arcs_line(arcs, &info.joint_names)
+        cyclik::bounds::arcs_line(arcs, &info.joint_names)
     );
     if let Some(c) = unconstrained {
         o.push_str(&format!(
@@ -105,7 +106,7 @@ pub(crate) fn not_inside(
 /// Why no fully periodic motion inside the limits was found, in one line.
 pub(crate) fn periodic_not_inside(
     info: &StartInfo,
-    r: &cyclik::PeriodicReached,
+    r: &cyclik::periodic::PeriodicReached,
     free_cost: f64,
 ) -> String {
     let closest = match &r.closest {
@@ -127,7 +128,7 @@ pub(crate) fn periodic_not_inside(
 }
 
 /// The text's stationary-kind line of a periodic motion respect kept inside.
-pub(crate) fn periodic_kind_line(w: &cyclik::PeriodicWithin) -> String {
+pub(crate) fn periodic_kind_line(w: &cyclik::periodic::PeriodicWithin) -> String {
     if w.route.is_none() {
         // the search near the free optimum's start (redundancy above 1)
         let (kind, how) = match w.kind {

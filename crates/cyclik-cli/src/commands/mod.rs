@@ -76,14 +76,17 @@ pub(crate) fn start_note(p: &SpecProblem, info: &StartInfo) -> String {
     use cyclik::StartSource;
     match (info.source, &info.seed) {
         (StartSource::Seed, Some(seed)) => {
-            format!("  [found from the seed {}]", cyclik::human_vec(seed))
+            format!(
+                "  [found from the seed {}]",
+                cyclik::periodic::human_vec(seed)
+            )
         }
         (StartSource::Best, _) => {
             "  [best: the start of the least-cost fully periodic optimum]".to_string()
         }
         _ if p.start().first_residual() > 0.0 => format!(
             "  [projected, was {} off the path]",
-            cyclik::human(p.start().first_residual())
+            cyclik::periodic::human(p.start().first_residual())
         ),
         _ => String::new(),
     }
@@ -105,7 +108,7 @@ pub(crate) fn dispatch(cmd: Cmd) -> Result<(), Failure> {
 }
 
 /// μ0 given or zeros, checked against the redundancy.
-fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::Metric>(
+fn mu0_of<C: cyclik::Chain, T: cyclik::Task, K: cyclik::periodic::Metric>(
     p: &cyclik::Problem<C, T, K>,
     given: &Option<Vec<f64>>,
 ) -> Result<Vec<f64>, Failure> {
@@ -172,22 +175,27 @@ fn no_rate_limits() -> Failure {
 }
 
 /// The least period of the motion from μ within the joints' velocity and
-/// acceleration limits ([`cyclik::min_period`]), or `None` without limits.
+/// acceleration limits ([`cyclik::bounds::min_period`]), or `None` without limits.
 fn min_period(
     p: &SpecProblem,
     info: &StartInfo,
     (mu, arcs): trajectory::Motion<'_>,
 ) -> Result<Option<f64>, Failure> {
-    Ok(cyclik::min_period_with(p, mu, arcs, info.rate_limits())?.map(|m| m.period))
+    Ok(cyclik::bounds::min_period_with(p, mu, arcs, info.rate_limits())?.map(|m| m.period))
 }
 
 /// The most any joint leaves its limits along the motion from μ, the true
-/// maximum over the period ([`cyclik::max_limit_violation`]), or `None`
+/// maximum over the period ([`cyclik::bounds::max_limit_violation`]), or `None`
 /// when no joint has limits.
 fn limit_violation(
     p: &SpecProblem,
     info: &StartInfo,
     (mu, arcs): trajectory::Motion<'_>,
 ) -> Result<Option<f64>, Failure> {
-    Ok(cyclik::max_limit_violation_with(p, mu, arcs, &info.limits)?)
+    Ok(cyclik::bounds::max_limit_violation_with(
+        p,
+        mu,
+        arcs,
+        &info.limits,
+    )?)
 }

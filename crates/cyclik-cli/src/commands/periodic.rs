@@ -8,7 +8,7 @@ use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, PeriodicJson, SearchFailedJson, norm};
 use cyclik::Algorithms;
 use cyclik::PeriodicOptions;
-use cyclik::StationaryKind;
+use cyclik::periodic::StationaryKind;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -80,13 +80,13 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     let mu: Vec<f64> = mu[..p.redundancy()].iter().map(|v| -v).collect();
     // under respect, the least-cost periodic motion inside the limits when
     // the free one leaves them
-    let (from, mu, inside) = match cyclik::respect_periodic(&free_from, &info, &mu)? {
+    let (from, mu, inside) = match cyclik::bounds::respect_periodic(&free_from, &info, &mu)? {
         None => (free_from, mu, None),
-        Some(cyclik::PeriodicRespected::Inside(b)) => {
+        Some(cyclik::bounds::PeriodicRespected::Inside(b)) => {
             let (q, m, w) = *b;
             (q, m, Some(w))
         }
-        Some(cyclik::PeriodicRespected::Reached(r)) => {
+        Some(cyclik::bounds::PeriodicRespected::Reached(r)) => {
             return Err(Failure::Search(super::limits::periodic_not_inside(
                 &info,
                 &r,
@@ -94,7 +94,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
             )));
         }
     };
-    let arcs: Vec<cyclik::LimitArc> = inside
+    let arcs: Vec<cyclik::periodic::LimitArc> = inside
         .as_ref()
         .map(|w| w.within.arcs.clone())
         .unwrap_or_default();
@@ -142,7 +142,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
         Some(w) => (
             Some(super::limits::periodic_kind_line(w)),
             match w.kind {
-                Some(cyclik::StationaryKind::Minimum) => None,
+                Some(cyclik::periodic::StationaryKind::Minimum) => None,
                 Some(k) => Some(format!(
                     "the motion inside the limits is a {} of the constrained cost along the self-motion set, not a minimum: a start nearby may cost less (give another --q0 or --seed to search from)",
                     k.name()

@@ -1,11 +1,13 @@
 //! `--trajectory FILE.yaml` (or `.json`): the motion as a ROS 2
-//! `trajectory_msgs/msg/JointTrajectory` ([`cyclik::JointTrajectory`]),
+//! `trajectory_msgs/msg/JointTrajectory` ([`cyclik::sampling::JointTrajectory`]),
 //! written atomically, and the warning for a velocity step at its seams.
 
 use super::table::Trajectory;
 use crate::failure::Failure;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, JointSample, JointTrajectory, Output, SpecProblem, StartInfo, Task};
+use cyclik::output::Output;
+use cyclik::sampling::{JointSample, JointTrajectory};
+use cyclik::{Chain, Error, SpecProblem, StartInfo, Task};
 use std::io::Write;
 use std::path::Path;
 
@@ -96,7 +98,7 @@ pub(crate) fn seam_warning(
     (step > 1e3 * p.tol()).then(|| {
         format!(
             "the trajectory repeats {cycles} cycles of a motion whose velocity steps at each seam by up to {} rad/s, or m/s for a prismatic joint (joint {}): a controller sees that step; `cyclik periodic` gives a motion that closes in velocity too",
-            cyclik::human(step),
+            cyclik::periodic::human(step),
             info.joint_names.get(j).map_or("?", String::as_str)
         )
     })

@@ -6,7 +6,8 @@ use crate::failure::Failure;
 use crate::format::{human, human_vec, one_line};
 use crate::json::{FailureJson, OtherExtremalJson, SearchFailedJson, SolveJson, norm};
 use cyclik::Algorithms;
-use cyclik::{SearchOptions, Solution, SpecProblem, Stop, default_h_tol};
+use cyclik::periodic::{Stop, default_h_tol};
+use cyclik::{SearchOptions, Solution, SpecProblem};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -120,9 +121,9 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
     }
     // the joint limits: respect replaces a free motion that leaves them
     let free_cost = sol.shot.cost;
-    let (sol, arcs, other) = match cyclik::respect_solve(&p, &info, &sol.shot.mu)? {
-        cyclik::SolveRespected::Unchanged => (sol, vec![], None),
-        cyclik::SolveRespected::Inside {
+    let (sol, arcs, other) = match cyclik::bounds::respect_solve(&p, &info, &sol.shot.mu)? {
+        cyclik::bounds::SolveRespected::Unchanged => (sol, vec![], None),
+        cyclik::bounds::SolveRespected::Inside {
             mu,
             arcs,
             shots,
@@ -133,7 +134,7 @@ fn compute_at(a: &SolveArgs) -> Result<Ran<SolveOut>, Failure> {
             s.shots += shots;
             (s, arcs, other)
         }
-        cyclik::SolveRespected::NotFound {
+        cyclik::bounds::SolveRespected::NotFound {
             first,
             tried,
             shots,

@@ -7,7 +7,8 @@ use crate::failure::Failure;
 use crate::format::{fmt_num, one_line};
 use crate::json::{SweepJson, SweepSampleJson, line};
 use cyclik::Algorithms;
-use cyclik::{Error, Output, SpecProblem, SweepSample};
+use cyclik::output::Output;
+use cyclik::{Error, SpecProblem, SweepSample};
 use std::io::{BufRead, BufWriter, Seek, Write};
 
 /// μ values computed in parallel before their rows are written.
@@ -17,7 +18,7 @@ const CHUNK: usize = 256;
 fn checked(a: &SweepArgs) -> Result<(SpecProblem, f64, f64, Vec<String>), Failure> {
     let (p, info) = build(&a.problem)?;
     p.require_scalar("a sweep")?;
-    let range = cyclik::manipulability_range(&p, a.mu_min, a.mu_max)?;
+    let range = cyclik::bounds::manipulability_range(&p, a.mu_min, a.mu_max)?;
     let (lo, hi) = (range.lo, range.hi);
     if a.samples < 2 {
         return Err(Error::BadInput {
@@ -41,7 +42,7 @@ fn chunks(
     while start < count {
         let end = (start + CHUNK).min(count);
         let mus: Vec<f64> = (start..end)
-            .map(|k| cyclik::linspace_at(lo, hi, count, k))
+            .map(|k| cyclik::periodic::linspace_at(lo, hi, count, k))
             .collect();
         each(&p.sweep(&mus)?)?;
         start = end;

@@ -6,13 +6,14 @@ pub(crate) use super::table::Trajectory;
 use crate::failure::Failure;
 use crate::format::fmt_num;
 use crate::json::SeamJson;
-use cyclik::{Chain, Error, Output, Shot, SpecProblem, StartInfo, Task};
+use cyclik::output::Output;
+use cyclik::{Chain, Error, Shot, SpecProblem, StartInfo, Task};
 use std::io::Write;
 use std::path::Path;
 
 /// Most rows of a trajectory carried inside one JSON object
 /// (`--trajectory -`); a file streams its rows, up to 1e7
-/// ([`cyclik::sample_intervals`]).
+/// ([`cyclik::sampling::sample_intervals`]).
 pub(crate) const MAX_JSON_ROWS: usize = 100_000;
 
 /// Rows computed and written before the next are computed (a file's rows
@@ -21,12 +22,12 @@ const CHUNK: usize = 16_384;
 
 /// The intervals of one period for a rate in Hz (`None`: 100 a period).
 pub(crate) fn intervals(period: f64, rate: Option<f64>) -> Result<usize, Failure> {
-    Ok(cyclik::sample_intervals(period, rate)?)
+    Ok(cyclik::sampling::sample_intervals(period, rate)?)
 }
 
 /// The sample times for a rate in Hz (`None`: 100 samples a period).
 pub(crate) fn times(period: f64, rate: Option<f64>) -> Result<Vec<f64>, Failure> {
-    Ok(cyclik::sample_times(period, rate)?)
+    Ok(cyclik::sampling::sample_times(period, rate)?)
 }
 
 /// (q, q̇, q̈, x) at the times, of the motion from the problem's start with μ.
@@ -37,32 +38,32 @@ pub(crate) fn sample(
 ) -> Result<Trajectory, Failure> {
     Ok(table(
         p,
-        &cyclik::sample_motion_with(p, mu, arcs, ts).map_err(search)?,
+        &cyclik::sampling::sample_motion_with(p, mu, arcs, ts).map_err(search)?,
     ))
 }
 
 /// A motion: the start's μ and its arcs on the joint limits (none for a
 /// free motion).
-pub(crate) type Motion<'a> = (&'a [f64], &'a [cyclik::LimitArc]);
+pub(crate) type Motion<'a> = (&'a [f64], &'a [cyclik::periodic::LimitArc]);
 
 /// The two rows at t = 0 and t = T from a shot's ends, without integrating
 /// again: the same states `sample` reaches (the same start, μ and integrator).
 pub(crate) fn ends(
     p: &SpecProblem,
     shot: &Shot,
-    arcs: &[cyclik::LimitArc],
+    arcs: &[cyclik::periodic::LimitArc],
 ) -> Result<Trajectory, Failure> {
     let period = p.task().period();
     let states = [
         (0.0, &shot.q0[..], &shot.qd0[..]),
         (period, &shot.q1[..], &shot.qd1[..]),
     ];
-    let samples = cyclik::samples_at_with(p, arcs, states.into_iter()).map_err(search)?;
+    let samples = cyclik::sampling::samples_at_with(p, arcs, states.into_iter()).map_err(search)?;
     Ok(table(p, &samples))
 }
 
 /// The samples as rows t, q, q̇, q̈, x under their column names.
-fn table(p: &SpecProblem, samples: &[cyclik::MotionSample]) -> Trajectory {
+fn table(p: &SpecProblem, samples: &[cyclik::sampling::MotionSample]) -> Trajectory {
     let (n, m) = (p.chain().dof(), p.chain().task_dim());
     let rows = samples
         .iter()
@@ -115,7 +116,7 @@ fn write_csv(
     while start <= k {
         let end = (start + CHUNK).min(k + 1);
         let ts: Vec<f64> = (start..end)
-            .map(|i| cyclik::sample_time(period, k, i))
+            .map(|i| cyclik::sampling::sample_time(period, k, i))
             .collect();
         let tr = sample(p, motion, &ts)?;
         let mut w = csv::Writer::from_writer(vec![]);
@@ -142,7 +143,7 @@ fn write_csv(
     Ok(seam_of(p.chain().dof(), &first, &last))
 }
 
-fn search(e: cyclik::PeriodicError) -> Failure {
+fn search(e: cyclik::periodic::PeriodicError) -> Failure {
     if e.is_search_failure() {
         Failure::Search(format!(
             "the trajectory could not be sampled: {}",
@@ -263,7 +264,7 @@ pub(crate) fn run(
         Wanted::Ros(path, format) => {
             let cycles = req.cycles.unwrap_or(1);
             let k = intervals(period, rate)?;
-            let most = cyclik::JointTrajectory::MAX_POINTS;
+            let most = cyclik::sampling::JointTrajectory::MAX_POINTS;
             if k.saturating_mul(cycles).saturating_add(1) > most {
                 return Err(Error::BadInput {
                     what: "trajectory",

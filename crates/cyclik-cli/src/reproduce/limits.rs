@@ -10,10 +10,9 @@ use super::{csv_of, robots};
 use crate::CliError;
 use crate::fmt_num;
 use cyclik::Algorithms;
-use cyclik::{
-    Error, LimitArc, PeriodicOptions, PeriodicRespected, ProblemSpec, Respected, SearchOptions,
-    SpecProblem, StartInfo, linspace,
-};
+use cyclik::bounds::{PeriodicRespected, Respected};
+use cyclik::periodic::{LimitArc, linspace};
+use cyclik::{Error, PeriodicOptions, ProblemSpec, SearchOptions, SpecProblem, StartInfo};
 use cyclik_figures::{Axis, Figure, Panel, Rendered, Series, render};
 use std::fmt::Write as _;
 
@@ -73,7 +72,7 @@ fn violation(
     mu: &[f64],
     arcs: &[LimitArc],
 ) -> Result<f64, Error> {
-    Ok(cyclik::max_limit_violation_with(p, mu, arcs, &info.limits)?.unwrap_or(0.0))
+    Ok(cyclik::bounds::max_limit_violation_with(p, mu, arcs, &info.limits)?.unwrap_or(0.0))
 }
 
 fn planar() -> Result<LimitCase, Error> {
@@ -85,7 +84,7 @@ fn planar() -> Result<LimitCase, Error> {
     let (p, info) = spec.build_any()?;
     let free = p.solve_newton(&[0.0], SearchOptions::default())?;
     let mu = free.shot.mu.clone();
-    let Some(Respected::Inside(w)) = cyclik::respect_limits(&p, &info, &mu)? else {
+    let Some(Respected::Inside(w)) = cyclik::bounds::respect_limits(&p, &info, &mu)? else {
         return Err(failed("Task 1 with q2 ≤ −0.45"));
     };
     let times = linspace(0.0, 1.0, SAMPLES);
@@ -113,7 +112,8 @@ fn panda() -> Result<LimitCase, Error> {
     let from = p.with_start(&s.shot.q0)?;
     let n = s.shot.q0.len();
     let mu = vec![-from.start().null().mul_t(&s.shot.qd0)[0]];
-    let Some(PeriodicRespected::Inside(b)) = cyclik::respect_periodic(&from, &info, &mu)? else {
+    let Some(PeriodicRespected::Inside(b)) = cyclik::bounds::respect_periodic(&from, &info, &mu)?
+    else {
         return Err(failed("the Panda's kinetic periodic optimum"));
     };
     let (q, m, w) = *b;

@@ -6,7 +6,9 @@ use crate::CliError;
 use cyclik::Algorithms;
 use cyclik::Error;
 use cyclik::PlanarProblem as Problem;
-use cyclik::{Chain, PlanarChain, Task, linspace};
+use cyclik::kinematics::PlanarChain;
+use cyclik::periodic::linspace;
+use cyclik::{Chain, Task};
 use cyclik_figures::{AnimatedSvg, Animation, ArmTrack, PALETTE, animate};
 
 /// Frames per period of a one-arm animation.

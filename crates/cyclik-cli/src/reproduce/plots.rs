@@ -3,7 +3,7 @@
 
 use super::{DRIFT_CYCLES, Report, STROBE, arm, motion};
 use crate::CliError;
-use cyclik::{Circle, linspace};
+use cyclik::periodic::{Circle, linspace};
 use cyclik_figures::{Axis, Figure, PALETTE, Panel, Rendered, Series, render, strobe};
 
 /// A drift figure (Figs. 8 and 10): ‖q(kT) − q(0)‖ per cycle k on a log

@@ -14,10 +14,8 @@ use super::{csv_of, plots::drift_figure};
 use crate::CliError;
 use crate::fmt_num;
 use cyclik::Algorithms;
-use cyclik::{
-    Error, Extremal, ExtremalOptions, ProblemSpec, Robot, SpecProblem, StartInfo, SweepSample,
-    linspace,
-};
+use cyclik::periodic::{ExtremalOptions, linspace};
+use cyclik::{Error, Extremal, ProblemSpec, Robot, SpecProblem, StartInfo, SweepSample};
 use cyclik_figures::{Axis, Figure, Panel, Rendered, Series, render};
 use std::fmt::Write as _;
 
@@ -105,7 +103,7 @@ pub const UR5_TORCH: RobotDemo = RobotDemo {
 pub struct PandaExtremal {
     /// E1..Ek in the order of μ (winding is null for spatial arms)
     pub label: String,
-    /// the extremal found by [`cyclik::extremals`]
+    /// the extremal found by [`cyclik::periodic::extremals`]
     pub extremal: Extremal,
     /// the most any joint leaves its limits along the motion (rad)
     pub max_limit_violation: f64,
@@ -151,8 +149,8 @@ pub fn demo_problem_of(demo: &RobotDemo, text: &str) -> Result<(SpecProblem, Sta
 pub fn compute_demo(demo: &RobotDemo, samples: usize) -> Result<DemoReport, Error> {
     let (problem, info) = demo_problem(demo)?;
     let range = match demo.range {
-        DemoRange::Manipulability => cyclik::manipulability_range(&problem, None, None)?,
-        DemoRange::VelocityLimits => cyclik::mu_range(&problem, &info, None, None)?,
+        DemoRange::Manipulability => cyclik::bounds::manipulability_range(&problem, None, None)?,
+        DemoRange::VelocityLimits => cyclik::bounds::mu_range(&problem, &info, None, None)?,
     };
     let (lo, hi) = (range.lo, range.hi);
     let sweep = problem.sweep(&linspace(lo, hi, samples))?;
@@ -163,7 +161,7 @@ pub fn compute_demo(demo: &RobotDemo, samples: usize) -> Result<DemoReport, Erro
     )?;
     let mut labelled = vec![];
     for (k, e) in found.into_iter().enumerate() {
-        let violation = cyclik::max_limit_violation(&problem, &e.shot.mu, &info.limits)?;
+        let violation = cyclik::bounds::max_limit_violation(&problem, &e.shot.mu, &info.limits)?;
         labelled.push(PandaExtremal {
             label: format!("E{}", k + 1),
             max_limit_violation: violation.unwrap_or(0.0),

@@ -134,7 +134,7 @@ proptest! {
     fn waypoint_files_never_panic(lines in prop::collection::vec(waypoint_line(), 0..8)) {
         let file = std::env::temp_dir().join(format!("cyclik-fuzz-{}.csv", std::process::id()));
         std::fs::write(&file, lines.join("\n")).unwrap();
-        let errors = [cyclik::read_waypoints(&file).err(), cyclik::read_waypoints3(&file).err()];
+        let errors = [cyclik::paths::read_waypoints(&file).err(), cyclik::paths::read_waypoints3(&file).err()];
         for e in errors.into_iter().flatten() {
             prop_assert!(!e.to_string().contains('\n'), "errors are one line: {e}");
         }

@@ -123,7 +123,8 @@ fn equal_semi_axes_solve_exactly_as_the_circle() {
 fn the_panda_follows_the_spline_through_its_waypoints() {
     let file = root("data/panda-waypoints.toml");
     let pts =
-        cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv"))).unwrap();
+        cyclik::paths::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv")))
+            .unwrap();
     let n = pts.len();
     assert_eq!(n, 8);
     // 80 samples a period: every 10th at a knot t = k/8
@@ -160,7 +161,7 @@ fn the_panda_follows_the_spline_through_its_waypoints() {
         }
     }
     // between them: the library's spline through the same points
-    let spline = cyclik::Spline3::new(&pts, 1.0).unwrap();
+    let spline = cyclik::paths::Spline3::new(&pts, 1.0).unwrap();
     follows(
         &v,
         |t| {
@@ -202,7 +203,8 @@ fn a_waypoint_task_reaches_the_tolerance_a_circle_reaches() {
         "cost at 1e-10 off by {rel:e} relative"
     );
     let pts =
-        cyclik::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv"))).unwrap();
+        cyclik::paths::read_waypoints3(std::path::Path::new(&root("data/panda-waypoints.csv")))
+            .unwrap();
     let last = nums(a["trajectory"].as_array().unwrap().last().unwrap());
     let x = 1 + 3 * 7;
     let off = (0..3)
@@ -489,7 +491,7 @@ fn a_periodic_panda_motion_goes_to_a_controller_without_a_step() {
     ]);
     assert!(err.is_empty(), "{err}");
     assert_eq!(v["converged"], true);
-    let msg: cyclik::JointTrajectory =
+    let msg: cyclik::sampling::JointTrajectory =
         serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
     let names: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
     assert_eq!(msg.joint_names, names);

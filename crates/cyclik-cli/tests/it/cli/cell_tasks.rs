@@ -213,7 +213,8 @@ fn the_tool_axis_rows_agree_with_pinocchio() {
 /// to 1e-9 at tol 1e-12), since the rows span the same constraint.
 #[test]
 fn the_axis_task_optimum_does_not_depend_on_the_basis_across_the_axis() {
-    use cyclik::{Algorithms, AnyChain, ProblemSpec, SearchOptions, TaskSpace, TaskSpaceKind};
+    use cyclik::kinematics::TaskSpace;
+    use cyclik::{Algorithms, AnyChain, ProblemSpec, SearchOptions, TaskSpaceKind};
     let spec = ProblemSpec {
         robot: Some(data("robots/ur5.urdf").into()),
         tip: Some("tool0".into()),

@@ -41,11 +41,11 @@ fn a_ros2_trajectory_repeats_the_csv_cycle() {
     );
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
-        err.contains("steps at each seam by up to") && err.contains(&cyclik::human(step)),
+        err.contains("steps at each seam by up to") && err.contains(&cyclik::periodic::human(step)),
         "{err}"
     );
     assert_eq!(v["warnings"].as_array().unwrap().len(), 1);
-    let msg: cyclik::JointTrajectory =
+    let msg: cyclik::sampling::JointTrajectory =
         serde_yaml_ng::from_str(&std::fs::read_to_string(&yaml).unwrap()).unwrap();
     assert_eq!(msg.joint_names, ["q1", "q2", "q3"]);
     assert_eq!(msg.header.frame_id, "base");
