@@ -218,3 +218,45 @@ pub enum Error {
         message: String,
     },
 }
+
+#[cfg(test)]
+mod tests {
+    use std::any::TypeId;
+
+    /// Code written against the former root paths compiles, and each names
+    /// the same item as its module's path.
+    #[test]
+    fn the_former_root_paths_name_the_modules_items() {
+        assert_eq!(
+            crate::linspace(0.0, 1.0, 5),
+            crate::periodic::linspace(0.0, 1.0, 5)
+        );
+        assert_eq!(crate::human(0.125), crate::periodic::human(0.125));
+        assert_eq!(crate::PEAK_SAMPLES, crate::bounds::PEAK_SAMPLES);
+        assert_eq!(crate::MAX_DOF, crate::kinematics::MAX_DOF);
+        assert_eq!(
+            TypeId::of::<crate::JointTrajectory>(),
+            TypeId::of::<crate::sampling::JointTrajectory>()
+        );
+        assert_eq!(
+            TypeId::of::<crate::Circle3>(),
+            TypeId::of::<crate::paths::Circle3>()
+        );
+        assert_eq!(
+            TypeId::of::<crate::RigidBodies>(),
+            TypeId::of::<crate::dynamics::RigidBodies>()
+        );
+        assert_eq!(
+            TypeId::of::<crate::Integrator>(),
+            TypeId::of::<crate::ode::Integrator>()
+        );
+        assert_eq!(
+            TypeId::of::<crate::UrdfError>(),
+            TypeId::of::<crate::urdf::UrdfError>()
+        );
+        assert_eq!(
+            TypeId::of::<crate::Output>(),
+            TypeId::of::<crate::output::Output>()
+        );
+    }
+}
