@@ -257,6 +257,8 @@ pub(crate) fn integrate<const DIM: usize, P: Pair, S: System + ?Sized, O: Observ
     opts: &Options,
     obs: &mut O,
 ) -> Result<Stats, OdeError<S::Stop>> {
+    #[cfg(test)]
+    crate::sizes::CHOSEN.with(|c| c.set(Some(DIM)));
     let n = w.n::<DIM>();
     let err_order = pair.err_order();
     let control = StepControl::new(pair, opts);

@@ -12,8 +12,9 @@ pub trait LaneSystem<const K: usize> {
     /// Why a lane may be stopped.
     type Stop;
     /// The state's dimension when it is known at compile time (a system on a
-    /// fixed-size chain), else 0. With it the stage loops of the common sizes
-    /// run over a trip count known at compile time, fully unrolled.
+    /// fixed-size chain), else 0. With it DOP853 and Vern9 run a driver
+    /// compiled for the flattened length `DIM · K` (up to 160): their stage
+    /// loops have trip counts known at compile time, fully unrolled.
     const DIM: usize = 0;
     /// Writes f(t, y) of each lane into `dy` (row i: component i of every
     /// lane). Lanes not [`LaneStops::live`] may hold any finite values and

@@ -223,7 +223,7 @@ fn sized_drive<P: Pair, L: LaneSystem<K>, const K: usize>(
     t1: f64,
     opts: &Options,
 ) -> Stats {
-    if const { L::DIM != 0 } {
+    if const { L::DIM != 0 && L::DIM * K <= crate::sizes::LONGEST } {
         sized!(N => L::DIM * K == N, L::DIM * K, drive::<P, L, K, N>(pair, w, ad, t0, y, t1, opts));
     }
     drive::<P, L, K, 0>(pair, w, ad, t0, y, t1, opts)
@@ -241,6 +241,8 @@ fn drive<P: Pair, L: LaneSystem<K>, const K: usize, const N: usize>(
     t1: f64,
     opts: &Options,
 ) -> Stats {
+    #[cfg(test)]
+    crate::sizes::CHOSEN.with(|c| c.set(Some(N)));
     let n = w.n::<N>();
     debug_assert_eq!(n, y.len() * K);
     let control = StepControl::new(pair, opts);
@@ -456,7 +458,7 @@ mod tests {
             let y0: Vec<[f64; 4]> = (0..7)
                 .map(|i| [0.1 * i as f64, -0.2, 0.3, 1.0 / (i as f64 + 1.0)])
                 .collect();
-            let (mut a, mut b) = (y0.clone(), y0);
+            let (mut a, mut b) = (y0.clone(), y0.clone());
             let opts = Options::tol(1e-11);
             let ra = LaneIntegrator::<4>::new(method, 7)
                 .integrate(&mut Chain7::<true>, 0.0, &mut a, 2.0, &opts)
@@ -466,6 +468,22 @@ mod tests {
                 .unwrap();
             assert_eq!(ra.stats, rb.stats, "{method:?}");
             assert_eq!(a, b, "{method:?}");
+            // DOP853 and Vern9 ran the driver of 7 · 4 components, the others
+            // (and every method on the unsized system) the run-time one
+            let sized = matches!(method, Method::Dop853 | Method::Vern9);
+            LaneIntegrator::<4>::new(method, 7)
+                .integrate(&mut Chain7::<true>, 0.0, &mut y0.clone(), 2.0, &opts)
+                .unwrap();
+            let chosen = crate::sizes::CHOSEN.with(|c| c.get());
+            assert_eq!(chosen, Some(if sized { 28 } else { 0 }), "{method:?}");
+            LaneIntegrator::<4>::new(method, 7)
+                .integrate(&mut Chain7::<false>, 0.0, &mut y0.clone(), 2.0, &opts)
+                .unwrap();
+            assert_eq!(
+                crate::sizes::CHOSEN.with(|c| c.get()),
+                Some(0),
+                "{method:?}"
+            );
             assert!(ra.lanes.iter().all(|r| r.is_ok()));
         }
         // a fixed dimension that the state does not have is refused

@@ -24,7 +24,7 @@ pub trait System {
     /// Why this system may stop an integration
     /// ([`std::convert::Infallible`] when it never does).
     type Stop;
-    /// The state lengths this system runs at most, when its type fixes them
+    /// The state lengths this system runs, when its type fixes them
     /// (a system on a compile-time-sized chain), else none (the default).
     /// The adaptive methods compile a driver of their own for each length
     /// named (up to 160): its loops have trip counts known at compile time
@@ -68,6 +68,11 @@ impl<const N: usize, F: FnMut(f64, &[f64], &mut [f64])> System for OfLength<N, F
     const SIZES: &'static [usize] = &[N];
     #[inline]
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<Self::Stop> {
+        debug_assert_eq!(
+            y.len(),
+            N,
+            "OfLength::<{N}, _> given a state of another length"
+        );
         (self.0)(t, y, dy);
         Flow::Continue
     }
