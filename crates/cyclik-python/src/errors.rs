@@ -1,7 +1,9 @@
 //! Errors: bad input as `ValueError` with the command line's one line, a
 //! failed search as `cyclik.SearchFailed` with what it reached.
 
-use ::cyclik::{Error, OdeError, PeriodicError};
+use ::cyclik::Error;
+use ::cyclik::ode::OdeError;
+use ::cyclik::periodic::PeriodicError;
 use numpy::PyArray1;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;

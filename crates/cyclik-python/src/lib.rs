@@ -34,7 +34,7 @@ pub use errors::SearchFailed;
 /// 1e6·tol² (1e-14 at tol 1e-10).
 #[pyfunction]
 fn default_h_tol(tol: f64) -> f64 {
-    ::cyclik::default_h_tol(tol)
+    ::cyclik::periodic::default_h_tol(tol)
 }
 
 /// The extension module `cyclik._cyclik`, re-exported by `cyclik`.

@@ -3,7 +3,8 @@
 //! hands it to a controller (`to_joint_trajectory`).
 
 use crate::errors::{bad_input, shot_error, value_error};
-use ::cyclik::{JointTrajectory, SpecProblem, StartInfo, Task};
+use ::cyclik::sampling::JointTrajectory;
+use ::cyclik::{SpecProblem, StartInfo, Task};
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -15,7 +16,7 @@ use pyo3::types::PyDict;
 pub(crate) struct Motion {
     problem: Result<SpecProblem, String>,
     mu: Vec<f64>,
-    arcs: Vec<::cyclik::LimitArc>,
+    arcs: Vec<::cyclik::periodic::LimitArc>,
     joint_names: Vec<String>,
     base_frame: String,
     /// what the joint limits say of it ([`Motion::measured`])
@@ -30,7 +31,7 @@ pub(crate) struct LimitsData {
     pub(crate) mode: Option<&'static str>,
     pub(crate) max_limit_violation: Option<f64>,
     pub(crate) min_period: Option<f64>,
-    pub(crate) active: Vec<::cyclik::ActiveLimit>,
+    pub(crate) active: Vec<::cyclik::bounds::ActiveLimit>,
     pub(crate) unconstrained_cost: Option<f64>,
 }
 
@@ -61,14 +62,19 @@ impl Motion {
         let limited = info.limits.iter().any(Option::is_some);
         let mode = limited.then(|| info.limits_mode.name());
         let active = if limited && info.limits_mode != ::cyclik::LimitsMode::Ignore {
-            ::cyclik::active_limits(p, mu, arcs, &info.narrowed_limits())?
+            ::cyclik::bounds::active_limits(p, mu, arcs, &info.narrowed_limits())?
         } else {
             vec![]
         };
         self.limits = LimitsData {
             mode,
-            max_limit_violation: ::cyclik::max_limit_violation_with(p, mu, arcs, &info.limits)?,
-            min_period: ::cyclik::min_period_with(p, mu, arcs, info.rate_limits())?
+            max_limit_violation: ::cyclik::bounds::max_limit_violation_with(
+                p,
+                mu,
+                arcs,
+                &info.limits,
+            )?,
+            min_period: ::cyclik::bounds::min_period_with(p, mu, arcs, info.rate_limits())?
                 .map(|m| m.period),
             active,
             unconstrained_cost,
@@ -128,7 +134,7 @@ impl Motion {
     }
 
     /// The motion with arcs on the joint limits (a result of respect).
-    pub(crate) fn with_arcs(mut self, arcs: Vec<::cyclik::LimitArc>) -> Self {
+    pub(crate) fn with_arcs(mut self, arcs: Vec<::cyclik::periodic::LimitArc>) -> Self {
         self.arcs = arcs;
         self
     }
@@ -140,10 +146,14 @@ impl Motion {
             .map_err(|why| pyo3::exceptions::PyValueError::new_err(why.clone()))
     }
 
-    fn samples(&self, py: Python<'_>, times: &[f64]) -> PyResult<Vec<::cyclik::MotionSample>> {
+    fn samples(
+        &self,
+        py: Python<'_>,
+        times: &[f64],
+    ) -> PyResult<Vec<::cyclik::sampling::MotionSample>> {
         let p = self.problem()?;
         let (mu, arcs) = (&self.mu, &self.arcs);
-        py.detach(|| ::cyclik::sample_motion_with(p, mu, arcs, times))
+        py.detach(|| ::cyclik::sampling::sample_motion_with(p, mu, arcs, times))
             .map_err(|e| shot_error(py, e, "the trajectory failed".into(), mu, "the shot failed"))
     }
 
@@ -151,7 +161,7 @@ impl Motion {
     fn times(&self, times: Option<PyArrayLike1<'_, f64, AllowTypeChange>>) -> PyResult<Vec<f64>> {
         let period = self.problem()?.task().period();
         let Some(times) = times else {
-            return ::cyclik::sample_times(period, None).map_err(value_error);
+            return ::cyclik::sampling::sample_times(period, None).map_err(value_error);
         };
         let times = times.as_array().to_vec();
         let ok = !times.is_empty()
@@ -183,7 +193,7 @@ impl Motion {
         let ts = self.times(times)?;
         let s = self.samples(py, &ts)?;
         let rows =
-            |f: &dyn Fn(&::cyclik::MotionSample) -> &[f64]| -> PyResult<Bound<'py, PyArray2<f64>>> {
+            |f: &dyn Fn(&::cyclik::sampling::MotionSample) -> &[f64]| -> PyResult<Bound<'py, PyArray2<f64>>> {
                 let width = s.first().map_or(0, |r| f(r).len());
                 let flat: Vec<f64> = s.iter().flat_map(|r| f(r).iter().copied()).collect();
                 PyArray1::from_vec(py, flat).reshape([s.len(), width])
@@ -208,9 +218,10 @@ impl Motion {
         cycles: usize,
     ) -> PyResult<Bound<'py, PyAny>> {
         let period = self.problem()?.task().period();
-        let ts = ::cyclik::sample_times(period, rate).map_err(value_error)?;
+        let ts = ::cyclik::sampling::sample_times(period, rate).map_err(value_error)?;
         let s = self.samples(py, &ts)?;
-        let joints: Vec<::cyclik::JointSample<'_>> = s.iter().map(|r| r.joint()).collect();
+        let joints: Vec<::cyclik::sampling::JointSample<'_>> =
+            s.iter().map(|r| r.joint()).collect();
         let msg = JointTrajectory::cycles(
             &self.base_frame,
             self.joint_names.clone(),

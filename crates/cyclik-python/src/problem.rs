@@ -5,9 +5,10 @@ use crate::errors::{Reached, bad_input, one_line, search_failed, shot_error, val
 use crate::motion::Motion;
 use crate::results::{Extremal, PeriodicSolution, Solution};
 use ::cyclik::Algorithms;
+use ::cyclik::periodic::{ExtremalOptions, human, human_vec, linspace};
 use ::cyclik::{
-    Chain, CostKind, ExtremalOptions, PeriodicOptions, ProblemSpec, Robot, SearchOptions,
-    SpecProblem as PlanarProblem, Task, human, human_vec, linspace,
+    Chain, CostKind, PeriodicOptions, ProblemSpec, Robot, SearchOptions,
+    SpecProblem as PlanarProblem, Task,
 };
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -178,12 +179,12 @@ impl Problem {
             let info = &self.info;
             let free_cost = sol.shot.cost;
             let respected = py
-                .detach(|| ::cyclik::respect_solve(p, info, &sol.shot.mu))
+                .detach(|| ::cyclik::bounds::respect_solve(p, info, &sol.shot.mu))
                 .map_err(crate::errors::value_error)?;
             let mut unconstrained = None;
             match respected {
-                ::cyclik::SolveRespected::Unchanged => {}
-                ::cyclik::SolveRespected::Inside {
+                ::cyclik::bounds::SolveRespected::Unchanged => {}
+                ::cyclik::bounds::SolveRespected::Inside {
                     mu, arcs, other, ..
                 } => {
                     sol.shot = p
@@ -194,7 +195,7 @@ impl Problem {
                     // the motion came from
                     unconstrained = Some(other.map_or(free_cost, |o| o.free_cost));
                 }
-                ::cyclik::SolveRespected::NotFound {
+                ::cyclik::bounds::SolveRespected::NotFound {
                     first: r, tried, ..
                 } => {
                     let others = if tried > 0 {
@@ -251,7 +252,8 @@ impl Problem {
         samples: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.inner.require_scalar("a sweep").map_err(value_error)?;
-        let r = ::cyclik::manipulability_range(&self.inner, mu_min, mu_max).map_err(value_error)?;
+        let r = ::cyclik::bounds::manipulability_range(&self.inner, mu_min, mu_max)
+            .map_err(value_error)?;
         let (lo, hi) = (r.lo, r.hi);
         check_samples(samples, 2)?;
         let p = &self.inner;
@@ -302,7 +304,8 @@ impl Problem {
         self.inner
             .require_scalar("extremals")
             .map_err(value_error)?;
-        let r = ::cyclik::mu_range(&self.inner, &self.info, mu_min, mu_max).map_err(value_error)?;
+        let r = ::cyclik::bounds::mu_range(&self.inner, &self.info, mu_min, mu_max)
+            .map_err(value_error)?;
         let (lo, hi) = (r.lo, r.hi);
         check_samples(samples, 3)?;
         let mut opts = ExtremalOptions::default().range(lo, hi).samples(samples);

@@ -4,7 +4,8 @@
 use crate::errors::value_error;
 use crate::motion::Motion;
 use crate::results::{Extremal, PeriodicSolution};
-use ::cyclik::{Algorithms, SpecProblem, StartInfo, human};
+use ::cyclik::periodic::human;
+use ::cyclik::{Algorithms, SpecProblem, StartInfo};
 use pyo3::prelude::*;
 
 /// The extremals as returned: under respect, each that leaves the limits
@@ -23,21 +24,22 @@ pub(crate) fn respected_extremals(
         let mut out = Vec::with_capacity(found.len());
         for e in found {
             let mut e = e.clone();
-            let (motion, free_cost, inside) = match ::cyclik::respect_limits(p, info, &e.shot.mu)? {
-                Some(::cyclik::Respected::Inside(w)) => {
-                    let free_cost = e.shot.cost;
-                    e.shot = p.shot_within(&w.mu, &w.arcs)?;
-                    (
-                        Motion::new(p, &w.mu, info).with_arcs(w.arcs),
-                        Some(free_cost),
-                        true,
-                    )
-                }
-                Some(::cyclik::Respected::Reached(_)) => {
-                    (Motion::new(p, &e.shot.mu, info), None, false)
-                }
-                None => (Motion::new(p, &e.shot.mu, info), None, true),
-            };
+            let (motion, free_cost, inside) =
+                match ::cyclik::bounds::respect_limits(p, info, &e.shot.mu)? {
+                    Some(::cyclik::bounds::Respected::Inside(w)) => {
+                        let free_cost = e.shot.cost;
+                        e.shot = p.shot_within(&w.mu, &w.arcs)?;
+                        (
+                            Motion::new(p, &w.mu, info).with_arcs(w.arcs),
+                            Some(free_cost),
+                            true,
+                        )
+                    }
+                    Some(::cyclik::bounds::Respected::Reached(_)) => {
+                        (Motion::new(p, &e.shot.mu, info), None, false)
+                    }
+                    None => (Motion::new(p, &e.shot.mu, info), None, true),
+                };
             out.push((e, motion.measured(info, free_cost)?, inside));
         }
         let least = out
@@ -76,7 +78,7 @@ pub(crate) fn respected_periodic(
                 .iter()
                 .map(|v| -v)
                 .collect();
-            ::cyclik::respect_periodic(&from, info, &mu)
+            ::cyclik::bounds::respect_periodic(&from, info, &mu)
         })
         .map_err(value_error)?;
     match inside {
@@ -86,7 +88,7 @@ pub(crate) fn respected_periodic(
                 .map_err(value_error)?;
             Ok(PeriodicSolution::new(s, global_search, motion))
         }
-        Some(::cyclik::PeriodicRespected::Inside(b)) => {
+        Some(::cyclik::bounds::PeriodicRespected::Inside(b)) => {
             let (q, m, w) = *b;
             let arcs = w.within.arcs.clone();
             let mut c = s.clone();
@@ -103,7 +105,7 @@ pub(crate) fn respected_periodic(
                 .map_err(value_error)?;
             Ok(PeriodicSolution::new(&c, global_search, motion).respected())
         }
-        Some(::cyclik::PeriodicRespected::Reached(r)) => {
+        Some(::cyclik::bounds::PeriodicRespected::Reached(r)) => {
             Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
                 "no fully periodic motion inside the joint limits was found: of {} starts tried on the self-motion set, {} lie inside the limits and none gave a closed motion inside (the free optimum costs {}); limits='report' returns the free motion with its violation",
                 r.points,

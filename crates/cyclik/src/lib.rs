@@ -223,6 +223,43 @@ pub enum Error {
 mod tests {
     use std::any::TypeId;
 
+    /// Every name the root held before it was narrowed to its door (176 of
+    /// them) is still there: a name dropped fails to compile.
+    #[allow(unused_imports, deprecated)]
+    mod former_root {
+        use crate::{
+            ActiveLimit, Algorithms, AnyChain, AnyMetric, ArmView, Basis, Binding, Chain,
+            ChainOptions, ChainVisitor, Cholesky, Circle, Circle3, Closed, Cost, CostKind,
+            DynamicsError, Ellipse, Ellipse3, Extremal, ExtremalOptions, FromOtherExtremal,
+            HoldOrientation, Inertia, Inspection, InstructionSet, Integrator, Jacobian,
+            JointBounds, JointLimits, JointSample, JointTrajectory, JointTrajectoryPoint,
+            KinematicsError, Kinetic, LimitArc, LimitPenalty, LimitsMode, LinkFrames, MAX_DOF,
+            MAX_TASK, Method, Metric, MinPeriod, MotionSample, MuRange, NegManipulability,
+            OdeError, Options, Orientation, OrientationSpline, Output, OutsideLimits, PEAK_SAMPLES,
+            POSTURE_A, Path, Period, PeriodicError, PeriodicOptions, PeriodicReached,
+            PeriodicRespected, PeriodicSolution, PeriodicWithin, PeriodicWithinOptions,
+            PlanarChain, PointMasses, Position3, PostureCost, Problem, ProblemBuilder, ProblemSpec,
+            Projection, RangeSource, RateLimits, Real, Respected, RigidBodies, Robot, RosHeader,
+            RosTime, SearchMethod, SearchOptions, Shot, ShotOptions, Side, Solution,
+            SolveRespected, SpacePath, SpatialChain, SpecProblem, Spline, Spline3, Square, Start,
+            StartInfo, StartSource, Stationary, StationaryKind, Stats, Stop, SweepSample, TOUCH,
+            Task, TaskKinematics, TaskSpace, TaskSpaceKind, TaskVector, UrdfError, UrdfErrorKind,
+            Vector, VelocityNorm, Waypoints, Waypoints3, WeightedVelocity, WithinOptions,
+            WithinReached, WithinSolution, accel_within, active_limits, arcs_line, check_len_of,
+            closing_h_tol, default_h_tol, drift, extremals, human, human_vec, lane_instruction_set,
+            linspace, linspace_at, local_motion, manipulability, manipulability_range,
+            max_limit_violation, max_limit_violation_with, min_period, min_period_with, mu_range,
+            null_basis, path_integral, pinv_apply, project_onto, read_waypoints, read_waypoints_of,
+            read_waypoints_space, read_waypoints3, repeat_solution, respect_limits,
+            respect_periodic, respect_solve, sample_intervals, sample_motion, sample_motion_with,
+            sample_time, sample_times, samples_at, samples_at_with, seek, shoot, shoot_from,
+            shoot_sensitive, shot_within, solve_closed, solve_gradient, solve_newton,
+            solve_newton_closed, solve_periodic, solve_periodic_global, solve_periodic_within,
+            solve_within, sweep, trajectory, trajectory_within, within_shot, wrap_angle,
+            write_atomic,
+        };
+    }
+
     /// Code written against the former root paths compiles, and each names
     /// the same item as its module's path.
     #[test]

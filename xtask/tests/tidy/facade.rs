@@ -11,8 +11,8 @@ use std::collections::{BTreeMap, BTreeSet};
 const MOST: usize = 40;
 
 /// The names of the `use` items in `text` (after `use`, up to `;`): the last
-/// segment of each path, or its `as` alias when `aliased`.
-fn used_names(text: &str, aliased: bool) -> Vec<String> {
+/// segment of each path, or its `as` alias.
+fn used_names(text: &str) -> Vec<String> {
     let mut out = vec![];
     let cleaned = text.replace(['{', '}', '\n'], ",");
     for part in cleaned.split(',') {
@@ -21,8 +21,7 @@ fn used_names(text: &str, aliased: bool) -> Vec<String> {
             continue;
         }
         let name = match part.split_once(" as ") {
-            Some((_, alias)) if aliased => alias.trim(),
-            Some((path, _)) => path.rsplit("::").next().unwrap_or(path).trim(),
+            Some((_, alias)) => alias.trim(),
             None => part.rsplit("::").next().unwrap_or(part).trim(),
         };
         if !name.is_empty() && name != "*" && name != "self" {
@@ -30,6 +29,29 @@ fn used_names(text: &str, aliased: bool) -> Vec<String> {
         }
     }
     out
+}
+
+/// The items of a `use` group's body (after its `{`, up to its `}`), split at
+/// its own commas: `a`, `b as c`, `m::{d, e}`.
+fn items(body: &str) -> Vec<&str> {
+    let (mut out, mut depth, mut from) = (vec![], 0usize, 0);
+    for (i, ch) in body.char_indices() {
+        match ch {
+            '{' => depth += 1,
+            '}' if depth == 0 => {
+                out.push(body[from..i].trim());
+                return out.into_iter().filter(|s| !s.is_empty()).collect();
+            }
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                out.push(body[from..i].trim());
+                from = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push(body[from..].trim());
+    out.into_iter().filter(|s| !s.is_empty()).collect()
 }
 
 /// The facade's lib.rs: (the root's documented names, its modules, and
@@ -52,18 +74,28 @@ fn facade() -> (BTreeSet<String>, BTreeSet<String>, BTreeMap<String, String>) {
             statement = Some((format!("{rest}\n"), depth));
         } else if depth == 0 {
             let words: Vec<&str> = code.split_whitespace().collect();
-            if words.first() == Some(&"pub") && words.len() >= 3 && !hidden {
-                let name = words[2]
+            let kinds = ["mod", "enum", "struct", "type", "trait", "static", "const"];
+            // `pub const fn f`, `pub unsafe fn f`: the kind is `fn`
+            let kind = words
+                .iter()
+                .position(|w| *w == "fn")
+                .or_else(|| words.iter().position(|w| kinds.contains(w)))
+                .filter(|&k| k + 1 < words.len());
+            if words.first() == Some(&"pub")
+                && !hidden
+                && let Some(k) = kind
+            {
+                let name = words[k + 1]
                     .trim_end_matches([';', '{', '<', '(', ':'])
                     .to_string();
-                match words[1] {
+                match words[k] {
                     "mod" => {
                         modules.insert(name.clone());
                         if code.ends_with('{') {
                             module = Some(name);
                         }
                     }
-                    "enum" | "struct" | "type" | "fn" | "trait" | "const" => {
+                    "enum" | "struct" | "type" | "fn" | "trait" | "const" | "static" => {
                         documented.insert(name);
                     }
                     _ => {}
@@ -73,18 +105,39 @@ fn facade() -> (BTreeSet<String>, BTreeSet<String>, BTreeMap<String, String>) {
         if let Some((s, began)) = &statement
             && s.trim_end().ends_with(';')
         {
-            let names = used_names(s, true);
+            let names = used_names(s);
             match (&module, *began) {
                 (Some(m), 1) => names.into_iter().for_each(|n| {
                     held.entry(n).or_insert_with(|| m.clone());
                 }),
-                (None, 0) if !hidden => documented.extend(names),
+                // a glob at the root documents what no count can see
+                (None, 0) if !hidden => {
+                    assert!(
+                        !s.contains('*'),
+                        "crates/cyclik/src/lib.rs documents a glob at its root (`pub use {}`): \
+                         name each item, or hide the glob with #[doc(hidden)]",
+                        s.trim()
+                    );
+                    documented.extend(names)
+                }
+                // a hidden re-export of one module's item (`output::Output`)
+                (None, 0) if !s.contains('*') => {
+                    let path = s.trim_start_matches("crate::");
+                    let module = path.split("::").next().unwrap_or("").to_string();
+                    for n in names {
+                        held.entry(n).or_insert_with(|| module.clone());
+                    }
+                }
                 _ => {}
             }
             statement = None;
             hidden = false;
         } else if statement.is_none() {
-            hidden = code == "#[doc(hidden)]" || (hidden && code.starts_with("#["));
+            // a blank line, a comment or another attribute keeps a
+            // #[doc(hidden)] for the item after it
+            hidden = code == "#[doc(hidden)]"
+                || (code.starts_with("#[doc(hidden)]") && code.contains(" use "))
+                || (hidden && (code.is_empty() || code.starts_with("#[")));
         }
         depth += code.matches('{').count();
         depth -= code.matches('}').count().min(depth);
@@ -137,26 +190,28 @@ fn the_repository_uses_the_module_paths_of_the_facade() {
         while let Some(k) = text[at..].find("cyclik::") {
             let start = at + k;
             at = start + "cyclik::".len();
-            let before = text[..start].chars().next_back();
-            if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
+            // not `my_cyclik::` nor `x::cyclik::`; `::cyclik::` is the facade
+            let ident = |c: char| c.is_alphanumeric() || c == '_';
+            let head = &text[..start];
+            let rooted = head.strip_suffix("::");
+            if head.chars().next_back().is_some_and(ident)
+                || rooted.is_some_and(|h| h.chars().next_back().is_some_and(ident))
+            {
                 continue;
             }
             let rest = &text[at..];
             let names = if let Some(body) = rest.strip_prefix('{') {
-                used_names(&body[..body.find(';').unwrap_or(body.len())], false)
+                // the group's own items: `m::{…}` and `m::x` name a module path
+                items(body)
                     .into_iter()
-                    .filter(|n| !body[..body.find(';').unwrap_or(0)].contains(&format!("::{n}")))
+                    .filter(|i| !i.contains("::"))
+                    .map(|i| i.split(" as ").next().unwrap_or(i).trim().to_string())
                     .collect()
             } else {
-                let name: String = rest
-                    .chars()
-                    .take_while(|c| c.is_alphanumeric() || *c == '_')
-                    .collect();
-                if rest[name.len()..].starts_with("::") {
-                    vec![]
-                } else {
-                    vec![name]
-                }
+                // a module (`periodic`) is no hidden name; a hidden type followed
+                // by `::` and its function is one
+                let name: String = rest.chars().take_while(|c| ident(*c)).collect();
+                vec![name]
             };
             for n in names {
                 if let Some(m) = hidden.get(&n) {
