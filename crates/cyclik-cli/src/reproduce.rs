@@ -518,14 +518,32 @@ pub fn splice_table(readme: &str, table: &str) -> Option<String> {
 
 /// Makes `dir` (and its parents) and checks that a file can be written in
 /// it, so that an unwritable folder is refused before the report is
-/// computed, not after. Nothing is left in `dir`.
+/// computed, not after. No file is left in `dir` (the folder itself stays).
 pub fn check_writable(dir: &FsPath) -> Result<(), Error> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(Error::BadInput {
+            what: "out",
+            message: format!(
+                "{} is a file, not a folder: give a folder (made if missing)",
+                dir.display()
+            ),
+        });
+    }
     std::fs::create_dir_all(dir).map_err(|source| Error::Io {
         path: dir.to_path_buf(),
         source,
     })?;
-    // an output dropped uncommitted removes its temporary file
-    cyclik::output::Output::create(&dir.join("table.md")).map(drop)
+    // an output dropped uncommitted removes its temporary file; a failure
+    // names the folder the user gave, not the file tried in it
+    cyclik::output::Output::create(&dir.join("table.md"))
+        .map(drop)
+        .map_err(|e| match e {
+            Error::Io { source, .. } => Error::Io {
+                path: dir.to_path_buf(),
+                source,
+            },
+            other => other,
+        })
 }
 
 /// Writes every file of the report into `dir` (created if missing), each

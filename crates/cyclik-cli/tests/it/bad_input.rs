@@ -148,6 +148,16 @@ fn ranges_and_outputs() {
         "cyclik-cannot-write",
     );
     refused(&["drift", "--cycles", "0"], "cycles");
+    // a file where the folder should be: refused before the report is
+    // computed, saying what it is
+    let file = std::env::temp_dir().join(format!("cyclik-out-file-{}", std::process::id()));
+    std::fs::write(&file, "not a folder").unwrap();
+    refused(
+        &["reproduce", "--out", file.to_str().unwrap()],
+        "is a file, not a folder",
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "not a folder");
+    std::fs::remove_file(&file).unwrap();
 }
 
 #[test]

@@ -64,13 +64,13 @@ fn reproduce_writes_every_file_each_the_committed_one() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // no temporary files left behind
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+    // no temporary file left behind (`.NAME.cyclik-tmp-PID-XXXXXX`, see
+    // cyclik::output), nor anything else: the folder holds the report only
+    let leftovers: Vec<String> = listed(&dir, "")
+        .into_iter()
+        .filter(|n| !(n.ends_with(".csv") || n.ends_with(".svg") || n == "table.md"))
         .collect();
-    assert!(leftovers.is_empty(), "left behind: {leftovers:?}");
+    assert!(leftovers.is_empty(), "reproduce left behind: {leftovers:?}");
     let fresh = |name: &str| {
         let text = std::fs::read_to_string(dir.join(name)).unwrap();
         assert!(text.len() > 100, "{name} is all but empty");
