@@ -28,9 +28,35 @@ impl Observer for Last {
     }
 }
 
+/// The pendulums from `y0` over [0, 3] with `method`, once as a plain closure
+/// (the run-time length) and once as `OfLength::<7, _>`, each watched by its
+/// own observer: the two end states and the two solves' statistics.
+fn both<O: Observer>(
+    method: Method,
+    tol: f64,
+    obs: (&mut O, &mut O),
+) -> ([f64; 7], [f64; 7], cyclik_ode::Stats, cyclik_ode::Stats) {
+    let y0 = [0.3, -0.2, 0.5, 0.0, 0.1, -0.4, 0.0];
+    let opts = Options::tol(tol);
+    let (mut a, mut b) = (y0, y0);
+    let sa = Integrator::new(method, 7)
+        .integrate(&mut pendulums, 0.0, &mut a, 3.0, &opts, obs.0)
+        .unwrap();
+    let sb = Integrator::new(method, 7)
+        .integrate(
+            &mut OfLength::<7, _>(pendulums),
+            0.0,
+            &mut b,
+            3.0,
+            &opts,
+            obs.1,
+        )
+        .unwrap();
+    (a, b, sa, sb)
+}
+
 #[test]
 fn a_named_length_gives_the_same_bits_as_the_run_time_length() {
-    let y0 = [0.3, -0.2, 0.5, 0.0, 0.1, -0.4, 0.0];
     for method in [
         Method::Rk4 { steps: 50 },
         Method::Dopri5,
@@ -38,22 +64,8 @@ fn a_named_length_gives_the_same_bits_as_the_run_time_length() {
         Method::Vern7,
         Method::Vern9,
     ] {
-        let opts = Options::tol(1e-11);
-        let (mut a, mut b) = (y0, y0);
         let (mut oa, mut ob) = (Last::default(), Last::default());
-        let sa = Integrator::new(method, 7)
-            .integrate(&mut pendulums, 0.0, &mut a, 3.0, &opts, &mut oa)
-            .unwrap();
-        let sb = Integrator::new(method, 7)
-            .integrate(
-                &mut OfLength::<7, _>(pendulums),
-                0.0,
-                &mut b,
-                3.0,
-                &opts,
-                &mut ob,
-            )
-            .unwrap();
+        let (a, b, sa, sb) = both(method, 1e-11, (&mut oa, &mut ob));
         assert_eq!(a, b, "{method:?}: the end states differ");
         assert_eq!(sa, sb, "{method:?}: the statistics differ");
         assert_eq!(
@@ -67,26 +79,11 @@ fn a_named_length_gives_the_same_bits_as_the_run_time_length() {
 
 #[test]
 fn a_named_length_samples_the_dense_output_as_the_run_time_length_does() {
-    let y0 = [0.3, -0.2, 0.5, 0.0, 0.1, -0.4, 0.0];
     let times: Vec<f64> = (1..30).map(|i| 0.1 * i as f64).collect();
     for method in [Method::Dopri5, Method::Dop853, Method::Vern9] {
-        let opts = Options::tol(1e-10);
-        let (mut a, mut b) = (y0, y0);
         let mut sa = Sampler::new(times.clone());
         let mut sb = Sampler::new(times.clone());
-        Integrator::new(method, 7)
-            .integrate(&mut pendulums, 0.0, &mut a, 3.0, &opts, &mut sa)
-            .unwrap();
-        Integrator::new(method, 7)
-            .integrate(
-                &mut OfLength::<7, _>(pendulums),
-                0.0,
-                &mut b,
-                3.0,
-                &opts,
-                &mut sb,
-            )
-            .unwrap();
+        both(method, 1e-10, (&mut sa, &mut sb));
         assert_eq!(sa.values, sb.values, "{method:?}: the samples differ");
         assert_eq!(sa.values.len(), times.len());
     }
