@@ -129,12 +129,8 @@ impl<'a, C: Chain, T: Task + ?Sized, K: Metric> HeldLagrange<'a, C, T, K> {
 
 impl<C: Chain, T: Task + ?Sized, K: Metric> System for HeldLagrange<'_, C, T, K> {
     type Stop = RhsFailure;
-    /// q, q̇ and the cost's integrand
-    const SIZES: &'static [usize] = if C::FIXED_DOF == 0 {
-        &[]
-    } else {
-        &[2 * C::FIXED_DOF + 1]
-    };
+    /// the Euler–Lagrange system's state: q, q̇ and the cost's integrand
+    const SIZES: &'static [usize] = <EulerLagrange<'_, C, T, K> as System>::SIZES;
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Flow<RhsFailure> {
         let n = self.chain.dof();
         let (q, qd) = (&y[..n], &y[n..2 * n]);
