@@ -337,6 +337,10 @@ pub struct PeriodicJson {
     /// the Hessian of r* along the self-motion set, its eigenvalues
     /// ascending (empty when `kind` is null)
     pub curvature: Vec<f64>,
+    /// how many of those directions leave r* unchanged where the check
+    /// probed it (a symmetry: the result is one of a family of equal optima,
+    /// the one nearest the start searched from); 0 when `kind` is null
+    pub constant_directions: usize,
     /// descents from a maximum or a saddle that converged again, lower
     pub descents: usize,
     /// the most any joint leaves its limits along the motion (null: no limits)

@@ -9,6 +9,9 @@
 
 use crate::{MAX_DOF, MAX_TASK, Real};
 
+mod dense;
+pub use dense::{MIN_NORM_RCOND, solve_dense, solve_min_norm};
+
 /// J is called singular when the regularity ratio of its m×m Gram matrix G
 /// (G = JJᵀ, or JM⁻¹Jᵀ for the kinetic cost) is at most `SINGULAR_RATIO`.
 ///
@@ -513,32 +516,6 @@ fn regular_solve_2x2_scaled<T: Real>(
 #[inline]
 pub fn wrap_angle(a: f64) -> f64 {
     (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
-}
-
-/// Solves the k×k system A x = b (A by rows) with faer's partially pivoted LU;
-/// `None` when A is singular to working precision (a pivot below 1e-13 of
-/// the largest entry) or the solution is not finite. For the Newton steps
-/// (k ≤ 2·[`MAX_DOF`]), off the hot path.
-pub fn solve_dense(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
-    let k = b.len();
-    if a.len() != k || a.iter().any(|r| r.len() != k) {
-        return None;
-    }
-    let scale = a.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
-    if !(scale > 0.0 && scale.is_finite()) {
-        return None;
-    }
-    let m = faer::Mat::<f64>::from_fn(k, k, |r, c| a[r][c]);
-    let lu = m.partial_piv_lu();
-    // the pivots are the diagonal of U
-    let u = lu.U();
-    if (0..k).any(|i| !(u[(i, i)].abs() > 1e-13 * scale)) {
-        return None;
-    }
-    let rhs = faer::Mat::<f64>::from_fn(k, 1, |r, _| b[r]);
-    let x = faer::linalg::solvers::Solve::solve(&lu, &rhs);
-    let out: Vec<f64> = (0..k).map(|r| x[(r, 0)]).collect();
-    out.iter().all(|v| v.is_finite()).then_some(out)
 }
 
 /// The largest system [`solve_small`] takes: a joint-space block and a

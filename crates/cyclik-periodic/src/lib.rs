@@ -107,8 +107,8 @@ pub use shot::{SensitiveShot, Shot, ShotOptions, shoot, shoot_from, shoot_sensit
 pub use spline::{MAX_WAYPOINTS, Spline, Spline3, solve_cyclic_tridiagonal};
 pub use start::{Basis, Start};
 pub use stationary::{
-    FIRST_WALK_STEP, MAX_WALK_STEP, Stationary, StationaryKind, classify_periodic, difference_step,
-    resolution,
+    FIRST_WALK_STEP, FLAT_PROBES, MAX_WALK_STEP, Stationary, StationaryKind, classify_periodic,
+    difference_step, resolution,
 };
 pub use sweep::{SweepSample, sweep};
 pub use task::{Circle, Ellipse, Task, finite, positive};

@@ -6,7 +6,7 @@ use crate::search::{SearchMethod, SearchOptions, Solution, Stop};
 use crate::shot::{ShotOptions, shoot, shoot_sensitive};
 use crate::{Metric, PeriodicError, Problem, Task};
 use cyclik_kinematics::Chain;
-use cyclik_kinematics::linalg::solve_dense;
+use cyclik_kinematics::linalg::{solve_dense, solve_min_norm};
 
 /// One evaluation of a residual G(z) for [`damped_newton`].
 pub(crate) struct NewtonPoint<E> {
@@ -29,9 +29,15 @@ pub(crate) struct NewtonRun<E> {
     pub stop: Stop,
     pub history: Vec<f64>,
     pub last_failure: Option<PeriodicError>,
+    /// the most directions a step took as changing nothing (the Newton
+    /// matrix's rank deficit, [`solve_min_norm`]); 0 when every step was
+    /// a plain Newton step
+    pub dropped: usize,
 }
 
-/// Damped Newton from z0: the step solves ∂G/∂z · s = −G (faer's LU), and is
+/// Damped Newton from z0: the step solves ∂G/∂z · s = −G (faer's LU; when
+/// that matrix is singular, the least-squares step of least norm,
+/// [`solve_min_norm`], counted in [`NewtonRun::dropped`]), and is
 /// cut by a factor in [0.25, 0.5] ([`backtrack`]) until the merit falls, giving
 /// up below 2^−`opts.max_halvings` of the Newton step, or sooner when the
 /// merit rises linearly along the step ([`climbs`]); stops
@@ -50,6 +56,7 @@ pub(crate) fn damped_newton<E>(
         stop: Stop::Converged,
         history: vec![],
         last_failure: None,
+        dropped: 0,
     };
     run.history.push(run.point.merit);
     // a line search gives up below the step of max_halvings halvings
@@ -66,9 +73,22 @@ pub(crate) fn damped_newton<E>(
             break;
         }
         let minus_g: Vec<f64> = run.point.g.iter().map(|v| -v).collect();
-        let Some(step) = solve_dense(&run.point.jac, &minus_g) else {
-            run.stop = Stop::SingularNewtonMatrix;
-            break;
+        // a singular matrix (a direction that changes nothing: a joint that
+        // moves neither the task nor the cost) takes the least-squares step
+        // of least norm, which leaves that direction where it is
+        let step = match solve_dense(&run.point.jac, &minus_g) {
+            Some(step) => step,
+            None => match solve_min_norm(&run.point.jac, &minus_g) {
+                Some((step, rank)) => {
+                    let k = minus_g.len();
+                    run.dropped = run.dropped.max(k - rank);
+                    step
+                }
+                None => {
+                    run.stop = Stop::SingularNewtonMatrix;
+                    break;
+                }
+            },
         };
         let mut lambda = 1.0;
         let mut accepted = None;

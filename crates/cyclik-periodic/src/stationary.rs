@@ -25,6 +25,12 @@ pub const MAX_WALK_STEP: f64 = 0.4;
 /// The most steps of one descent (at most 0.05 + 0.1 + 0.2 + 21 · 0.4 =
 /// 8.75 rad along the set).
 const MAX_WALK: usize = 24;
+/// How far along a direction too flat to resolve the check probes r*, on
+/// both sides (rad in β): the nearer first, as far as the walk's longest
+/// step. r* within 10·tol·max(1, |r*|) of the solution's at all four is
+/// constant along it ([`Stationary::constant`]); lower at one, the
+/// direction is a way down.
+pub const FLAT_PROBES: [f64; 2] = [4.0 * FIRST_WALK_STEP, MAX_WALK_STEP];
 /// The most shots of one fixed-start Newton solve of the check or the walk.
 const PROBE_SHOTS: usize = 50;
 
@@ -107,7 +113,10 @@ pub(crate) struct Check {
 /// solution's μ (to H ≤ the periodic tolerance): r*(±δeᵢ) for the diagonal,
 /// r*(±δeᵢ ± δeⱼ) for the rest, 1 + 2k² solves for redundancy k (3 for
 /// k = 1), δ from [`difference_step`]. Its eigenvalues (Jacobi's method)
-/// give the kind, each resolved beyond [`resolution`]. `Ok(None)` when the
+/// give the kind, each resolved beyond [`resolution`]; a direction too flat
+/// to resolve is probed at [`FLAT_PROBES`] on both sides (up to four more
+/// solves each), and the point is a minimum when r* is lower at none of
+/// them. `Ok(None)` when the
 /// solution did not converge or a fixed-start solve of the check did not.
 pub fn classify_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
@@ -169,20 +178,57 @@ pub(crate) fn check<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
         }
     }
     let (curvature, vectors) = symmetric_eigen(hess);
-    let kind = kind_of(&curvature, resolution(problem.tol(), r0, delta));
-    let downhill = matches!(kind, StationaryKind::Maximum | StationaryKind::Saddle).then(|| {
-        // the eigenvector of the most negative curvature, turned to where
-        // the differences have r* falling
-        let v = &vectors[0];
-        let slope: f64 = v.iter().zip(&grad).map(|(a, b)| a * b).sum();
-        let sign = if slope > 0.0 { -1.0 } else { 1.0 };
-        v.iter().map(|x| sign * x).collect()
-    });
+    let resolved = resolution(problem.tol(), r0, delta);
+    let mut kind = kind_of(&curvature, resolved);
+    let mut downhill =
+        matches!(kind, StationaryKind::Maximum | StationaryKind::Saddle).then(|| {
+            // the eigenvector of the most negative curvature, turned to where
+            // the differences have r* falling
+            let v = &vectors[0];
+            let slope: f64 = v.iter().zip(&grad).map(|(a, b)| a * b).sum();
+            let sign = if slope > 0.0 { -1.0 } else { 1.0 };
+            v.iter().map(|x| sign * x).collect()
+        });
+    let mut constant = 0;
+    if kind == StationaryKind::Flat {
+        // each direction too flat to resolve, probed farther out: r* the
+        // same there (a symmetry), higher, or lower (a way down)
+        let noise = 10.0 * problem.tol() * r0.abs().max(1.0);
+        let mut lower = None;
+        for (c, v) in curvature.iter().zip(&vectors) {
+            if c.abs() > resolved {
+                continue;
+            }
+            let mut same = true;
+            'probe: for d in FLAT_PROBES {
+                for sign in [1.0, -1.0] {
+                    let beta: Vec<f64> = v.iter().map(|x| sign * d * x).collect();
+                    let Some(r) = cost_at(&beta)? else {
+                        return Ok(None);
+                    };
+                    if r < r0 - noise {
+                        lower = Some(v.iter().map(|x| sign * x).collect());
+                        break 'probe;
+                    }
+                    same &= r <= r0 + noise;
+                }
+            }
+            if lower.is_some() {
+                break;
+            }
+            constant += usize::from(same);
+        }
+        match lower {
+            Some(dir) => downhill = Some(dir),
+            None => kind = StationaryKind::Minimum,
+        }
+    }
     Ok(Some(Check {
         stationary: Stationary {
             kind,
             curvature,
             step: delta,
+            constant,
         },
         downhill,
     }))

@@ -286,6 +286,7 @@ pub struct PeriodicSolution {
     global_search: bool,
     kind: Option<&'static str>,
     curvature: Vec<f64>,
+    constant_directions: usize,
     descents: usize,
 }
 
@@ -307,6 +308,7 @@ impl PeriodicSolution {
                 .stationary
                 .as_ref()
                 .map_or_else(Vec::new, |st| st.curvature.clone()),
+            constant_directions: s.stationary.as_ref().map_or(0, |st| st.constant),
             descents: s.descents,
         }
     }
@@ -317,6 +319,7 @@ impl PeriodicSolution {
     pub(crate) fn respected(mut self) -> Self {
         self.kind = Some("minimum");
         self.curvature = vec![];
+        self.constant_directions = 0;
         self
     }
 }
@@ -359,6 +362,13 @@ shot_class!(PeriodicSolution {
     #[getter]
     fn curvature<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.curvature)
+    }
+    /// How many directions along the self-motion set leave r* unchanged
+    /// where the check probed it: the result is one of a family of equal
+    /// optima (int; 0 when `kind` is None).
+    #[getter]
+    fn constant_directions(&self) -> usize {
+        self.constant_directions
     }
     /// Walks downhill from a maximum or saddle before the minimum (int).
     #[getter]

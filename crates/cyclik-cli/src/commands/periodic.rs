@@ -222,6 +222,10 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
                 .map(|st| st.curvature.clone())
                 .unwrap_or_default(),
         },
+        constant_directions: match &inside {
+            Some(_) => 0,
+            None => s.stationary.as_ref().map_or(0, |st| st.constant),
+        },
         descents: s.descents,
         start_source: info.source.name(),
         joint_names: info.joint_names.clone(),
@@ -318,8 +322,24 @@ fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<Str
     };
     let line = format!("{} ({curv} along the self-motion set)", st.kind.name());
     let (what, why) = match st.kind {
+        StationaryKind::Minimum if st.constant > 0 => {
+            let dirs = match st.constant {
+                1 => "1 direction".to_string(),
+                c => format!("{c} directions"),
+            };
+            let far = cyclik::periodic::FLAT_PROBES[cyclik::periodic::FLAT_PROBES.len() - 1];
+            return (
+                Some(format!(
+                    "{line}; r* is the same along {dirs} of the set (probed to ±{far} rad): one of a family of equal optima, the one nearest the posture searched from"
+                )),
+                None,
+            );
+        }
         StationaryKind::Minimum => return (Some(line), None),
-        StationaryKind::Flat => ("flat", "too small to resolve: not shown to be a minimum"),
+        StationaryKind::Flat => (
+            "flat",
+            "too small to resolve, and r* lower farther along it: not shown to be a minimum",
+        ),
         StationaryKind::Maximum => ("a maximum", "not a minimum: r* falls on every side"),
         _ => ("a saddle", "not a minimum: r* falls along some direction"),
     };

@@ -257,6 +257,7 @@ fn periodic_says_what_kind_of_stationary_point_it_reached() {
     ok(&out);
     let v = json(&out);
     assert_eq!(v["kind"], "minimum");
+    assert_eq!(v["constant_directions"].as_u64(), Some(0));
     assert_eq!(v["descents"].as_u64(), Some(1));
     let c = v["curvature"].as_array().unwrap();
     assert!(

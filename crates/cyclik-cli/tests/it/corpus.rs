@@ -62,13 +62,6 @@ const EXPECTED: &[Expected] = &[
         "extremals kinetic",
         "redundancy 2: extremals needs redundancy 1",
     ),
-    // The UR5's wrist_3 does not move the tool0 point: a position task leaves
-    // it free, and the periodic search's Newton matrix is singular.
-    Fails(
-        "ur5",
-        "periodic",
-        "Newton matrix singular: wrist_3 does not move the position",
-    ),
 ];
 
 /// Checks that pass in the release table (docs/corpus.md, about a second
@@ -363,4 +356,51 @@ fn every_chain_of_the_fixtures_is_tested() {
             .len();
         assert!(len < 100_000, "{}: {len} bytes", c["name"]);
     }
+}
+
+/// The UR5's wrist_3 moves neither the tool0 point nor, with the velocity
+/// norm, the cost: along it the periodic search's Newton matrix is singular
+/// and r* is the same everywhere. The least-norm Newton step leaves wrist_3
+/// where it was given; the check finds r* unchanged along that direction
+/// and says so; a start 1 rad farther along wrist_3 is as good.
+#[test]
+fn the_ur5s_free_wrist_gives_a_family_of_equal_optima_and_the_nearest_is_returned() {
+    let c = chain("ur5");
+    let q0 = nums(&c["q0"]);
+    let periodic = |q0: &[f64], cost: &str| {
+        let mut a = with("periodic", &c, &["--cost", cost]);
+        let at = a.iter().position(|s| s == "--q0").unwrap() + 1;
+        a[at] = q0
+            .iter()
+            .map(|x| format!("{x:?}"))
+            .collect::<Vec<_>>()
+            .join(",");
+        run(&a).unwrap_or_else(|e| panic!("periodic {cost}: {e}"))
+    };
+    let v = periodic(&q0, "velocity");
+    assert_eq!(v["converged"], true, "{v}");
+    assert_eq!(v["kind"], "minimum", "{v}");
+    assert_eq!(v["constant_directions"].as_u64(), Some(1), "{v}");
+    let e = (2.0 * v["h"].as_f64().unwrap()).sqrt();
+    assert!(e <= 1e-9, "‖q(t1) − q(t0)‖ = {e}");
+    assert!(v["qd_mismatch_norm"].as_f64().unwrap() <= 1e-8, "{v}");
+    let got = nums(&v["q0"]);
+    assert!((got[5] - q0[5]).abs() <= 1e-12, "wrist_3 moved: {got:?}");
+    // a start elsewhere along wrist_3: the same optimum, wrist_3 kept there
+    let mut turned = q0.clone();
+    turned[5] += 1.0;
+    let w = periodic(&turned, "velocity");
+    let (a, b) = (v["cost"].as_f64().unwrap(), w["cost"].as_f64().unwrap());
+    assert!((a - b).abs() <= 1e-9 * a, "r* {a} vs {b}");
+    assert!((nums(&w["q0"])[5] - turned[5]).abs() <= 1e-12, "{w}");
+    for i in 0..5 {
+        assert!((nums(&w["q0"])[i] - got[i]).abs() <= 1e-6, "joint {i}: {w}");
+    }
+    // the wrist link's inertia makes the kinetic energy see it: an isolated minimum
+    let k = periodic(&q0, "kinetic");
+    assert_eq!(
+        (&k["kind"], k["constant_directions"].as_u64()),
+        (&Value::from("minimum"), Some(0)),
+        "{k}"
+    );
 }

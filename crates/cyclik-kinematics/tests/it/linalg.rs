@@ -2,7 +2,7 @@
 
 use cyclik_kinematics::linalg::{
     cholesky_in_place, cholesky_solve_in_place, det_small, ldlt_in_place, ldlt_solve_in_place,
-    regular_gram, solve_dense, wrap_angle,
+    regular_gram, solve_dense, solve_min_norm, wrap_angle,
 };
 use cyclik_kinematics::{MAX_TASK, RowUnits};
 use proptest::prelude::*;
@@ -65,6 +65,56 @@ fn solve_dense_refuses_singular_and_ragged_systems() {
         (x[0] - 2.0).abs() < 1e-15 && (x[1] - 3.0).abs() < 1e-15,
         "{x:?}"
     );
+}
+
+#[test]
+fn solve_min_norm_takes_a_singular_system_and_leaves_what_changes_nothing() {
+    // a zero column and a zero row (a direction that moves nothing, a
+    // residual that nothing moves): the step is zero along the column, the
+    // rest solved exactly
+    let a = vec![
+        vec![2.0, 0.0, 1.0],
+        vec![0.0, 0.0, 0.0],
+        vec![1.0, 0.0, 3.0],
+    ];
+    let (x, rank) = solve_min_norm(&a, &[3.0, 0.0, 4.0]).unwrap();
+    assert_eq!(rank, 2);
+    assert!(x[1].abs() < 1e-15, "{x:?}");
+    assert!(
+        (x[0] - 1.0).abs() < 1e-14 && (x[2] - 1.0).abs() < 1e-14,
+        "{x:?}"
+    );
+    // rank one: of all x with x0 + 2 x1 = 1 the least is (1, 2)/5
+    let (x, rank) = solve_min_norm(&[vec![1.0, 2.0], vec![2.0, 4.0]], &[1.0, 2.0]).unwrap();
+    assert_eq!(rank, 1);
+    assert!(
+        (x[0] - 0.2).abs() < 1e-15 && (x[1] - 0.4).abs() < 1e-15,
+        "{x:?}"
+    );
+    // an inconsistent right-hand side: the least-squares solution
+    let (x, _) = solve_min_norm(&[vec![1.0, 0.0], vec![0.0, 0.0]], &[1.0, 5.0]).unwrap();
+    assert!((x[0] - 1.0).abs() < 1e-15 && x[1] == 0.0, "{x:?}");
+    // full rank: the same solution as the LU
+    let a = vec![vec![0.0, 1.0], vec![2.0, 0.0]];
+    let (x, rank) = solve_min_norm(&a, &[3.0, 4.0]).unwrap();
+    let lu = solve_dense(&a, &[3.0, 4.0]).unwrap();
+    assert_eq!(rank, 2);
+    assert!(
+        x.iter().zip(&lu).all(|(p, q)| (p - q).abs() < 1e-14),
+        "{x:?} {lu:?}"
+    );
+    // a singular value at 1e-9 of the largest is zero to it, one at 1e-7 not
+    let (_, rank) = solve_min_norm(&[vec![1.0, 0.0], vec![0.0, 1e-9]], &[1.0, 1.0]).unwrap();
+    assert_eq!(rank, 1);
+    let (_, rank) = solve_min_norm(&[vec![1.0, 0.0], vec![0.0, 1e-7]], &[1.0, 1.0]).unwrap();
+    assert_eq!(rank, 2);
+    // nothing to solve with
+    assert_eq!(
+        solve_min_norm(&[vec![0.0, 0.0], vec![0.0, 0.0]], &[1.0, 1.0]),
+        None
+    );
+    assert_eq!(solve_min_norm(&[vec![1.0, 2.0]], &[1.0, 1.0]), None);
+    assert_eq!(solve_min_norm(&[vec![f64::NAN]], &[1.0]), None);
 }
 
 proptest! {

@@ -154,6 +154,11 @@ class PeriodicSolution(_Shot):
     def curvature(self) -> FloatArray:
         """The eigenvalues of r*'s Hessian along the self-motion set, ascending."""
     @property
+    def constant_directions(self) -> int:
+        """How many directions along the self-motion set leave r* unchanged
+        where the check probed it: the result is one of a family of equal
+        optima (0 when kind is None)."""
+    @property
     def descents(self) -> int:
         """Walks downhill from a maximum or saddle before the minimum."""
     @property
