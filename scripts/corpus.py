@@ -388,6 +388,8 @@ def problem_args(c):
     return [
         "--robot", c["urdf"], "--base", c["base"], "--tip", c["tip"],
         "--task-space", c["task_space"], "--circle3", fmt(c["circle3"]), "--q0", fmt(c["q0"]),
+        # as the test runs them: the free numerics, the limits' violation reported
+        "--limits", "report",
     ]
 
 
@@ -427,8 +429,12 @@ def outcomes(c):
     for cost in ("velocity", "kinetic"):
         v, dt, err = run(["extremals"] + problem_args(c) + ["--cost", cost])
         if err is None:
-            found = [e["mu"][0] for e in v["extremals"]]
-            hit = cost in mus and any(abs(m - mus[cost][0]) <= 1e-6 for m in found)
+            found = [e["mu"] for e in v["extremals"]]
+            # every coordinate of μ (a vector above redundancy 1) to 1e-6
+            hit = cost in mus and any(
+                len(m) == len(mus[cost]) and all(abs(a - b) <= 1e-6 for a, b in zip(m, mus[cost]))
+                for m in found
+            )
             res["extremals " + cost] = (hit, dt, f"{len(found)} extremal(s)" + ("" if hit else ", not Newton's μ"))
         else:
             res["extremals " + cost] = (False, dt, err)
@@ -568,16 +574,20 @@ def write_doc(chains, results, found, refused):
         "`crates/cyclik-cli/tests/fixtures/pinocchio_shoot.json`), `extremals` (default range)",
         "containing Newton's μ (to 1e-6) for both costs, and `periodic` converging",
         "to a minimum.",
-        "What fails today is marked there as an expected failure and below. Two",
-        "checks that pass here in about a second take over a minute in a debug",
-        "build and are not run by the test (its `SLOW`): g1's kinetic extremals and",
-        "so101's periodic.",
+        "Above redundancy 1 (a vector μ) `extremals` is Newton from μ = 0, the",
+        "centre of the cube of μ and the lowest of its samples of H (16 starts),",
+        "and finds Newton's μ in every coordinate. What fails is listed below.",
+        "Three checks that pass here in a second or two take over half a minute in",
+        "a debug build and are not run by the test (its `SLOW`): g1's and so101's",
+        "kinetic extremals and so101's periodic.",
         "",
         "Each cell: whether the check passes, and the wall-clock time of one run of",
         "the release binary (this machine: 2 cores, shared); `solve` is `solve",
         "--method newton`, `extremals` runs with its defaults (range and 401",
-        "samples; the debug test takes 101 samples to save time), `periodic` passes",
-        "when it converges to a minimum (its JSON `kind`).",
+        "samples, 16 Newton starts for a vector μ; the debug test takes 101 samples",
+        "and 4 starts to save time), `periodic` passes when it converges to a",
+        "minimum (its JSON `kind`; the UR5's is one of a family of equal optima",
+        "along its free wrist_3, `constant_directions` 1).",
         "",
         "| robot | file | chain (base → tip) | n | m | solve velocity | solve kinetic | extremals velocity | extremals kinetic | periodic |",
         "|---|---|---|---|---|---|---|---|---|---|",
@@ -608,15 +618,8 @@ def write_doc(chains, results, found, refused):
     lines += [
         "`solve --method newton` closes to H ≤ 50·tol² (‖e‖ ≤ 10·tol), as the",
         "default `solve` does (close.rs); a solve cell passes when ‖e‖ ≤ 1e-9.",
-        "`extremals` is for redundancy 1 (a scalar μ): it refuses the others.",
         "",
     ]
-    if not results.get("ur5", {}).get("periodic", (True,))[0]:
-        lines += [
-            "The UR5's wrist_3 does not move the tool0 point, so with a position",
-            "task the periodic search's Newton matrix is singular.",
-            "",
-        ]
     lines += notes or ["Nothing."]
     lines += [
         "",

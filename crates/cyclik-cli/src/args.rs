@@ -53,9 +53,14 @@ pub(crate) enum Cmd {
 pub(crate) struct ExtremalsArgs {
     #[command(flatten)]
     pub(crate) problem: ProblemArgs,
-    /// samples of H over [−w, w]
+    /// samples of H over the μ range (for a vector μ, Halton points of the
+    /// cube [mu-min, mu-max]^k)
     #[arg(long, default_value_t = 401)]
     pub(crate) samples: usize,
+    /// for a vector μ (redundancy above 1): the most Newton starts, the
+    /// μ = 0, the cube's centre and the lowest samples of H spread apart
+    #[arg(long, default_value_t = 16)]
+    pub(crate) seeds: usize,
     /// lower end of the μ range [default: −w]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_min: Option<f64>,

@@ -279,15 +279,23 @@ pub struct ExtremalJson {
 /// `extremals --json`.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct ExtremalsJson {
-    /// the extremals found, sorted by μ
+    /// the extremals found, sorted by μ (lexicographically for a vector μ)
     pub extremals: Vec<ExtremalJson>,
     /// the μ range searched
     pub mu_range: [f64; 2],
     /// where the range came from: "given", "manipulability" ([−w, w]) or
     /// "velocity_limits" (every joint within its velocity limit at t0)
     pub mu_range_source: &'static str,
-    /// samples of Nᵀe over the range
+    /// samples of Nᵀe over the range (for a vector μ, Halton points of the
+    /// cube `mu_range` in every coordinate)
     pub samples: usize,
+    /// how the extremals were looked for: "brackets" (a scalar μ: every sign
+    /// change of Nᵀe between samples refined) or "newton_from_seeds" (a
+    /// vector μ: Newton from μ = 0, the cube's centre and the lowest samples of H,
+    /// spread apart; a zero no start leads to is missed)
+    pub search: &'static str,
+    /// the Newton starts of "newton_from_seeds" (null for "brackets")
+    pub seeds: Option<usize>,
     /// the chain's joint names, in the order of q (a URDF's; q1…qn for a
     /// planar arm)
     pub joint_names: Vec<String>,

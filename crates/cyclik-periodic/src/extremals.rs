@@ -1,8 +1,10 @@
-//! Every periodic extremal of a scalar μ (beyond the paper): sample Nᵀe,
-//! bracket its sign changes, refine each inside its bracket by Chandrupatla's
-//! method on plain shots.
+//! Every periodic extremal in a μ range (beyond the paper): for a scalar μ,
+//! sample Nᵀe, bracket its sign changes, refine each inside its bracket by
+//! Chandrupatla's method on plain shots; for a vector μ, Newton from seeds
+//! (`extremals_multi.rs`).
 
 use crate::bracket::Bracket;
+use crate::extremals_multi::extremals_multi;
 use crate::shot::{Shot, ShotOptions, shoot, shoot_by};
 use crate::{Metric, PeriodicError, Problem, Task, default_h_tol};
 use cyclik_kinematics::Chain;
@@ -29,16 +31,19 @@ pub struct ExtremalOptions {
     pub samples: usize,
     /// H tolerance of a refined zero (`None`: [`default_h_tol`])
     pub h_tol: Option<f64>,
+    /// the most Newton starts for a vector μ (redundancy above 1; at least 1)
+    pub seeds: usize,
 }
 
 impl Default for ExtremalOptions {
-    /// [−w, w], 401 samples, the default H tolerance.
+    /// [−w, w], 401 samples, the default H tolerance, 16 Newton starts.
     fn default() -> Self {
         Self {
             lo: None,
             hi: None,
             samples: 401,
             h_tol: None,
+            seeds: 16,
         }
     }
 }
@@ -59,20 +64,66 @@ impl ExtremalOptions {
         self.h_tol = Some(h_tol);
         self
     }
+    /// With at most this many Newton starts for a vector μ.
+    pub fn seeds(mut self, seeds: usize) -> Self {
+        self.seeds = seeds;
+        self
+    }
 }
 
-/// Every periodic extremal for μ in [lo, hi] (redundancy 1): H sampled at
-/// `samples` points (in lanes), each sign change of Nᵀe bracketed and refined
-/// inside its bracket by Chandrupatla's method (inverse quadratic
-/// interpolation, the first step through a neighbouring sample; plain shots,
-/// no sensitivities), the refinements with H above `h_tol`
-/// (maxima of H, not zeros) dropped, duplicates merged, sorted by μ, and the
-/// least cost labelled global.
-pub fn extremals<C: Chain, T: Task, K: Metric>(
+/// How [`search_extremals`] looked for the extremals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ExtremalMethod {
+    /// a scalar μ: every sign change of Nᵀe between neighbouring samples
+    /// bracketed and refined (this many brackets)
+    Brackets {
+        /// sign changes bracketed
+        brackets: usize,
+    },
+    /// a vector μ (redundancy above 1): Newton from μ = 0, the cube's centre and the
+    /// lowest samples of H spread apart (this many starts); a zero no start
+    /// leads to is missed
+    NewtonFromSeeds {
+        /// Newton solves run
+        seeds: usize,
+    },
+}
+
+/// The extremals [`search_extremals`] found, and how it looked for them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExtremalSearch {
+    /// sorted by μ (lexicographically for a vector μ), the least cost
+    /// labelled global
+    pub extremals: Vec<Extremal>,
+    /// brackets of a scalar μ or Newton's starts for a vector one
+    pub method: ExtremalMethod,
+}
+
+/// Every periodic extremal for μ in [lo, hi] ([`search_extremals`] without
+/// how it looked).
+pub fn extremals<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     opts: ExtremalOptions,
 ) -> Result<Vec<Extremal>, PeriodicError> {
-    problem.require_scalar("extremals")?;
+    search_extremals(problem, opts).map(|s| s.extremals)
+}
+
+/// Every periodic extremal for μ in [lo, hi] (in every coordinate of μ).
+///
+/// Redundancy 1: H sampled at `samples` points (in lanes), each sign change
+/// of Nᵀe bracketed and refined inside its bracket by Chandrupatla's method
+/// (inverse quadratic interpolation, the first step through a neighbouring
+/// sample; plain shots, no sensitivities), the refinements with H above
+/// `h_tol` (maxima of H, not zeros) dropped, duplicates merged, sorted by μ.
+/// Redundancy above 1: H sampled at `samples` Halton points of the cube,
+/// Newton from μ = 0, its centre and the lowest samples spread apart (at most
+/// `opts.seeds` starts), the zeros inside the cube kept (`extremals_multi.rs`).
+/// The least cost is labelled global.
+pub fn search_extremals<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
+    problem: &Problem<C, T, K>,
+    opts: ExtremalOptions,
+) -> Result<ExtremalSearch, PeriodicError> {
     let w = problem.start().manipulability();
     let (lo, hi) = (opts.lo.unwrap_or(-w), opts.hi.unwrap_or(w));
     let samples = opts.samples;
@@ -93,31 +144,40 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
     let h_tol = opts.h_tol.unwrap_or(default_h_tol(problem.tol()));
     // refined as far as a solve closes its motion (never looser than h_tol)
     let target = crate::closing_h_tol(problem.tol()).min(h_tol);
-    let brackets = brackets(problem, lo, hi, samples, target);
-    let found: Vec<Shot> = brackets
-        .par_iter()
-        .filter_map(|b| {
-            // a sample already at the zero is the extremal
-            for (zero, g) in &b.ends {
-                match zero {
-                    Some(s) => return Some(s.clone()),
-                    None if *g == 0.0 => return None,
-                    None => {}
+    let (found, method) = if problem.redundancy() > 1 {
+        let (found, seeds) =
+            extremals_multi(problem, (lo, hi), samples, opts.seeds, (h_tol, target))?;
+        (found, ExtremalMethod::NewtonFromSeeds { seeds })
+    } else {
+        let brackets = brackets(problem, lo, hi, samples, target);
+        let method = ExtremalMethod::Brackets {
+            brackets: brackets.len(),
+        };
+        let mut found: Vec<Shot> = brackets
+            .par_iter()
+            .filter_map(|b| {
+                // a sample already at the zero is the extremal
+                for (zero, g) in &b.ends {
+                    match zero {
+                        Some(s) => return Some(s.clone()),
+                        None if *g == 0.0 => return None,
+                        None => {}
+                    }
                 }
-            }
-            refine_in_bracket(
-                problem,
-                Bracket::new(b.a, b.b, b.outer, 1e-14),
-                h_tol,
-                target,
-            )
-        })
-        .collect();
-    let mut found = found;
-    found.sort_by(|x, y| x.mu[0].total_cmp(&y.mu[0]));
-    found.dedup_by(|x, y| (x.mu[0] - y.mu[0]).abs() < 1e-6 * (1.0 + y.mu[0].abs()));
+                refine_in_bracket(
+                    problem,
+                    Bracket::new(b.a, b.b, b.outer, 1e-14),
+                    h_tol,
+                    target,
+                )
+            })
+            .collect();
+        found.sort_by(|x, y| x.mu[0].total_cmp(&y.mu[0]));
+        found.dedup_by(|x, y| (x.mu[0] - y.mu[0]).abs() < 1e-6 * (1.0 + y.mu[0].abs()));
+        (found, method)
+    };
     let best = found.iter().map(|s| s.cost).fold(f64::INFINITY, f64::min);
-    found
+    let extremals = found
         .into_iter()
         .map(|s| {
             let shot = shoot(problem, &s.mu, ShotOptions { winding: true })?;
@@ -126,7 +186,8 @@ pub fn extremals<C: Chain, T: Task, K: Metric>(
                 shot,
             })
         })
-        .collect()
+        .collect::<Result<_, PeriodicError>>()?;
+    Ok(ExtremalSearch { extremals, method })
 }
 
 /// Samples computed at a time: memory does not grow with `samples` (a

@@ -46,6 +46,7 @@ mod display;
 mod drift;
 mod error;
 mod extremals;
+mod extremals_multi;
 mod gradient;
 mod held;
 mod inside;
@@ -80,7 +81,9 @@ pub use cost::{Cost, Kinetic, Metric, VelocityNorm, WeightedVelocity};
 pub use display::{human, human_vec};
 pub use drift::{drift, local_motion, repeat_solution};
 pub use error::PeriodicError;
-pub use extremals::{Extremal, ExtremalOptions, extremals};
+pub use extremals::{
+    Extremal, ExtremalMethod, ExtremalOptions, ExtremalSearch, extremals, search_extremals,
+};
 pub use gradient::solve_gradient;
 pub use inside::solve_periodic_within;
 pub use integrate::{Variational, integrate_sensitive, integrate_state};

@@ -47,11 +47,13 @@ pub(crate) fn mu0_of(p: &PlanarProblem, given: Option<Floats<'_>>) -> PyResult<V
 
 /// At least `min` samples.
 pub(crate) fn check_samples(samples: usize, min: usize) -> PyResult<()> {
-    if samples < min {
-        return Err(bad_input(
-            "samples",
-            format!("{samples} is too few, at least {min}"),
-        ));
+    check_at_least("samples", samples, min)
+}
+
+/// A count of at least `min`, else bad input naming it.
+pub(crate) fn check_at_least(what: &'static str, n: usize, min: usize) -> PyResult<()> {
+    if n < min {
+        return Err(bad_input(what, format!("{n} is too few, at least {min}")));
     }
     Ok(())
 }

@@ -290,9 +290,10 @@ impl Problem {
     /// Every periodic extremal (root of Nᵀe) for μ in [mu_min, mu_max]
     /// (default ±manipulability at q0 for a planar arm; for a robot with
     /// velocity limits the μ keeping every joint within its limit at t0,
-    /// widened by 5 %), sorted by μ, redundancy 1; an empty list when there
-    /// is none.
-    #[pyo3(signature = (samples = 401, mu_min = None, mu_max = None, h_tol = None))]
+    /// widened by 5 %), sorted by μ; an empty list when there is none. A
+    /// vector μ: the zeros Newton reaches from at most `seeds` starts in
+    /// that cube (a zero no start leads to is missed; see the stub).
+    #[pyo3(signature = (samples = 401, mu_min = None, mu_max = None, h_tol = None, seeds = 16))]
     fn extremals(
         &self,
         py: Python<'_>,
@@ -300,15 +301,17 @@ impl Problem {
         mu_min: Option<f64>,
         mu_max: Option<f64>,
         h_tol: Option<f64>,
+        seeds: usize,
     ) -> PyResult<Vec<Extremal>> {
-        self.inner
-            .require_scalar("extremals")
-            .map_err(value_error)?;
         let r = ::cyclik::bounds::mu_range(&self.inner, &self.info, mu_min, mu_max)
             .map_err(value_error)?;
         let (lo, hi) = (r.lo, r.hi);
         check_samples(samples, 3)?;
-        let mut opts = ExtremalOptions::default().range(lo, hi).samples(samples);
+        crate::args::check_at_least("seeds", seeds, 1)?;
+        let mut opts = ExtremalOptions::default()
+            .range(lo, hi)
+            .samples(samples)
+            .seeds(seeds);
         opts.h_tol = h_tol;
         let p = &self.inner;
         let found = py.detach(|| p.extremals(opts)).map_err(value_error)?;

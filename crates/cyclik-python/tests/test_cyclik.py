@@ -441,6 +441,20 @@ def test_the_periodic_optimum_is_a_minimum_along_the_self_motion_set(task1):
     s = task1.periodic()
     assert s.converged and s.kind == "minimum" and s.descents == 0
     assert s.curvature.shape == (1,) and s.curvature[0] > 0
+    assert s.constant_directions == 0
+
+
+def test_a_vector_mu_has_extremals_by_newton_from_seeds():
+    # redundancy 2: the zeros Newton reaches from mu = 0, the centre and the
+    # lowest samples of H; the one solve finds among them
+    four = cyclik.Problem(links=[3, 2.5, 2, 1])
+    solved = four.solve(method="newton")
+    ex = four.extremals(samples=51, seeds=4)
+    assert ex and all(e.mu.shape == (2,) for e in ex)
+    assert any(np.allclose(e.mu, solved.mu, atol=1e-6) for e in ex), [e.mu for e in ex]
+    assert sum(e.is_global for e in ex) == 1
+    with pytest.raises(ValueError, match="seeds: 0 is too few"):
+        four.extremals(seeds=0)
 
 
 # --- the one description of a problem: the keys of a problem file ---

@@ -16,10 +16,10 @@
 use crate::{PlanarProblem, SpecProblem};
 use cyclik_kinematics::Vector;
 use cyclik_periodic::{
-    Closed, EulerLagrange, Extremal, ExtremalOptions, JointBounds, LimitArc, PeriodicError,
-    PeriodicOptions, PeriodicReached, PeriodicSolution, PeriodicWithin, PeriodicWithinOptions,
-    SearchOptions, Shot, Solution, Start, SweepSample, WithinOptions, WithinReached,
-    WithinSolution,
+    Closed, EulerLagrange, Extremal, ExtremalOptions, ExtremalSearch, JointBounds, LimitArc,
+    PeriodicError, PeriodicOptions, PeriodicReached, PeriodicSolution, PeriodicWithin,
+    PeriodicWithinOptions, SearchOptions, Shot, Solution, Start, SweepSample, WithinOptions,
+    WithinReached, WithinSolution,
 };
 
 /// The searches, sweeps and samplings of a problem, compiled once in the
@@ -61,7 +61,12 @@ pub trait Algorithms {
     /// [`sweep`](crate::sweep): H and the cost at each μ.
     fn sweep(&self, mus: &[f64]) -> Result<Vec<SweepSample>, PeriodicError>;
     /// [`extremals`](crate::extremals): every periodic extremal in a range.
-    fn extremals(&self, opts: ExtremalOptions) -> Result<Vec<Extremal>, PeriodicError>;
+    fn extremals(&self, opts: ExtremalOptions) -> Result<Vec<Extremal>, PeriodicError> {
+        self.search_extremals(opts).map(|s| s.extremals)
+    }
+    /// [`search_extremals`](crate::periodic::search_extremals): the
+    /// extremals in a range, and how they were looked for.
+    fn search_extremals(&self, opts: ExtremalOptions) -> Result<ExtremalSearch, PeriodicError>;
     /// [`trajectory`](crate::trajectory): the states (q, q̇, r) at `times`.
     fn trajectory(&self, mu: &[f64], times: &[f64]) -> Result<Vec<Vec<f64>>, PeriodicError>;
     /// [`local_motion`](crate::local_motion): the pseudo-inverse control's
@@ -164,8 +169,11 @@ macro_rules! compiled_here {
             fn sweep(&self, mus: &[f64]) -> Result<Vec<SweepSample>, PeriodicError> {
                 cyclik_periodic::sweep(self, mus)
             }
-            fn extremals(&self, opts: ExtremalOptions) -> Result<Vec<Extremal>, PeriodicError> {
-                cyclik_periodic::extremals(self, opts)
+            fn search_extremals(
+                &self,
+                opts: ExtremalOptions,
+            ) -> Result<ExtremalSearch, PeriodicError> {
+                cyclik_periodic::search_extremals(self, opts)
             }
             fn trajectory(
                 &self,

@@ -104,17 +104,18 @@ pub mod periodic {
     #[allow(deprecated)]
     pub use cyclik_periodic::JointLimits;
     pub use cyclik_periodic::{
-        Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalOptions, FLAT_PROBES,
-        InstructionSet, JointBounds, Kinetic, LimitArc, LimitPenalty, Metric, NegManipulability,
-        PeriodicError, PeriodicOptions, PeriodicReached, PeriodicSolution, PeriodicWithin,
-        PeriodicWithinOptions, PostureCost, Problem, ProblemBuilder, SearchMethod, SearchOptions,
-        Shot, ShotOptions, Side, Solution, Spline, Start, Stationary, StationaryKind, Stop,
-        SweepSample, Task, VelocityNorm, WeightedVelocity, WithinOptions, WithinReached,
-        WithinSolution, accel_within, closing_h_tol, default_h_tol, drift, extremals, human,
-        human_vec, lane_instruction_set, linspace, linspace_at, local_motion, path_integral,
-        repeat_solution, shoot, shoot_from, shoot_sensitive, shot_within, solve_closed,
-        solve_gradient, solve_newton, solve_newton_closed, solve_periodic, solve_periodic_global,
-        solve_periodic_within, solve_within, sweep, trajectory, trajectory_within,
+        Basis, Circle, Closed, Cost, Ellipse, Extremal, ExtremalMethod, ExtremalOptions,
+        ExtremalSearch, FLAT_PROBES, InstructionSet, JointBounds, Kinetic, LimitArc, LimitPenalty,
+        Metric, NegManipulability, PeriodicError, PeriodicOptions, PeriodicReached,
+        PeriodicSolution, PeriodicWithin, PeriodicWithinOptions, PostureCost, Problem,
+        ProblemBuilder, SearchMethod, SearchOptions, Shot, ShotOptions, Side, Solution, Spline,
+        Start, Stationary, StationaryKind, Stop, SweepSample, Task, VelocityNorm, WeightedVelocity,
+        WithinOptions, WithinReached, WithinSolution, accel_within, closing_h_tol, default_h_tol,
+        drift, extremals, human, human_vec, lane_instruction_set, linspace, linspace_at,
+        local_motion, path_integral, repeat_solution, search_extremals, shoot, shoot_from,
+        shoot_sensitive, shot_within, solve_closed, solve_gradient, solve_newton,
+        solve_newton_closed, solve_periodic, solve_periodic_global, solve_periodic_within,
+        solve_within, sweep, trajectory, trajectory_within,
     };
 }
 

@@ -3,10 +3,10 @@
 use super::{Ran, build};
 use crate::args::ExtremalsArgs;
 use crate::failure::Failure;
-use crate::format::{human, one_line};
+use crate::format::{human, human_vec, one_line};
 use crate::json::{ExtremalJson, ExtremalsJson};
 use cyclik::Algorithms;
-use cyclik::periodic::{ExtremalOptions, LimitArc};
+use cyclik::periodic::{ExtremalMethod, ExtremalOptions, LimitArc};
 use cyclik::{Error, LimitsMode, Shot};
 
 /// An extremal as returned: the free one, or under respect the motion
@@ -23,7 +23,6 @@ use std::fmt::Write;
 
 pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> {
     let (p, info) = build(&a.problem)?;
-    p.require_scalar("extremals")?;
     let range = cyclik::bounds::mu_range(&p, &info, a.mu_min, a.mu_max)?;
     let (lo, hi) = (range.lo, range.hi);
     if a.samples < 3 {
@@ -33,13 +32,24 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         }
         .into());
     }
-    let mut opts = ExtremalOptions::default().range(lo, hi).samples(a.samples);
+    if a.seeds < 1 {
+        return Err(Error::BadInput {
+            what: "seeds",
+            message: format!("{} is too few, at least 1", a.seeds),
+        }
+        .into());
+    }
+    let mut opts = ExtremalOptions::default()
+        .range(lo, hi)
+        .samples(a.samples)
+        .seeds(a.seeds);
     opts.h_tol = a.h_tol;
-    let found = p.extremals(opts)?;
+    let search = p.search_extremals(opts)?;
+    let found = &search.extremals;
     // under respect, each extremal that leaves the limits is replaced by the
     // least-cost closed motion inside them from it
     let mut motions: Vec<Motion> = Vec::with_capacity(found.len());
-    for e in &found {
+    for e in found {
         let respected = cyclik::bounds::respect_limits(&p, &info, &e.shot.mu)?;
         let respect = (info.limits_mode == LimitsMode::Respect
             && info.limits.iter().any(Option::is_some))
@@ -96,7 +106,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     for j in list.iter().filter(|j| j.respect == Some("not_found")) {
         let w = format!(
             "the extremal at mu = {} leaves the joints' limits by {} rad and no closed motion inside them was found from it: it is returned free (limits report returns every extremal free)",
-            human(j.mu[0]),
+            mu_text(&j.mu),
             human(j.max_limit_violation.unwrap_or(0.0))
         );
         eprintln!("cyclik: warning: {w}");
@@ -112,21 +122,39 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     }
     let mut o = String::new();
     // writing into a String cannot fail
+    let k = p.redundancy();
+    let cube = if k > 1 {
+        format!("^{k}")
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         o,
-        "cyclik extremals: {} periodic extremals for mu in [{}, {}] rad/s ({})",
+        "cyclik extremals: {} periodic extremals for mu in [{}, {}]{cube} rad/s ({})",
         found.len(),
         human(lo),
         human(hi),
         range.source.reason()
     );
+    if let ExtremalMethod::NewtonFromSeeds { seeds } = search.method {
+        let _ = writeln!(
+            o,
+            "  found by Newton from {seeds} starts (mu = 0, the centre and the lowest of {} samples of H, spread apart): a zero no start leads to is missed; more --samples or --seeds look harder",
+            a.samples
+        );
+    }
     // an arm with joint limits: how far each extremal leaves them
     let limited = list
         .iter()
         .any(|e: &ExtremalJson| e.max_limit_violation.is_some());
+    // the μ column as wide as its widest entry (a vector μ)
+    let wmu = motions
+        .iter()
+        .map(|m| mu_text(&m.shot.mu).chars().count())
+        .fold(12, usize::max);
     let _ = writeln!(
         o,
-        "  {:>12}  {:>14}  {:>8}  {:>10}  global{}",
+        "  {:>wmu$}  {:>14}  {:>8}  {:>10}  global{}",
         "mu (rad/s)",
         "cost",
         "winding",
@@ -145,8 +173,8 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         };
         let _ = writeln!(
             o,
-            "  {:>12}  {:>14}  {:>8}  {:>10}  {:<6}{outside}",
-            human(e.shot.mu[0]),
+            "  {:>wmu$}  {:>14}  {:>8}  {:>10}  {:<6}{outside}",
+            mu_text(&e.shot.mu),
             human(e.shot.cost),
             w,
             human(e.shot.h),
@@ -155,7 +183,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         if let Some(c) = e.free_cost {
             let _ = writeln!(
                 o,
-                "  {:>12}  inside the limits: {} (the free extremal costs {})",
+                "  {:>wmu$}  inside the limits: {} (the free extremal costs {})",
                 "",
                 cyclik::bounds::arcs_line(&e.arcs, &info.joint_names),
                 human(c)
@@ -164,13 +192,21 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         if e.respect == Some("not_found") {
             let _ = writeln!(
                 o,
-                "  {:>12}  no closed motion inside the limits was found from this extremal: it is shown free, with its violation",
+                "  {:>wmu$}  no closed motion inside the limits was found from this extremal: it is shown free, with its violation",
                 ""
             );
         }
     }
     // none found is a search that failed: exit 1, and why
-    let failed = found.is_empty().then(|| {
+    let failed = found.is_empty().then(|| match search.method {
+        ExtremalMethod::NewtonFromSeeds { seeds } => format!(
+            "no periodic extremal found in [{}, {}]^{k} ({}): Newton from {seeds} starts (mu = 0, the centre and the lowest of {} samples of H) reached no zero inside; give more --seeds or --samples, or a wider --mu-min/--mu-max",
+            human(lo),
+            human(hi),
+            range.source.reason(),
+            a.samples
+        ),
+        _ => {
         let (count, first) = failed_samples(&p, lo, hi, a.samples);
         let why = match &first {
             None => "Nᵀe changes sign nowhere, or every refinement stopped above the H tolerance"
@@ -194,6 +230,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             range.source.reason(),
             a.samples
         )
+        }
     });
     Ok(Ran {
         json: ExtremalsJson {
@@ -201,6 +238,14 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
             mu_range: [lo, hi],
             mu_range_source: range.source.name(),
             samples: a.samples,
+            search: match search.method {
+                ExtremalMethod::NewtonFromSeeds { .. } => "newton_from_seeds",
+                _ => "brackets",
+            },
+            seeds: match search.method {
+                ExtremalMethod::NewtonFromSeeds { seeds } => Some(seeds),
+                _ => None,
+            },
             joint_names: info.joint_names.clone(),
             warnings,
         },
@@ -233,4 +278,12 @@ fn failed_samples(
         start = end;
     }
     (count, first)
+}
+
+/// μ for a person: the number for a scalar μ, the vector otherwise.
+fn mu_text(mu: &[f64]) -> String {
+    match mu {
+        [m] => human(*m),
+        m => human_vec(m),
+    }
 }

@@ -10,7 +10,7 @@ pub mod respect_panda;
 pub mod timing;
 pub mod weights;
 
-use crate::common::cyclik;
+use crate::common::{cyclik, nums};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Output;
@@ -361,15 +361,77 @@ fn other_tasks_and_arms_from_the_command_line() {
     let v = json(&out);
     assert_eq!(v["mu"].as_array().unwrap().len(), 2);
     assert!(v["winding"].is_null());
-    // sweep and extremals refuse redundancy 2 with exit 2
+    // a sweep refuses redundancy 2 with exit 2; extremals takes it (Newton
+    // from seeds over a cube of μ) and finds the extremal solve found
+    let out = cyclik(&[
+        "sweep",
+        "--links",
+        "3,2.5,2,1",
+        "--q0",
+        "0.8267,-0.7205,-1.1012,-1.2279",
+        "--out",
+        std::env::temp_dir()
+            .join(format!("cyclik-test-sweep4-{}.csv", std::process::id()))
+            .to_str()
+            .unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let e = json(&cyclik(&[
+        "extremals",
+        "--links",
+        "3,2.5,2,1",
+        "--q0",
+        "0.8267,-0.7205,-1.1012,-1.2279",
+        "--samples",
+        "51",
+        "--seeds",
+        "4",
+        "--json",
+    ]));
+    assert_eq!(
+        (&e["search"], e["seeds"].as_u64()),
+        (&Value::from("newton_from_seeds"), Some(4))
+    );
+    let mu = nums(&v["mu"]);
+    let found = e["extremals"].as_array().unwrap();
+    assert!(
+        found.iter().any(|x| nums(&x["mu"])
+            .iter()
+            .zip(&mu)
+            .all(|(a, b)| (a - b).abs() < 1e-6)),
+        "solve's {mu:?} not among {found:?}"
+    );
+    let text = String::from_utf8(
+        cyclik(&[
+            "extremals",
+            "--links",
+            "3,2.5,2,1",
+            "--q0",
+            "0.8267,-0.7205,-1.1012,-1.2279",
+            "--samples",
+            "51",
+            "--seeds",
+            "4",
+        ])
+        .stdout,
+    )
+    .unwrap();
+    assert!(
+        text.contains("]^2 rad/s") && text.contains("found by Newton from 4 starts"),
+        "{text}"
+    );
+    // and at least one start
     let out = cyclik(&[
         "extremals",
         "--links",
         "3,2.5,2,1",
         "--q0",
         "0.8267,-0.7205,-1.1012,-1.2279",
+        "--seeds",
+        "0",
     ]);
     assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("seeds: 0 is too few, at least 1"));
 }
 
 #[test]

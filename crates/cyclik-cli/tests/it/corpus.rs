@@ -12,61 +12,22 @@
 //! hundredfold margin (the cost moves with μ to first order, and μ is found
 //! to about tol).
 //!
-//! What fails today is listed in `EXPECTED`, each with the open item: such a
-//! check is run and must still fail (so that a fix shows up here and the
-//! entry is removed). `SLOW` checks are not run (debug time).
+//! Every check passes on every chain; `SLOW` checks are not run (debug
+//! time). Above redundancy 1 `extremals` is Newton from seeds over a cube
+//! of μ, and must find Newton's μ in every coordinate.
 
 use crate::common::{nums, root};
 use serde_json::Value;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// A check that fails today: chain, check, and why (the open item).
-enum Expected {
-    /// run, and it must fail
-    Fails(&'static str, &'static str, &'static str),
-}
-use Expected::Fails;
-
-/// The checks: "solve velocity", "solve kinetic", "extremals velocity",
-/// "extremals kinetic", "periodic".
-const EXPECTED: &[Expected] = &[
-    // extremals is for redundancy 1 only (a scalar μ).
-    Fails(
-        "human",
-        "extremals velocity",
-        "redundancy 2: extremals needs redundancy 1",
-    ),
-    Fails(
-        "human",
-        "extremals kinetic",
-        "redundancy 2: extremals needs redundancy 1",
-    ),
-    Fails(
-        "ur5",
-        "extremals velocity",
-        "redundancy 3: extremals needs redundancy 1",
-    ),
-    Fails(
-        "ur5",
-        "extremals kinetic",
-        "redundancy 3: extremals needs redundancy 1",
-    ),
-    Fails(
-        "so101",
-        "extremals velocity",
-        "redundancy 2: extremals needs redundancy 1",
-    ),
-    Fails(
-        "so101",
-        "extremals kinetic",
-        "redundancy 2: extremals needs redundancy 1",
-    ),
-];
-
 /// Checks that pass in the release table (docs/corpus.md, about a second
 /// each) but take over a minute in a debug build: not run here.
-const SLOW: &[(&str, &str)] = &[("g1", "extremals kinetic"), ("so101", "periodic")];
+const SLOW: &[(&str, &str)] = &[
+    ("g1", "extremals kinetic"),
+    ("so101", "extremals kinetic"),
+    ("so101", "periodic"),
+];
 
 fn slow(chain: &str, check: &str) -> bool {
     SLOW.contains(&(chain, check))
@@ -74,13 +35,6 @@ fn slow(chain: &str, check: &str) -> bool {
 
 /// How long one debug run may take before it counts as a failure.
 const DEADLINE: Duration = Duration::from_secs(60);
-
-fn expected(chain: &str, check: &str) -> Option<&'static str> {
-    EXPECTED.iter().find_map(|e| match e {
-        Fails(c, k, why) if *c == chain && *k == check => Some(*why),
-        Fails(..) => None,
-    })
-}
 
 fn fixtures() -> Value {
     let text = std::fs::read_to_string(root("data/robots/corpus/fixtures.json")).unwrap();
@@ -197,15 +151,10 @@ fn inspect_agrees(c: &Value) {
     }
 }
 
-/// One check's outcome against what is expected of it.
+/// One check's outcome: every check of every chain passes.
 fn verdict(name: &str, check: &str, outcome: Result<(), String>) {
-    match (expected(name, check), outcome) {
-        (None, Ok(())) => {}
-        (None, Err(e)) => panic!("{name}, {check}: {e}"),
-        (Some(why), Ok(())) => panic!(
-            "{name}, {check} passes now (it was expected to fail: {why}): remove it from EXPECTED and docs/corpus.md"
-        ),
-        (Some(_), Err(_)) => {}
+    if let Err(e) = outcome {
+        panic!("{name}, {check}: {e}");
     }
 }
 
@@ -283,25 +232,30 @@ fn check(name: &str) {
         if slow(name, &check) {
             continue;
         }
-        if expected(name, &check).is_none() && mu.is_none() {
+        if mu.is_none() {
             panic!("{name}, {check}: no μ from solve {cost} to look for");
         }
-        // the default range, a quarter of the default 401 samples (debug time)
+        // the default range, a quarter of the default 401 samples and of the
+        // 16 Newton starts of a vector μ (debug time)
         let found = run(&with(
             "extremals",
             &c,
-            &["--cost", cost, "--samples", "101"],
+            &["--cost", cost, "--samples", "101", "--seeds", "4"],
         ))
         .and_then(|v| {
-            let mus: Vec<f64> = v["extremals"]
+            let mus: Vec<Vec<f64>> = v["extremals"]
                 .as_array()
                 .unwrap()
                 .iter()
-                .map(|e| nums(&e["mu"])[0])
+                .map(|e| nums(&e["mu"]))
                 .collect();
+            // every coordinate of μ (a vector above redundancy 1) to 1e-6
+            let near = |x: &[f64], m: &[f64]| {
+                x.len() == m.len() && x.iter().zip(m).all(|(a, b)| (a - b).abs() <= 1e-6)
+            };
             match &mu {
-                Some(m) if mus.iter().any(|x| (x - m[0]).abs() <= 1e-6) => Ok(()),
-                Some(m) => Err(format!("Newton's μ {} not among {mus:?}", m[0])),
+                Some(m) if mus.iter().any(|x| near(x, m)) => Ok(()),
+                Some(m) => Err(format!("Newton's μ {m:?} not among {mus:?}")),
                 None => Err("no μ from solve".to_string()),
             }
         });

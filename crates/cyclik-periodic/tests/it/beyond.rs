@@ -13,7 +13,7 @@ fn arm() -> PlanarChain {
     PlanarChain::new(&[3.0, 2.5, 2.0]).unwrap()
 }
 
-type P<K = VelocityNorm> = Problem<PlanarChain, Circle, K>;
+pub(crate) type P<K = VelocityNorm> = Problem<PlanarChain, Circle, K>;
 
 fn problem<K: Metric>(q0: &[f64], cost: Cost<K>) -> P<K> {
     Problem::builder(arm(), Circle::paper())
@@ -128,7 +128,7 @@ fn each_refined_extremal_is_newtons_zero_to_the_h_tolerance() {
     closes_like_newton(&problem(&A, Cost::kinetic(PointMasses::unit(&arm()))), 6);
 }
 
-fn closes_like_newton<K: Metric>(p: &P<K>, count: usize) {
+fn closes_like_newton<K: Metric + Clone>(p: &P<K>, count: usize) {
     let ex = extremals(p, ExtremalOptions::default()).unwrap();
     assert_eq!(ex.len(), count);
     for e in &ex {
@@ -316,7 +316,7 @@ fn the_local_motion_sampled_in_one_run_is_the_drift_and_stays_on_the_path() {
     assert!(local_motion(&p, &[0.0, f64::NAN]).is_err());
 }
 
-fn four_link() -> P {
+pub(crate) fn four_link() -> P {
     let arm = PlanarChain::new(&[3.0, 2.5, 2.0, 1.0]).unwrap();
     // a posture near x(0) = (5, 0), projected by the problem
     Problem::builder(arm, Circle::paper())

@@ -2,6 +2,7 @@
 //! for all of them, shared helpers in `common`), a module per concern.
 
 mod beyond;
+mod extremals_multi;
 mod lanes;
 mod paper;
 mod rhs_properties;

@@ -288,11 +288,15 @@ class Problem:
         mu_min: Optional[float] = None,
         mu_max: Optional[float] = None,
         h_tol: Optional[float] = None,
+        seeds: int = 16,
     ) -> List[Extremal]:
         """Every periodic extremal in the μ range, sorted by μ (empty when
         there is none). The default range: ±manipulability at q0 for a planar
         arm; for a robot with velocity limits the μ keeping every joint within
-        its limit at t0, widened by 5 %."""
+        its limit at t0, widened by 5 %. For redundancy above 1 the range is a
+        cube, sampled at `samples` Halton points, and the extremals are the
+        zeros Newton reaches from at most `seeds` starts (μ = 0, the centre and the
+        lowest samples of H): a zero no start leads to is missed."""
     def periodic(
         self,
         mu0: Optional[Mu] = None,
