@@ -150,9 +150,15 @@ mod tests {
 
     #[test]
     fn the_halton_set_is_the_radical_inverse_in_each_prime() {
-        assert_eq!(halton(0, 2), vec![0.5, 1.0 / 3.0]);
-        assert_eq!(halton(1, 2), vec![0.25, 2.0 / 3.0]);
-        assert_eq!(halton(2, 3), vec![0.75, 1.0 / 9.0, 3.0 / 5.0]);
+        let close = |a: Vec<f64>, b: &[f64]| {
+            assert!(
+                a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-15),
+                "{a:?} vs {b:?}"
+            );
+        };
+        close(halton(0, 2), &[0.5, 1.0 / 3.0]);
+        close(halton(1, 2), &[0.25, 2.0 / 3.0]);
+        close(halton(2, 3), &[0.75, 1.0 / 9.0, 3.0 / 5.0]);
         // every point inside the unit cube, none twice
         let pts: Vec<Vec<f64>> = (0..500).map(|i| halton(i, 3)).collect();
         assert!(pts.iter().flatten().all(|u| (0.0..1.0).contains(u)));

@@ -440,24 +440,11 @@ fn a_four_link_arm_converges_and_the_basis_does_not_matter() {
 }
 
 #[test]
-fn sweep_and_extremals_refuse_redundancy_above_one() {
+fn a_sweep_refuses_redundancy_above_one() {
+    // (extremals takes it: extremals_multi.rs)
     let p = four_link();
     assert!(matches!(
         sweep(&p, &[0.0]),
-        Err(PeriodicError::NotScalar { redundancy: 2, .. })
-    ));
-    assert!(matches!(
-        extremals(
-            &p,
-            ExtremalOptions::default()
-                .range(-1.0, 1.0)
-                .samples(11)
-                .h_tol(1e-14)
-        ),
-        Err(PeriodicError::NotScalar { redundancy: 2, .. })
-    ));
-    assert!(matches!(
-        solve_periodic_global(&p, PeriodicOptions::default()),
         Err(PeriodicError::NotScalar { redundancy: 2, .. })
     ));
 }
