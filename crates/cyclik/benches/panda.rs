@@ -1,7 +1,8 @@
 //! The Franka Panda's problem of `data/panda-circle.toml` (7 joints, pose
 //! task m = 6, tol 1e-10): one right-hand-side evaluation as a step takes it
 //! (kinetic energy of the URDF's rigid bodies, and the joint-velocity norm),
-//! and one shot with each cost. `scripts/bench_panda.sh` runs these beside
+//! one shot with each cost, and the global periodic search
+//! (`panda/periodic_global_*`). `scripts/bench_panda.sh` runs these beside
 //! Pinocchio's benchmark of what one kinetic right-hand side needs.
 //!
 //! Besides criterion's figures the bench prints, for each, the fastest of 50
@@ -111,6 +112,38 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// `periodic --global` on the Panda's circle, free of the limits (issue 24's
+/// bars: 0.1 s velocity, 0.3 s kinetic, whole process).
+fn global(c: &mut Criterion) {
+    use cyclik::Algorithms;
+    use cyclik::periodic::PeriodicOptions;
+    for (name, cost) in [
+        ("periodic_global_velocity", CostKind::Velocity),
+        ("periodic_global_kinetic", CostKind::Kinetic),
+    ] {
+        if !wanted(name) {
+            continue;
+        }
+        let p = problem(cost);
+        c.bench_function(&format!("panda/{name}"), |b| {
+            b.iter(|| {
+                let s = p.solve_periodic_global(PeriodicOptions::default()).unwrap();
+                assert!(s.converged);
+                s
+            })
+        });
+    }
+}
+
+criterion_group! {
+    name = searches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(3));
+    targets = global
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
@@ -118,4 +151,4 @@ criterion_group! {
         .measurement_time(std::time::Duration::from_secs(2));
     targets = bench
 }
-criterion_main!(benches);
+criterion_main!(benches, searches);
