@@ -33,7 +33,7 @@ pub(crate) enum Cmd {
     Solve(SolveArgs),
     /// Sample H(μ) and r(μ) over a range (redundancy 1) and write CSV.
     Sweep(SweepArgs),
-    /// Find every periodic extremal in [−w, w] (redundancy 1) and label the global one.
+    /// Find every periodic extremal in a μ range (a vector μ: the zeros Newton reaches from seeds) and label the global one.
     Extremals(ExtremalsArgs),
     /// Find the fully periodic optimum: start posture free on its self-motion set.
     Periodic(PeriodicArgs),
@@ -61,10 +61,10 @@ pub(crate) struct ExtremalsArgs {
     /// μ = 0, the cube's centre and the lowest samples of H spread apart
     #[arg(long, default_value_t = 16)]
     pub(crate) seeds: usize,
-    /// lower end of the μ range [default: −w]
+    /// lower end of the μ range, in every coordinate [default: −w, or for a robot with velocity limits the μ within them]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_min: Option<f64>,
-    /// upper end of the μ range [default: +w]
+    /// upper end of the μ range [default: +w, or from the velocity limits]
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) mu_max: Option<f64>,
     /// an extremal is a zero with H at most this [default: 1e6·tol²]

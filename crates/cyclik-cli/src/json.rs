@@ -346,8 +346,8 @@ pub struct PeriodicJson {
     /// ascending (empty when `kind` is null)
     pub curvature: Vec<f64>,
     /// how many of those directions leave r* unchanged where the check
-    /// probed it (a symmetry: the result is one of a family of equal optima,
-    /// the one nearest the start searched from); 0 when `kind` is null
+    /// probed it (a symmetry: the result is one of a family of equal
+    /// optima); 0 when `kind` is null or "flat"
     pub constant_directions: usize,
     /// descents from a maximum or a saddle that converged again, lower
     pub descents: usize,

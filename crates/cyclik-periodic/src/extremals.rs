@@ -81,12 +81,18 @@ pub enum ExtremalMethod {
         /// sign changes bracketed
         brackets: usize,
     },
-    /// a vector μ (redundancy above 1): Newton from μ = 0, the cube's centre and the
-    /// lowest samples of H spread apart (this many starts); a zero no start
-    /// leads to is missed
+    /// a vector μ (redundancy above 1): Newton from μ = 0, the cube's centre
+    /// and the lowest samples of H spread apart; a zero no start leads to is
+    /// missed
     NewtonFromSeeds {
         /// Newton solves run
         seeds: usize,
+        /// one of them from μ = 0 (inside the cube)
+        from_zero: bool,
+        /// one from the cube's centre (apart from μ = 0)
+        from_centre: bool,
+        /// the samples whose shot gave an H (the others failed)
+        samples_shot: usize,
     },
 }
 
@@ -145,9 +151,15 @@ pub fn search_extremals<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     // refined as far as a solve closes its motion (never looser than h_tol)
     let target = crate::closing_h_tol(problem.tol()).min(h_tol);
     let (found, method) = if problem.redundancy() > 1 {
-        let (found, seeds) =
-            extremals_multi(problem, (lo, hi), samples, opts.seeds, (h_tol, target))?;
-        (found, ExtremalMethod::NewtonFromSeeds { seeds })
+        let (found, st) = extremals_multi(problem, (lo, hi), samples, opts.seeds, (h_tol, target))?;
+        let seeds = usize::from(st.zero) + usize::from(st.centre) + st.samples;
+        let method = ExtremalMethod::NewtonFromSeeds {
+            seeds,
+            from_zero: st.zero,
+            from_centre: st.centre,
+            samples_shot: st.shot_samples,
+        };
+        (found, method)
     } else {
         let brackets = brackets(problem, lo, hi, samples, target);
         let method = ExtremalMethod::Brackets {

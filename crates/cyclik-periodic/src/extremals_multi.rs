@@ -40,20 +40,19 @@ pub(crate) fn halton(i: usize, k: usize) -> Vec<f64> {
 /// The distinct zeros of Nᵀe in [lo, hi]ᵏ found by Newton from at most
 /// `seeds` starts: μ = 0 when inside, the centre, then of `samples` Halton
 /// points the lowest H first, each more than two sample spacings
-/// ((hi − lo)/samples^(1/k)) from every start taken before in some
-/// coordinate; a zero is kept when its H is at most
+/// ((hi − lo)/samples^(1/k), at most a quarter of hi − lo) from every start
+/// taken before in some coordinate; a zero is kept when its H is at most
 /// `h_tol` (refined to `target`) and it lies in the cube, duplicates (μ
 /// within 1e-6·(1 + |μ|) in every coordinate) merged, sorted by μ
 /// lexicographically. Every shot is held to a step budget of 20 motions
-/// from the centre (at least 1000). Returns them with the number of seeds
-/// run.
+/// from the centre (at least 1000). Returns them with the starts run.
 pub(crate) fn extremals_multi<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
     (lo, hi): (f64, f64),
     samples: usize,
     seeds: usize,
     (h_tol, target): (f64, f64),
-) -> Result<(Vec<Shot>, usize), PeriodicError> {
+) -> Result<(Vec<Shot>, Starts), PeriodicError> {
     let k = problem.redundancy();
     let method = problem.sampling_method();
     let centre = vec![0.5 * (lo + hi); k];
@@ -89,28 +88,36 @@ pub(crate) fn extremals_multi<C: Chain + Clone, T: Task + Clone, K: Metric + Clo
                 ShotOptions::default(),
                 method,
             );
-            s.ok().map(|s| (s.h, mu))
+            s.ok().filter(|s| s.h.is_finite()).map(|s| (s.h, mu))
         })
         .collect();
+    let shot_samples = sampled.len();
     sampled.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let spacing = 2.0 * (hi - lo) / (samples as f64).powf(1.0 / k as f64);
+    // two sample spacings, but at most a quarter of the range: at high
+    // redundancy two spacings span most of the cube, and no start would be
+    // apart from μ = 0
+    let spacing = (2.0 * (hi - lo) / (samples as f64).powf(1.0 / k as f64)).min(0.25 * (hi - lo));
     let apart = |a: &[f64], b: &[f64]| a.iter().zip(b).any(|(x, y)| (x - y).abs() > spacing);
+    let seeds = seeds.max(1);
     // μ = 0 first (the minimum-norm velocity, where a solve starts), when
-    // inside, then the centre
+    // inside, then the centre, then the samples
     let mut starts: Vec<Vec<f64>> = vec![];
-    if lo <= 0.0 && 0.0 <= hi {
+    let from_zero = lo <= 0.0 && 0.0 <= hi;
+    if from_zero {
         starts.push(vec![0.0; k]);
     }
-    if starts.iter().all(|s| apart(s, &centre)) {
+    let from_centre = starts.len() < seeds && starts.iter().all(|s| apart(s, &centre));
+    if from_centre {
         starts.push(centre);
     }
-    starts.truncate(seeds.max(1));
+    let mut from_samples = 0;
     for (_, mu) in sampled {
-        if starts.len() >= seeds.max(1) {
+        if starts.len() >= seeds {
             break;
         }
         if starts.iter().all(|s| apart(s, &mu)) {
             starts.push(mu);
+            from_samples += 1;
         }
     }
     let opts = SearchOptions::new(target).max_shots(SEED_SHOTS);
@@ -141,7 +148,28 @@ pub(crate) fn extremals_multi<C: Chain + Clone, T: Task + Clone, K: Metric + Clo
             .find(|o| o.is_ne())
             .unwrap_or(std::cmp::Ordering::Equal)
     });
-    Ok((found, starts.len()))
+    Ok((
+        found,
+        Starts {
+            zero: from_zero,
+            centre: from_centre,
+            samples: from_samples,
+            shot_samples,
+        },
+    ))
+}
+
+/// The Newton starts [`extremals_multi`] ran.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Starts {
+    /// from μ = 0 (inside the cube)
+    pub zero: bool,
+    /// from the cube's centre (apart from μ = 0)
+    pub centre: bool,
+    /// from the lowest samples of H
+    pub samples: usize,
+    /// the samples whose shot gave an H
+    pub shot_samples: usize,
 }
 
 #[cfg(test)]

@@ -29,15 +29,11 @@ pub(crate) struct NewtonRun<E> {
     pub stop: Stop,
     pub history: Vec<f64>,
     pub last_failure: Option<PeriodicError>,
-    /// the most directions a step took as changing nothing (the Newton
-    /// matrix's rank deficit, [`solve_min_norm`]); 0 when every step was
-    /// a plain Newton step
-    pub dropped: usize,
 }
 
 /// Damped Newton from z0: the step solves ∂G/∂z · s = −G (faer's LU; when
 /// that matrix is singular, the least-squares step of least norm,
-/// [`solve_min_norm`], counted in [`NewtonRun::dropped`]), and is
+/// [`solve_min_norm`]), and is
 /// cut by a factor in [0.25, 0.5] ([`backtrack`]) until the merit falls, giving
 /// up below 2^−`opts.max_halvings` of the Newton step, or sooner when the
 /// merit rises linearly along the step ([`climbs`]); stops
@@ -56,7 +52,6 @@ pub(crate) fn damped_newton<E>(
         stop: Stop::Converged,
         history: vec![],
         last_failure: None,
-        dropped: 0,
     };
     run.history.push(run.point.merit);
     // a line search gives up below the step of max_halvings halvings
@@ -79,11 +74,7 @@ pub(crate) fn damped_newton<E>(
         let step = match solve_dense(&run.point.jac, &minus_g) {
             Some(step) => step,
             None => match solve_min_norm(&run.point.jac, &minus_g) {
-                Some((step, rank)) => {
-                    let k = minus_g.len();
-                    run.dropped = run.dropped.max(k - rank);
-                    step
-                }
+                Some((step, _rank)) => step,
                 None => {
                     run.stop = Stop::SingularNewtonMatrix;
                     break;

@@ -34,8 +34,9 @@ pub fn solve_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     settle(problem, sol, opts, g_tol)
 }
 
-/// The least-cost fully periodic optimum over the whole self-motion manifold of
-/// x(t0) (redundancy 1): the manifold is walked from the start posture along N
+/// The least-cost fully periodic optimum over the self-motion manifold of
+/// x(t0) (redundancy 1) that a screened multistart finds: the manifold is
+/// walked from the start posture along N
 /// (steps of 0.2 rad, re-projected) until it closes, and `opts.seeds`
 /// postures evenly spread along it are screened: r* at each, the fixed-start
 /// Newton from μ = 0 (at most 30 shots, one tangent pair each).
@@ -87,10 +88,13 @@ pub fn solve_periodic_global<C: Chain + Clone, T: Task + Clone, K: Metric + Clon
     // from every other seed at μ = 0
     let r = |i: usize| screened[i].as_ref().map_or(f64::INFINITY, |s| s.0);
     let m = candidates.len();
+    // neighbours round the loop; a walk that did not close has two ends
+    let closed = loop_pts.len() < WALK_MAX;
+    let below = |i: usize, j: Option<usize>| j.is_none_or(|j| r(i) <= r(j));
+    let before = |i: usize| (i > 0 || closed).then(|| (i + m - 1) % m);
+    let after = |i: usize| (i + 1 < m || closed).then(|| (i + 1) % m);
     let mut minima: Vec<usize> = (0..m)
-        .filter(|&i| {
-            r(i).is_finite() && (m < 3 || (r(i) <= r((i + m - 1) % m) && r(i) <= r((i + 1) % m)))
-        })
+        .filter(|&i| r(i).is_finite() && (m < 3 || (below(i, before(i)) && below(i, after(i)))))
         .collect();
     minima.sort_by(|&a, &b| r(a).total_cmp(&r(b)));
     minima.truncate(SCREENED_MINIMA);

@@ -140,7 +140,8 @@ pub enum Stop {
         /// the last σ
         sigma: f64,
     },
-    /// the Newton matrix is singular to working precision
+    /// the Newton matrix is zero or not finite (a singular one takes the
+    /// least-squares step of least norm instead)
     SingularNewtonMatrix,
     /// no damped Newton step lowered the residual
     LineSearchFailed {

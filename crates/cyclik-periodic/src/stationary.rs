@@ -115,8 +115,9 @@ pub(crate) struct Check {
 /// k = 1), δ from [`difference_step`]. Its eigenvalues (Jacobi's method)
 /// give the kind, each resolved beyond [`resolution`]; a direction too flat
 /// to resolve is probed at [`FLAT_PROBES`] on both sides (up to four more
-/// solves each), and the point is a minimum when r* is lower at none of
-/// them. `Ok(None)` when the
+/// solves each; one that does not converge counts neither way), and the
+/// point is a minimum when r* is lower at none of them (a dip nearer than
+/// the first probe is not seen). `Ok(None)` when the
 /// solution did not converge or a fixed-start solve of the check did not.
 pub fn classify_periodic<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,
@@ -203,8 +204,10 @@ pub(crate) fn check<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
             'probe: for d in FLAT_PROBES {
                 for sign in [1.0, -1.0] {
                     let beta: Vec<f64> = v.iter().map(|x| sign * d * x).collect();
-                    let Some(r) = cost_at(&beta)? else {
-                        return Ok(None);
+                    // a probe that cannot be solved shows neither way
+                    let Ok(Some(r)) = cost_at(&beta) else {
+                        same = false;
+                        continue;
                     };
                     if r < r0 - noise {
                         lower = Some(v.iter().map(|x| sign * x).collect());
@@ -219,7 +222,8 @@ pub(crate) fn check<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
             constant += usize::from(same);
         }
         match lower {
-            Some(dir) => downhill = Some(dir),
+            // still flat: the count is of no family
+            Some(dir) => (downhill, constant) = (Some(dir), 0),
             None => kind = StationaryKind::Minimum,
         }
     }

@@ -365,7 +365,7 @@ shot_class!(PeriodicSolution {
     }
     /// How many directions along the self-motion set leave r* unchanged
     /// where the check probed it: the result is one of a family of equal
-    /// optima (int; 0 when `kind` is None).
+    /// optima (int; 0 when `kind` is None or "flat").
     #[getter]
     fn constant_directions(&self) -> usize {
         self.constant_directions

@@ -126,8 +126,9 @@ def test_bad_arguments_are_value_errors(task1):
     four = cyclik.Problem(links=[3, 2.5, 2, 1], q0=FOUR_LINK_Q0)
     with pytest.raises(ValueError, match="redundancy"):
         four.sweep(samples=3)
-    with pytest.raises(ValueError, match="redundancy"):
-        four.extremals(samples=11)
+    # (extremals takes a vector mu: test_a_vector_mu_has_extremals_by_newton_from_seeds)
+    with pytest.raises(ValueError, match="samples"):
+        four.extremals(samples=2)
 
 
 def test_a_failing_search_raises_search_failed():

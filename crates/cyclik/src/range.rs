@@ -53,7 +53,7 @@ pub struct MuRange {
     pub source: RangeSource,
 }
 
-/// The μ range of a scalar-μ problem: `lo`, `hi` where given, the module's
+/// The μ range of a problem (of every coordinate, for a vector μ): `lo`, `hi` where given, the module's
 /// default otherwise. Bad input when the ends are not finite, not ordered, or
 /// so far apart that their width overflows.
 pub fn mu_range(

@@ -136,11 +136,13 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
         human(hi),
         range.source.reason()
     );
-    if let ExtremalMethod::NewtonFromSeeds { seeds } = search.method {
+    let starts = starts_text(&search.method, a.samples, a.seeds);
+    if let Some(starts) = &starts
+        && !found.is_empty()
+    {
         let _ = writeln!(
             o,
-            "  found by Newton from {seeds} starts (mu = 0, the centre and the lowest of {} samples of H, spread apart): a zero no start leads to is missed; more --samples or --seeds look harder",
-            a.samples
+            "  found by Newton from {starts}: a zero no start leads to is missed"
         );
     }
     // an arm with joint limits: how far each extremal leaves them
@@ -199,12 +201,12 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
     }
     // none found is a search that failed: exit 1, and why
     let failed = found.is_empty().then(|| match search.method {
-        ExtremalMethod::NewtonFromSeeds { seeds } => format!(
-            "no periodic extremal found in [{}, {}]^{k} ({}): Newton from {seeds} starts (mu = 0, the centre and the lowest of {} samples of H) reached no zero inside; give more --seeds or --samples, or a wider --mu-min/--mu-max",
+        ExtremalMethod::NewtonFromSeeds { .. } => format!(
+            "no periodic extremal found in [{}, {}]^{k} ({}): Newton from {} reached no zero inside; give more --seeds or --samples, or a wider --mu-min/--mu-max",
             human(lo),
             human(hi),
             range.source.reason(),
-            a.samples
+            starts.as_deref().unwrap_or("its starts"),
         ),
         _ => {
         let (count, first) = failed_samples(&p, lo, hi, a.samples);
@@ -243,7 +245,7 @@ pub(crate) fn compute(a: &ExtremalsArgs) -> Result<Ran<ExtremalsJson>, Failure> 
                 _ => "brackets",
             },
             seeds: match search.method {
-                ExtremalMethod::NewtonFromSeeds { seeds } => Some(seeds),
+                ExtremalMethod::NewtonFromSeeds { seeds, .. } => Some(seeds),
                 _ => None,
             },
             joint_names: info.joint_names.clone(),
@@ -286,4 +288,53 @@ fn mu_text(mu: &[f64]) -> String {
         [m] => human(*m),
         m => human_vec(m),
     }
+}
+
+/// The Newton starts of a vector μ's search, as they were this run: "3
+/// starts (mu = 0, the centre and 1 of the lowest of 401 samples of H, 399
+/// of them shot)", with why fewer than --seeds ran when they did. None for
+/// brackets.
+fn starts_text(method: &ExtremalMethod, samples: usize, asked: usize) -> Option<String> {
+    let ExtremalMethod::NewtonFromSeeds {
+        seeds,
+        from_zero,
+        from_centre,
+        samples_shot,
+    } = *method
+    else {
+        return None;
+    };
+    let from_samples = seeds - usize::from(from_zero) - usize::from(from_centre);
+    let mut kinds = vec![];
+    if from_zero {
+        kinds.push("mu = 0".to_string());
+    }
+    if from_centre {
+        kinds.push("the centre of the range".to_string());
+    }
+    if from_samples > 0 {
+        let shot = if samples_shot < samples {
+            format!(", {samples_shot} of them shot")
+        } else {
+            String::new()
+        };
+        kinds.push(format!(
+            "{from_samples} of the lowest of {samples} samples of H{shot}, spread apart"
+        ));
+    }
+    let list = match kinds.as_slice() {
+        [one] => one.clone(),
+        [a, b] => format!("{a} and {b}"),
+        [a, b, c] => format!("{a}, {b} and {c}"),
+        _ => "no start".to_string(),
+    };
+    let plural = if seeds == 1 { "start" } else { "starts" };
+    let fewer = if seeds < asked {
+        format!(
+            "; fewer than the {asked} of --seeds: no other sample lay apart, more --samples give more"
+        )
+    } else {
+        String::new()
+    };
+    Some(format!("{seeds} {plural} ({list}{fewer})"))
 }

@@ -330,7 +330,7 @@ fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<Str
             let far = cyclik::periodic::FLAT_PROBES[cyclik::periodic::FLAT_PROBES.len() - 1];
             return (
                 Some(format!(
-                    "{line}; r* is the same along {dirs} of the set (probed to ±{far} rad): one of a family of equal optima, the one nearest the posture searched from"
+                    "{line}; r* is the same along {dirs} of the set (probed to ±{far} rad): one of a family of equal optima"
                 )),
                 None,
             );
@@ -343,6 +343,12 @@ fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<Str
         StationaryKind::Maximum => ("a maximum", "not a minimum: r* falls on every side"),
         _ => ("a saddle", "not a minimum: r* falls along some direction"),
     };
+    // --global takes a scalar μ only
+    let global = if s.alpha.len() == 1 {
+        "; --global searches the whole set"
+    } else {
+        ""
+    };
     let after = match s.descents {
         0 => String::new(),
         1 => ", after 1 descent".into(),
@@ -351,7 +357,7 @@ fn stationary_lines(s: &cyclik::PeriodicSolution) -> (Option<String>, Option<Str
     (
         Some(format!("{line}, {why}")),
         Some(format!(
-            "the periodic solution is {what} of the fixed-start cost r* along the self-motion set ({curv}{after}): {why}; --global searches the whole set"
+            "the periodic solution is {what} of the fixed-start cost r* along the self-motion set ({curv}{after}): {why}{global}"
         )),
     )
 }

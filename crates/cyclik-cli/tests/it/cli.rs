@@ -417,8 +417,42 @@ fn other_tasks_and_arms_from_the_command_line() {
     )
     .unwrap();
     assert!(
-        text.contains("]^2 rad/s") && text.contains("found by Newton from 4 starts"),
+        text.contains("]^2 rad/s")
+            && text.contains(
+                "found by Newton from 4 starts (mu = 0 and 3 of the lowest of 51 samples of H"
+            ),
         "{text}"
+    );
+    // the starts named are this run's: one from μ = 0 alone; μ = 0 outside
+    // [1, 3]² is not among them
+    let four = [
+        "extremals",
+        "--links",
+        "3,2.5,2,1",
+        "--q0",
+        "0.8267,-0.7205,-1.1012,-1.2279",
+    ];
+    let one: Vec<&str> = four
+        .iter()
+        .copied()
+        .chain(["--samples", "51", "--seeds", "1"])
+        .collect();
+    let text = String::from_utf8(cyclik(&one).stdout).unwrap();
+    assert!(
+        text.contains("found by Newton from 1 start (mu = 0):"),
+        "{text}"
+    );
+    let off: Vec<&str> = four
+        .iter()
+        .copied()
+        .chain(["--samples", "51", "--mu-min", "1", "--mu-max", "3"])
+        .collect();
+    let out = cyclik(&off);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("(the centre of the range and ") && !err.contains("mu = 0"),
+        "{err}"
     );
     // and at least one start
     let out = cyclik(&[

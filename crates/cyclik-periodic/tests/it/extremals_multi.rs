@@ -11,10 +11,22 @@ fn a_vector_mu_has_its_extremals_found_by_newton_from_seeds() {
     let w = 2.0;
     let opts = ExtremalOptions::default().range(-w, w).samples(101);
     let s = search_extremals(&p, opts).unwrap();
-    let ExtremalMethod::NewtonFromSeeds { seeds } = s.method else {
+    let ExtremalMethod::NewtonFromSeeds {
+        seeds,
+        from_zero,
+        from_centre,
+        samples_shot,
+    } = s.method
+    else {
         panic!("{:?}", s.method)
     };
-    assert!((2..=16).contains(&seeds), "{seeds}");
+    // μ = 0 is the centre of [−2, 2]²: one start, not two
+    assert!((from_zero, from_centre) == (true, false), "{:?}", s.method);
+    assert!(
+        (2..=16).contains(&seeds) && samples_shot <= 101,
+        "{:?}",
+        s.method
+    );
     let ex = &s.extremals;
     assert!(!ex.is_empty());
     // each a zero closed as a solve closes it (H ≤ 50·tol²), inside the cube,
@@ -48,7 +60,46 @@ fn a_vector_mu_has_its_extremals_found_by_newton_from_seeds() {
     assert!(ex.iter().any(near), "{:?} not found", solved.shot.mu);
     // one start: μ = 0 alone, and it finds solve's extremal
     let one = search_extremals(&p, opts.seeds(1)).unwrap();
-    assert_eq!(one.method, ExtremalMethod::NewtonFromSeeds { seeds: 1 });
+    assert!(
+        matches!(
+            one.method,
+            ExtremalMethod::NewtonFromSeeds {
+                seeds: 1,
+                from_zero: true,
+                from_centre: false,
+                ..
+            }
+        ),
+        "{:?}",
+        one.method
+    );
+    // μ = 0 outside [1, 3]²: the centre first
+    let off = search_extremals(
+        &p,
+        ExtremalOptions::default()
+            .range(1.0, 3.0)
+            .samples(11)
+            .seeds(2),
+    )
+    .unwrap();
+    assert!(
+        matches!(
+            off.method,
+            ExtremalMethod::NewtonFromSeeds {
+                seeds: 2,
+                from_zero: false,
+                from_centre: true,
+                ..
+            }
+        ),
+        "{:?}",
+        off.method
+    );
+    assert!(
+        off.extremals
+            .iter()
+            .all(|e| e.shot.mu.iter().all(|m| (1.0..=3.0).contains(m)))
+    );
     assert_eq!(one.extremals.len(), 1);
     assert!(near(&one.extremals[0]));
     // a scalar μ still brackets its sign changes

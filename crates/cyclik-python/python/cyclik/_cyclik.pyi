@@ -157,7 +157,7 @@ class PeriodicSolution(_Shot):
     def constant_directions(self) -> int:
         """How many directions along the self-motion set leave r* unchanged
         where the check probed it: the result is one of a family of equal
-        optima (0 when kind is None)."""
+        optima (0 when kind is None or "flat")."""
     @property
     def descents(self) -> int:
         """Walks downhill from a maximum or saddle before the minimum."""
