@@ -376,18 +376,22 @@ fn other_tasks_and_arms_from_the_command_line() {
             .unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(2));
-    let e = json(&cyclik(&[
+    let four = [
         "extremals",
         "--links",
         "3,2.5,2,1",
         "--q0",
         "0.8267,-0.7205,-1.1012,-1.2279",
+    ];
+    let with =
+        |more: &[&'static str]| -> Vec<&'static str> { four.iter().chain(more).copied().collect() };
+    let e = json(&cyclik(&with(&[
         "--samples",
         "51",
         "--seeds",
         "4",
         "--json",
-    ]));
+    ])));
     assert_eq!(
         (&e["search"], e["seeds"].as_u64()),
         (&Value::from("newton_from_seeds"), Some(4))
@@ -401,21 +405,8 @@ fn other_tasks_and_arms_from_the_command_line() {
             .all(|(a, b)| (a - b).abs() < 1e-6)),
         "solve's {mu:?} not among {found:?}"
     );
-    let text = String::from_utf8(
-        cyclik(&[
-            "extremals",
-            "--links",
-            "3,2.5,2,1",
-            "--q0",
-            "0.8267,-0.7205,-1.1012,-1.2279",
-            "--samples",
-            "51",
-            "--seeds",
-            "4",
-        ])
-        .stdout,
-    )
-    .unwrap();
+    let text =
+        String::from_utf8(cyclik(&with(&["--samples", "51", "--seeds", "4"])).stdout).unwrap();
     assert!(
         text.contains("]^2 rad/s")
             && text.contains(
@@ -425,29 +416,20 @@ fn other_tasks_and_arms_from_the_command_line() {
     );
     // the starts named are this run's: one from μ = 0 alone; μ = 0 outside
     // [1, 3]² is not among them
-    let four = [
-        "extremals",
-        "--links",
-        "3,2.5,2,1",
-        "--q0",
-        "0.8267,-0.7205,-1.1012,-1.2279",
-    ];
-    let one: Vec<&str> = four
-        .iter()
-        .copied()
-        .chain(["--samples", "51", "--seeds", "1"])
-        .collect();
-    let text = String::from_utf8(cyclik(&one).stdout).unwrap();
+    let text =
+        String::from_utf8(cyclik(&with(&["--samples", "51", "--seeds", "1"])).stdout).unwrap();
     assert!(
         text.contains("found by Newton from 1 start (mu = 0):"),
         "{text}"
     );
-    let off: Vec<&str> = four
-        .iter()
-        .copied()
-        .chain(["--samples", "51", "--mu-min", "1", "--mu-max", "3"])
-        .collect();
-    let out = cyclik(&off);
+    let out = cyclik(&with(&[
+        "--samples",
+        "51",
+        "--mu-min",
+        "1",
+        "--mu-max",
+        "3",
+    ]));
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
