@@ -12,8 +12,8 @@ use crate::{
 ///
 /// `N` = 0 (the [`PlanarChain`] alias) keeps the number of links at run time;
 /// `Planar<3>` … `Planar<8>` fix it at compile time, so that every loop of the
-/// hot path unrolls. The integrators reach the fixed twin through
-/// [`Chain::with_twin`], once per shot; the results are the same.
+/// hot path unrolls. The integrators reach the twin of a 3- or 4-link chain
+/// through [`Chain::with_twin`], once per shot; the results are the same.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Planar<const N: usize> {
     n: usize,
@@ -327,9 +327,12 @@ impl<const N: usize> Chain for Planar<N> {
         Some(r <= outer - margin && (inner == 0.0 || r >= inner + margin))
     }
 
-    /// A run-time-sized chain of 3 to 8 links hands over its compile-time
-    /// twin (every loop of the right-hand side unrolls; a shot takes about
-    /// half the time); others, and the fixed twins themselves, go as they are.
+    /// A run-time-sized chain of 3 or 4 links (the paper's arm, and
+    /// redundancy 2) hands over its compile-time twin (every loop of the
+    /// right-hand side unrolls; a shot takes about half the time); others,
+    /// and the fixed twins themselves, go as they are. Each twin is compiled
+    /// into every algorithm: 5 to 8 links cost the release build a minute
+    /// (docs/PERFORMANCE.md).
     fn with_twin<V: ChainVisitor>(&self, v: V) -> V::Out {
         if N == 0 {
             macro_rules! fixed {
@@ -340,7 +343,7 @@ impl<const N: usize> Chain for Planar<N> {
                     }
                 };
             }
-            fixed!(3, 4, 5, 6, 7, 8);
+            fixed!(3, 4);
         }
         v.visit(self)
     }

@@ -306,21 +306,17 @@ fn features_of(packages: &[&str], edges: &str) -> BTreeMap<String, BTreeSet<Stri
 
 #[test]
 fn the_wheel_shares_the_command_line_build() {
-    // the README's `cargo run --release -p cyclik-cli`, .ci/run's release
-    // build with the facade's examples, and maturin's `-p cyclik-python`:
-    // a package they share built with other features is built twice, and
-    // everything above it too
+    // the README's `cargo run --release -p cyclik-cli` (.ci/run's release
+    // build) and maturin's `-p cyclik-python`: a package they share built
+    // with other features is built twice, and everything above it too
     let cli = features_of(&["cyclik-cli"], "normal,build");
-    let ci = features_of(&["cyclik-cli", "cyclik"], "normal,build,dev");
     let wheel = features_of(&["cyclik-python"], "normal,build");
     let mut differ = vec![];
-    for (name, other) in [("the CI release build", &ci), ("the wheel", &wheel)] {
-        for (p, f) in other {
-            if let Some(g) = cli.get(p)
-                && g != f
-            {
-                differ.push(format!("{p}: {f:?} in {name}, {g:?} in the command line"));
-            }
+    for (p, f) in &wheel {
+        if let Some(g) = cli.get(p)
+            && g != f
+        {
+            differ.push(format!("{p}: {f:?} in the wheel, {g:?} in the command line"));
         }
     }
     assert!(
