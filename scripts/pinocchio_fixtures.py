@@ -19,6 +19,8 @@ uniform in [-2, 2] rad/s), to crates/cyclik-urdf/tests/fixtures/pinocchio.json:
 - coriolis: rnea(q, q̇, 0) with gravity set to zero, i.e. C(q, q̇) q̇;
 - gravity: computeGeneralizedGravity for gravity (0, 0, -9.81).
 
+It then writes the mimic-joint fixtures (MIMIC, below).
+
 The tip frames: panda_hand_tcp (the Panda's tool centre point, 0.1034 m past
 the hand flange), tool0 (the UR5's tool flange) and link_5 ... link_8 of
 data/robots/snake16.urdf (chains of 5 ... 8 joints: a rail, a lift and
@@ -116,5 +118,127 @@ def main():
     print("wrote", OUT)
 
 
+# Mimic joints (crates/cyclik-urdf/tests/fixtures/pinocchio_mimic.json): the
+# PR2's right arm from r_shoulder_pan_link to its left finger tip, whose
+# r_gripper_l_finger_tip_joint mimics r_gripper_l_finger_joint (as in the
+# file, and with multiplier -0.7 and offset 0.1: `replace`, applied to that
+# joint's element by the test too), built with mimic=True (Pinocchio's
+# JointModelMimic); and the Panda to panda_rightfinger, whose
+# panda_finger_joint2 mimics panda_finger_joint1, off the chain and locked at
+# 0: held at 0 (Pinocchio refuses to lock a mimicked joint, so the reference
+# locks both fingers without mimic). Values in the base link's frame.
+MIMIC = [
+    ("data/robots/corpus/pr2.urdf", "r_shoulder_pan_link", "r_gripper_l_finger_tip_link", None),
+    (
+        "data/robots/corpus/pr2.urdf",
+        "r_shoulder_pan_link",
+        "r_gripper_l_finger_tip_link",
+        ("r_gripper_l_finger_tip_joint", 'multiplier="1" offset="0"', 'multiplier="-0.7" offset="0.1"'),
+    ),
+    ("data/robots/panda.urdf", None, "panda_rightfinger", None),
+]
+MIMIC_OUT = "crates/cyclik-urdf/tests/fixtures/pinocchio_mimic.json"
+
+
+def replaced(text, replace):
+    """The URDF text with `old` replaced by `new` inside joint `name`'s element."""
+    if replace is None:
+        return text
+    name, old, new = replace
+    start = text.index(f'<joint name="{name}"')
+    end = text.index("</joint>", start)
+    block = text[start:end]
+    assert block.count(old) == 1, block
+    return text[:start] + block.replace(old, new) + text[end:]
+
+
+def mimic_main():
+    import math
+
+    rng = np.random.default_rng(SEED + 1)
+    out = {
+        "generator": "scripts/pinocchio_fixtures.py, pinocchio " + pin.__version__,
+        "gravity": [0.0, 0.0, -9.81],
+        "robots": [],
+    }
+    for path, base, tip, replace in MIMIC:
+        text = replaced(open(path).read(), replace)
+        mimic = "panda" not in path
+        full = pin.buildModelFromXML(text, mimic=mimic)
+        keep = chain_joints(full, tip)
+        if base is not None:
+            keep -= chain_joints(full, base)
+        if not mimic:
+            keep.discard(full.getJointId("panda_finger_joint2"))
+        lock = [j for j in range(1, full.njoints) if j not in keep]
+        model = pin.buildReducedModel(full, lock, pin.neutral(full))
+        data = model.createData()
+        flat = model.copy()
+        flat.gravity.linear[:] = 0.0
+        flat_data = flat.createData()
+        fid = model.getFrameId(tip)
+        # the coordinates: joints with a velocity of their own
+        coords = [i for i in range(1, model.njoints) if model.joints[i].nv > 0]
+        q0 = pin.neutral(model)
+        pin.forwardKinematics(model, data, q0)
+        pin.updateFramePlacements(model, data)
+        if base is None:
+            b = pin.SE3.Identity()
+        else:
+            b = data.oMf[model.getFrameId(base)]
+        # the base frame must be the world's up to a shift (gravity is shared)
+        assert np.abs(b.rotation - np.eye(3)).max() < 1e-15, b
+        states = []
+        for _ in range(20):
+            theta, q = [], np.zeros(model.nq)
+            for i in coords:
+                jm = model.joints[i]
+                if jm.nq == 2:  # continuous: (cos, sin)
+                    t = rng.uniform(-math.pi, math.pi)
+                    q[jm.idx_q], q[jm.idx_q + 1] = math.cos(t), math.sin(t)
+                else:
+                    lo = model.lowerPositionLimit[jm.idx_q]
+                    hi = model.upperPositionLimit[jm.idx_q]
+                    t = lo + (hi - lo) * rng.random()
+                    q[jm.idx_q] = t
+                theta.append(float(t))
+            v = rng.uniform(-2.0, 2.0, model.nv)
+            zero = np.zeros(model.nv)
+            pin.forwardKinematics(model, data, q, v, zero)
+            pin.updateFramePlacements(model, data)
+            pin.computeJointJacobians(model, data, q)
+            jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            placement = data.oMf[fid]
+            m = pin.crba(model, data, q)
+            m = np.triu(m) + np.triu(m, 1).T
+            states.append(
+                {
+                    "q": theta,
+                    "qd": list(map(float, v)),
+                    "position": list(map(float, placement.translation - b.translation)),
+                    "rotation": rows(placement.rotation),
+                    "jacobian": rows(jac),
+                    "jdot_qd": list(map(float, acc.linear)) + list(map(float, acc.angular)),
+                    "mass_matrix": rows(m),
+                    "coriolis": list(map(float, pin.rnea(flat, flat_data, q, v, zero))),
+                    "gravity": list(map(float, pin.computeGeneralizedGravity(model, data, q))),
+                }
+            )
+        out["robots"].append(
+            {
+                "urdf": path,
+                "base": base,
+                "tip": tip,
+                "replace": list(replace) if replace else None,
+                "joints": [model.names[i] for i in coords],
+                "states": states,
+            }
+        )
+    write_json(MIMIC_OUT, out)
+    print("wrote", MIMIC_OUT)
+
+
 if __name__ == "__main__":
     main()
+    mimic_main()

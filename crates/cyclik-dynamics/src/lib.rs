@@ -74,6 +74,27 @@ pub enum DynamicsError {
         "this mass model needs the chain's body frames (joint axes and body rotations), which this chain does not give: use point masses"
     )]
     NoBodyFrames,
+    /// The mass model's joints follow other coordinates than the chain's
+    /// (a coupling, URDF's `<mimic>`, on one and not the other).
+    #[error(
+        "the chain has {chain} coordinates, the mass model {model}: give both the same coupling of joints to coordinates"
+    )]
+    Coordinates {
+        /// the chain's coordinates
+        chain: usize,
+        /// the mass model's
+        model: usize,
+    },
+    /// Point masses on a chain whose joints are not all its coordinates.
+    #[error(
+        "point masses need a chain whose joints are its coordinates ({links} links, {dof} coordinates): use rigid bodies"
+    )]
+    CoupledLinks {
+        /// the chain's links (one per joint)
+        links: usize,
+        /// its coordinates
+        dof: usize,
+    },
     /// The matrix to factor is not positive definite.
     #[error("the inertia matrix is not positive definite (pivot {pivot} is {value:e})")]
     NotPositiveDefinite {
@@ -111,15 +132,22 @@ pub trait Inertia: Send + Sync + std::fmt::Debug {
 /// the task kinematics from the same frames.
 impl Inertia for RigidBodies {
     fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError> {
-        if self.len() != chain.dof() {
+        let zero = [0.0; MAX_DOF];
+        let Some(f) = chain.body_frames_in(&zero[..chain.dof()]) else {
+            return Err(DynamicsError::NoBodyFrames);
+        };
+        // a body per joint, and q̇ the chain's coordinates
+        if self.len() != f.joints {
             return Err(DynamicsError::WrongCount {
-                expected: chain.dof(),
+                expected: f.joints,
                 got: self.len(),
             });
         }
-        let zero = [0.0; MAX_DOF];
-        if chain.body_frames_in(&zero[..chain.dof()]).is_none() {
-            return Err(DynamicsError::NoBodyFrames);
+        if self.dof() != chain.dof() {
+            return Err(DynamicsError::Coordinates {
+                chain: chain.dof(),
+                model: self.dof(),
+            });
         }
         Ok(())
     }

@@ -131,6 +131,12 @@ impl PointMasses {
 
 impl Inertia for PointMasses {
     fn check<C: Chain>(&self, chain: &C) -> Result<(), DynamicsError> {
+        let zero = [0.0; MAX_DOF];
+        let n = chain.dof();
+        let links = chain.link_frames_in(&zero[..n], &zero[..n]).links;
+        if links != n {
+            return Err(DynamicsError::CoupledLinks { links, dof: n });
+        }
         if self.links != chain.dof() {
             return Err(DynamicsError::WrongCount {
                 expected: chain.dof(),

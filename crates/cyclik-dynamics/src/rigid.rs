@@ -16,10 +16,13 @@
 //!   from the composite masses and first moments.
 //!
 //! All of it is generic over [`Real`] (dual numbers give exact directional
-//! derivatives) and allocation-free.
+//! derivatives) and allocation-free. When joints follow coordinates
+//! ([`RigidBodies::with_coupling`], URDF's `<mimic>`), the frames are still
+//! one per joint and body, q̇ and every result are the coordinates': M is
+//! GᵀM_jG, C q̇ and g are Gᵀ of the joints' ([`Coupling`]).
 
 use cyclik_kinematics::vec3::{self, M3, V3};
-use cyclik_kinematics::{Frames, JointKind, MAX_DOF, Real, Vector};
+use cyclik_kinematics::{Coupling, Frames, JointKind, MAX_DOF, Real, Vector};
 use thiserror::Error;
 
 /// Relative tolerance of the symmetry and semidefiniteness checks of an
@@ -29,6 +32,14 @@ pub const INERTIA_TOL: f64 = 1e-12;
 /// Errors of [`RigidBodies::new`]. Bodies are named 1-based.
 #[derive(Error, Debug, Clone, PartialEq)]
 pub enum RigidBodyError {
+    /// A coupling ([`RigidBodies::with_coupling`]) of another number of joints.
+    #[error("the coupling maps {coupling} joints, there are {bodies} bodies")]
+    CouplingJoints {
+        /// the coupling's joints
+        coupling: usize,
+        /// the bodies (one per joint)
+        bodies: usize,
+    },
     /// One body per joint, 1 to [`MAX_DOF`] of them.
     #[error("{bodies} bodies given, 1 to {max} are supported")]
     BodyCount {
@@ -104,6 +115,7 @@ pub struct RigidBodies {
     n: usize,
     body: [BodySpec; MAX_DOF],
     rotational: [bool; MAX_DOF],
+    coupling: Coupling,
 }
 
 /// Per-body quantities in the base frame at one posture.
@@ -132,6 +144,7 @@ impl RigidBodies {
             n: bodies.len(),
             body: [BodySpec::point(0.0, [0.0; 3]); MAX_DOF],
             rotational: [false; MAX_DOF],
+            coupling: Coupling::identity(bodies.len()),
         };
         for (i, b) in bodies.iter().enumerate() {
             check_body(i + 1, b)?;
@@ -176,9 +189,32 @@ impl RigidBodies {
         Self::new(&specs)
     }
 
-    /// Number of bodies n.
+    /// Number of bodies n (one per joint).
     pub fn len(&self) -> usize {
         self.n
+    }
+
+    /// The same bodies on a chain whose joints follow `coupling`'s
+    /// coordinates (as many joints as bodies).
+    pub fn with_coupling(mut self, coupling: Coupling) -> Result<Self, RigidBodyError> {
+        if coupling.joints() != self.n {
+            return Err(RigidBodyError::CouplingJoints {
+                coupling: coupling.joints(),
+                bodies: self.n,
+            });
+        }
+        self.coupling = coupling;
+        Ok(self)
+    }
+
+    /// How the joints follow the coordinates.
+    pub fn coupling(&self) -> &Coupling {
+        &self.coupling
+    }
+
+    /// The coordinates: the length of q̇ and the size of M.
+    pub fn dof(&self) -> usize {
+        self.coupling.dof()
     }
 
     /// Always false: there is at least one body.
@@ -227,7 +263,27 @@ impl RigidBodies {
     #[inline(always)]
     pub fn mass_matrix_in<T: Real>(&self, f: &Frames<T>) -> [[T; MAX_DOF]; MAX_DOF] {
         let w = self.world(f);
-        self.crba(&w)
+        self.square(self.crba(&w))
+    }
+
+    /// M over the joints as over the coordinates.
+    #[inline(always)]
+    fn square<T: Real>(&self, m: [[T; MAX_DOF]; MAX_DOF]) -> [[T; MAX_DOF]; MAX_DOF] {
+        if self.coupling.is_identity() {
+            m
+        } else {
+            self.coupling.fold_square(&m)
+        }
+    }
+
+    /// A generalised force on the joints as one on the coordinates.
+    #[inline(always)]
+    fn force<T: Real>(&self, v: [T; MAX_DOF]) -> [T; MAX_DOF] {
+        if self.coupling.is_identity() {
+            v
+        } else {
+            self.coupling.fold_vector(&v)
+        }
     }
 
     #[inline(always)]
@@ -269,7 +325,15 @@ impl RigidBodies {
     #[inline(always)]
     pub fn bias_in<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> [T; MAX_DOF] {
         let w = self.world(f);
-        self.rnea(f, &w, qd)
+        // the joint rates (nothing copied when every joint is a coordinate)
+        let qdj;
+        let qd = if self.coupling.is_identity() {
+            qd
+        } else {
+            qdj = self.coupling.rates_in(qd);
+            &qdj[..self.n]
+        };
+        self.force(self.rnea(f, &w, qd))
     }
 
     #[inline(always)]
@@ -341,7 +405,15 @@ impl RigidBodies {
         qd: &[T],
     ) -> ([[T; MAX_DOF]; MAX_DOF], [T; MAX_DOF]) {
         let w = self.world(f);
-        (self.crba(&w), self.rnea(f, &w, qd))
+        // the joint rates (nothing copied when every joint is a coordinate)
+        let qdj;
+        let qd = if self.coupling.is_identity() {
+            qd
+        } else {
+            qdj = self.coupling.rates_in(qd);
+            &qdj[..self.n]
+        };
+        (self.square(self.crba(&w)), self.force(self.rnea(f, &w, qd)))
     }
 
     /// The generalized gravity g(q) = ∂U/∂q, U = −Σ mᵢ g·cᵢ, for the
@@ -365,7 +437,7 @@ impl RigidBodies {
                 JointKind::Prismatic => -mc * vec3::dot(&f.axis[i], &g),
             };
         }
-        out
+        self.force(out)
     }
 
     /// [`RigidBodies::gravity_in`] in f64.
@@ -384,6 +456,14 @@ impl RigidBodies {
     /// ½q̇ᵀMq̇ = Σ (½ mᵢ‖ċᵢ‖² + ½ ωᵢ·Iᵢωᵢ), from the body velocities.
     pub fn kinetic_energy_in<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> T {
         let w = self.world(f);
+        // the joint rates (nothing copied when every joint is a coordinate)
+        let qdj;
+        let qd = if self.coupling.is_identity() {
+            qd
+        } else {
+            qdj = self.coupling.rates_in(qd);
+            &qdj[..self.n]
+        };
         let (mut om, mut v): (V3<T>, V3<T>) = (vec3::zero(), vec3::zero());
         let mut o_prev: V3<T> = vec3::zero();
         let half = T::from_f64(0.5);

@@ -32,6 +32,7 @@
 #![deny(missing_docs)]
 
 mod chain;
+mod coupling;
 mod duals;
 mod error;
 mod frames;
@@ -54,6 +55,7 @@ mod trig;
 pub mod vec3;
 
 pub use chain::{ArmView, Chain, ChainVisitor, LinkFrames, TaskKinematics};
+pub use coupling::{Coupling, CouplingError, Follow};
 pub use duals::Duals;
 pub use error::{KinematicsError, check_len};
 pub use frames::{Frames, JointKind};

@@ -8,6 +8,7 @@
 //! tip frame, whose origin is the task point. This is URDF's convention:
 //! child = parent · origin · motion(q).
 
+use crate::coupling::Coupling;
 use crate::frames::{Frames, JointKind};
 use crate::so3::log_so3;
 use crate::tip::{Gather, Tip, TipRates, Visit};
@@ -106,6 +107,14 @@ pub enum SpatialError {
     NonFinite {
         /// "joint 3" or "the tip"
         what: String,
+    },
+    /// A coupling ([`Spatial::with_coupling`]) of another number of joints.
+    #[error("the coupling maps {coupling} joints, the chain has {joints}")]
+    CouplingJoints {
+        /// the coupling's joints
+        coupling: usize,
+        /// the chain's joints
+        joints: usize,
     },
 }
 
@@ -207,7 +216,11 @@ fn mul_offset<T: Real>(r: &M3<T>, t: &V3<f64>) -> V3<T> {
 }
 
 /// A spatial serial chain of n ≤ [`MAX_DOF`] revolute and prismatic joints,
-/// for a task of dimension m.
+/// for a task of dimension m. Its coordinates q are its joints, or fewer
+/// when some joints follow others ([`Spatial::with_coupling`], URDF's
+/// `<mimic>`): then `dof` counts the coordinates, the frames
+/// ([`Spatial::frames_in`]) are the joints', and J has a column per
+/// coordinate.
 ///
 /// `N` and `M` are 0 for a chain sized at run time ([`SpatialChain`], what
 /// [`SpatialChain::new`] builds); a twin with `N = n` and `M = m`
@@ -225,6 +238,7 @@ pub struct Spatial<const N: usize = 0, const M: usize = 0> {
     tip: Placement,
     task: TaskSpace,
     reach: f64,
+    coupling: Coupling,
 }
 
 /// A spatial chain sized at run time.
@@ -267,6 +281,7 @@ impl SpatialChain {
             tip,
             task,
             reach: 0.0,
+            coupling: Coupling::identity(joints.len()),
         };
         let norm = |v: &V3<f64>| vec3::dot(v, v).sqrt();
         for (j, s) in joints.iter().enumerate() {
@@ -299,6 +314,19 @@ impl SpatialChain {
         Ok(chain)
     }
 
+    /// The same chain with its joints following `coupling`'s coordinates
+    /// (a coupling of as many joints as the chain has).
+    pub fn with_coupling(mut self, coupling: Coupling) -> Result<Self, SpatialError> {
+        if coupling.joints() != self.n {
+            return Err(SpatialError::CouplingJoints {
+                coupling: coupling.joints(),
+                joints: self.n,
+            });
+        }
+        self.coupling = coupling;
+        Ok(self)
+    }
+
     /// The same chain with another task space.
     pub fn with_task(mut self, task: TaskSpace) -> Self {
         self.task = task;
@@ -324,9 +352,10 @@ impl SpatialChain {
 
 impl<const N: usize, const M: usize> Spatial<N, M> {
     /// The twin with n = `N2` and m = `M2` known at compile time, when they
-    /// are this chain's.
+    /// are this chain's and every joint is its own coordinate.
     pub fn fixed<const N2: usize, const M2: usize>(&self) -> Option<Spatial<N2, M2>> {
-        (N2 == self.dof() && M2 == self.task_dim()).then_some(Spatial {
+        let plain = self.coupling.is_identity();
+        (plain && N2 == self.dof() && M2 == self.task_dim()).then_some(Spatial {
             n: self.n,
             kind: self.kind,
             place: self.place,
@@ -336,13 +365,31 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
             tip: self.tip,
             task: self.task,
             reach: self.reach,
+            coupling: self.coupling,
         })
     }
 
-    /// n.
+    /// n, the coordinates (the joints unless some follow others).
     #[inline(always)]
     pub fn dof(&self) -> usize {
+        if N == 0 { self.coupling.dof() } else { N }
+    }
+
+    /// The joints (the bodies of the dynamics).
+    #[inline(always)]
+    pub fn joints(&self) -> usize {
         if N == 0 { self.n } else { N }
+    }
+
+    /// How the joints follow the coordinates.
+    pub fn coupling(&self) -> &Coupling {
+        &self.coupling
+    }
+
+    /// Whether some joint is not its own coordinate (never for a twin).
+    #[inline(always)]
+    fn coupled(&self) -> bool {
+        N == 0 && !self.coupling.is_identity()
     }
 
     /// m: 6 for a pose task, 3 for a position task, 5 for a tool-axis task.
@@ -363,17 +410,17 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
 
     /// The joint kinds.
     pub fn kinds(&self) -> &[JointKind] {
-        &self.kind[..self.dof()]
+        &self.kind[..self.joints()]
     }
 
     /// The joint placements (q = 0).
     pub fn placements(&self) -> &[Placement] {
-        &self.place[..self.dof()]
+        &self.place[..self.joints()]
     }
 
     /// The joint axes, each in its joint frame.
     pub fn axes(&self) -> &[V3<f64>] {
-        &self.axis[..self.dof()]
+        &self.axis[..self.joints()]
     }
 
     /// The tip placement in the last body's frame.
@@ -381,10 +428,18 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
         &self.tip
     }
 
-    /// Axes and body frames in the base frame (no allocation).
+    /// Axes and body frames in the base frame (no allocation), one per
+    /// joint, at coordinates q.
     #[inline(always)]
     pub fn frames_in<T: Real>(&self, q: &[T]) -> Frames<T> {
-        let mut f = Frames::empty(self.dof());
+        let mut f = Frames::empty(self.joints());
+        let joints;
+        let q = if self.coupled() {
+            joints = self.coupling.positions_in(q);
+            &joints[..self.n]
+        } else {
+            q
+        };
         self.walk(q, &mut f);
         f
     }
@@ -399,9 +454,9 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
         // every joint's sine and cosine in one lane-wise pass (those of
         // prismatic joints and of the padding are not used)
         let mut qa = [T::zero(); MAX_DOF];
-        qa[..self.dof()].copy_from_slice(&q[..self.dof()]);
+        qa[..self.joints()].copy_from_slice(&q[..self.joints()]);
         let (sn, cs) = T::sin_cos_each(&qa);
-        for j in 0..self.dof() {
+        for j in 0..self.joints() {
             let pl = &self.place[j];
             let r0 = mul_placement(&r_prev, &pl.rotation, self.rot_code[j]);
             let p0 = vec3::add(&p_prev, &mul_offset(&r_prev, &pl.translation));
@@ -464,15 +519,26 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// the first 3 rows of J and J̇q̇. One forward pass that keeps no frames.
     #[inline(always)]
     pub fn tip_in<T: Real>(&self, q: &[T], qd: &[T]) -> Tip<T> {
-        let mut g = Gather::new(self.dof(), self.task.gathered(self.task_dim()), qd);
+        let (qj, qdj);
+        let (q, qd) = if self.coupled() {
+            qj = self.coupling.positions_in(q);
+            qdj = self.coupling.rates_in(qd);
+            (&qj[..self.n], &qdj[..self.n])
+        } else {
+            (q, qd)
+        };
+        let mut g = Gather::new(self.joints(), self.task.gathered(self.task_dim()), qd);
         let last = self.walk(q, &mut g);
         let joints = (&g.kind[..], &g.axis[..], &g.origin[..]);
         self.task_rows(g.rates.finish((&last.0, &last.1), &self.tip, joints))
     }
 
-    /// The gathered rates as the task's rows.
+    /// The gathered rates as the task's rows, J's columns the coordinates'.
     #[inline(always)]
-    fn task_rows<T: Real>(&self, tip: Tip<T>) -> Tip<T> {
+    fn task_rows<T: Real>(&self, mut tip: Tip<T>) -> Tip<T> {
+        if self.coupled() {
+            tip.jacobian = self.coupling.fold_columns(&tip.jacobian);
+        }
         match &self.task {
             TaskSpace::Axis(t) => t.rows(tip),
             _ => tip,
@@ -483,7 +549,14 @@ impl<const N: usize, const M: usize> Spatial<N, M> {
     /// dynamics): the same accumulator, the same bits.
     #[inline(always)]
     pub fn tip_of<T: Real>(&self, f: &Frames<T>, qd: &[T]) -> Tip<T> {
-        let n = self.dof();
+        let n = self.joints();
+        let qdj;
+        let qd = if self.coupled() {
+            qdj = self.coupling.rates_in(qd);
+            &qdj[..n]
+        } else {
+            qd
+        };
         let mut t = TipRates::new(n, self.task.gathered(self.task_dim()));
         for j in 0..n {
             t.push(f.kind[j], &f.axis[j], &f.origin[j], qd[j]);

@@ -99,8 +99,19 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
     /// the last link. Columns: z_j × (p − o_j) (revolute) or z_j
     /// (prismatic) for j ≤ i; J̇ᵢq̇ = Σ_j q̇_j d/dt(column j) with
     /// ż_j = ω_{j−1} × z_j and the velocity of o_j (fixed in body j − 1).
+    ///
+    /// With joints following coordinates ([`Spatial::with_coupling`]) there
+    /// is a link per joint, and each Jacobian has a column per coordinate.
     fn link_frames_in<T: Real>(&self, q: &[T], qd: &[T]) -> LinkFrames<T> {
-        let n = Spatial::dof(self);
+        let n = self.joints();
+        let coupled = !self.coupling().is_identity();
+        let qdj;
+        let qd = if coupled {
+            qdj = self.coupling().rates_in(qd);
+            &qdj[..n]
+        } else {
+            qd
+        };
         let f = self.frames_in(q);
         let tip = self.tip_of(&f, qd).position;
         let point = |i: usize| if i + 1 < n { f.origin[i + 1] } else { tip };
@@ -158,6 +169,9 @@ impl<const N: usize, const M: usize> Chain for Spatial<N, M> {
             }
             out.pos[i] = p;
             out.jdot_qdot[i][..3].copy_from_slice(&a);
+            if coupled {
+                out.jac[i] = self.coupling().fold_columns(&out.jac[i]);
+            }
         }
         out
     }

@@ -1,7 +1,7 @@
 //! The one error type of the crate: which input, and what is wrong with it.
 
 use cyclik_dynamics::RigidBodyError;
-use cyclik_kinematics::SpatialError;
+use cyclik_kinematics::{CouplingError, SpatialError};
 use std::fmt;
 use thiserror::Error;
 
@@ -226,15 +226,41 @@ pub enum UrdfErrorKind {
         /// the joint its `<mimic>` names
         mimicked: String,
     },
-    /// A moving joint on the chain that mimics another.
+    /// A mimic joint on the chain whose limits, mapped onto the joint it
+    /// follows, leave that joint no range.
     #[error(
-        "joint '{joint}' on the chain from base to tip mimics joint '{mimicked}': mimic joints on the chain are not supported yet; choose a tip before it or a base after it"
+        "joint '{joint}' on the chain from base to tip mimics joint '{mimicked}', but within both joints' <limit>s they cannot move together ('{mimicked}' would need {lower} ≤ q ≤ {upper}): fix a <limit> or the <mimic>"
     )]
     MimicOnChain {
         /// the mimic joint on the chain
         joint: String,
         /// the joint it mimics
         mimicked: String,
+        /// the range the mimicked joint is left with, empty
+        lower: f64,
+        /// its upper end
+        upper: f64,
+    },
+    /// A `<mimic>` whose multiplier is zero or not finite, or whose offset
+    /// is not finite.
+    #[error(
+        "joint '{joint}' mimics joint '{mimicked}' with multiplier {multiplier} and offset {offset}: both must be finite and the multiplier nonzero (a joint that does not move is type=\"fixed\")"
+    )]
+    BadMimic {
+        /// the joint with the `<mimic>`
+        joint: String,
+        /// the joint it names
+        mimicked: String,
+        /// its multiplier (1 when absent)
+        multiplier: f64,
+        /// its offset (0 when absent)
+        offset: f64,
+    },
+    /// Joints that mimic each other in a circle.
+    #[error("the <mimic>s of joints {} form a cycle: each follows the next, none moves by itself; remove one <mimic>", list(.joints))]
+    MimicCycle {
+        /// the joints of the cycle, in order
+        joints: Vec<String>,
     },
     /// A moving joint with a zero or non-finite axis.
     #[error("joint '{joint}' has axis {axis:?}: it must be a finite non-zero vector")]
@@ -323,6 +349,10 @@ pub enum UrdfErrorKind {
     /// The bodies were rejected.
     #[error("{0}")]
     Bodies(RigidBodyError),
+    /// The mimic joints' map from coordinates to joints was rejected (a
+    /// multiplier composed along a chain of mimics overflowed, say).
+    #[error("the mimic joints on the chain: {0}")]
+    Coupling(CouplingError),
 }
 
 impl UrdfErrorKind {

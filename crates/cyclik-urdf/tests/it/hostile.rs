@@ -133,7 +133,7 @@ fn a_second_root_element_is_refused() {
 }
 
 #[test]
-fn mimic_joints_must_name_a_joint_and_stay_off_the_chain() {
+fn mimic_joints_must_name_a_joint() {
     // off the chain, a mimic joint is locked like the rest
     let opts = ChainOptions::tip("panda_hand_tcp");
     let r = panda(&opts).unwrap();
@@ -159,21 +159,11 @@ fn mimic_joints_must_name_a_joint_and_stay_off_the_chain() {
         ),
         "{e}"
     );
-    // on the chain it is refused
-    let e = panda(&ChainOptions::tip("panda_rightfinger")).unwrap_err();
-    assert_eq!(
-        e.kind,
-        UrdfErrorKind::MimicOnChain {
-            joint: "panda_finger_joint2".into(),
-            mimicked: "panda_finger_joint1".into()
-        }
-    );
-    assert!(
-        e.to_string().contains(
-            "joint 'panda_finger_joint2' on the chain from base to tip mimics joint 'panda_finger_joint1'"
-        ),
-        "{e}"
-    );
+    // on the chain it follows what it mimics: the left finger, locked at 0
+    // off the chain, so the right finger is held at 0 (tests/it/mimic.rs)
+    let r = panda(&ChainOptions::tip("panda_rightfinger")).unwrap();
+    assert_eq!((r.dof(), r.chain().joints()), (7, 8));
+    assert_eq!(r.locked_joints(), ["panda_finger_joint1"]);
 }
 
 #[test]

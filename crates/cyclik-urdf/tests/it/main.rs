@@ -4,6 +4,7 @@
 mod chain;
 mod common;
 mod hostile;
+mod mimic;
 mod pinocchio;
 mod properties;
 mod urdf;
