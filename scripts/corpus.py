@@ -655,10 +655,10 @@ def write_doc(chains, results, found, refused):
         lines.append(f"| `{rel}` | {shown or '–'} | {reason} |")
     lines += [
         "",
-        "Chains of more than 8 moving joints exceed cyclik's MAX_DOF (8); chains with",
-        "a mimic joint on them (fingers) are not modelled (a mimic joint would move",
-        "as an independent joint). A chain from a corpus robot's other arm is its",
-        "mirror and is left out.",
+        "Chains of more than 8 moving joints exceed cyclik's MAX_DOF (8). A mimic",
+        "joint on a chain follows the joint it mimics (one coordinate less; held when",
+        "that joint is off the chain): the chains with them end in gripper fingers,",
+        "no tool. A chain from a corpus robot's other arm is its mirror and is left out.",
         "",
     ]
     write_text(DOC, "\n".join(lines))

@@ -8,6 +8,7 @@ Needs Pinocchio, NumPy and SciPy; this script installs nothing:
 
     pip install pin scipy                   # pin 4.1.0, scipy 1.17.1 were used
     python3 scripts/pinocchio_shoot.py      # from the repository root (about 10 min)
+    python3 scripts/pinocchio_shoot.py --mimic   # the mimic chain alone (MIMIC)
 
 It writes crates/cyclik-cli/tests/fixtures/pinocchio_shoot.json.
 
@@ -73,9 +74,14 @@ class Stalled(Exception):
 
 
 class Arm:
-    def __init__(self, urdf, tip):
-        full = pin.buildModelFromUrdf(urdf)
+    def __init__(self, urdf, tip, base=None):
+        # a chain from another base than the root is the mimic problem's
+        # (MIMIC): its mimic joints are Pinocchio's JointModelMimic, with no
+        # coordinate of their own
+        full = pin.buildModelFromUrdf(urdf, mimic=base is not None)
         keep = chain_joints(full, tip)
+        if base is not None:
+            keep -= chain_joints(full, base)
         lock = [j for j in range(1, full.njoints) if j not in keep]
         self.model = pin.buildReducedModel(full, lock, pin.neutral(full)) if lock else full
         self.data = self.model.createData()
@@ -84,9 +90,19 @@ class Arm:
         self.flat_data = self.flat.createData()
         self.fid = self.model.getFrameId(tip)
         self.n = self.model.nv
-        self.joints = [self.model.names[j] for j in range(1, self.model.njoints)]
+        # the coordinates: joints with a velocity of their own (not mimics)
+        coords = [j for j in range(1, self.model.njoints) if self.model.joints[j].nv > 0]
+        self.joints = [self.model.names[j] for j in coords]
         # continuous joints: nq = 2 (cos, sin)
-        self.idx = [(self.model.joints[j].idx_q, self.model.joints[j].nq) for j in range(1, self.model.njoints)]
+        self.idx = [(self.model.joints[j].idx_q, self.model.joints[j].nq) for j in coords]
+        # the base link's position (its rotation is the world's: asserted)
+        self.base = np.zeros(3)
+        if base is not None:
+            d = self.model.createData()
+            pin.forwardKinematics(self.model, d, pin.neutral(self.model))
+            b = pin.updateFramePlacement(self.model, d, self.model.getFrameId(base))
+            assert np.abs(b.rotation - np.eye(3)).max() < 1e-15, b
+            self.base = b.translation.copy()
 
     def q_pin(self, theta):
         q = np.zeros(self.model.nq)
@@ -228,14 +244,17 @@ def snake_q0(n):
     return q
 
 
-def problem(name, urdf, tip, task_space, q0, starts=None):
+def problem(name, urdf, tip, task_space, q0, starts=None, base=None):
     m = 6 if task_space == "pose" else 3
     print(f"{name}: {urdf} to {tip}", flush=True)
-    arm = Arm(urdf, tip)
+    arm = Arm(urdf, tip, base)
     p0, _, _, _ = arm.motion(np.array(q0, float), np.zeros(arm.n))
+    # the circle in the base link's frame
+    p0 = p0 - arm.base
     entry = {
         "name": name,
         "urdf": urdf,
+        "base": base,
         "tip": tip,
         "task_space": task_space,
         "n": arm.n,
@@ -250,7 +269,23 @@ def problem(name, urdf, tip, task_space, q0, starts=None):
     return entry
 
 
+# A chain with a mimic joint on it (issue 24): the PR2's arm from
+# r_shoulder_pan_link to its left finger tip, whose finger-tip joint mimics
+# the finger; 8 joints, 7 coordinates. `--mimic` computes it alone and puts
+# it into the fixture beside the others.
+MIMIC = ("pr2_mimic", "data/robots/corpus/pr2.urdf", "r_gripper_l_finger_tip_link", "pose",
+         [0.3, 0.2, -1.2, 0.3, -0.8, 0.2, 0.2], None, "r_shoulder_pan_link")
+
+
 def main():
+    import sys
+
+    if "--mimic" in sys.argv:
+        out = json.load(open(OUT))
+        out["problems"] = [p for p in out["problems"] if p["name"] != MIMIC[0]] + [problem(*MIMIC)]
+        write_json(OUT, out)
+        print("wrote", OUT)
+        return
     out = {"generator": "scripts/pinocchio_shoot.py, pinocchio " + pin.__version__, "problems": []}
     for c in json.load(open(CORPUS))["chains"]:
         out["problems"].append(problem(c["name"], c["urdf"], c["tip"], c["task_space"], c["q0"]))
@@ -258,6 +293,7 @@ def main():
         out["problems"].append(
             problem(f"snake{n}", SNAKE, f"link_{n}", "pose", snake_q0(n), EXTRA_STARTS.get(n))
         )
+    out["problems"].append(problem(*MIMIC))
     write_json(OUT, out)
     print("wrote", OUT)
 

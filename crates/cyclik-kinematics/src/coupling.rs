@@ -172,9 +172,8 @@ impl Coupling {
             return Err(CouplingError::Unused { coordinate: i + 1 });
         }
         c.identity = dof == c.joints
-            && (0..c.joints).all(|j| {
-                c.source[j] as usize == j && c.scale[j] == 1.0 && c.offset[j] == 0.0
-            });
+            && (0..c.joints)
+                .all(|j| c.source[j] as usize == j && c.scale[j] == 1.0 && c.offset[j] == 0.0);
         Ok(c)
     }
 

@@ -233,13 +233,18 @@ impl Robot {
             .map(|p| length(&p.translation))
             .sum::<f64>()
             + length(&self.chain.tip_placement().translation);
-        let travel: f64 = self
-            .chain
-            .kinds()
-            .iter()
-            .zip(&self.limits)
-            .filter(|(k, _)| **k == cyclik_kinematics::JointKind::Prismatic)
-            .map(|(_, l)| l.map_or(f64::INFINITY, |l| l.lower.abs().max(l.upper.abs())))
+        // a joint that follows coordinate i moves a·q_i + b: at most
+        // |a|·max(|lower|, |upper|) + |b| (|b| when held)
+        let coupling = self.chain.coupling();
+        let travel: f64 = (0..self.chain.joints())
+            .filter(|&j| self.chain.kinds()[j] == cyclik_kinematics::JointKind::Prismatic)
+            .map(|j| {
+                let f = coupling.follow(j);
+                let reach = f.coordinate.map_or(0.0, |i| {
+                    self.limits[i].map_or(f64::INFINITY, |l| l.lower.abs().max(l.upper.abs()))
+                });
+                f.scale.abs() * reach + f.offset.abs()
+            })
             .sum();
         (placements[0].translation, offsets + travel)
     }

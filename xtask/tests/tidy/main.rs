@@ -316,7 +316,9 @@ fn the_wheel_shares_the_command_line_build() {
         if let Some(g) = cli.get(p)
             && g != f
         {
-            differ.push(format!("{p}: {f:?} in the wheel, {g:?} in the command line"));
+            differ.push(format!(
+                "{p}: {f:?} in the wheel, {g:?} in the command line"
+            ));
         }
     }
     assert!(

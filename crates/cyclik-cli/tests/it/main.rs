@@ -11,6 +11,7 @@ mod figures_fresh;
 mod figures_layout;
 mod fuzz;
 mod json_doc;
+mod mimic;
 mod robot_figures;
 mod robustness;
 mod simd;

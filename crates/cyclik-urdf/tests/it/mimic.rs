@@ -56,11 +56,19 @@ fn replaced(text: &str, replace: &Option<[String; 3]>) -> String {
     let end = start + text[start..].find("</joint>").unwrap();
     let block = &text[start..end];
     assert_eq!(block.matches(old.as_str()).count(), 1, "{block}");
-    format!("{}{}{}", &text[..start], block.replace(old, new), &text[end..])
+    format!(
+        "{}{}{}",
+        &text[..start],
+        block.replace(old, new),
+        &text[end..]
+    )
 }
 
 fn load(fx: &RobotFixture) -> Robot {
-    let text = replaced(&std::fs::read_to_string(repo(&fx.urdf)).unwrap(), &fx.replace);
+    let text = replaced(
+        &std::fs::read_to_string(repo(&fx.urdf)).unwrap(),
+        &fx.replace,
+    );
     let mut opts = ChainOptions::tip(&fx.tip);
     opts.base = fx.base.clone();
     Robot::from_str_named(&text, &fx.urdf, &opts).expect("robot loads")
@@ -119,7 +127,12 @@ fn mimic_chains_match_pinocchio() {
                 worst(&g[..n], &s.gravity),
             ];
             for (k, e) in errs.iter().enumerate() {
-                assert!(*e <= TOL, "{} q = {:?}: quantity {k} off by {e:e}", r.tip, s.q);
+                assert!(
+                    *e <= TOL,
+                    "{} q = {:?}: quantity {k} off by {e:e}",
+                    r.tip,
+                    s.q
+                );
                 max[k] = max[k].max(*e);
             }
             // the separate entry points and inspect agree with the fused one
@@ -145,7 +158,10 @@ fn a_mimic_joint_follows_its_coordinate_and_its_limits_bound_it() {
     // the finger-tip joint (the 8th) follows the finger (coordinate 7)
     let c = scaled.chain().coupling();
     assert_eq!(c.follow(7), Follow::mimic(6, -0.7, 0.1));
-    assert_eq!(plain.chain().coupling().follow(7), Follow::mimic(6, 1.0, 0.0));
+    assert_eq!(
+        plain.chain().coupling().follow(7),
+        Follow::mimic(6, 1.0, 0.0)
+    );
     assert_eq!(c.follow(0), Follow::coordinate(0));
     // the finger's limits [0, 0.548] met with the tip's: 0 ≤ −0.7 q + 0.1 ≤ 0.548
     let finger = scaled.limits()[6].unwrap();
