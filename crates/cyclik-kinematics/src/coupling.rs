@@ -201,8 +201,10 @@ impl Coupling {
         }
     }
 
-    /// The joint values G q + offset of coordinates `q`.
-    #[inline]
+    /// The joint values G q + offset of coordinates `q`. (A call, not
+    /// inlined: a chain without mimic joints never makes it, and inlined it
+    /// would grow every right-hand side that might.)
+    #[inline(never)]
     pub fn positions_in<T: Real>(&self, q: &[T]) -> [T; MAX_DOF] {
         let mut out = [T::zero(); MAX_DOF];
         for j in 0..self.joints {
@@ -215,7 +217,7 @@ impl Coupling {
     }
 
     /// The joint rates G q̇ of coordinate rates `qd`.
-    #[inline]
+    #[inline(never)]
     pub fn rates_in<T: Real>(&self, qd: &[T]) -> [T; MAX_DOF] {
         let mut out = [T::zero(); MAX_DOF];
         for j in 0..self.joints {
