@@ -1,5 +1,7 @@
 //! The errors of the kinematics crate.
 
+use crate::placement::UNIT_TOL;
+use crate::vec3::V3;
 use thiserror::Error;
 
 /// Errors of the kinematics crate. Indices in payloads are 1-based, as
@@ -119,4 +121,54 @@ pub fn check_len(what: &'static str, v: &[f64], expected: usize) -> Result<(), K
         });
     }
     Ok(())
+}
+
+/// Errors of [`crate::SpatialChain::new`]. Joints are named 1-based.
+#[derive(Error, Debug, Clone, PartialEq)]
+pub enum SpatialError {
+    /// A chain needs at least one moving joint.
+    #[error(
+        "the chain has no moving joints: give a base and a tip with at least one joint between"
+    )]
+    NoJoints,
+    /// More joints than the fixed-size path holds.
+    #[error("the chain has {joints} moving joints, at most {max} are supported")]
+    TooManyJoints {
+        /// joints given
+        joints: usize,
+        /// [`crate::MAX_DOF`]
+        max: usize,
+    },
+    /// An axis is not a unit vector.
+    #[error("the axis of joint {joint} is {axis:?}, it must be a unit vector (normalise it)")]
+    BadAxis {
+        /// 1-based joint
+        joint: usize,
+        /// the axis given
+        axis: V3<f64>,
+    },
+    /// A placement rotation is not orthonormal.
+    #[error(
+        "the placement of {what} is not a rotation: |RᵀR − I| reaches {defect:e} (limit {UNIT_TOL:e})"
+    )]
+    NotRotation {
+        /// "joint 3" or "the tip"
+        what: String,
+        /// the largest entry of |RᵀR − I|
+        defect: f64,
+    },
+    /// A number is NaN or infinite.
+    #[error("the placement or axis of {what} is not finite")]
+    NonFinite {
+        /// "joint 3" or "the tip"
+        what: String,
+    },
+    /// A coupling ([`crate::Spatial::with_coupling`]) of another number of joints.
+    #[error("the coupling maps {coupling} joints, the chain has {joints}")]
+    CouplingJoints {
+        /// the coupling's joints
+        coupling: usize,
+        /// the chain's joints
+        joints: usize,
+    },
 }

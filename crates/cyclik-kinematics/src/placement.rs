@@ -3,6 +3,9 @@
 
 use crate::vec3::{self, M3, V3};
 
+/// Tolerance on |‖axis‖ − 1| and on |RᵀR − I| of a placement.
+pub const UNIT_TOL: f64 = 1e-9;
+
 /// A rigid placement: x_parent = rotation · x_child + translation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Placement {

@@ -15,9 +15,9 @@ use crate::tip::{Gather, Tip, TipRates, Visit};
 pub use crate::tool_axis::ToolAxis;
 use crate::vec3::{self, M3, V3};
 use crate::{Jacobian, MAX_DOF, MAX_TASK, Real, TaskVector};
-use thiserror::Error;
 
-pub use crate::placement::Placement;
+pub use crate::error::SpatialError;
+pub use crate::placement::{Placement, UNIT_TOL};
 
 /// One moving joint of a [`SpatialChain`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,59 +63,6 @@ impl TaskSpace {
             _ => m,
         }
     }
-}
-
-/// Tolerance on |‖axis‖ − 1| and on |RᵀR − I| of a placement.
-pub const UNIT_TOL: f64 = 1e-9;
-
-/// Errors of [`SpatialChain::new`]. Joints are named 1-based.
-#[derive(Error, Debug, Clone, PartialEq)]
-pub enum SpatialError {
-    /// A chain needs at least one moving joint.
-    #[error(
-        "the chain has no moving joints: give a base and a tip with at least one joint between"
-    )]
-    NoJoints,
-    /// More joints than the fixed-size path holds.
-    #[error("the chain has {joints} moving joints, at most {max} are supported")]
-    TooManyJoints {
-        /// joints given
-        joints: usize,
-        /// [`MAX_DOF`]
-        max: usize,
-    },
-    /// An axis is not a unit vector.
-    #[error("the axis of joint {joint} is {axis:?}, it must be a unit vector (normalise it)")]
-    BadAxis {
-        /// 1-based joint
-        joint: usize,
-        /// the axis given
-        axis: V3<f64>,
-    },
-    /// A placement rotation is not orthonormal.
-    #[error(
-        "the placement of {what} is not a rotation: |RᵀR − I| reaches {defect:e} (limit {UNIT_TOL:e})"
-    )]
-    NotRotation {
-        /// "joint 3" or "the tip"
-        what: String,
-        /// the largest entry of |RᵀR − I|
-        defect: f64,
-    },
-    /// A number is NaN or infinite.
-    #[error("the placement or axis of {what} is not finite")]
-    NonFinite {
-        /// "joint 3" or "the tip"
-        what: String,
-    },
-    /// A coupling ([`Spatial::with_coupling`]) of another number of joints.
-    #[error("the coupling maps {coupling} joints, the chain has {joints}")]
-    CouplingJoints {
-        /// the coupling's joints
-        coupling: usize,
-        /// the chain's joints
-        joints: usize,
-    },
 }
 
 /// R · Rot(e_k, θ) for (I, L, k) cyclic: column I becomes c·R_I + s·R_L,

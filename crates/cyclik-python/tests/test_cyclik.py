@@ -386,6 +386,28 @@ def test_panda_inspect_has_the_spatial_fields():
     assert abs(lo + 3.0718) < 1e-9 and abs(hi + 0.0698) < 1e-9
 
 
+PR2 = str(Path(__file__).resolve().parents[3] / "data" / "robots" / "corpus" / "pr2.urdf")
+
+
+def test_a_mimic_joint_follows_the_joint_it_mimics():
+    # the PR2's arm to its left finger tip: 8 joints, the finger-tip joint
+    # mimics the finger, so 7 coordinates (crates/cyclik-cli/tests/it/mimic.rs
+    # checks the same solve against Pinocchio's mimic model)
+    p = cyclik.Problem.from_urdf(
+        PR2, [0.6977078407490775, -0.09449974546249201, 0.2894224283078225, 0.05],
+        base="r_shoulder_pan_link", tip="r_gripper_l_finger_tip_link",
+        q0=[0.3, 0.2, -1.2, 0.3, -0.8, 0.2, 0.2], limits="report",
+    )
+    assert p.redundancy == 1
+    d = p.inspect([0.3, 0.2, -1.2, 0.3, -0.8, 0.2, 0.2])
+    assert "r_gripper_l_finger_tip_joint" not in d["joints"] and len(d["joints"]) == 7
+    assert d["mass_matrix"].shape == (7, 7)
+    s = p.solve(method="newton")
+    assert s.converged
+    assert abs(s.cost - 2.32080939679) < 1e-8 * 2.33
+    assert np.linalg.norm(s.q1 - s.q0) <= 1e-9
+
+
 def test_a_urdf_error_is_a_value_error():
     with pytest.raises(ValueError, match="nowhere"):
         cyclik.Problem.from_urdf(PANDA, [0.4, 0.0, 0.45, 0.05], tip="nowhere")

@@ -51,6 +51,7 @@
 mod error;
 mod extract;
 mod inspect;
+mod mimic;
 mod scan;
 
 pub use error::{LinkRole, UrdfError, UrdfErrorKind};
