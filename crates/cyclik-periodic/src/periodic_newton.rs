@@ -105,6 +105,34 @@ pub struct PeriodicSolution {
     pub descents: usize,
 }
 
+impl PeriodicSolution {
+    /// The one line a surface prints when the search did not converge
+    /// (`None` when it did): why it stopped and the residual it reached;
+    /// after a search from one start at redundancy 1, also that `global`
+    /// (the surface's name for [`solve_periodic_global`](crate::solve_periodic_global))
+    /// searches the whole self-motion set.
+    pub fn failure_line(&self, global: Option<&str>) -> Option<String> {
+        if self.converged {
+            return None;
+        }
+        // a failed line search names its residual itself
+        let residual = match self.stop {
+            Stop::LineSearchFailed { .. } => String::new(),
+            _ => format!(" (residual {})", crate::human(self.residual)),
+        };
+        let hint = match global {
+            Some(g) if self.alpha.len() == 1 => {
+                format!("; {g} searches the whole self-motion set for the least")
+            }
+            _ => String::new(),
+        };
+        Some(format!(
+            "the periodic search did not converge: {}{residual}{hint}",
+            self.stop
+        ))
+    }
+}
+
 /// [`solve_periodic`](crate::solve_periodic)'s Newton alone: no classification, no descent.
 pub(crate) fn periodic_newton<C: Chain + Clone, T: Task + Clone, K: Metric + Clone>(
     problem: &Problem<C, T, K>,

@@ -370,11 +370,9 @@ impl Problem {
         Err(search_failed(
             py,
             Reached {
-                message: format!(
-                    "the periodic search did not converge: {} (residual {})",
-                    s.stop,
-                    human(s.residual)
-                ),
+                message: s
+                    .failure_line((!global_search).then_some("global_search=True"))
+                    .unwrap_or_default(),
                 mu: &s.shot.mu,
                 h: s.shot.h,
                 stop: s.stop.to_string(),

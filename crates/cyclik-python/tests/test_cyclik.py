@@ -408,6 +408,20 @@ def test_a_mimic_joint_follows_the_joint_it_mimics():
     assert np.linalg.norm(s.q1 - s.q0) <= 1e-9
 
 
+def test_a_periodic_search_that_fails_points_to_the_global_one():
+    # the xarm7 of the corpus, kinetic cost: the search from its start
+    # wanders along the self-motion set; the message names the way out
+    xarm = str(Path(PR2).parent / "xarm7.urdf")
+    p = cyclik.Problem.from_urdf(
+        xarm, [-0.5734281199383026, -0.06971302504179798, 0.14637419755993547, 0.05],
+        tip="link_eef", q0=[-2.579, 1.047, -0.46, 1.789, -1.124, 1.386, 1.294],
+        cost="kinetic", limits="report",
+    )
+    with pytest.raises(cyclik.SearchFailed, match="global_search=True searches the whole"):
+        p.periodic()
+    assert p.periodic(global_search=True).converged
+
+
 def test_a_urdf_error_is_a_value_error():
     with pytest.raises(ValueError, match="nowhere"):
         cyclik.Problem.from_urdf(PANDA, [0.4, 0.0, 0.45, 0.05], tip="nowhere")

@@ -289,13 +289,7 @@ fn compute_at(a: &PeriodicArgs) -> Result<Ran<PeriodicOut>, Failure> {
     );
     o.push_str(&super::period_lines(json_period, json_min_period, 19));
     o.push_str(&super::limit_line(json_violation, 19));
-    let failed = (!s.converged).then(|| {
-        format!(
-            "the periodic search did not converge: {} (residual {})",
-            s.stop,
-            human(s.residual)
-        )
-    });
+    let failed = s.failure_line((!a.global).then_some("--global"));
     Ok(Ran {
         json: PeriodicOut::Solved(Box::new(json)),
         human: o,

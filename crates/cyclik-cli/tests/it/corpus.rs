@@ -358,3 +358,25 @@ fn the_ur5s_free_wrist_gives_a_family_of_equal_optima_and_the_nearest_is_returne
         "{k}"
     );
 }
+
+/// With the kinetic energy, the xarm7's search from its start does not
+/// converge (its Newton steps wander along the self-motion set): the one
+/// line says why and points to --global, which then finds a minimum.
+#[test]
+fn a_periodic_search_that_fails_at_redundancy_1_points_to_global() {
+    let c = chain("xarm7");
+    let local = with("periodic", &c, &["--cost", "kinetic"]);
+    let local: Vec<&str> = local.iter().map(String::as_str).collect();
+    let out = crate::common::cyclik(&local);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    let line = err.lines().last().unwrap();
+    assert!(
+        line.contains("the periodic search did not converge")
+            && line.contains("--global searches the whole self-motion set"),
+        "{err}"
+    );
+    let global = run(&with("periodic", &c, &["--cost", "kinetic", "--global"])).unwrap();
+    assert_eq!(global["converged"], Value::Bool(true));
+    assert_eq!(global["kind"], "minimum");
+}
