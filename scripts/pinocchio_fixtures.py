@@ -58,6 +58,33 @@ def rows(a):
     return [list(map(float, r)) for r in np.asarray(a)]
 
 
+def state(model, data, flat, flat_data, fid, q, v, coords, base=np.zeros(3)):
+    """The fixture entry at Pinocchio's configuration q and velocity v:
+    `coords` is the state's q as cyclik takes it (a continuous joint's angle,
+    not its cosine and sine), `base` the base link's position (subtracted
+    from the tip's; its rotation is the world's)."""
+    zero = np.zeros(model.nv)
+    pin.forwardKinematics(model, data, q, v, zero)
+    pin.updateFramePlacements(model, data)
+    pin.computeJointJacobians(model, data, q)
+    jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+    acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+    placement = data.oMf[fid]
+    m = pin.crba(model, data, q)
+    m = np.triu(m) + np.triu(m, 1).T
+    return {
+        "q": coords,
+        "qd": list(map(float, v)),
+        "position": list(map(float, placement.translation - base)),
+        "rotation": rows(placement.rotation),
+        "jacobian": rows(jac),
+        "jdot_qd": list(map(float, acc.linear)) + list(map(float, acc.angular)),
+        "mass_matrix": rows(m),
+        "coriolis": list(map(float, pin.rnea(flat, flat_data, q, v, zero))),
+        "gravity": list(map(float, pin.computeGeneralizedGravity(model, data, q))),
+    }
+
+
 def main():
     rng = np.random.default_rng(SEED)
     out = {
@@ -80,30 +107,7 @@ def main():
         for _ in range(count):
             q = lower + (upper - lower) * rng.random(model.nq)
             v = rng.uniform(-2.0, 2.0, model.nv)
-            zero = np.zeros(model.nv)
-            pin.forwardKinematics(model, data, q, v, zero)
-            pin.updateFramePlacements(model, data)
-            pin.computeJointJacobians(model, data, q)
-            jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            placement = data.oMf[fid]
-            m = pin.crba(model, data, q)
-            m = np.triu(m) + np.triu(m, 1).T
-            cq = pin.rnea(flat, flat_data, q, v, zero)
-            g = pin.computeGeneralizedGravity(model, data, q)
-            states.append(
-                {
-                    "q": list(map(float, q)),
-                    "qd": list(map(float, v)),
-                    "position": list(map(float, placement.translation)),
-                    "rotation": rows(placement.rotation),
-                    "jacobian": rows(jac),
-                    "jdot_qd": list(map(float, acc.linear)) + list(map(float, acc.angular)),
-                    "mass_matrix": rows(m),
-                    "coriolis": list(map(float, cq)),
-                    "gravity": list(map(float, g)),
-                }
-            )
+            states.append(state(model, data, flat, flat_data, fid, q, v, list(map(float, q))))
         out["robots"].append(
             {
                 "urdf": path,
@@ -203,28 +207,7 @@ def mimic_main():
                     q[jm.idx_q] = t
                 theta.append(float(t))
             v = rng.uniform(-2.0, 2.0, model.nv)
-            zero = np.zeros(model.nv)
-            pin.forwardKinematics(model, data, q, v, zero)
-            pin.updateFramePlacements(model, data)
-            pin.computeJointJacobians(model, data, q)
-            jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            placement = data.oMf[fid]
-            m = pin.crba(model, data, q)
-            m = np.triu(m) + np.triu(m, 1).T
-            states.append(
-                {
-                    "q": theta,
-                    "qd": list(map(float, v)),
-                    "position": list(map(float, placement.translation - b.translation)),
-                    "rotation": rows(placement.rotation),
-                    "jacobian": rows(jac),
-                    "jdot_qd": list(map(float, acc.linear)) + list(map(float, acc.angular)),
-                    "mass_matrix": rows(m),
-                    "coriolis": list(map(float, pin.rnea(flat, flat_data, q, v, zero))),
-                    "gravity": list(map(float, pin.computeGeneralizedGravity(model, data, q))),
-                }
-            )
+            states.append(state(model, data, flat, flat_data, fid, q, v, theta, b.translation))
         out["robots"].append(
             {
                 "urdf": path,

@@ -6,17 +6,10 @@
 //! --mimic): the cost to 1e-8 relative, q̇(t0) to 1e-7, the closure to 1e-9.
 
 use crate::common::{json, nums, root};
-use crate::corpus::{agrees_with_reference, closure, reference};
+use crate::corpus::{agrees_with_reference, closure, join, reference};
 use serde_json::Value;
 
 fn args(r: &Value) -> Vec<String> {
-    let list = |v: &Value| {
-        nums(v)
-            .iter()
-            .map(|x| format!("{x:?}"))
-            .collect::<Vec<_>>()
-            .join(",")
-    };
     [
         "--robot",
         &root(r["urdf"].as_str().unwrap()),
@@ -25,9 +18,9 @@ fn args(r: &Value) -> Vec<String> {
         "--tip",
         r["tip"].as_str().unwrap(),
         "--circle3",
-        &list(&r["circle3"]),
+        &join(&r["circle3"]),
         "--q0",
-        &list(&r["q0"]),
+        &join(&r["q0"]),
         "--limits",
         "report",
         "--method",

@@ -7,11 +7,10 @@
 //! tolerance as the other Pinocchio fixtures (only round-off separates the
 //! two sides).
 
+use crate::pinocchio::{State, TOL, flat, worst};
 use cyclik_kinematics::Follow;
 use cyclik_urdf::{ChainOptions, Robot, UrdfErrorKind};
 use serde::Deserialize;
-
-const TOL: f64 = 1e-12;
 
 #[derive(Deserialize)]
 struct Fixtures {
@@ -27,19 +26,6 @@ struct RobotFixture {
     replace: Option<[String; 3]>,
     joints: Vec<String>,
     states: Vec<State>,
-}
-
-#[derive(Deserialize)]
-struct State {
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    position: Vec<f64>,
-    rotation: Vec<Vec<f64>>,
-    jacobian: Vec<Vec<f64>>,
-    jdot_qd: Vec<f64>,
-    mass_matrix: Vec<Vec<f64>>,
-    coriolis: Vec<f64>,
-    gravity: Vec<f64>,
 }
 
 fn repo(path: &str) -> String {
@@ -72,20 +58,6 @@ fn load(fx: &RobotFixture) -> Robot {
     let mut opts = ChainOptions::tip(&fx.tip);
     opts.base = fx.base.clone();
     Robot::from_str_named(&text, &fx.urdf, &opts).expect("robot loads")
-}
-
-/// Worst |a − b| / max(1, ‖b‖∞).
-fn worst(ours: &[f64], theirs: &[f64]) -> f64 {
-    assert_eq!(ours.len(), theirs.len());
-    let scale = theirs.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-    ours.iter()
-        .zip(theirs)
-        .map(|(a, b)| (a - b).abs() / scale)
-        .fold(0.0, f64::max)
-}
-
-fn flat(m: &[Vec<f64>]) -> Vec<f64> {
-    m.iter().flatten().copied().collect()
 }
 
 fn fixtures() -> Fixtures {

@@ -11,7 +11,7 @@
 use cyclik_urdf::{ChainOptions, Robot};
 use serde::Deserialize;
 
-const TOL: f64 = 1e-12;
+pub(crate) const TOL: f64 = 1e-12;
 
 #[derive(Deserialize)]
 struct Fixtures {
@@ -28,17 +28,19 @@ struct RobotFixture {
     states: Vec<State>,
 }
 
+/// One state of a fixture, with Pinocchio's values there (the mimic
+/// fixtures' too).
 #[derive(Deserialize)]
-struct State {
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    position: Vec<f64>,
-    rotation: Vec<Vec<f64>>,
-    jacobian: Vec<Vec<f64>>,
-    jdot_qd: Vec<f64>,
-    mass_matrix: Vec<Vec<f64>>,
-    coriolis: Vec<f64>,
-    gravity: Vec<f64>,
+pub(crate) struct State {
+    pub(crate) q: Vec<f64>,
+    pub(crate) qd: Vec<f64>,
+    pub(crate) position: Vec<f64>,
+    pub(crate) rotation: Vec<Vec<f64>>,
+    pub(crate) jacobian: Vec<Vec<f64>>,
+    pub(crate) jdot_qd: Vec<f64>,
+    pub(crate) mass_matrix: Vec<Vec<f64>>,
+    pub(crate) coriolis: Vec<f64>,
+    pub(crate) gravity: Vec<f64>,
 }
 
 fn fixtures() -> Fixtures {
@@ -56,7 +58,7 @@ fn load(fx: &RobotFixture) -> Robot {
 }
 
 /// Worst |a − b| / max(1, ‖b‖∞) over the entries.
-fn worst(ours: &[f64], theirs: &[f64]) -> f64 {
+pub(crate) fn worst(ours: &[f64], theirs: &[f64]) -> f64 {
     assert_eq!(ours.len(), theirs.len());
     let scale = theirs.iter().fold(1.0f64, |a, v| a.max(v.abs()));
     ours.iter()
@@ -65,7 +67,7 @@ fn worst(ours: &[f64], theirs: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn flat(m: &[Vec<f64>]) -> Vec<f64> {
+pub(crate) fn flat(m: &[Vec<f64>]) -> Vec<f64> {
     m.iter().flatten().copied().collect()
 }
 
